@@ -1,0 +1,33 @@
+# povray-qmap superbuild: libqmap, then the patched POV-Ray, then tools and tests.
+cmake_minimum_required(VERSION 3.18)
+project(povray_qmap VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(QMAP_BUILD_POVRAY "Build the patched povray-qmap binary" OFF)
+option(QMAP_BUILD_TESTS "Build the unit and render tests" ON)
+option(QMAP_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+if(QMAP_BUILD_TESTS)
+  enable_testing()
+endif()
+
+add_subdirectory(libqmap)
+
+if(QMAP_BUILD_POVRAY)
+  include(cmake/povray.cmake)
+endif()
+
+if(QMAP_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

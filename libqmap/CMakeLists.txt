@@ -1,0 +1,136 @@
+# libqmap: Q-mapping (P. Hall, CGF 18(1) 1999) as a renderer-independent library.
+# Works standalone (cmake -S libqmap) and as add_subdirectory of the superbuild.
+cmake_minimum_required(VERSION 3.18)
+project(qmap VERSION 0.1.0 LANGUAGES CXX)
+
+set(QMAP_TOP_LEVEL OFF)
+if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
+  set(QMAP_TOP_LEVEL ON)
+endif()
+
+if(QMAP_TOP_LEVEL)
+  set(CMAKE_CXX_STANDARD 17)
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  set(CMAKE_CXX_EXTENSIONS OFF)
+  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  endif()
+  option(QMAP_BUILD_TESTS "Build the unit tests" ON)
+  option(QMAP_BUILD_BENCH "Build the Google Benchmark programs" ON)
+  if(QMAP_BUILD_TESTS)
+    enable_testing()
+  endif()
+endif()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(glm CONFIG REQUIRED)
+
+# ---- the library ------------------------------------------------------------
+add_library(qmap STATIC
+  src/format.cpp
+  src/transform.cpp
+  src/adaptation.cpp
+  src/noise_box.cpp
+  src/squiggle.cpp
+  src/fracture.cpp
+  src/slab_set.cpp
+  src/marks.cpp
+  src/composite.cpp
+  src/validate.cpp
+  src/qmap.cpp
+)
+add_library(qmap::qmap ALIAS qmap)
+target_compile_features(qmap PUBLIC cxx_std_17)
+target_include_directories(qmap PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(qmap PUBLIC glm::glm)
+# One translation unit (unity build): the data path crosses several files
+# (M -> R -> N -> slabs -> marks), and compiling them together lets the
+# compiler inline it into QMap::inside and keep vectors in registers.
+set_target_properties(qmap PROPERTIES POSITION_INDEPENDENT_CODE ON UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set(QMAP_WARNINGS -Wall -Wextra -Wpedantic)
+endif()
+# -fno-math-errno: sqrt need not set errno (no value changes).
+target_compile_options(qmap PRIVATE ${QMAP_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno>)
+
+# ---- install: headers, libqmap.a, CMake package, pkg-config -------------------
+set(QMAP_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/qmap)
+install(TARGETS qmap EXPORT qmapTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT qmap
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/qmap DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT qmap)
+install(EXPORT qmapTargets NAMESPACE qmap:: DESTINATION ${QMAP_CMAKE_DIR} COMPONENT qmap)
+configure_package_config_file(cmake/qmapConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/qmapConfig.cmake
+  INSTALL_DESTINATION ${QMAP_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/qmapConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES
+  ${CMAKE_CURRENT_BINARY_DIR}/qmapConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/qmapConfigVersion.cmake
+  DESTINATION ${QMAP_CMAKE_DIR} COMPONENT qmap)
+
+# The .pc file finds its prefix from its own location, so it stays right
+# wherever the component is installed (cmake --install --prefix X).
+set(QMAP_PC_DIR ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+file(RELATIVE_PATH QMAP_PC_TO_PREFIX /${QMAP_PC_DIR} /)
+string(REGEX REPLACE "/$" "" QMAP_PC_TO_PREFIX "${QMAP_PC_TO_PREFIX}")
+find_package(PkgConfig QUIET)
+set(QMAP_PC_REQUIRES "")
+if(PKG_CONFIG_FOUND)
+  pkg_check_modules(QMAP_GLM_PC QUIET glm)
+  if(QMAP_GLM_PC_FOUND)
+    set(QMAP_PC_REQUIRES "glm")
+  endif()
+endif()
+configure_file(cmake/qmap.pc.in ${CMAKE_CURRENT_BINARY_DIR}/qmap.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/qmap.pc DESTINATION ${QMAP_PC_DIR} COMPONENT qmap)
+
+# ---- tests ---------------------------------------------------------------------
+if(QMAP_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  find_package(Threads REQUIRED)
+  include(GoogleTest)
+  add_executable(qmap_tests
+    src/transform_test.cpp
+    src/adaptation_test.cpp
+    src/noise_box_test.cpp
+    src/fastmath_test.cpp
+    src/squiggle_test.cpp
+    src/fracture_test.cpp
+    src/slab_set_test.cpp
+    src/marks_test.cpp
+    src/composite_test.cpp
+    src/validate_test.cpp
+    src/qmap_test.cpp
+  )
+  target_link_libraries(qmap_tests PRIVATE qmap::qmap GTest::gtest_main Threads::Threads)
+  target_include_directories(qmap_tests PRIVATE src)
+  target_compile_options(qmap_tests PRIVATE ${QMAP_WARNINGS})
+  gtest_discover_tests(qmap_tests TEST_PREFIX "libqmap." PROPERTIES LABELS unit)
+
+  # Install the qmap component into a scratch prefix, then build and run a
+  # consumer through find_package(qmap CONFIG) and through pkg-config.
+  add_test(NAME libqmap.consumer
+    COMMAND ${CMAKE_COMMAND}
+      -DQMAP_BUILD_DIR=${PROJECT_BINARY_DIR}
+      -DQMAP_PREFIX=${CMAKE_CURRENT_BINARY_DIR}/consumer-prefix
+      -DQMAP_CONSUMER_SRC=${CMAKE_CURRENT_SOURCE_DIR}/tests/consumer
+      -DQMAP_CONSUMER_BUILD=${CMAKE_CURRENT_BINARY_DIR}/consumer-build
+      -DQMAP_GENERATOR=${CMAKE_GENERATOR}
+      -DQMAP_CXX=${CMAKE_CXX_COMPILER}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/consumer_test.cmake)
+  set_tests_properties(libqmap.consumer PROPERTIES LABELS unit)
+endif()
+
+# ---- benchmark -------------------------------------------------------------------
+if(QMAP_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_executable(qmap_bench bench/qmap_bench.cpp)
+  target_link_libraries(qmap_bench PRIVATE qmap::qmap benchmark::benchmark)
+  target_compile_options(qmap_bench PRIVATE ${QMAP_WARNINGS})
+endif()

@@ -1,0 +1,58 @@
+// K: colour and compositing (Eq. 3, Fig. 12).
+#pragma once
+
+#include <qmap/qmap.h>
+
+#include <string>
+#include <vector>
+
+namespace qmap {
+
+// The two colours a compositing block hands on (X', Y').
+struct Pipeline {
+    Colour x, y;
+    std::string toString() const;
+};
+
+// Operator index (a validated whole number 0..13) as an Op.
+Op toOp(double index);
+
+// One case (in or out) of a Q-map's compositing, compiled.
+//   X  = restore_light   ? L : X_prev
+//   Y  = restore_diffuse ? D : Y_prev
+//   Z  = colour(I)
+//   X' = O_1(Z, X),   Y' = O_2(X', Y)
+class CompositeCase {
+public:
+    CompositeCase() = default;
+    explicit CompositeCase(const CompositeParams& p);
+
+    // Z: the constant colour (premultiplied, as given), or the colour map at I:
+    // straight rgb and alpha interpolated linearly between the entries around
+    // I, clamped to the end entries, then premultiplied.
+    Colour colour(double I) const;
+
+    Pipeline apply(double I, const Pipeline& prev, const Colour& L, const Colour& D) const {
+        const Colour& X = restoreLight_ ? L : prev.x;
+        const Colour& Y = restoreDiffuse_ ? D : prev.y;
+        const Colour x = composite(o1_, colour(I), X);
+        return Pipeline{x, composite(o2_, x, Y)};
+    }
+
+    // True when this case gives the same result as `other` whatever Z is
+    // used, so the in/out test can be skipped (e.g. photorealism).
+    bool sameEffectAs(const CompositeCase& other) const;
+
+    Op operator1() const { return o1_; }
+    Op operator2() const { return o2_; }
+    std::size_t bytes() const { return map_.size() * sizeof(ColourMapEntry); }
+    std::string toString() const;
+
+private:
+    Colour colour_{1.0, 1.0, 1.0, 1.0};
+    std::vector<ColourMapEntry> map_;
+    Op o1_ = Op::AAlone, o2_ = Op::AAlone;
+    bool restoreLight_ = false, restoreDiffuse_ = false;
+};
+
+}  // namespace qmap

@@ -1,0 +1,65 @@
+// Noise box {[lo, hi], N, D} (Eq. 6): a seeded, periodic, continuous random
+// function of position.
+#pragma once
+
+#include <qmap/qmap.h>
+
+#include <glm/vec2.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace qmap {
+
+// Values are drawn at the N^3 vertices of an N x N x N lattice over a cube of
+// edge D; the lattice repeats with period D in every axis, so vertex N is
+// vertex 0 and the function is continuous across voxel and tile faces. The
+// value at y is the trilinear interpolation at u = N * (y/D - floor(y/D)).
+// Vertex values are lo + (hi - lo) * U, U uniform in [0, 1) from the seeded
+// hash of (integer part of seed, stream, vertex index); `stream` keeps two
+// boxes with the same seed independent. A box with lo == hi stores no lattice.
+class NoiseBox {
+public:
+    NoiseBox() = default;  // the constant 1
+    NoiseBox(const NoiseBoxParams& p, std::uint64_t stream);
+
+    double operator()(const Vec3& y) const {
+        return lattice_.empty() ? lo_ : interpolate(y);
+    }
+    // The stored value at lattice vertex (i, j, k), indices taken modulo N.
+    double vertex(int i, int j, int k) const;
+
+    bool constant() const { return lattice_.empty(); }
+    int samples() const { return n_; }
+    double period() const { return period_; }
+    std::size_t bytes() const { return lattice_.size() * sizeof(double); }
+    std::string toString() const;
+
+private:
+    double interpolate(const Vec3& y) const;
+    double lo_ = 1.0, hi_ = 1.0;
+    int n_ = 1;
+    double period_ = 1.0, invPeriod_ = 1.0;
+    std::vector<double> lattice_;  // index (i * N + j) * N + k
+    friend class NoisePair;
+};
+
+// Two noise boxes read at the same point, as R reads A and Lambda (Eq. 5).
+// When both have lattices of the same N and D the values are interleaved so
+// one cell lookup serves both; the results are those of the two boxes.
+class NoisePair {
+public:
+    NoisePair() = default;
+    NoisePair(const NoiseBox& a, const NoiseBox& b);
+    glm::dvec2 operator()(const Vec3& y) const;  // (a(y), b(y))
+    std::size_t bytes() const { return a_.bytes() + b_.bytes() + lattice_.size() * sizeof(glm::dvec2); }
+
+private:
+    NoiseBox a_, b_;  // used when the lattices are not shared
+    int n_ = 1;
+    double invPeriod_ = 1.0;
+    std::vector<glm::dvec2> lattice_;  // (a, b) per vertex when shared
+};
+
+}  // namespace qmap

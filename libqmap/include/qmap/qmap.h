@@ -1,0 +1,230 @@
+// libqmap: Q-mapping (P. Hall, "Nonphotorealistic Rendering by Q-mapping",
+// Computer Graphics Forum 18(1), 1999) as a renderer-independent library.
+//
+// Data path for one shading point, per Q-map of a stack:
+//   point -> M (affine, Eq. 1, 4) -> R (squiggle, Eq. 5, 6) -> N (fracture, Eq. 7)
+//         -> slabs (Eq. 8-13) -> marks (Eq. 14) -> composite (Eq. 3, Fig. 12)
+//
+// Everything here is a value type. A QMap is built once from its QMapParams
+// (at parse time); its precomputed tables are immutable and shared between
+// copies, so copying a QMap (and a Stack) is cheap. Evaluation is const,
+// re-entrant, allocation-free and deterministic.
+#pragma once
+
+#include <qmap/types.h>
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace qmap {
+
+// ---------------------------------------------------------------------------
+// Parameters (what a scene writes). Defaults and ranges follow the contract,
+// shared/spec/qmap-block.md; validate() reports every value outside them.
+// ---------------------------------------------------------------------------
+
+// An intensity-adapted quantity (Eq. 8, 9): value * base^(+-k), where the band
+// k = min(floor(bands * I), bands - 1), and k = 0 when bands = 0.
+struct Adaptive {
+    double value = 1.0;  // g0 / w0 / a / lambda
+    double base = 1.0;   // gb / wb: > 0
+    double bands = 0.0;  // gr / wr: whole number >= 0
+};
+
+// A noise box {[lo, hi], N, D} (Eq. 6): seeded values at the N^3 lattice
+// vertices over a cube of edge D, repeated periodically, read by trilinear
+// interpolation at N * (y/D - floor(y/D)).
+struct NoiseBoxParams {
+    double lo = 1.0, hi = 1.0;  // range <lo, hi>: lo <= hi
+    double samples = 4.0;       // N: whole, 1..64
+    double period = 1.0;        // D: > 0
+    double seed = 0.0;          // any finite number; its integer part is used
+};
+
+// R (Eq. 5, 6).
+struct SquiggleParams {
+    Adaptive amplitude{0.0, 1.0, 0.0};   // a: >= 0 (0 = no squiggle)
+    Adaptive wavelength{1.0, 1.0, 0.0};  // lambda: > 0
+    NoiseBoxParams amplitudeNoise;       // A
+    NoiseBoxParams wavelengthNoise;      // Lambda
+};
+
+// N (Eq. 7).
+struct FractureParams {
+    double angle = 0.0;    // theta, degrees: 0..180
+    double period = 1.0;   // D_N: > 0
+    double samples = 1.0;  // N_N: whole, 1..64
+    double seed = 0.0;
+};
+
+// One slab set (Eq. 10-13). Unset overrides take the block-level values.
+struct SlabSetParams {
+    Vec3 normal{0.0, 0.0, 1.0};  // m: non-zero; normalised by the library
+    Vec3 origin{0.0, 0.0, 0.0};  // q
+    std::optional<double> gap, gapBase, gapBands;
+    std::optional<double> width, widthBase, widthBands;
+};
+
+// K for one case (in or out), Fig. 12.
+struct CompositeParams {
+    // Constant colour, or a colour map over I (used when colourMap is non-empty).
+    // `colour` is premultiplied like every Colour: premultiply(rgb, 1 - filter - transmit).
+    Colour colour{1.0, 1.0, 1.0, 1.0};
+    std::vector<ColourMapEntry> colourMap;  // entries sorted by value, values in 0..1
+    double operator1 = 1.0;                 // O_1: whole, 0..13 (see Op)
+    double operator2 = 1.0;                 // O_2: whole, 0..13
+    bool restoreLight = false;              // f_1
+    bool restoreDiffuse = false;            // f_2
+};
+
+struct QMapParams {
+    // M's inverse: the accumulated POV-Ray-style transform that carries Q-map
+    // space to object space. A point p is mapped to y = M p = objectFromQmap^-1 p.
+    Transform objectFromQmap;
+
+    SquiggleParams squiggle;
+    std::optional<FractureParams> fracture;  // absent: N is the identity
+
+    Adaptive gap{1.0, 1.0, 0.0};    // g0 [1], gb [1], gr [0]; g0 > 0
+    Adaptive width{0.1, 1.0, 0.0};  // w0 [0.1], wb [1], wr [0]; w0 >= 0
+    std::vector<SlabSetParams> slabSets;  // 0..3; empty = the three major planes (z, x, y)
+    bool widthAdjust = true;              // Eq. 10 on/off
+
+    std::vector<std::string> marks{"01111111"};  // H, darkest first; 2^S chars of 0/1
+
+    CompositeParams in{Colour{0.0, 0.0, 0.0, 1.0}, {}, 1.0, 1.0, false, false};
+    CompositeParams out{Colour{1.0, 1.0, 1.0, 1.0}, {}, 1.0, 1.0, false, false};
+
+    // Read from the first Q-map of a stack only (see Stack).
+    double lightOpacity = 1.0;                  // 0..1
+    std::optional<double> diffuseOpacity;       // 0..1; absent: the pigment's own
+
+    std::string toString() const;
+};
+
+// ---------------------------------------------------------------------------
+// Validation. Each check returns "" when the value is allowed, otherwise one
+// sentence naming the keyword and the allowed range, e.g.
+//   "gap must be > 0 (got -1)"
+// (the parser prefixes file and line). Non-finite values (NaN, Inf) are
+// reported for every number.
+// The parser calls the single-value checks as it reads each keyword (so the
+// error names the right line) and validate() at the closing brace.
+// ---------------------------------------------------------------------------
+enum class Keyword {
+    Gap, GapBase, GapBands, Width, WidthBase, WidthBands,
+    Amplitude, AmplitudeBase, AmplitudeBands,
+    Wavelength, WavelengthBase, WavelengthBands,
+    NoiseSamples, NoisePeriod, NoiseRange,  // NoiseRange: checks lo <= hi via checkRange
+    FractureAngle, FracturePeriod, FractureSamples,
+    Seed, Operator, LightOpacity, DiffuseOpacity, ColourMapValue,
+};
+const char* keywordName(Keyword k);  // the scene keyword, e.g. "gap_base"
+std::string checkValue(Keyword k, double v);
+std::string checkRange(double lo, double hi);              // noise box range
+std::string checkWavelengthRange(double lo, double hi);    // wavelength_noise range: also lo > 0
+std::string checkColour(const Colour& c);                  // finite, opacity in 0..1
+std::string checkColourMapOrder(double previous, double value);  // values non-decreasing
+std::string checkSlabNormal(const Vec3& n);                // non-zero, finite
+std::string checkSlabSetCount(std::size_t count);          // 0..3
+std::string checkMark(const std::string& mark, std::size_t slabSets);  // length 2^S, 0/1 only
+std::string checkMarksCount(std::size_t count);            // >= 1
+
+struct Problem {
+    std::string keyword;  // e.g. "gap", "slab_set.normal", "marks[1]"
+    std::string message;  // the full sentence, as the check functions give it
+};
+std::vector<Problem> validate(const QMapParams& p);
+
+// Thrown by QMap's constructor when validate() reports problems.
+class InvalidParams : public std::runtime_error {
+public:
+    explicit InvalidParams(std::vector<Problem> problems);
+    const std::vector<Problem>& problems() const { return problems_; }
+private:
+    std::vector<Problem> problems_;
+};
+
+// ---------------------------------------------------------------------------
+// Evaluation
+// ---------------------------------------------------------------------------
+
+// What the renderer knows about one shading point.
+struct ShadeInput {
+    Vec3 position;          // object-space point p (before M)
+    Vec3 normal;            // unperturbed geometric normal, same space (any length > 0)
+    Rgb light;              // L: the light leaving the point toward the eye (not premultiplied)
+    Rgb diffuse;            // D: the top layer's pigment colour (not premultiplied)
+    double diffuseOpacity;  // the pigment's own opacity, 1 - filter - transmit
+};
+
+// The point's new colour: premultiplied, alpha = opacity. With alpha = 1 the
+// renderer uses rgb directly; with alpha < 1 it composites what lies behind
+// (cut-away: result + (1 - alpha) * behind).
+using ShadeResult = Colour;
+
+class QMap {
+public:
+    explicit QMap(const QMapParams& params);  // throws InvalidParams
+
+    const QMapParams& params() const { return params_; }
+
+    // Composes an object/texture transform onto this Q-map's frame:
+    // objectFromQmap <- t * objectFromQmap (POV-Ray's Compose_Transforms order).
+    void transform(const Transform& t);
+
+    // Steps of the data path, exposed for tests and other renderers.
+    // I is the intensity in [0,1] (Eq. 8, 9 use it for adaptation).
+    Vec3 toQmapSpace(const Vec3& p) const;          // Eq. 1: y = M p
+    Vec3 normalToQmapSpace(const Vec3& n) const;    // Eq. 4: inverse transpose, normalised
+    Vec3 squiggle(const Vec3& y, double I) const;   // Eq. 5
+    // Eq. 7: writes up to kMaxImages images of z (and of its normal, unless
+    // normals is null) and returns how many; both arrays need kMaxImages room.
+    static constexpr int kMaxImages = 27;
+    int fracture(const Vec3& z, const Vec3& n, Vec3* images, Vec3* normals) const;
+    // Eq. 10-14: mark status of one Q-map-space point with its unit normal.
+    bool markAt(const Vec3& x, const Vec3& n, double I) const;
+    // The whole of G for an object-space point: true when any image is in.
+    bool inside(const Vec3& p, const Vec3& n, double I) const;
+
+    // Memory held by the shared tables, in bytes (for reports).
+    std::size_t tableBytes() const;
+
+    struct Tables;  // precomputed, immutable (implementation detail)
+private:
+    QMapParams params_;
+    Mat4 qmapFromObject_{1.0};   // cached inverse of params_.objectFromQmap
+    Mat3 normalToQmap_{1.0};     // cached transpose of its linear part
+    std::shared_ptr<const Tables> tables_;
+    friend class Stack;
+};
+
+// Intensity used by every adaptation: I = clamp(max(r, g, b), 0, 1).
+double intensity(const Rgb& light);
+
+// A stack of Q-maps applied in order (Fig. 12). light/diffuse opacity come
+// from the first Q-map. An empty stack returns L with opacity 1.
+class Stack {
+public:
+    Stack() = default;
+    explicit Stack(std::vector<QMap> maps) : maps_(std::move(maps)) {}
+
+    void push_back(const QMap& m) { maps_.push_back(m); }
+    std::size_t size() const { return maps_.size(); }
+    bool empty() const { return maps_.empty(); }
+    const QMap& operator[](std::size_t i) const { return maps_[i]; }
+    QMap& operator[](std::size_t i) { return maps_[i]; }
+
+    void transform(const Transform& t);  // every Q-map's frame
+
+    ShadeResult shade(const ShadeInput& in) const;
+
+    std::string toString() const;
+private:
+    std::vector<QMap> maps_;
+};
+
+}  // namespace qmap

@@ -1,0 +1,60 @@
+// G's slab sets (Eq. 8-13): sets of parallel slabs that partition space.
+#pragma once
+
+#include <qmap/adaptation.h>
+#include <qmap/qmap.h>
+
+#include <string>
+#include <vector>
+
+namespace qmap {
+
+// Eq. 11-13 per the contract's Interpretation: a slab of total width w is
+// centred on each plane d = k g, so with e = d - g floor(d/g) the point is in
+// iff e < w/2 or e > g - w/2.
+bool inSlab(double d, double g, double w);
+
+// Eq. 10: the width seen on a surface with unit normal n: w |n x m| (n, m
+// of unit length).
+double adjustedWidth(double w, const Vec3& n, const Vec3& m);
+
+// One compiled slab set: unit normal m, origin q, adapted gap and width.
+struct SlabSet {
+    Vec3 normal{0.0, 0.0, 1.0};  // m, unit length
+    Vec3 origin{0.0, 0.0, 0.0};  // q
+    double originDotNormal = 0.0;  // q . m, so d = x . m - q . m
+    AdaptiveTable gap;    // Eq. 8
+    AdaptiveTable width;  // Eq. 9
+    std::string toString() const;
+};
+
+// The one to three slab sets of a Q-map; set s is bit s of r (Eq. 14).
+class SlabSets {
+public:
+    static constexpr int kMaxSets = 3;
+
+    SlabSets() = default;
+    explicit SlabSets(const QMapParams& p);  // empty slabSets: normals z, x, y
+
+    int count() const { return count_; }
+    const SlabSet& operator[](int s) const { return sets_[s]; }
+
+    // The sets adapted to one intensity (Eq. 8, 9), before Eq. 10.
+    struct Adapted {
+        double g[kMaxSets], invG[kMaxSets], w[kMaxSets];
+    };
+    Adapted adapt(double I) const;
+
+    // Eq. 10-14: r = sum over sets of In_s << s for point x with unit normal
+    // n (n used only when adjust, i.e. width_adjust on).
+    unsigned index(const Adapted& a, const Vec3& x, const Vec3& n, bool adjust) const;
+
+    std::size_t bytes() const;
+    std::string toString() const;
+
+private:
+    int count_ = 0;
+    SlabSet sets_[kMaxSets];
+};
+
+}  // namespace qmap

@@ -1,0 +1,38 @@
+// R, the random "squiggle" transform (Eq. 5, 6).
+#pragma once
+
+#include <qmap/adaptation.h>
+#include <qmap/noise_box.h>
+#include <qmap/qmap.h>
+
+#include <string>
+
+namespace qmap {
+
+// Eq. 5: each component of y moves by
+//   dy_i = a A(y) cos(2 pi sqrt(y_j^2 + y_k^2) / (lambda Lambda(y))),
+// (i, j, k) in {(1,2,3), (2,3,1), (3,1,2)}, with a and lambda adapted to I
+// (Eq. 8 form) and A, Lambda noise boxes read at y. Normals are unchanged.
+class Squiggle {
+public:
+    static constexpr std::uint64_t kAmplitudeStream = 0xA;
+    static constexpr std::uint64_t kWavelengthStream = 0xB;
+
+    Squiggle() = default;  // the identity
+    explicit Squiggle(const SquiggleParams& p);
+
+    // True when a = 0 at every intensity: R is the identity.
+    bool identity() const { return identity_; }
+    Vec3 operator()(const Vec3& y, double I) const;
+
+    std::size_t bytes() const;
+    std::string toString() const;
+
+private:
+    bool identity_ = true;
+    AdaptiveTable amplitude_, wavelength_;
+    NoisePair noise_;  // A and Lambda, read together
+    std::string noiseText_;
+};
+
+}  // namespace qmap

@@ -1,0 +1,154 @@
+// Eq. 8-13: slab sets.
+#include <qmap/slab_set.h>
+
+#include "test_util.h"
+
+#include <gtest/gtest.h>
+#include <glm/geometric.hpp>
+
+#include <cmath>
+
+namespace qmap {
+namespace {
+
+TEST(SlabSet, SlabIsWidthWCentredOnEachPlane) {  // Eq. 11, 12 (Interpretation)
+    const double g = 1.0, w = 0.2;
+    EXPECT_TRUE(inSlab(0.0, g, w));
+    EXPECT_TRUE(inSlab(0.0999, g, w));   // e just below w/2
+    EXPECT_FALSE(inSlab(0.1001, g, w));  // e just above w/2
+    EXPECT_FALSE(inSlab(0.5, g, w));     // mid-gap
+    EXPECT_FALSE(inSlab(0.8999, g, w));  // e just below g - w/2
+    EXPECT_TRUE(inSlab(0.9001, g, w));   // e just above g - w/2
+    EXPECT_TRUE(inSlab(3.0, g, w));
+    EXPECT_FALSE(inSlab(3.5, g, w));
+}
+
+TEST(SlabSet, NegativeDistancesWrapIntoTheGap) {  // e = d - g floor(d/g) is in [0, g)
+    const double g = 1.0, w = 0.2;
+    EXPECT_TRUE(inSlab(-0.0999, g, w));   // e = 0.9001
+    EXPECT_FALSE(inSlab(-0.1001, g, w));  // e = 0.8999
+    EXPECT_TRUE(inSlab(-2.95, g, w));     // e = 0.05
+    EXPECT_FALSE(inSlab(-2.5, g, w));
+}
+
+TEST(SlabSet, GapScalesThePattern) {
+    EXPECT_TRUE(inSlab(4.05, 2.0, 0.2));
+    EXPECT_FALSE(inSlab(4.15, 2.0, 0.2));
+    EXPECT_FALSE(inSlab(1.0, 2.0, 0.2));
+    EXPECT_TRUE(inSlab(5.95, 2.0, 0.2));
+}
+
+TEST(SlabSet, ZeroWidthHasNoSlabAndFullWidthFillsSpace) {
+    EXPECT_FALSE(inSlab(0.0, 1.0, 0.0));
+    EXPECT_FALSE(inSlab(0.3, 1.0, 0.0));
+    EXPECT_TRUE(inSlab(0.5, 1.0, 1.0 + 1e-12));
+    EXPECT_TRUE(inSlab(0.37, 1.0, 1.0));
+}
+
+TEST(SlabSet, WidthSeenOnASurfaceIsWTimesSinOfTheAngle) {  // Eq. 10: w |n x m|
+    const Vec3 m(1.0, 0.0, 0.0);
+    EXPECT_DOUBLE_EQ(adjustedWidth(0.2, Vec3(0, 0, 1), m), 0.2);  // surface across the slabs
+    EXPECT_DOUBLE_EQ(adjustedWidth(0.2, m, m), 0.0);              // surface parallel to the slabs
+    const double a = 30.0 * 3.14159265358979323846 / 180.0;
+    EXPECT_NEAR(adjustedWidth(0.2, Vec3(std::cos(a), std::sin(a), 0.0), m), 0.1, 1e-15);
+}
+
+TEST(SlabSets, DefaultsAreTheMajorPlanesZXY) {
+    const SlabSets sets{QMapParams{}};
+    ASSERT_EQ(sets.count(), 3);
+    EXPECT_EQ(sets[0].normal, Vec3(0, 0, 1));  // xy planes: bit 0
+    EXPECT_EQ(sets[1].normal, Vec3(1, 0, 0));  // yz planes: bit 1
+    EXPECT_EQ(sets[2].normal, Vec3(0, 1, 0));  // zx planes: bit 2
+}
+
+TEST(SlabSets, IndexHasOneBitPerSetInOrder) {  // Eq. 14: r = In0 + 2 In1 + 4 In2
+    QMapParams p;  // gap 1, width 0.1
+    const SlabSets sets(p);
+    const SlabSets::Adapted a = sets.adapt(0.5);
+    const Vec3 n(0, 0, 1);
+    EXPECT_EQ(sets.index(a, Vec3(0.5, 0.5, 0.0), n, false), 1u);
+    EXPECT_EQ(sets.index(a, Vec3(0.0, 0.5, 0.5), n, false), 2u);
+    EXPECT_EQ(sets.index(a, Vec3(0.5, 0.0, 0.5), n, false), 4u);
+    EXPECT_EQ(sets.index(a, Vec3(0.0, 0.0, 0.0), n, false), 7u);
+    EXPECT_EQ(sets.index(a, Vec3(0.5, 0.5, 0.5), n, false), 0u);
+    EXPECT_EQ(sets.index(a, Vec3(3.0, -2.0, 0.5), n, false), 6u);
+}
+
+TEST(SlabSets, NormalIsNormalisedAndOriginShiftsThePlanes) {  // Eq. 13: d = (x - q) . m
+    QMapParams p;
+    p.width = Adaptive{0.2, 1.0, 0.0};
+    SlabSetParams s;
+    s.normal = Vec3(0.0, 0.0, 5.0);
+    s.origin = Vec3(7.0, 8.0, 0.25);
+    p.slabSets = {s};
+    const SlabSets sets(p);
+    ASSERT_EQ(sets.count(), 1);
+    EXPECT_EQ(sets[0].normal, Vec3(0, 0, 1));
+    const SlabSets::Adapted a = sets.adapt(0.5);
+    EXPECT_EQ(sets.index(a, Vec3(0.0, 0.0, 0.25), Vec3(1, 0, 0), false), 1u);
+    EXPECT_EQ(sets.index(a, Vec3(0.0, 0.0, 0.0), Vec3(1, 0, 0), false), 0u);
+    EXPECT_EQ(sets.index(a, Vec3(0.0, 0.0, 1.3), Vec3(1, 0, 0), false), 1u);
+}
+
+TEST(SlabSets, ObliqueNormalMeasuresAlongIt) {
+    QMapParams p;
+    p.width = Adaptive{0.2, 1.0, 0.0};
+    SlabSetParams s;
+    s.normal = Vec3(1.0, 1.0, 0.0);
+    p.slabSets = {s};
+    const SlabSets sets(p);
+    const SlabSets::Adapted a = sets.adapt(0.5);
+    const double r = 1.0 / std::sqrt(2.0);
+    EXPECT_EQ(sets.index(a, Vec3(r, r, 0.0), Vec3(0, 0, 1), false), 1u);        // d = 1
+    EXPECT_EQ(sets.index(a, Vec3(r, 0.0, 0.0), Vec3(0, 0, 1), false), 0u);      // d = 0.5
+    EXPECT_EQ(sets.index(a, Vec3(0.5, -0.5, 9.0), Vec3(0, 0, 1), false), 1u);   // d = 0
+}
+
+TEST(SlabSets, SetsOverrideBlockGapAndWidth) {
+    QMapParams p;
+    p.gap = Adaptive{1.0, 1.0, 0.0};
+    p.width = Adaptive{0.1, 2.0, 2.0};
+    SlabSetParams a, b;
+    a.gap = 2.0;
+    a.widthBase = 4.0;
+    b.normal = Vec3(1, 0, 0);
+    p.slabSets = {a, b};
+    const SlabSets sets(p);
+    const SlabSets::Adapted dark = sets.adapt(0.2), bright = sets.adapt(0.9);
+    EXPECT_EQ(dark.g[0], 2.0);
+    EXPECT_EQ(dark.g[1], 1.0);
+    EXPECT_EQ(dark.w[0], 0.1);
+    EXPECT_EQ(bright.w[0], 0.1 / 4.0);
+    EXPECT_EQ(bright.w[1], 0.1 / 2.0);
+}
+
+TEST(SlabSets, GapAndWidthAdaptByBand) {  // Eq. 8, 9
+    QMapParams p;
+    p.gap = Adaptive{1.0, 2.0, 2.0};    // g = 1 (I < 0.5), 2 (I >= 0.5)
+    p.width = Adaptive{0.4, 2.0, 2.0};  // w = 0.4, 0.2
+    const SlabSets sets(p);
+    const Vec3 x(0.5, 0.5, 1.0);  // only set 0 can hold it: d = 1
+    EXPECT_EQ(sets.index(sets.adapt(0.3), x, Vec3(0), false), 1u);  // on a plane of gap 1
+    EXPECT_EQ(sets.index(sets.adapt(0.7), x, Vec3(0), false), 0u);  // mid-gap of gap 2
+    const Vec3 y(0.5, 0.5, 0.15);  // d = 0.15: in at w 0.4, out at w 0.2
+    EXPECT_EQ(sets.index(sets.adapt(0.3), y, Vec3(0), false), 1u);
+    EXPECT_EQ(sets.index(sets.adapt(0.7), y, Vec3(0), false), 0u);
+}
+
+TEST(SlabSets, WidthAdjustNarrowsSlabsOnGrazingSurfaces) {  // Eq. 10
+    QMapParams p;
+    p.width = Adaptive{0.2, 1.0, 0.0};
+    SlabSetParams s;  // normal z
+    p.slabSets = {s};
+    const SlabSets sets(p);
+    const SlabSets::Adapted a = sets.adapt(0.5);
+    const Vec3 x(0.0, 0.0, 0.07);                      // in at width 0.2, out at width 0.1
+    const Vec3 across(1, 0, 0);                        // |n x m| = 1
+    const Vec3 tilted(std::sqrt(0.25), 0, std::sqrt(0.75));  // |n x m| = 0.5
+    EXPECT_EQ(sets.index(a, x, across, true), 1u);
+    EXPECT_EQ(sets.index(a, x, tilted, true), 0u);
+    EXPECT_EQ(sets.index(a, x, tilted, false), 1u);  // width_adjust off
+}
+
+}  // namespace
+}  // namespace qmap

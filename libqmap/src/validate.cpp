@@ -1,0 +1,269 @@
+// The contract's Errors list: every invalid value gives one sentence naming
+// the scene keyword, the allowed range and the value got.
+#include <qmap/qmap.h>
+
+#include "format.h"
+
+#include <cmath>
+
+namespace qmap {
+
+namespace {
+
+using detail::number;
+
+enum class Rule { Positive, NonNegative, Bands, Samples, Angle, Unit, Operator, Finite };
+
+Rule ruleOf(Keyword k) {
+    switch (k) {
+    case Keyword::Gap: case Keyword::GapBase: case Keyword::WidthBase: case Keyword::AmplitudeBase:
+    case Keyword::Wavelength: case Keyword::WavelengthBase: case Keyword::NoisePeriod:
+    case Keyword::FracturePeriod:
+        return Rule::Positive;
+    case Keyword::Width: case Keyword::Amplitude: return Rule::NonNegative;
+    case Keyword::GapBands: case Keyword::WidthBands: case Keyword::AmplitudeBands:
+    case Keyword::WavelengthBands:
+        return Rule::Bands;
+    case Keyword::NoiseSamples: case Keyword::FractureSamples: return Rule::Samples;
+    case Keyword::FractureAngle: return Rule::Angle;
+    case Keyword::LightOpacity: case Keyword::DiffuseOpacity: case Keyword::ColourMapValue:
+        return Rule::Unit;
+    case Keyword::Operator: return Rule::Operator;
+    case Keyword::NoiseRange: case Keyword::Seed: return Rule::Finite;
+    }
+    return Rule::Finite;
+}
+
+bool whole(double v) { return std::isfinite(v) && std::floor(v) == v; }
+
+bool allowed(Rule r, double v) {
+    switch (r) {
+    case Rule::Positive: return std::isfinite(v) && v > 0.0;
+    case Rule::NonNegative: return std::isfinite(v) && v >= 0.0;
+    case Rule::Bands: return whole(v) && v >= 0.0;
+    case Rule::Samples: return whole(v) && v >= 1.0 && v <= 64.0;
+    case Rule::Angle: return v >= 0.0 && v <= 180.0;
+    case Rule::Unit: return v >= 0.0 && v <= 1.0;
+    case Rule::Operator: return whole(v) && v >= 0.0 && v < kOperatorCount;
+    case Rule::Finite: return std::isfinite(v);
+    }
+    return false;
+}
+
+// The allowed range as the sentence states it; `finite` says the value got
+// was NaN or Inf, for the rules whose plain statement an Inf would satisfy.
+std::string range(Rule r, bool finite) {
+    const std::string a = finite ? "" : "a finite number ";
+    switch (r) {
+    case Rule::Positive: return a + "> 0";
+    case Rule::NonNegative: return a + ">= 0";
+    case Rule::Bands: return "a whole number >= 0";
+    case Rule::Samples: return "a whole number in 1..64";
+    case Rule::Angle: return "in 0..180";
+    case Rule::Unit: return "in 0..1";
+    case Rule::Operator: return "a whole number in 0..13";
+    case Rule::Finite: return "a finite number";
+    }
+    return "valid";
+}
+
+bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+bool finite(const Mat4& m) {
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            if (!std::isfinite(m[c][r])) return false;
+    return true;
+}
+
+class Collector {
+public:
+    explicit Collector(std::vector<Problem>& out) : out_(out) {}
+    void value(const std::string& where, Keyword k, double v) {
+        add(where.empty() ? keywordName(k) : where + "." + keywordName(k), checkValue(k, v));
+    }
+    void add(const std::string& keyword, std::string message) {
+        if (!message.empty()) out_.push_back(Problem{keyword, std::move(message)});
+    }
+    void adaptive(const std::string& where, const Adaptive& a, Keyword value, Keyword base, Keyword bands) {
+        this->value(where, value, a.value);
+        this->value(where, base, a.base);
+        this->value(where, bands, a.bands);
+    }
+    void noise(const std::string& where, const NoiseBoxParams& n, bool wavelength) {
+        value(where, Keyword::NoiseRange, n.lo);
+        value(where, Keyword::NoiseRange, n.hi);
+        if (std::isfinite(n.lo) && std::isfinite(n.hi)) {
+            add(where + ".range", wavelength ? checkWavelengthRange(n.lo, n.hi) : checkRange(n.lo, n.hi));
+        }
+        value(where, Keyword::NoiseSamples, n.samples);
+        value(where, Keyword::NoisePeriod, n.period);
+        value(where, Keyword::Seed, n.seed);
+    }
+    void composite(const std::string& where, const CompositeParams& c) {
+        add(where + ".color", checkColour(c.colour));
+        for (std::size_t i = 0; i < c.colourMap.size(); ++i) {
+            const ColourMapEntry& e = c.colourMap[i];
+            const std::string at = where + ".color_map[" + std::to_string(i) + "]";
+            add(at, checkValue(Keyword::ColourMapValue, e.value));
+            if (i > 0) add(at, checkColourMapOrder(c.colourMap[i - 1].value, e.value));
+            add(at, checkColour(premultiply(e.rgb, e.alpha)));
+        }
+        value(where, Keyword::Operator, c.operator1);
+        value(where, Keyword::Operator, c.operator2);
+    }
+private:
+    std::vector<Problem>& out_;
+};
+
+}  // namespace
+
+const char* keywordName(Keyword k) {
+    switch (k) {
+    case Keyword::Gap: return "gap";
+    case Keyword::GapBase: return "gap_base";
+    case Keyword::GapBands: return "gap_bands";
+    case Keyword::Width: return "width";
+    case Keyword::WidthBase: return "width_base";
+    case Keyword::WidthBands: return "width_bands";
+    case Keyword::Amplitude: return "amplitude";
+    case Keyword::AmplitudeBase: return "amplitude_base";
+    case Keyword::AmplitudeBands: return "amplitude_bands";
+    case Keyword::Wavelength: return "wavelength";
+    case Keyword::WavelengthBase: return "wavelength_base";
+    case Keyword::WavelengthBands: return "wavelength_bands";
+    case Keyword::NoiseSamples: return "samples";
+    case Keyword::NoisePeriod: return "period";
+    case Keyword::NoiseRange: return "range";
+    case Keyword::FractureAngle: return "angle";
+    case Keyword::FracturePeriod: return "period";
+    case Keyword::FractureSamples: return "samples";
+    case Keyword::Seed: return "seed";
+    case Keyword::Operator: return "operators";
+    case Keyword::LightOpacity: return "light_opacity";
+    case Keyword::DiffuseOpacity: return "diffuse_opacity";
+    case Keyword::ColourMapValue: return "color_map";
+    }
+    return "?";
+}
+
+std::string checkValue(Keyword k, double v) {
+    const Rule r = ruleOf(k);
+    if (allowed(r, v)) return "";
+    return std::string(keywordName(k)) + " must be " + range(r, std::isfinite(v)) + " (got " + number(v) + ")";
+}
+
+std::string checkRange(double lo, double hi) {
+    if (!std::isfinite(lo) || !std::isfinite(hi)) {
+        return "range must be finite (got <" + number(lo) + ", " + number(hi) + ">)";
+    }
+    if (lo <= hi) return "";
+    return "range must have lo <= hi (got <" + number(lo) + ", " + number(hi) + ">)";
+}
+
+std::string checkWavelengthRange(double lo, double hi) {
+    std::string s = checkRange(lo, hi);
+    if (!s.empty()) return s;
+    if (lo > 0.0) return "";
+    return "wavelength_noise range must be > 0 (got <" + number(lo) + ", " + number(hi) + ">)";
+}
+
+std::string checkColour(const Colour& c) {
+    if (!std::isfinite(c.r) || !std::isfinite(c.g) || !std::isfinite(c.b) || !std::isfinite(c.a)) {
+        return "color must be finite (got " + c.toString() + ")";
+    }
+    if (c.a >= 0.0 && c.a <= 1.0) return "";
+    return "color opacity (1 - filter - transmit) must be in 0..1 (got " + number(c.a) + ")";
+}
+
+std::string checkColourMapOrder(double previous, double value) {
+    if (!(value < previous)) return "";
+    return "color_map values must be in increasing order (got " + number(value) + " after " +
+           number(previous) + ")";
+}
+
+std::string checkSlabNormal(const Vec3& n) {
+    if (finite(n) && (n.x != 0.0 || n.y != 0.0 || n.z != 0.0)) return "";
+    return "slab_set normal must be a non-zero finite vector (got " + detail::vec(n) + ")";
+}
+
+std::string checkSlabSetCount(std::size_t count) {
+    if (count <= 3) return "";
+    return "slab_set may be given at most 3 times (got " + std::to_string(count) + ")";
+}
+
+std::string checkMark(const std::string& mark, std::size_t slabSets) {
+    const std::size_t length = std::size_t{1} << (slabSets > 3 ? 3 : slabSets);
+    bool ok = mark.size() == length;
+    for (char c : mark) ok = ok && (c == '0' || c == '1');
+    if (ok) return "";
+    return "marks entries must be " + std::to_string(length) + " characters 0 or 1 for " +
+           std::to_string(slabSets) + " slab sets (got \"" + mark + "\")";
+}
+
+std::string checkMarksCount(std::size_t count) {
+    if (count >= 1) return "";
+    return "marks must hold at least one mark expression (got 0)";
+}
+
+std::vector<Problem> validate(const QMapParams& p) {
+    std::vector<Problem> problems;
+    Collector c(problems);
+
+    if (!finite(p.objectFromQmap.forward) || !finite(p.objectFromQmap.inverse)) {
+        c.add("transform", "transform must be finite and invertible (got " + p.objectFromQmap.toString() + ")");
+    }
+    // R
+    c.adaptive("", p.squiggle.amplitude, Keyword::Amplitude, Keyword::AmplitudeBase, Keyword::AmplitudeBands);
+    c.adaptive("", p.squiggle.wavelength, Keyword::Wavelength, Keyword::WavelengthBase, Keyword::WavelengthBands);
+    c.noise("amplitude_noise", p.squiggle.amplitudeNoise, false);
+    c.noise("wavelength_noise", p.squiggle.wavelengthNoise, true);
+    // N
+    if (p.fracture) {
+        c.value("fracture", Keyword::FractureAngle, p.fracture->angle);
+        c.value("fracture", Keyword::FracturePeriod, p.fracture->period);
+        c.value("fracture", Keyword::FractureSamples, p.fracture->samples);
+        c.value("fracture", Keyword::Seed, p.fracture->seed);
+    }
+    // G
+    c.adaptive("", p.gap, Keyword::Gap, Keyword::GapBase, Keyword::GapBands);
+    c.adaptive("", p.width, Keyword::Width, Keyword::WidthBase, Keyword::WidthBands);
+    c.add("slab_set", checkSlabSetCount(p.slabSets.size()));
+    for (std::size_t i = 0; i < p.slabSets.size(); ++i) {
+        const SlabSetParams& s = p.slabSets[i];
+        const std::string at = "slab_set[" + std::to_string(i) + "]";
+        c.add(at + ".normal", checkSlabNormal(s.normal));
+        if (!finite(s.origin)) c.add(at + ".origin", "origin must be finite (got " + detail::vec(s.origin) + ")");
+        if (s.gap) c.value(at, Keyword::Gap, *s.gap);
+        if (s.gapBase) c.value(at, Keyword::GapBase, *s.gapBase);
+        if (s.gapBands) c.value(at, Keyword::GapBands, *s.gapBands);
+        if (s.width) c.value(at, Keyword::Width, *s.width);
+        if (s.widthBase) c.value(at, Keyword::WidthBase, *s.widthBase);
+        if (s.widthBands) c.value(at, Keyword::WidthBands, *s.widthBands);
+    }
+    const std::size_t sets = p.slabSets.empty() ? 3 : p.slabSets.size();
+    c.add("marks", checkMarksCount(p.marks.size()));
+    for (std::size_t i = 0; i < p.marks.size(); ++i) {
+        c.add("marks[" + std::to_string(i) + "]", checkMark(p.marks[i], sets));
+    }
+    // K
+    c.composite("in", p.in);
+    c.composite("out", p.out);
+    c.value("", Keyword::LightOpacity, p.lightOpacity);
+    if (p.diffuseOpacity) c.value("", Keyword::DiffuseOpacity, *p.diffuseOpacity);
+    return problems;
+}
+
+namespace {
+std::string joined(const std::vector<Problem>& problems) {
+    std::string s = "invalid qmap:";
+    for (const Problem& p : problems) s += " " + p.message + ";";
+    if (!problems.empty()) s.pop_back();
+    return s;
+}
+}  // namespace
+
+InvalidParams::InvalidParams(std::vector<Problem> problems)
+    : std::runtime_error(joined(problems)), problems_(std::move(problems)) {}
+
+}  // namespace qmap
