@@ -9,7 +9,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(QMAP_BUILD_POVRAY "Build the patched povray-qmap binary" OFF)
+option(QMAP_BUILD_POVRAY "Build the patched povray-qmap binary" ON)
 option(QMAP_BUILD_TESTS "Build the unit and render tests" ON)
 option(QMAP_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
