@@ -28,6 +28,8 @@ if(QMAP_BUILD_POVRAY)
   include(cmake/povray.cmake)
 endif()
 
+add_subdirectory(tools)
+
 if(QMAP_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

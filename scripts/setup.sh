@@ -37,7 +37,8 @@ PKGS=(
   povray povray-includes povray-examples
   autoconf automake autoconf-archive dpkg-dev quilt
   libopenimageio-dev openimageio-tools
-  libcgal-dev
+  libcgal-dev libcgal-demo
+  fonts-dejavu-core
   faketime
 )
 stamp=/var/lib/povray-qmap-setup.stamp

@@ -1,0 +1,37 @@
+// Command line of qmap-compare (pure parsing, no I/O).
+#pragma once
+
+#include <string>
+
+#include "tone_curve.h"
+#include <vector>
+
+namespace qcmp {
+
+// Exit statuses.
+constexpr int kExitSame = 0;       // agree within the threshold
+constexpr int kExitDifferent = 1;  // differ beyond it
+constexpr int kExitTrouble = 2;    // bad usage, unreadable input, size mismatch, write failure
+
+struct CompareOptions {
+  std::string reference, test;
+  std::string diff, tone, plot;  // empty: not written
+  bool have_threshold = false;
+  double threshold = 0;          // 0 unless --fail is given: exact comparison
+  double diff_gain = 1;
+  int bins = kDefaultBins;
+  double ink_threshold = kDefaultInkThreshold;
+  bool help = false;
+};
+
+struct CompareParse {
+  bool ok = false;
+  std::string error;
+  CompareOptions options;
+};
+
+CompareParse parse_compare_args(const std::vector<std::string>& args);  // without argv[0]
+
+const char* compare_usage();
+
+}  // namespace qcmp

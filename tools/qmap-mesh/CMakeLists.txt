@@ -1,0 +1,61 @@
+# qmap-mesh: OFF/OBJ/PLY/STL -> POV-Ray mesh2 (+ profile / inner edges).
+# CGAL is confined to mesh_io.cpp (about 40 s and 1.4 GB to compile).
+add_library(qmap_mesh_core STATIC
+  mesh_topology.cpp
+  crease_normals.cpp
+  mesh_edges.cpp
+  pov_writer.cpp
+  mesh_args.cpp
+  mesh_convert.cpp
+  atomic_file.cpp)
+target_include_directories(qmap_mesh_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(qmap_mesh_core PRIVATE ${QMAP_TOOLS_WARNINGS})
+
+add_library(qmap_mesh_io STATIC mesh_io.cpp)
+target_include_directories(qmap_mesh_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(qmap_mesh_io PRIVATE CGAL::CGAL)
+target_compile_options(qmap_mesh_io PRIVATE ${QMAP_TOOLS_WARNINGS})
+
+add_executable(qmap-mesh main.cpp)
+target_link_libraries(qmap-mesh PRIVATE qmap_mesh_core qmap_mesh_io)
+target_compile_options(qmap-mesh PRIVATE ${QMAP_TOOLS_WARNINGS})
+set_target_properties(qmap-mesh PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${QMAP_TOOLS_BIN_DIR})
+install(TARGETS qmap-mesh RUNTIME DESTINATION bin COMPONENT tools)
+
+if(QMAP_BUILD_TESTS)
+  add_library(qmap_mesh_testmeshes STATIC test_meshes.cpp)
+  target_link_libraries(qmap_mesh_testmeshes PUBLIC qmap_mesh_core)
+
+  add_executable(qmap_mesh_tests mesh_test.cpp)
+  target_link_libraries(qmap_mesh_tests PRIVATE qmap_mesh_testmeshes GTest::gtest_main)
+  target_compile_options(qmap_mesh_tests PRIVATE ${QMAP_TOOLS_WARNINGS})
+  gtest_discover_tests(qmap_mesh_tests TEST_PREFIX "tools.qmap-mesh." PROPERTIES LABELS unit)
+
+  add_executable(qmap-mesh-testdata testdata_main.cpp)
+  target_link_libraries(qmap-mesh-testdata PRIVATE qmap_mesh_testmeshes)
+
+  set(_data ${CMAKE_CURRENT_BINARY_DIR}/cli-data)
+  add_test(NAME tools.qmap-mesh.cli.testdata COMMAND qmap-mesh-testdata ${_data})
+  set_tests_properties(tools.qmap-mesh.cli.testdata PROPERTIES
+    FIXTURES_SETUP qmap_mesh_data LABELS unit)
+
+  find_program(QMAP_STOCK_POVRAY povray PATHS /usr/bin NO_DEFAULT_PATH)
+  set(_cases off_cube obj_quads ply_ico stl_tetra inverted open_square crease_flags
+             bad_garbage bad_empty bad_index bad_truncated bad_missing bad_extension
+             bad_usage keep_existing_on_failure overwrite_existing bad_output_dir)
+  if(QMAP_STOCK_POVRAY)
+    list(APPEND _cases povray_cube povray_ico povray_empty_edges)
+  endif()
+  foreach(_case IN LISTS _cases)
+    add_test(NAME tools.qmap-mesh.cli.${_case}
+      COMMAND ${CMAKE_COMMAND}
+        -DCASE=${_case}
+        -DQMAP_MESH=$<TARGET_FILE:qmap-mesh>
+        -DDATA=${_data}
+        -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-work/${_case}
+        -DPOVRAY=${QMAP_STOCK_POVRAY}
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/mesh_cli_test.cmake)
+    set_tests_properties(tools.qmap-mesh.cli.${_case} PROPERTIES
+      FIXTURES_REQUIRED qmap_mesh_data LABELS unit)
+  endforeach()
+endif()

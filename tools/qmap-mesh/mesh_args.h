@@ -1,0 +1,38 @@
+// Command line of qmap-mesh (pure parsing, no I/O).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "tri_mesh.h"
+
+namespace qmesh {
+
+constexpr double kDefaultCreaseDeg = 30.0;
+// Default edge radius as a fraction of the bounding-box diagonal.
+constexpr double kDefaultRadiusFraction = 0.002;
+
+struct MeshOptions {
+  std::string input;
+  std::string output;
+  std::string name;
+  double crease_deg = kDefaultCreaseDeg;
+  bool edges = false;
+  bool have_eye = false;
+  Vec3 eye;
+  double radius = 0;  // 0: kDefaultRadiusFraction * bounding-box diagonal
+  bool help = false;
+};
+
+struct ParseResult {
+  bool ok = false;
+  std::string error;
+  MeshOptions options;
+};
+
+// args excludes the program name.
+ParseResult parse_mesh_args(const std::vector<std::string>& args);
+
+const char* mesh_usage();
+
+}  // namespace qmesh

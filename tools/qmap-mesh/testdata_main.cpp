@@ -1,0 +1,42 @@
+// qmap-mesh-testdata DIR: writes the small meshes the CLI tests read.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "test_meshes.h"
+
+int main(int argc, char** argv) {
+  using namespace qmesh;
+  using namespace qmesh::testing;
+  if (argc != 2) {
+    std::cerr << "usage: qmap-mesh-testdata DIR\n";
+    return 2;
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(argv[1], ec);
+  const std::string d = std::string(argv[1]) + "/";
+  TriMesh inverted = cube();
+  for (Tri& t : inverted.tris) std::swap(t[1], t[2]);
+  bool ok = write_off(d + "cube.off", cube()) && write_obj_quads_cube(d + "cube_quads.obj") &&
+            write_ascii_ply(d + "ico.ply", icosphere(2)) &&
+            write_ascii_stl(d + "tetra.stl", tetrahedron()) &&
+            write_off(d + "inverted_cube.off", inverted) && write_off(d + "square.off", square());
+  auto text = [&](const std::string& name, const char* body) {
+    std::ofstream f(d + name);
+    f << body;
+    ok = ok && bool(f);
+  };
+  text("garbage.off", "this is not a mesh\n");
+  text("empty.off", "OFF\n0 0 0\n");
+  text("badindex.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
+  text("truncated.ply",
+       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+       "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+       "0 0 0\n1 0\n");
+  text("cube.txt", "not a mesh format\n");
+  if (!ok) {
+    std::cerr << "qmap-mesh-testdata: cannot write into " << argv[1] << "\n";
+    return 1;
+  }
+  return 0;
+}
