@@ -9,4 +9,4 @@ bash "$root/scripts/setup.sh"
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build "$build"
 cd "$build"
-ctest --output-on-failure -LE slow "$@"
+ctest --output-on-failure -j"$(nproc)" -LE slow "$@"

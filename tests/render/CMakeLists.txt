@@ -1,0 +1,92 @@
+# Render tests: povray-qmap against Debian's stock POV-Ray, compared pixel by pixel
+# (OpenImageIO), and the scene-language contract's error cases.
+#
+# Every test renders with the binary named by QMAP_POVRAY_EXECUTABLE (the patched
+# povray-qmap, from cmake/povray.cmake) and, for comparisons, QMAP_STOCK_POVRAY
+# (/usr/bin/povray). ctest reports a test as "Not Run" while the patched binary does
+# not exist. Labels: every test has "render"; the all-sample-scenes parse sweep also has
+# "slow" (CI runs `ctest -LE slow`).
+#
+# The directory also configures on its own, to develop the harness against stock
+# POV-Ray alone:
+#   cmake -S tests/render -B build-render -DQMAP_POVRAY_EXECUTABLE=/usr/bin/povray
+cmake_minimum_required(VERSION 3.18)
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  project(povray_qmap_render_tests LANGUAGES CXX)
+  set(CMAKE_CXX_STANDARD 17)
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE Release)
+  endif()
+  enable_testing()
+  get_filename_component(QMAP_RENDER_TOP_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+else()
+  set(QMAP_RENDER_TOP_DIR ${PROJECT_SOURCE_DIR})
+endif()
+
+if(NOT QMAP_POVRAY_EXECUTABLE)
+  set(QMAP_POVRAY_EXECUTABLE ${CMAKE_BINARY_DIR}/bin/povray-qmap)
+endif()
+set(QMAP_STOCK_POVRAY /usr/bin/povray CACHE FILEPATH
+    "Stock POV-Ray 3.7 the render tests compare povray-qmap against")
+set(QMAP_POV_EXAMPLES_DIR /usr/share/doc/povray/examples CACHE PATH
+    "POV-Ray's sample scenes (Debian package povray-examples)")
+
+find_package(GTest CONFIG REQUIRED)
+find_package(OpenImageIO CONFIG REQUIRED)
+# OpenImageIO 2.4.7's exported target lists /usr/include/opencv4, which Debian does not
+# install without OpenCV, and CMake's generate step rejects a missing include directory.
+foreach(_oiio_target OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
+  if(TARGET ${_oiio_target})
+    foreach(_prop INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
+      get_target_property(_dirs ${_oiio_target} ${_prop})
+      if(_dirs)
+        list(FILTER _dirs EXCLUDE REGEX "opencv4")
+        set_target_properties(${_oiio_target} PROPERTIES ${_prop} "${_dirs}")
+      endif()
+    endforeach()
+  endif()
+endforeach()
+
+add_executable(qmap_render_test
+  povray_runner.cpp
+  image_compare.cpp
+  sample_scenes_test.cpp
+  hatch_test.cpp
+  coherence_test.cpp
+  threads_test.cpp
+  parse_errors_test.cpp
+  qmap_inc_test.cpp
+)
+target_link_libraries(qmap_render_test PRIVATE GTest::gtest_main OpenImageIO::OpenImageIO)
+target_compile_definitions(qmap_render_test PRIVATE
+  QMAP_POVRAY_DEFAULT="${QMAP_POVRAY_EXECUTABLE}"
+  QMAP_POVRAY_STOCK_DEFAULT="${QMAP_STOCK_POVRAY}"
+  QMAP_INCLUDE_DIR_DEFAULT="${QMAP_RENDER_TOP_DIR}/include_files"
+  QMAP_POV_EXAMPLES_DIR_DEFAULT="${QMAP_POV_EXAMPLES_DIR}"
+  QMAP_RENDER_SCENE_DIR_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/scenes"
+  QMAP_RENDER_WORK_DIR_DEFAULT="${CMAKE_CURRENT_BINARY_DIR}/work"
+)
+if(TARGET povray-qmap)
+  add_dependencies(qmap_render_test povray-qmap)  # build the binary before its tests
+endif()
+
+include(GoogleTest)
+# Discovery only lists the tests (--gtest_list_tests); it needs no POV-Ray.
+gtest_discover_tests(qmap_render_test
+  TEST_FILTER "-Slow*"
+  DISCOVERY_TIMEOUT 30
+  PROPERTIES
+    LABELS render
+    REQUIRED_FILES "${QMAP_POVRAY_EXECUTABLE}"
+    TIMEOUT 600
+)
+# The slow sweep is one test, registered by hand (gtest_discover_tests flattens a
+# list-valued LABELS property).
+add_test(NAME SlowReservedWords.EverySampleSceneParsesAlike
+         COMMAND qmap_render_test --gtest_filter=SlowReservedWords.*)
+set_tests_properties(SlowReservedWords.EverySampleSceneParsesAlike PROPERTIES
+  LABELS "render;slow"
+  REQUIRED_FILES "${QMAP_POVRAY_EXECUTABLE}"
+  TIMEOUT 3600
+)

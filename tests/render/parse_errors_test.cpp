@@ -1,0 +1,226 @@
+// File: tests/render/parse_errors_test.cpp
+// qmap-block.md "Errors": every invalid value is a parse error in POV-Ray's
+// usual form -- file, line, a sentence naming the keyword -- never a crash, a
+// hang or a silent clamp.
+//
+// Table-driven: each case is one small scene with the bad item on a known line
+// (kBadLine), followed on the same line by another token so that the reported
+// line does not depend on how far the parser has looked ahead. Each case has a
+// "good twin": the same scene with a valid (usually boundary) value, which must
+// render. The twin proves the syntax itself is accepted, so the error really is
+// about the value and not, say, an unknown keyword.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cctype>
+#include <regex>
+#include <sstream>
+
+#include "povray_runner.h"
+
+namespace qmap_test {
+namespace {
+
+constexpr int kBadLine = 11;    // the line holding the case's item
+constexpr int kCloseLine = 12;  // the qmap block's closing brace
+
+struct ErrorCase {
+  const char* name;
+  const char* bad;      // the line with the invalid value
+  const char* good;     // the same line with a valid value
+  const char* keyword;  // the message must name it (case-insensitive substring)
+  bool at_block_end;    // the error may name the closing brace's line instead
+};
+
+std::ostream& operator<<(std::ostream& os, const ErrorCase& c) { return os << c.name; }
+
+const ErrorCase kCases[] = {
+    // gap <= 0
+    {"gap_zero", "gap 0 width 0.1", "gap 1 width 0.1", "gap", false},
+    {"gap_negative", "gap -0.5 width 0.1", "gap 0.5 width 0.1", "gap", false},
+    {"slab_set_gap_zero", "slab_set { normal z gap 0 } marks { \"01\" }",
+     "slab_set { normal z gap 1 } marks { \"01\" }", "gap", false},
+    // width < 0 (0 is valid)
+    {"width_negative", "width -0.1 gap 1", "width 0 gap 1", "width", false},
+    {"slab_set_width_negative", "slab_set { normal x width -1 } marks { \"01\" }",
+     "slab_set { normal x width 0 } marks { \"01\" }", "width", false},
+    // wavelength <= 0
+    {"wavelength_zero", "squiggle { amplitude 0.1 wavelength 0 }",
+     "squiggle { amplitude 0.1 wavelength 0.5 }", "wavelength", false},
+    {"wavelength_negative", "squiggle { amplitude 0.1 wavelength -2 }",
+     "squiggle { amplitude 0.1 wavelength 2 }", "wavelength", false},
+    // amplitude < 0 (0 is valid: no squiggle)
+    {"amplitude_negative", "squiggle { amplitude -0.1 }", "squiggle { amplitude 0 }", "amplitude",
+     false},
+    // bands < 0 or not whole
+    {"gap_bands_negative", "gap_bands -1 gap 1", "gap_bands 0 gap 1", "gap_bands", false},
+    {"gap_bands_fraction", "gap_bands 2.5 gap 1", "gap_bands 2 gap 1", "gap_bands", false},
+    {"width_bands_negative", "width_bands -3 gap 1", "width_bands 3 gap 1", "width_bands", false},
+    {"width_bands_fraction", "width_bands 0.5 gap 1", "width_bands 1 gap 1", "width_bands",
+     false},
+    {"amplitude_bands_negative", "squiggle { amplitude 0.1 amplitude_bands -1 }",
+     "squiggle { amplitude 0.1 amplitude_bands 1 }", "amplitude_bands", false},
+    // base <= 0
+    {"gap_base_zero", "gap_base 0 gap 1", "gap_base 0.5 gap 1", "gap_base", false},
+    {"width_base_negative", "width_base -2 gap 1", "width_base 2 gap 1", "width_base", false},
+    // samples outside 1..64 or not whole
+    {"noise_samples_zero", "squiggle { amplitude 0.1 amplitude_noise { samples 0 } }",
+     "squiggle { amplitude 0.1 amplitude_noise { samples 1 } }", "samples", false},
+    {"noise_samples_65", "squiggle { amplitude 0.1 wavelength_noise { samples 65 } }",
+     "squiggle { amplitude 0.1 wavelength_noise { samples 64 } }", "samples", false},
+    {"noise_samples_fraction", "squiggle { amplitude 0.1 amplitude_noise { samples 2.5 } }",
+     "squiggle { amplitude 0.1 amplitude_noise { samples 2 } }", "samples", false},
+    {"fracture_samples_zero", "fracture { angle 10 samples 0 }",
+     "fracture { angle 10 samples 1 }", "samples", false},
+    {"fracture_samples_65", "fracture { angle 10 samples 65 }",
+     "fracture { angle 10 samples 64 }", "samples", false},
+    // period <= 0
+    {"noise_period_zero", "squiggle { amplitude 0.1 amplitude_noise { period 0 } }",
+     "squiggle { amplitude 0.1 amplitude_noise { period 0.5 } }", "period", false},
+    {"fracture_period_negative", "fracture { angle 10 period -4 }",
+     "fracture { angle 10 period 4 }", "period", false},
+    // angle outside 0..180
+    {"angle_negative", "fracture { angle -1 }", "fracture { angle 0 }", "angle", false},
+    {"angle_over_180", "fracture { angle 180.5 }", "fracture { angle 180 }", "angle", false},
+    // opacities outside 0..1
+    {"light_opacity_over", "light_opacity 1.5 gap 1", "light_opacity 1 gap 1", "light_opacity",
+     false},
+    {"diffuse_opacity_negative", "diffuse_opacity -0.1 gap 1", "diffuse_opacity 0 gap 1",
+     "diffuse_opacity", false},
+    // mark expressions: wrong length or alphabet, empty marks
+    {"marks_wrong_length", "marks { \"0111\" } gap 1", "marks { \"01111111\" } gap 1", "mark",
+     true},
+    {"marks_wrong_length_two_sets",
+     "slab_set { normal x } slab_set { normal y } marks { \"01111111\" }",
+     "slab_set { normal x } slab_set { normal y } marks { \"0111\" }", "mark", true},
+    {"marks_length_after_slab_sets", "marks { \"0111\" } slab_set { normal z } gap 1",
+     "marks { \"01\" } slab_set { normal z } gap 1", "mark", true},
+    {"marks_alphabet", "marks { \"01x11111\" } gap 1", "marks { \"01111111\" } gap 1", "mark",
+     false},
+    {"marks_alphabet_second", "marks { \"01111111\", \"0000000 \" } gap 1",
+     "marks { \"01111111\", \"00000001\" } gap 1", "mark", false},
+    {"marks_empty", "marks { } gap 1", "marks { \"00000001\" } gap 1", "mark", false},
+    // operator outside 0..13 or not whole
+    {"operator_14", "in { operators 14, 1 } gap 1", "in { operators 13, 1 } gap 1", "operator",
+     false},
+    {"operator_negative", "out { operators 1, -1 } gap 1", "out { operators 1, 0 } gap 1",
+     "operator", false},
+    {"operator_fraction", "in { operators 1.5, 2 } gap 1", "in { operators 1, 2 } gap 1",
+     "operator", false},
+    // more than three slab sets
+    {"four_slab_sets",
+     "slab_set { normal x } slab_set { normal y } slab_set { normal z } slab_set { normal <1,1,0> }",
+     "slab_set { normal x } slab_set { normal y } slab_set { normal z }", "slab", false},
+    // a zero slab normal
+    {"zero_slab_normal", "slab_set { normal <0, 0, 0> } marks { \"01\" }",
+     "slab_set { normal <0, 0, 1> } marks { \"01\" }", "normal", false},
+};
+
+std::string scene_text(const ErrorCase& c, const char* line) {
+  std::ostringstream s;
+  s << "// qmap parse-error case " << c.name << " (generated by parse_errors_test.cpp)\n"  // 1
+    << "#version 3.7;\n"                                                                  // 2
+    << "global_settings { assumed_gamma 1.0 }\n"                                          // 3
+    << "camera { location <0, 0, -4> look_at <0, 0, 0> }\n"                               // 4
+    << "light_source { <3, 4, -5> color rgb 1 }\n"                                        // 5
+    << "sphere { <0, 0, 0>, 1\n"                                                          // 6
+    << "  pigment { color rgb 1 }\n"                                                      // 7
+    << "  finish { diffuse 0.8\n"                                                         // 8
+    << "    qmap {\n"                                                                     // 9
+    << "      scale 0.5\n"                                                                // 10
+    << "      " << line << "\n"                                                           // 11
+    << "    }\n"                                                                          // 12
+    << "  }\n"                                                                            // 13
+    << "}\n";                                                                             // 14
+  return s.str();
+}
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char ch) { return std::tolower(ch); });
+  return s;
+}
+
+RenderOptions tiny() {
+  RenderOptions o;
+  o.width = 8;
+  o.height = 6;
+  o.quiet = false;  // parse errors are on POV-Ray's message streams, which -GA silences
+  o.timeout_seconds = 60;
+  return o;
+}
+
+// The exit status with which POV-Ray reports a parse error, learnt from stock POV-Ray and
+// an ordinary (non-qmap) parse error, rendered in `dir` (each test has its own directory:
+// ctest runs the cases in parallel processes).
+int stock_parse_error_status(const fs::path& dir) {
+  const fs::path scene = dir / "stock_error.pov";
+  write_text(scene, "#version 3.7;\nsphere { 0, 1 pigment { color rgb 1 }\n"
+                    "  finish { diffuse Undeclared_Thing } }\n");
+  RunResult r = render(config().stock, scene, dir / "stock_error.png", tiny());
+  return (r.exited && r.exit_code != 0) ? r.exit_code : -1;
+}
+
+class ParseErrors : public ::testing::TestWithParam<ErrorCase> {};
+
+TEST_P(ParseErrors, GoodTwinRenders) {
+  const ErrorCase& c = GetParam();
+  const fs::path dir = fresh_dir("ParseErrors", std::string(c.name) + "_good");
+  const fs::path scene = dir / (std::string("good_") + c.name + ".pov");
+  write_text(scene, scene_text(c, c.good));
+  RunResult r = render(config().patched, scene, dir / "o.png", tiny());
+  EXPECT_TRUE(r.ok()) << "valid line `" << c.good << "` does not render: " << r.status() << "\n"
+                      << tail(r.out + r.err, 8);
+}
+
+TEST_P(ParseErrors, BadValueIsAParseErrorOnItsLine) {
+  const ErrorCase& c = GetParam();
+  const fs::path dir = fresh_dir("ParseErrors", c.name);
+  const int parse_error_status = stock_parse_error_status(dir);
+  ASSERT_NE(parse_error_status, -1) << "could not learn stock POV-Ray's parse-error status";
+
+  const std::string file = std::string("bad_") + c.name + ".pov";
+  const fs::path scene = dir / file;
+  write_text(scene, scene_text(c, c.bad));
+  RenderOptions o = tiny();
+  o.cwd = dir;  // and a relative scene name, so the message shows just the file name
+  RunResult r = render(config().patched, file, dir / "o.png", o);
+  const std::string messages = r.out + r.err;
+
+  ASSERT_TRUE(r.started) << r.command;
+  ASSERT_FALSE(r.ok()) << "`" << c.bad << "` is accepted: no error at all (a silent clamp?)";
+  ASSERT_FALSE(r.timed_out) << "`" << c.bad << "` hangs the parser";
+  ASSERT_TRUE(r.exited) << "`" << c.bad << "` kills povray-qmap: " << r.status() << "\n"
+                        << tail(messages, 8);
+  EXPECT_EQ(r.exit_code, parse_error_status)
+      << "`" << c.bad << "`: expected POV-Ray's parse-error exit status " << parse_error_status
+      << ", got " << r.status() << "\n" << tail(messages, 8);
+
+  // POV-Ray's form: "File '<file>' line <n>: Parse Error: <sentence>" (the sentence wraps
+  // at 80 columns; take it up to "Fatal error in parser" or a blank line).
+  static const std::regex kError(R"(File\s+'[^']*'\s+line\s+\d+:\s+Parse\s+Error:[\s\S]*?(?=\nFatal|\n\n|$))");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(messages, m, kError))
+      << "`" << c.bad << "` gives no parse error\n" << tail(messages, 8);
+  // Undo POV-Ray's line wrapping ("\n " between words).
+  const std::string error = std::regex_replace(m.str(), std::regex(R"(\s+)"), " ");
+
+  EXPECT_NE(error.find(file), std::string::npos) << "message does not name the file: " << error;
+  const std::string on_line = "line " + std::to_string(kBadLine) + ":";
+  const std::string on_close = "line " + std::to_string(kCloseLine) + ":";
+  const bool right_line = error.find(on_line) != std::string::npos ||
+                          (c.at_block_end && error.find(on_close) != std::string::npos);
+  EXPECT_TRUE(right_line) << "`" << c.bad << "` is on line " << kBadLine
+                          << (c.at_block_end ? " (or the closing brace, line 12)" : "")
+                          << ", but the message says: " << error;
+  const std::string sentence = error.substr(error.find("Parse Error:"));  // after the file name
+  EXPECT_NE(lower(sentence).find(c.keyword), std::string::npos)
+      << "message does not name `" << c.keyword << "`: " << error;
+}
+
+INSTANTIATE_TEST_SUITE_P(Contract, ParseErrors, ::testing::ValuesIn(kCases),
+                         [](const ::testing::TestParamInfo<ErrorCase>& i) {
+                           return std::string(i.param.name);
+                         });
+
+}  // namespace
+}  // namespace qmap_test

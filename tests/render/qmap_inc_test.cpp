@@ -1,0 +1,141 @@
+// File: tests/render/qmap_inc_test.cpp
+// include_files/qmap.inc: its constants are the contract's (qmap-block.md,
+// operator table and mark rule), its include guard restores the caller's
+// #version, QMap_Photoreal reproduces stock, the macros build working Q-maps
+// and stop with #error on invalid arguments.
+#include <gtest/gtest.h>
+
+#include <regex>
+#include <sstream>
+
+#include "image_compare.h"
+#include "povray_runner.h"
+
+namespace qmap_test {
+namespace {
+
+RenderOptions tiny() {
+  RenderOptions o;
+  o.width = 8;
+  o.height = 6;
+  o.quiet = false;
+  o.timeout_seconds = 60;
+  return o;
+}
+
+const char* kSceneHead =
+    "#version 3.6;\n"
+    "global_settings { assumed_gamma 1.0 }\n"
+    "camera { location <0, 0, -4> look_at <0, 0, 0> }\n"
+    "light_source { <3, 4, -5> color rgb 1 }\n";
+
+TEST(QMapInc, ConstantsMatchTheContract) {
+  const fs::path dir = fresh_dir("QMapInc", "ConstantsMatchTheContract");
+  std::ostringstream s;
+  s << kSceneHead << "#include \"qmap.inc\"\n#include \"qmap.inc\"  // guarded: harmless twice\n"
+    << "#if (version != 3.6) #error \"qmap.inc did not restore the caller's #version\" #end\n";
+  const char* ops[] = {"QM_CLEAR",    "QM_A_ALONE",  "QM_B_ALONE",  "QM_A_OVER_B", "QM_B_OVER_A",
+                       "QM_A_IN_B",   "QM_B_IN_A",   "QM_A_OUT_B",  "QM_B_OUT_A",  "QM_A_ATOP_B",
+                       "QM_B_ATOP_A", "QM_A_XOR_B",  "QM_A_PLUS_B", "QM_A_REPL_B"};
+  for (int i = 0; i < 14; ++i)
+    s << "#if (" << ops[i] << " != " << i << ") #error \"" << ops[i] << " is not " << i
+      << "\" #end\n";
+  const std::pair<const char*, const char*> marks[] = {
+      {"QM_MARK_HALFTONE", "00000001"}, {"QM_MARK_CROSS_HATCH", "01111111"},
+      {"QM_MARK_SET0", "01010101"},     {"QM_MARK_SET1", "00110011"},
+      {"QM_MARK_SET2", "00001111"},     {"QM_MARK2_AND", "0001"},
+      {"QM_MARK2_OR", "0111"},          {"QM_MARK2_XOR", "0110"}};
+  for (const auto& [name, value] : marks)
+    s << "#if (strcmp(" << name << ", \"" << value << "\") != 0) #error \"" << name << " is not "
+      << value << "\" #end\n";
+  // Every constant is usable where the contract puts it.
+  s << "sphere { 0, 1 pigment { color rgb 1 } finish {\n"
+    << "  qmap { QMap_Photoreal }\n"
+    << "  qmap { marks { QM_MARK_CROSS_HATCH, QM_MARK_SET0, QM_MARK_HALFTONE }\n"
+    << "         in { operators QM_A_OVER_B, QM_A_REPL_B } out { operators QM_CLEAR, QM_A_PLUS_B } }\n"
+    << "  qmap { slab_set { normal x } slab_set { normal y } marks { QM_MARK2_XOR } }\n"
+    << "} }\n";
+  write_text(dir / "constants.pov", s.str());
+  RenderOptions o = tiny();
+  o.extra = {"Declare=View_POV_Include_Stack=1", "+GD"};
+  RunResult r = render(config().patched, dir / "constants.pov", dir / "o.png", o);
+  EXPECT_TRUE(r.ok()) << r.status() << "\n" << tail(r.out + r.err, 10);
+  EXPECT_NE((r.out + r.err).find("including qmap.inc"), std::string::npos)
+      << "no View_POV_Include_Stack trace line";
+}
+
+Image render_style(const fs::path& binary, const fs::path& dir, int style) {
+  RenderOptions o;
+  o.extra = {"Declare=Style=" + std::to_string(style)};
+  const fs::path png = dir / ("style" + std::to_string(style) + ".png");
+  RunResult r = render(binary, config().scene_dir / "hatch_sphere.pov", png, o);
+  EXPECT_TRUE(r.ok()) << "style " << style << ": " << r.status() << "\n" << tail(r.out + r.err);
+  return read_image(png);
+}
+
+TEST(QMapInc, PhotorealIsStock) {
+  const fs::path dir = fresh_dir("QMapInc", "PhotorealIsStock");
+  const ImageDiff d = diff(render_style(config().stock, dir, 0),
+                           render_style(config().patched, dir, 2));
+  EXPECT_TRUE(d.identical()) << "qmap { QMap_Photoreal } vs stock: " << d.summary();
+}
+
+TEST(QMapInc, BlendEndsAreItsStyles) {
+  const fs::path dir = fresh_dir("QMapInc", "BlendEndsAreItsStyles");
+  Image t0 = render_style(config().patched, dir, 3), a = render_style(config().patched, dir, 4);
+  Image t1 = render_style(config().patched, dir, 5), b = render_style(config().patched, dir, 6);
+  EXPECT_TRUE(diff(t0, a).identical()) << "QMap_Blend at T = 0 vs style A: " << diff(t0, a).summary();
+  EXPECT_TRUE(diff(t1, b).identical()) << "QMap_Blend at T = 1 vs style B: " << diff(t1, b).summary();
+  EXPECT_GT(diff(a, b).differing_pixels, 1000) << "styles A and B should look different";
+}
+
+TEST(QMapInc, HatchDeclaredAndModified) {
+  const fs::path dir = fresh_dir("QMapInc", "HatchDeclaredAndModified");
+  Image img = render_style(config().patched, dir, 7);
+  ASSERT_TRUE(img.valid()) << img.error;
+  long ink = 0, paper = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      ink += img.is_rgb(x, y, 0, 0, 0);
+      paper += img.is_rgb(x, y, 255, 255, 255);
+    }
+  EXPECT_GT(ink, 200) << "QMap_Hatch drew no ink";
+  EXPECT_GT(paper, 200) << "QMap_Hatch left no paper";
+}
+
+struct MacroMisuse {
+  const char* name;
+  const char* call;
+  const char* parameter;  // the #error message must name it
+};
+
+TEST(QMapInc, MacrosRejectBadArguments) {
+  const MacroMisuse cases[] = {
+      {"hatch_density_zero", "QMap_Hatch(0, rgb 0)", "Density"},
+      {"hatch_density_over", "QMap_Hatch(1.5, rgb 0)", "Density"},
+      {"blend_t_negative", "QMap_Blend(1, 0.1, rgb 0, 2, 0.2, rgb 1, -0.1)", "T"},
+      {"blend_t_over", "QMap_Blend(1, 0.1, rgb 0, 2, 0.2, rgb 1, 1.01)", "T"},
+      {"blend_gap_zero", "QMap_Blend(0, 0.1, rgb 0, 2, 0.2, rgb 1, 0.5)", "A_Gap"},
+      {"blend_width_negative", "QMap_Blend(1, 0.1, rgb 0, 2, -0.2, rgb 1, 0.5)", "B_Width"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    const fs::path dir = fresh_dir("QMapInc", std::string("misuse_") + c.name);
+    std::ostringstream s;
+    s << kSceneHead << "#include \"qmap.inc\"\n"
+      << "sphere { 0, 1 pigment { color rgb 1 } finish { " << c.call << " } }\n";
+    write_text(dir / "misuse.pov", s.str());
+    RunResult r = render(config().patched, dir / "misuse.pov", dir / "o.png", tiny());
+    const std::string messages = r.out + r.err;
+    ASSERT_TRUE(r.exited) << r.status();
+    EXPECT_NE(r.exit_code, 0) << c.call << " was accepted";
+    const size_t at = messages.find("Parse Error:");
+    ASSERT_NE(at, std::string::npos) << c.call << ": no parse error\n" << tail(messages, 8);
+    const std::string error = messages.substr(at, messages.find("Fatal", at) - at);
+    EXPECT_TRUE(std::regex_search(error, std::regex(std::string("\\b") + c.parameter + "\\b")))
+        << c.call << ": the error does not name " << c.parameter << ": " << error;
+  }
+}
+
+}  // namespace
+}  // namespace qmap_test
