@@ -83,3 +83,13 @@ TEST(Marks, PrintAsTheirStrings) {
 
 }  // namespace
 }  // namespace qmap
+
+namespace qmap {
+TEST(Marks, DefaultCrossHatchHasOneCharacterPerIndex) {
+    EXPECT_EQ(crossHatchMark(1), "01");
+    EXPECT_EQ(crossHatchMark(2), "0111");
+    EXPECT_EQ(crossHatchMark(3), "01111111");
+    EXPECT_EQ(crossHatchMark(3), QMapParams{}.marks.front());
+    for (std::size_t s = 1; s <= 3; ++s) EXPECT_EQ(checkMark(crossHatchMark(s), s), "");
+}
+}  // namespace qmap

@@ -206,6 +206,11 @@ std::string checkMarksCount(std::size_t count) {
     return "marks must hold at least one mark expression (got 0)";
 }
 
+std::string crossHatchMark(std::size_t slabSets) {
+    const std::size_t length = std::size_t{1} << slabSets;  // Eq. 14: 2^S entries
+    return "0" + std::string(length - 1, '1');
+}
+
 std::vector<Problem> validate(const QMapParams& p) {
     std::vector<Problem> problems;
     Collector c(problems);

@@ -93,6 +93,10 @@ const ErrorCase kCases[] = {
     {"marks_wrong_length_two_sets",
      "slab_set { normal x } slab_set { normal y } marks { \"01111111\" }",
      "slab_set { normal x } slab_set { normal y } marks { \"0111\" }", "mark", true},
+    // without marks of its own, a block over two sets gets the two-set cross-hatch "0111"
+    {"marks_default_follows_slab_sets",
+     "slab_set { normal x } slab_set { normal y } marks { \"01111111\" }",
+     "slab_set { normal x } slab_set { normal y }", "mark", true},
     {"marks_length_after_slab_sets", "marks { \"0111\" } slab_set { normal z } gap 1",
      "marks { \"01\" } slab_set { normal z } gap 1", "mark", true},
     {"marks_alphabet", "marks { \"01x11111\" } gap 1", "marks { \"01111111\" } gap 1", "mark",

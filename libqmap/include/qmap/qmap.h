@@ -133,6 +133,10 @@ std::string checkSlabSetCount(std::size_t count);          // 0..3
 std::string checkMark(const std::string& mark, std::size_t slabSets);  // length 2^S, 0/1 only
 std::string checkMarksCount(std::size_t count);            // >= 1
 
+// The default mark expression for S slab sets when a scene writes no
+// `marks`: cross-hatch, "in where any set is in" ("01", "0111", "01111111").
+std::string crossHatchMark(std::size_t slabSets);
+
 struct Problem {
     std::string keyword;  // e.g. "gap", "slab_set.normal", "marks[1]"
     std::string message;  // the full sentence, as the check functions give it
