@@ -1,4 +1,5 @@
 # Render and end-to-end tests (libqmap's unit tests live beside its code).
-if(QMAP_BUILD_POVRAY AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
-  add_subdirectory(render)
+if(QMAP_BUILD_POVRAY)
+  add_subdirectory(render)   # stock comparisons, tone, marks, coherence, threads, errors
+  add_subdirectory(scenes)   # the style library and the figure scenes
 endif()

@@ -1,0 +1,714 @@
+// This work is licensed under the Creative Commons Attribution-ShareAlike 3.0 Unported License.
+// To view a copy of this license, visit http://creativecommons.org/licenses/by-sa/3.0/ or send a
+// letter to Creative Commons, 444 Castro Street, Suite 900, Mountain View, California, 94041, USA.
+
+//    Persistence of Vision Ray Tracer version 3.7 Include File (povray-qmap)
+//    File: qmap_styles.inc
+//    Description: a library of Q-map drawing styles for povray-qmap, after the styles of
+//                 P. Hall, "Nonphotorealistic Rendering by Q-mapping", CGF 18(1), 1999
+//                 (Figs. 2, 10, 11, 13, 14): hatching, half-tone, pen-and-ink, ink wash,
+//                 pastel, engraving, wood, marble, fur, toon bands, cut-aways, ...
+//
+//    Usage: #include "qmap_styles.inc" (it includes qmap.inc), then use a style finish
+//    identifier QMap_F_<Name> or a style macro QMap_<Name>(...), which expands to a whole
+//    `finish { }` (ordinary finish items plus one or more qmap blocks):
+//
+//        sphere { 0, 1 pigment { rgb <1, 0.6, 0.3> } finish { QMap_F_Cross_Hatch } }
+//        sphere { 0, 1 pigment { rgb <1, 0.6, 0.3> } QMap_Cross_Hatch(0.3, rgb 0, 0.04) }
+//        #declare My_Finish = QMap_Sci_Vis(0.25, 0.05);
+//
+//    Mark size: every identifier is tuned for objects about 1 unit across (the reference
+//    sphere of the contact sheet has radius 1): the marks are about 0.04 - 0.1 units apart.
+//    For other sizes use the macro's Scale parameter, or scale the texture, which scales the
+//    Q-maps with it: texture { pigment { .. } finish { QMap_F_Hatch } scale 3 }.
+//    Styles that use the diffuse colour D (sci-vis, ink wash, pastel, toon, pop-art, ...)
+//    show the object's pigment; the ink-on-paper styles ignore it except through the
+//    intensity I that adapts the marks (darker pigments get more ink).
+//    Every style is described, with its parameters, in docs/styles.md, and shown in
+//    scenes/gallery/contact_sheet.pov.
+
+#ifndef(QMap_Styles_Inc_Temp)
+#declare QMap_Styles_Inc_Temp = version;
+#version 3.7;
+
+#ifdef(View_POV_Include_Stack)
+   #debug "including qmap_styles.inc\n"
+#end
+
+#include "qmap.inc"
+
+// --------------------------------------------------------------------------------------------
+// Argument checks shared by the macros (internal).
+// --------------------------------------------------------------------------------------------
+#macro QMap_Styles_Check_Scale(Macro_Name, Scale)
+   #if (Scale <= 0)
+      #error concat(Macro_Name, ": Scale must be > 0, got ", str(Scale, 0, -1), "\n")
+   #end
+#end
+
+#macro QMap_Styles_Check_Unit(Macro_Name, Param_Name, Value)
+   #if (Value <= 0 | Value > 1)
+      #error concat(Macro_Name, ": ", Param_Name, " must be in (0, 1], got ",
+                    str(Value, 0, -1), "\n")
+   #end
+#end
+
+// ============================================================================================
+// 1. Photoreal: the Q-map that reproduces the stock render (in and out: B_ALONE, A_ALONE).
+//    A useful start of a stack and the reference the other styles are measured against.
+// ============================================================================================
+#declare QMap_F_Photoreal =
+   finish {
+      ambient 0.12 diffuse 0.75 specular 0.35 roughness 0.02
+      qmap { QMap_Photoreal }
+   }
+
+// ============================================================================================
+// 2. Cross-hatch: black ink on white paper, up to three line directions. Gap adaptation:
+//    the gap doubles in each of 4 intensity bands, so bright regions keep few lines.
+// ============================================================================================
+// Usage: QMap_Cross_Hatch(Density, Ink, Scale)
+//    Density   fraction of the gap each line covers (line width / gap), in (0, 1]
+//    Ink       colour of the lines, e.g. rgb 0
+//    Scale     distance between the lines in the darkest band, world units, > 0
+#macro QMap_Cross_Hatch(Density, Ink, Scale)
+   QMap_Styles_Check_Unit("QMap_Cross_Hatch", "Density", Density)
+   QMap_Styles_Check_Scale("QMap_Cross_Hatch", Scale)
+   finish {
+      ambient 0.1 diffuse 0.8
+      qmap {
+         scale Scale
+         gap 1  gap_base 1.5  gap_bands 4
+         width Density
+         marks { QM_MARK_CROSS_HATCH }
+         in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
+         out { color rgb 1  operators QM_A_ALONE, QM_A_ALONE }
+      }
+   }
+#end
+#declare QMap_F_Cross_Hatch = QMap_Cross_Hatch(0.25, rgb 0, 0.05)
+
+// ============================================================================================
+// 3. Hatch: parallel lines of one direction (slab set normal <0.3, 1, 0.2>) whose width
+//    swells in the dark (width adaptation, 5 bands), dark grey ink on white.
+// ============================================================================================
+// Usage: QMap_Hatch_Lines(Width, Ink, Scale)
+//    Width     line width in the darkest band, as a fraction of the gap, in (0, 1]
+//    Ink       colour of the lines
+//    Scale     distance between the lines, world units, > 0
+#macro QMap_Hatch_Lines(Width, Ink, Scale)
+   QMap_Styles_Check_Unit("QMap_Hatch_Lines", "Width", Width)
+   QMap_Styles_Check_Scale("QMap_Hatch_Lines", Scale)
+   finish {
+      ambient 0.1 diffuse 0.8
+      qmap {
+         scale Scale
+         slab_set { normal <0.3, 1, 0.2> }
+         gap 1
+         width Width  width_base 1.6  width_bands 5
+         marks { QM_MARK1_SET0 }
+         in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
+         out { color rgb 1  operators QM_A_ALONE, QM_A_ALONE }
+      }
+   }
+#end
+#declare QMap_F_Hatch = QMap_Hatch_Lines(0.8, rgb 0.1, 0.07)
+
+// ============================================================================================
+// 4. Half-tone: black dots on white (mark "0001" of two slab sets), larger in the dark
+//    (width adaptation, 5 bands); without width adjustment, so the dots stay square.
+// ============================================================================================
+// Usage: QMap_Half_Tone(Dot, Ink, Scale)
+//    Dot       dot size in the darkest band, as a fraction of the dot spacing, in (0, 1]
+//    Ink       colour of the dots
+//    Scale     dot spacing, world units, > 0
+#macro QMap_Half_Tone(Dot, Ink, Scale)
+   QMap_Styles_Check_Unit("QMap_Half_Tone", "Dot", Dot)
+   QMap_Styles_Check_Scale("QMap_Half_Tone", Scale)
+   finish {
+      ambient 0.1 diffuse 0.8
+      qmap {
+         scale Scale
+         rotate <0, 0, 45>
+         slab_set { normal x }
+         slab_set { normal y }
+         width_adjust off
+         gap 1
+         width Dot  width_base 1.45  width_bands 5
+         marks { QM_MARK2_AND }
+         in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
+         out { color rgb 1  operators QM_A_ALONE, QM_A_ALONE }
+      }
+   }
+#end
+#declare QMap_F_Half_Tone = QMap_Half_Tone(0.95, rgb 0, 0.07)
+
+// ============================================================================================
+// 5. Pen-and-ink (Fig. 11): a disciplined illustration. The mark expression changes with
+//    intensity (three directions, two, one, none) and a light squiggle makes the lines
+//    look hand drawn. Sepia ink on cream paper.
+// ============================================================================================
+// Usage: QMap_Pen_And_Ink(Ink, Paper, Scale)
+//    Ink       colour of the lines
+//    Paper     colour of the paper (out of the marks)
+//    Scale     distance between the lines, world units, > 0
+#macro QMap_Pen_And_Ink(Ink, Paper, Scale)
+   QMap_Styles_Check_Scale("QMap_Pen_And_Ink", Scale)
+   finish {
+      ambient 0.1 diffuse 0.85
+      qmap {
+         scale Scale
+         squiggle { amplitude 0.12 wavelength 9
+                    amplitude_noise { range <0.3, 1.5> samples 6 period 40 seed 11 } }
+         gap 1  gap_base 1.2  gap_bands 5
+         width 0.25
+         marks { "01111111", "00111111", "00111111", "00001111", "00001111", "00000000" }
+         in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
+         out { color Paper  operators QM_A_ALONE, QM_A_ALONE }
+      }
+   }
+#end
+#declare QMap_F_Pen_And_Ink = QMap_Pen_And_Ink(rgb <0.18, 0.1, 0.04>, rgb <1, 0.97, 0.88>, 0.05)
+
+// ============================================================================================
+// 6. Ink wash (Fig. 14, small coloured bottle): the flat diffuse colour D where out
+//    (operators A_ALONE, B_ALONE give Y' = D), translucent dark ink laid over D where in
+//    (A_ALONE, A_OVER_B). Broad, wobbly bands that widen in the dark; solid in the darkest.
+// ============================================================================================
+// Usage: QMap_Ink_Wash(Ink, Strength, Scale)
+//    Ink       colour of the wash
+//    Strength  opacity of one wash over the diffuse colour, in (0, 1]
+//    Scale     distance between the wash bands, world units, > 0
+#macro QMap_Ink_Wash(Ink, Strength, Scale)
+   QMap_Styles_Check_Unit("QMap_Ink_Wash", "Strength", Strength)
+   QMap_Styles_Check_Scale("QMap_Ink_Wash", Scale)
+   #local QMap_Ink_Wash_C = color Ink;
+   finish {
+      ambient 0.1 diffuse 0.8
+      qmap {
+         scale Scale
+         squiggle { amplitude 0.35 wavelength 5
+                    amplitude_noise { range <0.5, 1.5> samples 4 period 20 seed 5 } }
+         slab_set { normal <0.2, 1, 0> }
+         slab_set { normal <1, -0.3, 0.4> }
+         gap 1
+         width 0.8  width_base 1.5  width_bands 4
+         marks { "1111", "0111", "0101", "0000" }
+         in  { color rgbt <QMap_Ink_Wash_C.red, QMap_Ink_Wash_C.green, QMap_Ink_Wash_C.blue,
+                           1 - Strength>
+               operators QM_A_ALONE, QM_A_OVER_B }
+         out { operators QM_A_ALONE, QM_B_ALONE }
+      }
+   }
+#end
+#declare QMap_F_Ink_Wash = QMap_Ink_Wash(rgb <0.05, 0.06, 0.15>, 0.6, 0.12)
+
+// ============================================================================================
+// 7. Pastel (Fig. 14, large bottle): chalky strokes. Out: translucent cream over the flat
+//    diffuse colour (A_ALONE, A_OVER_B); in: translucent white over the lit colour
+//    (A_OVER_B, A_ALONE), so the strokes carry the shading and the paper tone shows through.
+// ============================================================================================
+// Usage: QMap_Pastel(Chalk, Opacity, Scale)
+//    Chalk     colour of the chalk strokes
+//    Opacity   opacity of the strokes over the lit colour, in (0, 1]
+//    Scale     stroke spacing, world units, > 0
+#macro QMap_Pastel(Chalk, Opacity, Scale)
+   QMap_Styles_Check_Unit("QMap_Pastel", "Opacity", Opacity)
+   QMap_Styles_Check_Scale("QMap_Pastel", Scale)
+   #local QMap_Pastel_C = color Chalk;
+   finish {
+      ambient 0.15 diffuse 0.75
+      qmap {
+         scale Scale
+         squiggle { amplitude 0.25 wavelength 3
+                    amplitude_noise  { range <0.2, 1.6> samples 5 period 12 seed 7 }
+                    wavelength_noise { range <0.7, 1.3> samples 5 period 12 seed 8 } }
+         fracture { angle 12 period 6 samples 3 seed 9 }
+         gap 1  gap_base 1.4  gap_bands 4
+         width 0.45
+         marks { QM_MARK_CROSS_HATCH }
+         in  { color rgbt <QMap_Pastel_C.red, QMap_Pastel_C.green, QMap_Pastel_C.blue,
+                           1 - Opacity>
+               operators QM_A_OVER_B, QM_A_ALONE }
+         out { color rgbt <1, 0.96, 0.88, 0.7>  operators QM_A_ALONE, QM_A_OVER_B }
+      }
+   }
+#end
+#declare QMap_F_Pastel = QMap_Pastel(rgb <1, 1, 0.95>, 0.55, 0.08)
+
+// ============================================================================================
+// 8. Copperplate engraving: two line sets at odd angles whose width swells strongly in the
+//    dark (width adaptation, 6 bands); the second set only crosses in the darker half.
+//    A long, low squiggle bends the lines like a burin. Brown-black on warm paper.
+// ============================================================================================
+// Usage: QMap_Engraving(Ink, Paper, Scale)
+//    Ink       colour of the engraved lines
+//    Paper     colour of the paper
+//    Scale     line spacing, world units, > 0
+#macro QMap_Engraving(Ink, Paper, Scale)
+   QMap_Styles_Check_Scale("QMap_Engraving", Scale)
+   finish {
+      ambient 0.1 diffuse 0.85
+      qmap {
+         scale Scale
+         squiggle { amplitude 0.3 wavelength 14 }
+         slab_set { normal <-0.4, 1, 0.1> }
+         slab_set { normal <1, 0.5, 0.3> }
+         gap 1
+         width 0.75  width_base 1.45  width_bands 6
+         marks { "0111", "0111", "0101", "0101", "0101", "0101" }
+         in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
+         out { color Paper  operators QM_A_ALONE, QM_A_ALONE }
+      }
+   }
+#end
+#declare QMap_F_Copperplate = QMap_Engraving(rgb <0.12, 0.07, 0.04>, rgb <0.95, 0.9, 0.78>, 0.045)
+
+// ============================================================================================
+// 9. Scribble (squiggle, Eq. 5-6, Fig. 7): ballpoint-blue cross-hatching bent by a strong,
+//    noisy squiggle, as if scribbled quickly.
+// ============================================================================================
+// Usage: QMap_Scribble(Amplitude, Ink, Scale)
+//    Amplitude squiggle amplitude, in gaps (0 = straight lines), >= 0
+//    Ink       colour of the lines
+//    Scale     line spacing, world units, > 0
+#macro QMap_Scribble(Amplitude, Ink, Scale)
+   #if (Amplitude < 0)
+      #error concat("QMap_Scribble: Amplitude must be >= 0, got ", str(Amplitude, 0, -1), "\n")
+   #end
+   QMap_Styles_Check_Scale("QMap_Scribble", Scale)
+   finish {
+      ambient 0.1 diffuse 0.8
+      qmap {
+         scale Scale
+         squiggle { amplitude Amplitude wavelength 2.5
+                    amplitude_noise  { range <0.4, 1.6> samples 8 period 16 seed 3 }
+                    wavelength_noise { range <0.6, 1.4> samples 8 period 16 seed 4 } }
+         gap 1  gap_base 1.6  gap_bands 4
+         width 0.22
+         marks { QM_MARK_CROSS_HATCH, QM_MARK_CROSS_HATCH, "00111111", "00001111" }
+         in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
+         out { color rgb 1  operators QM_A_ALONE, QM_A_ALONE }
+      }
+   }
+#end
+#declare QMap_F_Scribble = QMap_Scribble(0.9, rgb <0.05, 0.1, 0.55>, 0.06)
+
+// ============================================================================================
+// 10. Stipple (fracture, Eq. 7): fine cross-hatching broken by the multi-valued transform
+//     into short, scattered, rotated fragments; their density follows the tone.
+// ============================================================================================
+// Usage: QMap_Stipple(Ink, Angle, Scale)
+//    Ink       colour of the stipple marks
+//    Angle     fracture angle theta in degrees, in 0..180
+//    Scale     mark spacing, world units, > 0
+#macro QMap_Stipple(Ink, Angle, Scale)
+   #if (Angle < 0 | Angle > 180)
+      #error concat("QMap_Stipple: Angle must be in 0..180, got ", str(Angle, 0, -1), "\n")
+   #end
+   QMap_Styles_Check_Scale("QMap_Stipple", Scale)
+   finish {
+      ambient 0.1 diffuse 0.8
+      qmap {
+         scale Scale
+         fracture { angle Angle period 2 samples 2 seed 21 }
+         gap 1  gap_base 1.3  gap_bands 4
+         width 0.45
+         marks { "01111111", "00010111", "00010111", "00000001" }
+         in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
+         out { color rgb 1  operators QM_A_ALONE, QM_A_ALONE }
+      }
+   }
+#end
+#declare QMap_F_Stipple = QMap_Stipple(rgb 0, 40, 0.05)
+
+// ============================================================================================
+// 11. Wood (Fig. 7, the table): grain lines from one slab set bent by a low squiggle,
+//     blemishes from a mild fracture; translucent dark brown (in) and tan (out) laid over
+//     the lit colour (A_OVER_B, A_ALONE), so the shading stays photoreal.
+// ============================================================================================
+// Usage: QMap_Wood(Dark, Light, Scale)
+//    Dark      colour of the grain lines
+//    Light     colour of the wood between them
+//    Scale     grain spacing, world units, > 0
+#macro QMap_Wood(Dark, Light, Scale)
+   QMap_Styles_Check_Scale("QMap_Wood", Scale)
+   #local QMap_Wood_D = color Dark;
+   #local QMap_Wood_L = color Light;
+   finish {
+      ambient 0.15 diffuse 0.75 specular 0.2 roughness 0.05
+      qmap {
+         scale Scale
+         squiggle { amplitude 0.6 wavelength 12
+                    amplitude_noise  { range <0.3, 1.7> samples 4 period 30 seed 13 }
+                    wavelength_noise { range <0.7, 1.3> samples 4 period 30 seed 14 } }
+         fracture { angle 6 period 12 samples 2 seed 15 }
+         slab_set { normal <1, 0.15, 0> }
+         gap 1
+         width 0.3  width_base 1.3  width_bands 3
+         marks { QM_MARK1_SET0 }
+         in  { color rgbt <QMap_Wood_D.red, QMap_Wood_D.green, QMap_Wood_D.blue, 0.25>
+               operators QM_A_OVER_B, QM_A_ALONE }
+         out { color rgbt <QMap_Wood_L.red, QMap_Wood_L.green, QMap_Wood_L.blue, 0.45>
+               operators QM_A_OVER_B, QM_A_ALONE }
+      }
+   }
+#end
+#declare QMap_F_Wood = QMap_Wood(rgb <0.3, 0.12, 0.03>, rgb <0.85, 0.55, 0.28>, 0.06)
+
+// ============================================================================================
+// 12. Marble (Fig. 14, marble Venus): white and photoreal marks whose figure/ground relation
+//     reverses between dark and light regions (two complementary mark expressions), the
+//     veins made by a strong squiggle.
+// ============================================================================================
+// Usage: QMap_Marble(Vein, Scale)
+//    Vein      colour of the white veins/ground, e.g. rgb 1
+//    Scale     vein spacing, world units, > 0
+#macro QMap_Marble(Vein, Scale)
+   QMap_Styles_Check_Scale("QMap_Marble", Scale)
+   finish {
+      ambient 0.12 diffuse 0.75 specular 0.4 roughness 0.01
+      qmap {
+         scale Scale
+         squiggle { amplitude 1.2 wavelength 4
+                    amplitude_noise  { range <0.3, 1.5> samples 6 period 10 seed 31 }
+                    wavelength_noise { range <0.6, 1.6> samples 6 period 10 seed 32 } }
+         gap 1  width 0.3
+         marks { "10010110", "01101001" }
+         in  { color Vein  operators QM_A_ALONE, QM_A_ALONE }
+         out { operators QM_B_ALONE, QM_A_ALONE }
+      }
+   }
+#end
+#declare QMap_F_Marble = QMap_Marble(rgb 1, 0.12)
+
+// ============================================================================================
+// 13. Fur (Fig. 13, the fur hat): Q-map 1 lays transparent brown over the lit surface (out)
+//     and black where in, broken into hairs by squiggle and fracture; Q-map 2 raises
+//     restore_light where in, in the bright half only: small "mirrors" give the highlights.
+// ============================================================================================
+// Usage: QMap_Fur(Fur_Colour, Scale)
+//    Fur_Colour  colour of the fur (used at opacity 0.7 over the lit surface)
+//    Scale       hair spacing, world units, > 0
+#macro QMap_Fur(Fur_Colour, Scale)
+   QMap_Styles_Check_Scale("QMap_Fur", Scale)
+   #local QMap_Fur_C = color Fur_Colour;
+   finish {
+      ambient 0.15 diffuse 0.75 specular 0.6 roughness 0.01
+      qmap {
+         scale Scale
+         squiggle { amplitude 0.8 wavelength 1.5
+                    amplitude_noise  { range <0.5, 1.5> samples 8 period 6 seed 41 }
+                    wavelength_noise { range <0.5, 1.5> samples 8 period 6 seed 42 } }
+         fracture { angle 35 period 3 samples 3 seed 43 }
+         gap 1
+         width 0.25  width_base 1.5  width_bands 3
+         marks { QM_MARK_CROSS_HATCH, "00111111", "00001111" }
+         in  { color rgb 0  operators QM_A_ALONE, QM_A_ALONE }
+         out { color rgbt <QMap_Fur_C.red, QMap_Fur_C.green, QMap_Fur_C.blue, 0.3>
+               operators QM_A_OVER_B, QM_A_ALONE }
+      }
+      qmap {
+         scale Scale * 0.7
+         squiggle { amplitude 0.5 wavelength 1.3 }
+         fracture { angle 30 period 4 samples 4 seed 44 }
+         gap 1  width 0.3
+         marks { "00000000", "00000000", "00000111", "00011111" }
+         in  { restore_light on  operators QM_B_ALONE, QM_A_ALONE }
+         out { operators QM_B_ALONE, QM_B_ALONE }
+      }
+   }
+#end
+#declare QMap_F_Fur = QMap_Fur(rgb <0.45, 0.25, 0.1>, 0.05)
+
+// ============================================================================================
+// 14. Toon (Figs. 3, 14): flat cartoon bands. A color_map over the intensity I with
+//     constant bands (black of opacity 0.5 / none / white of opacity 0.6) is laid over the
+//     flat diffuse colour (A_ALONE, A_OVER_B); thin black lines in the darkest band.
+// ============================================================================================
+// Usage: QMap_Toon(Shadow_Level, Highlight_Level, Scale)
+//    Shadow_Level     intensity below which the shadow band starts, in (0, 1]
+//    Highlight_Level  intensity above which the highlight band starts, in (0, 1],
+//                     > Shadow_Level
+//    Scale            spacing of the lines in the darkest band, world units, > 0
+#macro QMap_Toon(Shadow_Level, Highlight_Level, Scale)
+   QMap_Styles_Check_Unit("QMap_Toon", "Shadow_Level", Shadow_Level)
+   QMap_Styles_Check_Unit("QMap_Toon", "Highlight_Level", Highlight_Level)
+   #if (Highlight_Level <= Shadow_Level)
+      #error "QMap_Toon: Highlight_Level must be greater than Shadow_Level\n"
+   #end
+   QMap_Styles_Check_Scale("QMap_Toon", Scale)
+   #local QMap_Toon_Map =
+      color_map {
+         [0                color rgbt <0, 0, 0, 0.45>]
+         [Shadow_Level     color rgbt <0, 0, 0, 0.45>]
+         [Shadow_Level     color rgbt <0, 0, 0, 1>]
+         [Highlight_Level  color rgbt <0, 0, 0, 1>]
+         [Highlight_Level  color rgbt <1, 1, 1, 0.35>]
+         [1                color rgbt <1, 1, 1, 0.35>]
+      }
+   finish {
+      ambient 0.15 diffuse 0.75 specular 0.5 roughness 0.01
+      qmap {
+         scale Scale
+         slab_set { normal <1, 1, 0> }
+         width 0.15
+         marks { "01", "00", "00", "00", "00", "00", "00", "00" }
+         in  { color rgb 0  operators QM_A_ALONE, QM_A_ALONE }
+         out { color_map { QMap_Toon_Map }  operators QM_A_ALONE, QM_A_OVER_B }
+      }
+   }
+#end
+#declare QMap_F_Toon = QMap_Toon(0.55, 0.9, 0.06)
+
+// ============================================================================================
+// 15. Highlight (Fig. 13, retouched highlights): photoreal everywhere, white hatching only
+//     in the bright half of intensity (I >= 0.5): white ink on the light.
+// ============================================================================================
+// Usage: QMap_Highlight(Ink, Scale)
+//    Ink       colour of the highlight marks, e.g. rgb 1
+//    Scale     line spacing, world units, > 0
+#macro QMap_Highlight(Ink, Scale)
+   QMap_Styles_Check_Scale("QMap_Highlight", Scale)
+   finish {
+      ambient 0.1 diffuse 0.7 specular 0.6 roughness 0.01
+      qmap {
+         scale Scale
+         gap 1  width 0.35
+         marks { "00000000", "01111111" }
+         in  { color Ink  operators QM_A_ALONE, QM_A_ALONE }
+         out { operators QM_B_ALONE, QM_A_ALONE }
+      }
+   }
+#end
+#declare QMap_F_Highlight = QMap_Highlight(rgb 1, 0.04)
+
+// ============================================================================================
+// 16. Reversed shadow (Fig. 14, small bottle top right): white lines on black, denser in the
+//     dark, so shadows look pale instead of dark.
+// ============================================================================================
+// Usage: QMap_Reversed_Shadow(Density, Ink, Scale)
+//    Density   fraction of the gap each line covers, in (0, 1]
+//    Ink       colour of the lines, e.g. rgb 1 (the ground is black)
+//    Scale     distance between the lines in the darkest band, world units, > 0
+#macro QMap_Reversed_Shadow(Density, Ink, Scale)
+   QMap_Styles_Check_Unit("QMap_Reversed_Shadow", "Density", Density)
+   QMap_Styles_Check_Scale("QMap_Reversed_Shadow", Scale)
+   finish {
+      ambient 0.1 diffuse 0.8
+      qmap {
+         scale Scale
+         gap 1  gap_base 2  gap_bands 4
+         width Density  width_base 1.3  width_bands 4
+         marks { QM_MARK_CROSS_HATCH, QM_MARK_CROSS_HATCH, "00111111", "00001111" }
+         in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
+         out { color rgb 0  operators QM_A_ALONE, QM_A_ALONE }
+      }
+   }
+#end
+#declare QMap_F_Reversed_Shadow = QMap_Reversed_Shadow(0.3, rgb 1, 0.05)
+
+// ============================================================================================
+// 17. Tinted shadow (Fig. 13, the bottle's green shadow): photoreal, but the shadowed
+//     regions are hatched with a translucent tint over the lit colour (A_OVER_B).
+// ============================================================================================
+// Usage: QMap_Tinted_Shadow(Tint, Scale)
+//    Tint      colour of the shadow tint (used at opacity 0.6)
+//    Scale     line spacing, world units, > 0
+#macro QMap_Tinted_Shadow(Tint, Scale)
+   QMap_Styles_Check_Scale("QMap_Tinted_Shadow", Scale)
+   #local QMap_Tinted_Shadow_C = color Tint;
+   finish {
+      ambient 0.12 diffuse 0.75 specular 0.35 roughness 0.02
+      qmap {
+         scale Scale
+         gap 1  width 0.5
+         marks { "11111111", "01111111", "00010111", "00000000", "00000000" }
+         in  { color rgbt <QMap_Tinted_Shadow_C.red, QMap_Tinted_Shadow_C.green,
+                           QMap_Tinted_Shadow_C.blue, 0.4>
+               operators QM_A_OVER_B, QM_A_ALONE }
+         out { operators QM_B_ALONE, QM_A_ALONE }
+      }
+   }
+#end
+#declare QMap_F_Tinted_Shadow = QMap_Tinted_Shadow(rgb <0.1, 0.75, 0.2>, 0.05)
+
+// ============================================================================================
+// 18. Cut-away (Fig. 14, Venus): the object is kept only inside wide slabs (photoreal
+//     there); outside, the colour is rgbt <0,0,0,1>, opacity 0, so holes open and the back
+//     faces and the scene behind show through (section 7 of the reference manual).
+// ============================================================================================
+// Usage: QMap_Cut_Away(Width, Scale)
+//    Width     width of the kept bars, as a fraction of their spacing, in (0, 1]
+//    Scale     bar spacing, world units, > 0
+#macro QMap_Cut_Away(Width, Scale)
+   QMap_Styles_Check_Unit("QMap_Cut_Away", "Width", Width)
+   QMap_Styles_Check_Scale("QMap_Cut_Away", Scale)
+   finish {
+      ambient 0.12 diffuse 0.75 specular 0.35 roughness 0.02
+      qmap {
+         scale Scale
+         width_adjust off
+         gap 1  width Width
+         marks { QM_MARK_CROSS_HATCH }
+         in  { operators QM_B_ALONE, QM_A_ALONE }
+         out { color rgbt <0, 0, 0, 1>  operators QM_A_ALONE, QM_A_ALONE }
+      }
+   }
+#end
+#declare QMap_F_Cut_Away = QMap_Cut_Away(0.3, 0.4)
+
+// ============================================================================================
+// 19. Sci-vis (Fig. 2): colour and shape cues separated. The diffuse colour D (the scalar
+//     field, as a pigment) outside the marks, black hatching inside as the only shape cue.
+// ============================================================================================
+// Usage: QMap_Sci_Vis(Density, Scale)
+//    Density   fraction of the gap each line covers, in (0, 1]
+//    Scale     distance between the lines in the darkest band, world units, > 0
+#macro QMap_Sci_Vis(Density, Scale)
+   QMap_Styles_Check_Unit("QMap_Sci_Vis", "Density", Density)
+   QMap_Styles_Check_Scale("QMap_Sci_Vis", Scale)
+   finish {
+      ambient 0.1 diffuse 0.8
+      qmap {
+         scale Scale
+         gap 1  gap_base 2  gap_bands 4
+         width Density
+         marks { QM_MARK_CROSS_HATCH, QM_MARK_CROSS_HATCH, "00110011", "00000000" }
+         in  { color rgb 0  operators QM_A_ALONE, QM_A_ALONE }
+         out { operators QM_A_ALONE, QM_B_ALONE }
+      }
+   }
+#end
+#declare QMap_F_Sci_Vis = QMap_Sci_Vis(0.3, 0.05)
+
+// ============================================================================================
+// 20. Pop-art (Lichtenstein, Ben-Day dots): the flat diffuse colour in large round-ish dots
+//     on white, solid in the darkest band, blank in the highlight; black in the deepest dark.
+// ============================================================================================
+// Usage: QMap_Pop_Art(Dot, Scale)
+//    Dot       dot size as a fraction of the dot spacing, in (0, 1]
+//    Scale     dot spacing, world units, > 0
+#macro QMap_Pop_Art(Dot, Scale)
+   QMap_Styles_Check_Unit("QMap_Pop_Art", "Dot", Dot)
+   QMap_Styles_Check_Scale("QMap_Pop_Art", Scale)
+   finish {
+      ambient 0.1 diffuse 0.8
+      qmap {
+         scale Scale
+         rotate <0, 0, 30>
+         slab_set { normal x }
+         slab_set { normal y }
+         width_adjust off
+         gap 1  width Dot
+         marks { "1111", "0001", "0001", "0001", "0000" }
+         in  { operators QM_A_ALONE, QM_B_ALONE }
+         out { color rgb <1, 1, 0.94>  operators QM_A_ALONE, QM_A_ALONE }
+      }
+   }
+#end
+#declare QMap_F_Pop_Art = QMap_Pop_Art(0.6, 0.12)
+
+// ============================================================================================
+// 21. Weave: the parity mark expression "01101001" (in an odd number of slab sets) gives a
+//     basket-weave; the lit colour in, the flat diffuse colour out.
+// ============================================================================================
+// Usage: QMap_Weave(Scale)
+//    Scale     weave cell size, world units, > 0
+#macro QMap_Weave(Scale)
+   QMap_Styles_Check_Scale("QMap_Weave", Scale)
+   finish {
+      ambient 0.12 diffuse 0.75 specular 0.3 roughness 0.02
+      qmap {
+         scale Scale
+         width_adjust off
+         gap 1  width 0.5
+         marks { QM_MARK_PARITY }
+         in  { operators QM_B_ALONE, QM_A_ALONE }
+         out { color rgbt <0, 0, 0, 0.5>  operators QM_A_ALONE, QM_A_OVER_B }
+      }
+   }
+#end
+#declare QMap_F_Weave = QMap_Weave(0.15)
+
+// ============================================================================================
+// 22. Blueprint: thin white construction lines on blueprint blue, a fixed grid whose line
+//     count (not spacing) follows the tone: three directions in the dark, one in the light.
+// ============================================================================================
+// Usage: QMap_Blueprint(Paper, Scale)
+//    Paper     colour of the blueprint paper, e.g. rgb <0.1, 0.25, 0.6>
+//    Scale     line spacing, world units, > 0
+#macro QMap_Blueprint(Paper, Scale)
+   QMap_Styles_Check_Scale("QMap_Blueprint", Scale)
+   finish {
+      ambient 0.1 diffuse 0.8
+      qmap {
+         scale Scale
+         gap 1  width 0.12
+         marks { QM_MARK_CROSS_HATCH, "00111111", "00001111", "00001111" }
+         in  { color rgb <0.92, 0.96, 1>  operators QM_A_ALONE, QM_A_ALONE }
+         out { color Paper                operators QM_A_ALONE, QM_A_ALONE }
+      }
+   }
+#end
+#declare QMap_F_Blueprint = QMap_Blueprint(rgb <0.1, 0.25, 0.6>, 0.1)
+
+// ============================================================================================
+// 23. Charcoal: soft dark strokes on grey paper, broken by squiggle and fracture, wider in
+//     the dark (width adaptation); a second Q-map lifts white chalk in the highlight.
+// ============================================================================================
+// Usage: QMap_Charcoal(Paper, Scale)
+//    Paper     colour of the paper, e.g. rgb 0.72
+//    Scale     stroke spacing, world units, > 0
+#macro QMap_Charcoal(Paper, Scale)
+   QMap_Styles_Check_Scale("QMap_Charcoal", Scale)
+   finish {
+      ambient 0.1 diffuse 0.8
+      qmap {
+         scale Scale
+         squiggle { amplitude 0.5 wavelength 6
+                    amplitude_noise { range <0.2, 1.5> samples 6 period 18 seed 51 } }
+         fracture { angle 20 period 4 samples 2 seed 52 }
+         slab_set { normal <1, 1, 0> }
+         slab_set { normal <1, -0.4, 0.2> }
+         gap 1
+         width 0.9  width_base 1.5  width_bands 4
+         marks { "0111", "0101", "0101", "0000" }
+         in  { color rgb 0.12  operators QM_A_ALONE, QM_A_ALONE }
+         out { color Paper     operators QM_A_ALONE, QM_A_ALONE }
+      }
+      qmap {
+         scale Scale
+         squiggle { amplitude 0.4 wavelength 5 }
+         slab_set { normal <1, 1, 0> }
+         gap 1  width 0.6
+         marks { "00", "00", "00", "00", "01" }
+         in  { color rgb 0.97  operators QM_A_ALONE, QM_A_ALONE }
+         out { operators QM_B_ALONE, QM_B_ALONE }
+      }
+   }
+#end
+#declare QMap_F_Charcoal = QMap_Charcoal(rgb 0.72, 0.06)
+
+// --------------------------------------------------------------------------------------------
+// The list of every style, for galleries and loops: QMap_Styles_Count finishes in
+// QMap_Styles[] and their display names in QMap_Style_Names[], in the order above.
+// --------------------------------------------------------------------------------------------
+#declare QMap_Styles_Count = 23;
+#declare QMap_Styles = array[QMap_Styles_Count] {
+   QMap_F_Photoreal, QMap_F_Cross_Hatch, QMap_F_Hatch, QMap_F_Half_Tone, QMap_F_Pen_And_Ink,
+   QMap_F_Ink_Wash, QMap_F_Pastel, QMap_F_Copperplate, QMap_F_Scribble, QMap_F_Stipple,
+   QMap_F_Wood, QMap_F_Marble, QMap_F_Fur, QMap_F_Toon, QMap_F_Highlight,
+   QMap_F_Reversed_Shadow, QMap_F_Tinted_Shadow, QMap_F_Cut_Away, QMap_F_Sci_Vis,
+   QMap_F_Pop_Art, QMap_F_Weave, QMap_F_Blueprint, QMap_F_Charcoal
+}
+#declare QMap_Style_Names = array[QMap_Styles_Count] {
+   "Photoreal", "Cross_Hatch", "Hatch", "Half_Tone", "Pen_And_Ink",
+   "Ink_Wash", "Pastel", "Copperplate", "Scribble", "Stipple",
+   "Wood", "Marble", "Fur", "Toon", "Highlight",
+   "Reversed_Shadow", "Tinted_Shadow", "Cut_Away", "Sci_Vis",
+   "Pop_Art", "Weave", "Blueprint", "Charcoal"
+}
+
+#version QMap_Styles_Inc_Temp;
+#end

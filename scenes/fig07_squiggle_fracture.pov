@@ -1,0 +1,66 @@
+// Fig. 7 of Hall 1999: "An illustration of the effects of random transform and
+// multi-valued transform." An extreme squiggle (R, Eq. 5-6) on the figure (the mesh2
+// vase of POV-Ray's samples stands in for Venus), a lesser squiggle making the wood of
+// the table with blemishes from the multi-valued fracture (N, Eq. 7), and a fracture on
+// the wall behind the bottle (broken, rotated blocks of hatching with blank cracks).
+//
+// Render: povray-qmap +Ifig07_squiggle_fracture.pov +W640 +H480 +A0.3 +L../include_files \
+//             +L/usr/share/doc/povray/examples/camera/mesh_camera
+#version 3.7;
+#include "qmap_styles.inc"
+#include "qmap_objects.inc"
+
+global_settings { assumed_gamma 1.0 }
+
+camera { location <0.6, 2.4, -6.4> look_at <0, 1.1, 0> angle 42
+         right x * image_width / image_height }
+light_source { <-5, 8, -6> color rgb 1 }
+light_source { <5, 3, -7> color rgb 0.25 shadowless }
+background { color rgb 1 }
+
+// the figure: cross-hatching under an extreme squiggle
+#declare wm_vase1_auv =
+   texture {
+      pigment { color rgb <0.9, 0.85, 0.8> }
+      finish {
+         ambient 0.1 diffuse 0.8
+         qmap {
+            scale 0.04
+            squiggle { amplitude 2.5 wavelength 6
+                       amplitude_noise  { range <0.5, 1.5> samples 6 period 30 seed 2 }
+                       wavelength_noise { range <0.6, 1.4> samples 6 period 30 seed 3 } }
+            gap 1  gap_base 1.5  gap_bands 4  width 0.3
+            marks { QM_MARK_CROSS_HATCH, "00111111", "00001111", "00001111" }
+            in  { color rgb 0  operators QM_A_ALONE, QM_A_ALONE }
+            out { color rgb 1  operators QM_A_ALONE, QM_A_ALONE }
+         }
+      }
+   }
+#include "vase1.inc"
+object { vase1 scale 0.8 translate <-1.1, 0.77, -0.2> }
+
+// the table: the wood style (lesser squiggle + fracture blemishes)
+object { QMap_Obj_Table
+   texture { pigment { color rgb <0.7, 0.45, 0.25> }
+             QMap_Wood(rgb <0.3, 0.12, 0.03>, rgb <0.85, 0.55, 0.28>, 0.05) }
+}
+
+// the bottle, pen and ink
+object { QMap_Obj_Bottle scale 0.9 translate <1.2, 0, 0.2>
+   pigment { color rgb <0.3, 0.6, 0.35> } finish { QMap_F_Pen_And_Ink } }
+
+// the wall: hatching broken by a strong multi-valued transform
+object { QMap_Obj_Wall translate <0, -2.2, 1.8>
+   pigment { color rgb 0.85 }
+   finish {
+      ambient 0.1 diffuse 0.8
+      qmap {
+         scale 0.06
+         fracture { angle 25 period 6 samples 3 seed 7 }
+         gap 1  gap_base 1.4  gap_bands 4  width 0.3
+         marks { QM_MARK_CROSS_HATCH, "00110011", "00110011", "00010001" }
+         in  { color rgb 0.1  operators QM_A_ALONE, QM_A_ALONE }
+         out { color rgb 1    operators QM_A_ALONE, QM_A_ALONE }
+      }
+   }
+}

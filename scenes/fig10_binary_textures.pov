@@ -1,0 +1,84 @@
+// Fig. 10 of Hall 1999: "An illustration of the effects of different binary textures and
+// the way they adapt to light intensity."
+//  * the ball: cross-hatching that adapts by changing the grid gap only (gap_bands);
+//    ball and wall have ordinary textures underneath, and since the intensity I is that of
+//    the reflected light, adaptation runs continuously across the different colours;
+//  * the figure (the mesh2 vase standing in for Venus): only the slab width adapts
+//    (width_bands), which gives subtle shading;
+//  * the snowman: the mark expression changes with intensity: in the darkest region every
+//    point is in; in the next, out points are black and in points white; in the next the
+//    roles are reversed; the brightest region is always out. The hat is darker than the
+//    body, so it supports only three of these regions.
+//
+// Render: povray-qmap +Ifig10_binary_textures.pov +W720 +H480 +A0.3 +L../include_files \
+//             +L/usr/share/doc/povray/examples/camera/mesh_camera
+#version 3.7;
+#include "qmap_styles.inc"
+#include "qmap_objects.inc"
+
+global_settings { assumed_gamma 1.0 }
+
+camera { location <0, 2.2, -7.5> look_at <0, 1.1, 0> angle 50
+         right x * image_width / image_height }
+light_source { <-6, 8, -6> color rgb 1 }
+light_source { <5, 3, -7> color rgb 0.15 shadowless }
+background { color rgb 1 }
+
+#declare Ink = rgb 0;
+#declare Paper = rgb 1;
+
+// ball and wall: gap adaptation only
+#declare Gap_Only =
+   qmap {
+      scale 0.05
+      translate <0.011, 0.013, 0.017>   // keep slab planes off the flat faces
+      gap 1  gap_base 1.8  gap_bands 5
+      width 0.3
+      marks { QM_MARK_CROSS_HATCH }
+      in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
+      out { color Paper  operators QM_A_ALONE, QM_A_ALONE }
+   }
+object { QMap_Obj_Ball scale 2.4 translate <-2.5, 0, -0.5>
+   pigment { checker color rgb <0.9, 0.2, 0.15> color rgb <1, 0.9, 0.3> scale 0.3 }
+   finish { ambient 0.1 diffuse 0.8 qmap { Gap_Only } } }
+object { QMap_Obj_Wall translate <0, 0, 2>
+   pigment { brick color rgb 0.35 color rgb <0.85, 0.6, 0.45> brick_size <0.5, 0.25, 0.5> mortar 0.03 }
+   finish { ambient 0.1 diffuse 0.8 qmap { Gap_Only } } }
+plane { y, 0 pigment { color rgb 0.8 } finish { ambient 0.1 diffuse 0.8 qmap { Gap_Only } } }
+
+// the figure: width adaptation only
+#declare wm_vase1_auv =
+   texture {
+      pigment { color rgb 0.9 }
+      finish {
+         ambient 0.1 diffuse 0.8
+         qmap {
+            scale 0.05
+            slab_set { normal <0.2, 1, 0> }
+            slab_set { normal <1, 0, 0.3> }
+            gap 1
+            width 0.9  width_base 1.6  width_bands 6
+            marks { "0111" }
+            in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
+            out { color Paper  operators QM_A_ALONE, QM_A_ALONE }
+         }
+      }
+   }
+#include "vase1.inc"
+object { vase1 scale 0.85 translate <0, 0.82, 0> }
+
+// the snowman: mark expressions by intensity (darkest first)
+#declare Snow_Q =
+   qmap {
+      scale 0.06
+      gap 1  width 0.3
+      marks { "11111111", "01111111", "01111111", "00000000" }
+      in  { color_map { [0 color Ink] [0.25 color Ink] [0.25 color Paper] [0.5 color Paper]
+                        [0.5 color Ink] [1 color Ink] }
+            operators QM_A_ALONE, QM_A_ALONE }
+      out { color_map { [0 color Ink] [0.5 color Ink] [0.5 color Paper] [1 color Paper] }
+            operators QM_A_ALONE, QM_A_ALONE }
+   }
+object { QMap_Snowman(texture { pigment { color rgb 1 } finish { ambient 0.1 diffuse 0.8 qmap { Snow_Q } } },
+                      texture { pigment { color rgb 0.4 } finish { ambient 0.1 diffuse 0.8 qmap { Snow_Q } } })
+   scale 1.1 rotate <0, -25, 0> translate <2.4, 0, -0.3> }

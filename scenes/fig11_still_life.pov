@@ -1,0 +1,44 @@
+// Fig. 11 of Hall 1999: "A still life drawn with cross-hatch marks, intended to resemble
+// a disciplined pen-and-ink style." Black ink on white paper (C_in black, C_out white):
+// the density of the marks shows both shade and tone, so naturally dark objects are drawn
+// darker; the bottle is transparent (its glass is refracting, and the objects seen through
+// it are drawn too, since refracted views of Q-mapped objects are Q-mapped).
+// CSG models from qmap_objects.inc: bottle, crate, ball, table, wall.
+//
+// Render: povray-qmap +Ifig11_still_life.pov +W640 +H480 +A0.3 +L../include_files
+#version 3.7;
+#include "qmap_styles.inc"
+#include "qmap_objects.inc"
+
+global_settings { assumed_gamma 1.0 max_trace_level 8 }
+
+camera { location <1.2, 2.6, -6.2> look_at <0, 0.8, 0> angle 40
+         right x * image_width / image_height }
+light_source { <-6, 9, -5> color rgb 1 }
+light_source { <6, 4, -8> color rgb 0.2 shadowless }
+background { color rgb 1 }
+
+#declare Pen =
+   qmap {
+      scale 0.045
+      translate <0.011, 0.013, 0.017>   // keep slab planes off the flat faces (see docs/styles.md)
+      gap 1  gap_base 1.45  gap_bands 5
+      width 0.24
+      marks { QM_MARK_CROSS_HATCH, "00111111", "00111111", "00001111", "00000000" }
+      in  { color rgb 0  operators QM_A_ALONE, QM_A_ALONE }
+      out { color rgb 1  operators QM_A_ALONE, QM_A_ALONE }
+   }
+#declare Drawn = finish { ambient 0.08 diffuse 0.85 qmap { Pen } }
+
+object { QMap_Obj_Table pigment { color rgb <0.75, 0.6, 0.45> } finish { Drawn } }
+object { QMap_Obj_Crate rotate <0, 30, 0> translate <1.3, 0, 0.4>
+   pigment { color rgb <0.55, 0.4, 0.25> } finish { Drawn } }
+object { QMap_Obj_Ball translate <0.2, 0, -1>
+   pigment { color rgb <0.8, 0.8, 0.85> } finish { Drawn } }
+// the transparent bottle: the same pen on its glass, the view through it refracted
+object { QMap_Obj_Bottle translate <-1, 0, 0>
+   pigment { color rgbf <0.85, 1, 0.9, 0.8> }
+   finish { ambient 0.05 diffuse 0.3 specular 0.8 roughness 0.005 qmap { Pen } }
+   interior { ior 1.3 }
+}
+object { QMap_Obj_Wall translate <0, -2.2, 2> pigment { color rgb 0.95 } finish { Drawn } }

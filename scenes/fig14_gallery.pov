@@ -1,0 +1,61 @@
+// Fig. 14 of Hall 1999: "A compendium of images made by Q-mapping, showing the variety of
+// styles the method is capable of." A row of bottles and figures, each in another style of
+// qmap_styles.inc: the small black-and-white pen-and-ink bottle, the coloured ink-wash
+// bottle, the large pastel bottle, the marble figure (white and photoreal marks whose
+// figure/ground relation reverses between dark and light), the wooden table, the fur hat,
+// the bottle with the reversed (pale) shadow, the falling bottle with tinged shadow, and
+// the cut-away figure. Figures are the mesh2 vase of POV-Ray's samples.
+//
+// Render: povray-qmap +Ifig14_gallery.pov +W800 +H450 +A0.3 +L../include_files \
+//             +L/usr/share/doc/povray/examples/camera/mesh_camera
+#version 3.7;
+#include "qmap_styles.inc"
+#include "qmap_objects.inc"
+
+global_settings { assumed_gamma 1.0 max_trace_level 8 }
+
+camera { location <0, 3.2, -11> look_at <0, 1.1, 0> angle 52
+         right x * image_width / image_height }
+light_source { <-8, 12, -9> color rgb 1 }
+light_source { <7, 4, -9> color rgb 0.25 shadowless }
+background { color rgb <0.8, 0.85, 0.9> }
+
+// the wooden table (wood)
+object { QMap_Obj_Table scale <1.25, 1, 1.1>
+   pigment { color rgb <0.7, 0.45, 0.25> } finish { QMap_F_Wood } }
+
+#declare Green_Glass = pigment { color rgb <0.25, 0.6, 0.3> };
+
+// back row: pen-and-ink, ink wash, pastel (large), reversed shadow
+object { QMap_Obj_Bottle scale 0.8 translate <-3.2, 0, 0.9> pigment { Green_Glass } finish { QMap_F_Pen_And_Ink } }
+object { QMap_Obj_Bottle scale 0.8 translate <-1.9, 0, 0.9> pigment { color rgb <0.2, 0.35, 0.8> } finish { QMap_F_Ink_Wash } }
+object { QMap_Obj_Bottle scale 1.25 translate <-0.4, 0, 1.0> pigment { color rgb <0.9, 0.5, 0.35> } finish { QMap_F_Pastel } }
+object { QMap_Obj_Bottle scale 0.8 translate <3.4, 0, 0.9> pigment { Green_Glass } finish { QMap_F_Reversed_Shadow } }
+
+// the falling bottle with a tinged shadow
+object { QMap_Obj_Bottle scale 0.8 rotate <0, 0, -65> translate <1.2, 0.42, -0.9>
+   pigment { color rgb <0.85, 0.8, 0.3> } finish { QMap_F_Tinted_Shadow } }
+
+// figures: marble and cut-away (vase1.inc reads its texture from wm_vase1_auv)
+#declare wm_vase1_auv = texture { pigment { color rgb <0.75, 0.72, 0.7> } finish { QMap_F_Marble } }
+#include "vase1.inc"
+object { vase1 scale 0.6 translate <1.4, 0.58, 0.9> }
+#undef vase1
+#declare wm_vase1_auv = texture { pigment { color rgb <0.9, 0.6, 0.4> } QMap_Cut_Away(0.35, 0.25) }
+#include "vase1.inc"
+object { vase1 scale 0.6 translate <-2.4, 0.58, -0.8> }
+
+// the fur hat, on a stand
+union {
+   sphere { 0, 1 scale <0.6, 0.42, 0.6> translate <0, 0.75, 0>
+            pigment { color rgb 1 } finish { QMap_F_Fur } }
+   cylinder { 0, <0, 0.6, 0>, 0.08 pigment { color rgb 0.3 } finish { QMap_F_Photoreal } }
+   translate <-0.3, 0, -0.9>
+}
+
+// a toon ball and a half-tone ball in front
+sphere { <2.9, 0.35, -0.9>, 0.35 pigment { color rgb <0.95, 0.3, 0.2> } finish { QMap_F_Toon } }
+sphere { <0.2, 0.3, -1.3>, 0.3 pigment { color rgb 0.8 } finish { QMap_F_Half_Tone } }
+
+// the wall behind: blueprint
+box { <-8, -3, 2.5>, <8, 8, 2.7> pigment { color rgb 0.8 } QMap_Blueprint(rgb <0.1, 0.25, 0.6>, 0.2) }

@@ -1,0 +1,45 @@
+// The contact sheet of qmap_styles.inc: every style on the reference sphere (radius 1,
+// orange pigment, key light from the upper left, grey checkered backdrop that shows
+// through cut-aways), labelled with its identifier QMap_F_<Name>. The styles come from
+// the arrays QMap_Styles[] / QMap_Style_Names[] of qmap_styles.inc, so a new style shows
+// up here once it is added there.
+// Produces docs/images/contact_sheet.png:
+//   cd scenes/gallery && povray-qmap +Icontact_sheet.pov +O../../docs/images/contact_sheet.png \
+//       +W800 +H600 -A +L../../include_files
+// (without anti-aliasing the PNG stays under 150 KB; add +A0.3 for a smoother sheet)
+#version 3.7;
+#include "qmap_styles.inc"
+
+global_settings { assumed_gamma 1.0 }
+
+#declare Columns = 6;
+#declare Rows = ceil(QMap_Styles_Count / Columns);
+#declare Cell = 2.6;                                 // cell pitch (sphere radius 1)
+
+camera { orthographic location <0, 0, -20> look_at 0
+         right x * Columns * Cell up y * Rows * (Cell + 0.25) }
+light_source { <-18, 21, -24> color rgb 0.9 }        // as in tests/scenes/style_sphere.inc
+light_source { <24, -6, -18> color rgb 0.2 shadowless }
+background { color rgb 1 }
+plane { z, 2.5
+   pigment { checker color rgb 0.75 color rgb 0.9 scale 0.5 }
+   finish { ambient 0.6 diffuse 0.4 }
+}
+
+#declare I = 0;
+#while (I < QMap_Styles_Count)
+   #declare Col = mod(I, Columns);
+   #declare Row = div(I, Columns);
+   #declare Centre = <(Col - (Columns - 1) / 2) * Cell,
+                      ((Rows - 1) / 2 - Row) * (Cell + 0.25) + 0.2, 0>;
+   sphere { Centre, 1
+      pigment { color rgb <0.95, 0.55, 0.3> }
+      finish { QMap_Styles[I] }
+      no_shadow
+   }
+   #declare Label = text { ttf "cyrvetic.ttf" QMap_Style_Names[I] 0.05, 0 }
+   #declare Label_Width = max_extent(Label).x - min_extent(Label).x;
+   object { Label scale 0.3 translate Centre + <-0.15 * Label_Width, -1.38, -1.2>
+      pigment { color rgb 0 } finish { ambient 1 diffuse 0 } no_shadow }
+   #declare I = I + 1;
+#end
