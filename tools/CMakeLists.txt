@@ -18,23 +18,7 @@ else()
   set(QMAP_TOOLS_BIN_DIR ${CMAKE_BINARY_DIR}/bin)
 endif()
 
-find_package(OpenImageIO CONFIG REQUIRED)
-# Debian 12's exported target lists /usr/include/opencv4, which does not
-# exist unless OpenCV is installed; CMake's generate step fails on it.
-foreach(_oiio_target OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
-  if(TARGET ${_oiio_target})
-    get_target_property(_dirs ${_oiio_target} INTERFACE_INCLUDE_DIRECTORIES)
-    if(_dirs)
-      set(_kept "")
-      foreach(_d IN LISTS _dirs)
-        if(_d MATCHES "^\\$<" OR EXISTS "${_d}")
-          list(APPEND _kept "${_d}")
-        endif()
-      endforeach()
-      set_target_properties(${_oiio_target} PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_kept}")
-    endif()
-  endif()
-endforeach()
+include(${CMAKE_CURRENT_LIST_DIR}/../cmake/QMapOpenImageIO.cmake)
 
 find_package(CGAL CONFIG REQUIRED)
 

@@ -33,20 +33,7 @@ set(QMAP_POV_EXAMPLES_DIR /usr/share/doc/povray/examples CACHE PATH
     "POV-Ray's sample scenes (Debian package povray-examples)")
 
 find_package(GTest CONFIG REQUIRED)
-find_package(OpenImageIO CONFIG REQUIRED)
-# OpenImageIO 2.4.7's exported target lists /usr/include/opencv4, which Debian does not
-# install without OpenCV, and CMake's generate step rejects a missing include directory.
-foreach(_oiio_target OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
-  if(TARGET ${_oiio_target})
-    foreach(_prop INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
-      get_target_property(_dirs ${_oiio_target} ${_prop})
-      if(_dirs)
-        list(FILTER _dirs EXCLUDE REGEX "opencv4")
-        set_target_properties(${_oiio_target} PROPERTIES ${_prop} "${_dirs}")
-      endif()
-    endforeach()
-  endif()
-endforeach()
+include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/QMapOpenImageIO.cmake)
 
 add_executable(qmap_render_test
   povray_runner.cpp
