@@ -29,6 +29,7 @@ if(QMAP_BUILD_POVRAY)
 endif()
 
 add_subdirectory(tools)
+add_subdirectory(scenes)   # meshes generated for the scenes by qmap-mesh
 
 if(QMAP_BUILD_TESTS)
   add_subdirectory(tests)

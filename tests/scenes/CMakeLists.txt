@@ -44,6 +44,10 @@ file(MAKE_DIRECTORY ${_work})
 # POV-Ray's restricted I/O lets it write only below "." (and /tmp): run in ${_work}.
 set(_pov ${QMAP_POVRAY_EXECUTABLE} -D -V +WT2 +L${_inc} +L${CMAKE_CURRENT_SOURCE_DIR}
     +L${QMAP_MESH_SAMPLES_DIR})
+# Meshes that qmap-mesh generates for the scenes (scenes/CMakeLists.txt), in the superbuild.
+if(QMAP_SCENE_MESH_DIR)
+  list(APPEND _pov +L${QMAP_SCENE_MESH_DIR})
+endif()
 
 # ---- styles: one render per QMap_F_<Name> declared in qmap_styles.inc -------------------
 file(STRINGS ${_inc}/qmap_styles.inc _decls REGEX "^#declare QMap_F_[A-Za-z0-9_]+ *=")
@@ -90,6 +94,9 @@ set_tests_properties(scenes.styles_list PROPERTIES LABELS render)
 file(GLOB _figs ${QMAP_SCENES_TOP_DIR}/scenes/fig*.pov)
 foreach(_fig IN LISTS _figs ITEMS ${QMAP_SCENES_TOP_DIR}/scenes/gallery/contact_sheet.pov)
   get_filename_component(_stem ${_fig} NAME_WE)
+  if(_stem STREQUAL "fig14_bunny_mesh" AND NOT QMAP_SCENE_MESH_DIR)
+    continue()  # its bunny.inc is made by the superbuild's qmap-mesh step
+  endif()
   get_filename_component(_dir ${_fig} DIRECTORY)
   if(_stem STREQUAL "contact_sheet")
     set(_test scenes.gallery.${_stem})

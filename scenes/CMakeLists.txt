@@ -1,0 +1,31 @@
+# Meshes for the scenes, converted at build time by qmap-mesh from CGAL's CC0
+# sample meshes (Debian package libcgal-demo). Scenes that use them are
+# rendered with +L${QMAP_SCENE_MESH_DIR} (build/scenes/meshes).
+set(QMAP_CGAL_DATA /usr/share/doc/libcgal-dev/data.tar.gz CACHE FILEPATH
+    "CGAL's sample data (Debian package libcgal-demo)")
+set(QMAP_SCENE_MESH_DIR ${CMAKE_CURRENT_BINARY_DIR}/meshes CACHE INTERNAL
+    "Folder of the mesh2 includes generated for the scenes")
+
+if(NOT EXISTS ${QMAP_CGAL_DATA})
+  message(FATAL_ERROR "scenes need ${QMAP_CGAL_DATA}: run scripts/setup.sh (libcgal-demo)")
+endif()
+
+# The bunny, seen from fig14_bunny_mesh.pov's camera (--eye is that camera's location).
+set(_off ${QMAP_SCENE_MESH_DIR}/bunny00.off)
+set(_inc ${QMAP_SCENE_MESH_DIR}/bunny.inc)
+add_custom_command(
+  OUTPUT ${_off}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${QMAP_SCENE_MESH_DIR}
+  COMMAND tar -xzf ${QMAP_CGAL_DATA} -C ${QMAP_SCENE_MESH_DIR} --strip-components=2
+          data/meshes/bunny00.off
+  DEPENDS ${QMAP_CGAL_DATA}
+  COMMENT "Extracting bunny00.off from CGAL's sample data"
+  VERBATIM)
+add_custom_command(
+  OUTPUT ${_inc}
+  COMMAND qmap-mesh ${_off} -o ${_inc} --name Bunny --crease 40 --edges
+          --eye -1.5,0.6,-1.7 --radius 0.004
+  DEPENDS qmap-mesh ${_off}
+  COMMENT "qmap-mesh: bunny00.off -> bunny.inc (mesh2 + profile edges)"
+  VERBATIM)
+add_custom_target(scene-meshes ALL DEPENDS ${_inc})
