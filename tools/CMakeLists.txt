@@ -29,3 +29,4 @@ endif()
 
 add_subdirectory(qmap-compare)
 add_subdirectory(qmap-mesh)
+add_subdirectory(qmap-video)
