@@ -40,6 +40,7 @@ PKGS=(
   libcgal-dev libcgal-demo
   fonts-dejavu-core
   faketime
+  slurm-wlm munge
 )
 stamp=/var/lib/povray-qmap-setup.stamp
 want=$(printf '%s\n' "${PKGS[@]}" | sha1sum | cut -c1-12)

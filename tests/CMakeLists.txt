@@ -2,4 +2,5 @@
 if(QMAP_BUILD_POVRAY)
   add_subdirectory(render)   # stock comparisons, tone, marks, coherence, threads, errors
   add_subdirectory(scenes)   # the style library and the figure scenes
+  add_subdirectory(farm)     # animations through a local Slurm cluster
 endif()
