@@ -133,4 +133,8 @@ if(QMAP_BUILD_BENCH)
   add_executable(qmap_bench bench/qmap_bench.cpp)
   target_link_libraries(qmap_bench PRIVATE qmap::qmap benchmark::benchmark)
   target_compile_options(qmap_bench PRIVATE ${QMAP_WARNINGS})
+  # A fixed number of points through one case, for callgrind (bench/run.sh).
+  add_executable(qmap_points bench/qmap_points.cpp)
+  target_link_libraries(qmap_points PRIVATE qmap::qmap)
+  target_compile_options(qmap_points PRIVATE ${QMAP_WARNINGS})
 endif()

@@ -68,8 +68,10 @@ int Fracture::operator()(const Vec3& z, const Vec3& n, Vec3* images, Vec3* norma
         candidates += d2 <= reach2_;
     }
     // Only those pay for the 3x3 multiply. Every candidate writes its image
-    // into the next free slot; only the ones inside their box keep it.
+    // into the next free slot; only the ones inside their box keep it, and
+    // only those (usually one) pay for carrying the normal.
     int found = 0;
+    const Mat3* kept[8];
     for (int k = 0; k < candidates; ++k) {
         const int c = near[k], i = c & 1, j = (c >> 1) & 1, l3 = c >> 2;
         const Mat3& mInv = inverse_[(index[0][i] * N + index[1][j]) * N + index[2][l3]];
@@ -78,8 +80,11 @@ int Fracture::operator()(const Vec3& z, const Vec3& n, Vec3* images, Vec3* norma
         const bool inside = (l.x >= -halfH_) & (l.x < halfH_) & (l.y >= -halfH_) & (l.y < halfH_) &
                             (l.z >= -halfH_) & (l.z < halfH_);
         images[found] = centreC + l;  // c + m^-1 (z - c)
-        if (normals) normals[found] = mInv * n;
+        kept[found] = &mInv;
         found += inside;
+    }
+    if (normals) {
+        for (int k = 0; k < found; ++k) normals[k] = *kept[k] * n;
     }
     return found;
 }

@@ -28,6 +28,24 @@ struct QMap::Tables {
     CompositeCase in, out;          // K (Fig. 12)
     bool caseIndependent = false;   // in and out composite alike: skip G
 
+    // Everything of G and R that depends on I only through its bands (Eq. 8,
+    // 9, 14), for each interval of I between consecutive band edges of all
+    // the tables (marks, every set's gap and width, amplitude, wavelength):
+    // the shading point looks its interval up once instead of adapting six
+    // to eight tables. The edges are exact: edge e of a table of n values is
+    // the smallest double x with (size_t)(n * x) >= e, so the interval gives
+    // the very value the table's own lookup would. Empty (and the tables
+    // are used directly) when there are more than kMaxEdges edges or a table
+    // is not tabulated.
+    struct Band {  // plain data: a scratch Band costs nothing to declare
+        unsigned mask;                 // the entry of H
+        SlabSets::Adapted slabs;       // g, 1/g, w per set
+        double amplitude, wavelength;  // a, lambda
+    };
+    static constexpr std::size_t kMaxEdges = 64;
+    std::vector<double> edges;  // sorted, unique, in (0, 1]
+    std::vector<Band> bands;    // bands[j]: I with j edges <= I
+
     explicit Tables(const QMapParams& p)
         : squiggle(p.squiggle),
           fracture(p.fracture ? Fracture(*p.fracture) : Fracture()),
@@ -36,7 +54,72 @@ struct QMap::Tables {
           widthAdjust(p.widthAdjust),
           in(p.in),
           out(p.out),
-          caseIndependent(in.sameEffectAs(out)) {}
+          caseIndependent(in.sameEffectAs(out)) {
+        buildBands();
+    }
+
+    // I clamped to [0, 1] (NaN -> 0), as every table lookup clamps it.
+    static double clamp01(double I) { return I > 0.0 ? (I < 1.0 ? I : 1.0) : 0.0; }
+
+    // scratch holds the band when there is no table.
+    const Band& band(double I, Band& scratch) const {
+        if (bands.empty()) return scratch = bandAt(I);
+        const double x = clamp01(I);
+        std::size_t j = 0;
+        if (edges.size() <= 16) {
+            for (const double e : edges) j += x >= e;  // branch-free: I is random
+        } else {
+            j = static_cast<std::size_t>(std::upper_bound(edges.begin(), edges.end(), x) - edges.begin());
+        }
+        return bands[j];
+    }
+
+    Band bandAt(double I) const {
+        Band b;
+        b.mask = marks.select(I);
+        b.slabs = slabs.adapt(I);
+        b.amplitude = squiggle.identity() ? 0.0 : squiggle.amplitudeAt(I);
+        b.wavelength = squiggle.identity() ? 1.0 : squiggle.wavelengthAt(I);
+        return b;
+    }
+
+private:
+    // The smallest x in (0, 1] with (size_t)(n * x) >= e (0 < e < n).
+    static double edge(std::size_t n, std::size_t e) {
+        const double dn = static_cast<double>(n);
+        auto reaches = [&](double x) { return static_cast<std::size_t>(dn * x) >= e; };
+        double x = static_cast<double>(e) / dn;
+        while (x > 0.0 && reaches(x)) x = std::nextafter(x, 0.0);
+        while (!reaches(x)) x = std::nextafter(x, 2.0);
+        return x;
+    }
+    void addEdges(std::size_t n, bool& ok) {
+        if (n == 0) ok = false;  // not tabulated
+        for (std::size_t e = 1; ok && e < n; ++e) {
+            edges.push_back(edge(n, e));
+            if (edges.size() > 4 * kMaxEdges) ok = false;
+        }
+    }
+    void buildBands() {
+        bool ok = true;
+        addEdges(marks.size(), ok);
+        for (int s = 0; s < slabs.count(); ++s) {
+            addEdges(slabs[s].gap.tabulated(), ok);
+            addEdges(slabs[s].width.tabulated(), ok);
+        }
+        if (!squiggle.identity()) {
+            addEdges(squiggle.amplitudeTable().tabulated(), ok);
+            addEdges(squiggle.wavelengthTable().tabulated(), ok);
+        }
+        std::sort(edges.begin(), edges.end());
+        edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+        if (!ok || edges.size() > kMaxEdges) {
+            edges.clear();
+            return;
+        }
+        bands.push_back(bandAt(0.0));
+        for (const double e : edges) bands.push_back(bandAt(e));  // constant up to the next edge
+    }
 };
 
 namespace {
@@ -65,11 +148,16 @@ Vec3 QMap::toQmapSpace(const Vec3& p) const {
 }
 
 // Eq. 4: the inverse transpose of M is the transpose of M^-1's linear part.
-// A zero normal stays zero.
+// A zero normal stays zero, and so does a non-finite one (no Eq. 10). A
+// normal so short or long that |m|^2 leaves the normal double range takes
+// the scaled path (1 / sqrt(len2) would be Inf or 0 there).
 Vec3 QMap::normalToQmapSpace(const Vec3& n) const {
     const Vec3 m = normalToQmap_ * n;
     const double len2 = glm::dot(m, m);
-    return len2 > 0.0 ? m * (1.0 / std::sqrt(len2)) : m;
+    if (len2 > 1e-280 && len2 < 1e280) return m * (1.0 / std::sqrt(len2));
+    if (m.x == 0.0 && m.y == 0.0 && m.z == 0.0) return m;
+    if (!std::isfinite(m.x) || !std::isfinite(m.y) || !std::isfinite(m.z)) return Vec3(0.0);
+    return unitNormal(m);  // |m|^2 under- or overflowed
 }
 
 Vec3 QMap::squiggle(const Vec3& y, double I) const { return tables_->squiggle(y, I); }
@@ -86,24 +174,28 @@ bool QMap::markAt(const Vec3& x, const Vec3& n, double I) const {
 
 bool QMap::inside(const Vec3& p, const Vec3& n, double I) const {
     const Tables& t = *tables_;
-    const unsigned mask = t.marks.select(I);  // Eq. 14: the entry of H for I
+    Tables::Band scratch;
+    const Tables::Band& b = t.band(I, scratch);  // Eq. 8, 9, 14 for I's band
+    const unsigned mask = b.mask;              // Eq. 14: the entry of H for I
     if (mask == 0) return false;               // nothing is ever in
+    const bool allIn = mask == t.marks.allIn();
+    if (allIn && t.fracture.identity()) return true;  // one image, and every r is in
 
     Vec3 ny(0.0);
-    bool adjust = t.widthAdjust;
+    bool adjust = t.widthAdjust && !allIn;  // all in: the normal is not needed
     if (adjust) {
         ny = normalToQmapSpace(n);                          // Eq. 4
         adjust = ny.x != 0.0 || ny.y != 0.0 || ny.z != 0.0;  // no normal: no Eq. 10
     }
-    const Vec3 z = t.squiggle(toQmapSpace(p), I);  // Eq. 1, 5
+    const Vec3 z = t.squiggle.apply(toQmapSpace(p), b.amplitude, b.wavelength);  // Eq. 1, 5
 
     Vec3 images[kMaxImages], normals[kMaxImages];
     const int count = t.fracture(z, ny, images, adjust ? normals : nullptr);  // Eq. 7
     if (count == 0) return false;                // blank region: out
-    if (mask == t.marks.allIn()) return true;    // every r is in
+    if (allIn) return true;                      // every r is in
 
-    const SlabSets::Adapted a = t.slabs.adapt(I);  // Eq. 8, 9
-    for (int i = 0; i < count; ++i) {              // in if any image is in
+    const SlabSets::Adapted& a = b.slabs;        // Eq. 8, 9
+    for (int i = 0; i < count; ++i) {            // in if any image is in
         if (Marks::classify(mask, t.slabs.index(a, images[i], normals[i], adjust))) return true;
     }
     return false;

@@ -22,6 +22,16 @@ double adjustedWidth(double w, const Vec3& n, const Vec3& m) {
     return w * std::sqrt(s2 > 0.0 ? s2 : 0.0);  // Eq. 10
 }
 
+// m / |m| for any finite non-zero m: scaled by its largest component first,
+// so that |m|^2 neither underflows (normal <1e-200, 0, 0>) nor overflows
+// (<1e200, 0, 0>); glm::normalize gives NaN or 0 there.
+Vec3 unitNormal(const Vec3& m) {
+    const double big = std::fmax(std::fabs(m.x), std::fmax(std::fabs(m.y), std::fabs(m.z)));
+    if (!(big > 0.0) || !std::isfinite(big)) return Vec3(0.0, 0.0, 1.0);  // unreachable after validate()
+    const Vec3 s = m / big;  // largest component +-1
+    return s / std::sqrt(glm::dot(s, s));
+}
+
 SlabSets::SlabSets(const QMapParams& p) {
     std::vector<SlabSetParams> sets = p.slabSets;
     if (sets.empty()) {  // the three major planes: xy, yz, zx
@@ -34,9 +44,13 @@ SlabSets::SlabSets(const QMapParams& p) {
     for (int s = 0; s < count_; ++s) {
         const SlabSetParams& q = sets[s];
         SlabSet& set = sets_[s];
-        set.normal = glm::normalize(q.normal);
+        set.normal = unitNormal(q.normal);
         set.origin = q.origin;
         set.originDotNormal = glm::dot(q.origin, set.normal);
+        mx_[s] = set.normal.x;
+        my_[s] = set.normal.y;
+        mz_[s] = set.normal.z;
+        od_[s] = set.originDotNormal;
         const Adaptive gap{q.gap.value_or(p.gap.value), q.gapBase.value_or(p.gap.base),
                            q.gapBands.value_or(p.gap.bands)};
         const Adaptive width{q.width.value_or(p.width.value), q.widthBase.value_or(p.width.base),
@@ -57,16 +71,29 @@ SlabSets::Adapted SlabSets::adapt(double I) const {
 }
 
 unsigned SlabSets::index(const Adapted& a, const Vec3& x, const Vec3& n, bool adjust) const {
-    unsigned r = 0;
-    for (int s = 0; s < count_; ++s) {
-        const Vec3& m = sets_[s].normal;
-        const double halfW = 0.5 * (adjust ? adjustedWidth(a.w[s], n, m) : a.w[s]);  // Eq. 10
-        const double d = glm::dot(x, m) - sets_[s].originDotNormal;                  // Eq. 13
-        const double e = d - a.g[s] * detail::fastFloor(d * a.invG[s]);                   // Eq. 12
-        const bool in = (e < halfW) | (e > a.g[s] - halfW);                          // Eq. 11
-        r |= static_cast<unsigned>(in) << s;                                          // Eq. 14
+    // Always kMaxSets sets (unused ones are zero normals with g = 1), so the
+    // loops unroll and the compiler keeps everything in registers; the bits
+    // of unused sets are masked off. The arithmetic is glm::dot's and
+    // adjustedWidth's, in the same order, so the results are the same bits.
+    double halfW[kMaxSets];
+    if (adjust) {
+        for (int s = 0; s < kMaxSets; ++s) {
+            const double c = n.x * mx_[s] + n.y * my_[s] + n.z * mz_[s];  // n . m
+            const double s2 = 1.0 - c * c;
+            halfW[s] = 0.5 * (a.w[s] * std::sqrt(s2 > 0.0 ? s2 : 0.0));    // Eq. 10
+        }
+    } else {
+        for (int s = 0; s < kMaxSets; ++s) halfW[s] = 0.5 * a.w[s];
     }
-    return r;
+    unsigned r = 0;
+    for (int s = 0; s < kMaxSets; ++s) {
+        const double g = s < count_ ? a.g[s] : 1.0, invG = s < count_ ? a.invG[s] : 1.0;
+        const double d = (x.x * mx_[s] + x.y * my_[s] + x.z * mz_[s]) - od_[s];  // Eq. 13
+        const double e = d - g * detail::fastFloor(d * invG);                     // Eq. 12
+        const bool in = (e < halfW[s]) | (e > g - halfW[s]);                      // Eq. 11
+        r |= static_cast<unsigned>(in) << s;                                      // Eq. 14
+    }
+    return r & ((1u << count_) - 1u);
 }
 
 std::size_t SlabSets::bytes() const {

@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include <cmath>
+#include <limits>
 
 namespace qmap {
 namespace {
@@ -148,6 +149,62 @@ TEST(SlabSets, WidthAdjustNarrowsSlabsOnGrazingSurfaces) {  // Eq. 10
     EXPECT_EQ(sets.index(a, x, across, true), 1u);
     EXPECT_EQ(sets.index(a, x, tilted, true), 0u);
     EXPECT_EQ(sets.index(a, x, tilted, false), 1u);  // width_adjust off
+}
+
+// ---- Hardening (issue 6) ------------------------------------------------------------
+
+TEST(SlabSetsHardening, TinyAndHugeNormalsNormalise) {
+    // glm::normalize(<1e-200, 0, 0>) is NaN (|m|^2 underflows) and of <1e200, 0, 0> is 0:
+    // a valid slab_set normal used to make every mark test NaN.
+    const double tiny = std::numeric_limits<double>::denorm_min();
+    for (const Vec3& m : {Vec3(1e-200, 0.0, 0.0), Vec3(1e200, 0.0, 0.0), Vec3(tiny, 0.0, 0.0),
+                          Vec3(-1e-300, 1e-300, 0.0), Vec3(1e300, -1e300, 1e300)}) {
+        const Vec3 u = unitNormal(m);
+        EXPECT_NEAR(glm::length(u), 1.0, 1e-15) << m.x << " " << m.y << " " << m.z;
+        const double big = std::fmax(std::fabs(m.x), std::fmax(std::fabs(m.y), std::fabs(m.z)));
+        EXPECT_NEAR(glm::length(glm::cross(u, m / big)), 0.0, 1e-15) << "same direction";
+    }
+    EXPECT_EQ(unitNormal(Vec3(1e-200, 0.0, 0.0)), Vec3(1.0, 0.0, 0.0));
+    EXPECT_EQ(unitNormal(Vec3(0.0, -1e200, 0.0)), Vec3(0.0, -1.0, 0.0));
+    QMapParams p;
+    SlabSetParams s;
+    s.normal = Vec3(0.0, 0.0, 1e-200);
+    p.slabSets = {s};
+    p.marks = {"01"};
+    const SlabSets sets(p);
+    EXPECT_EQ(sets[0].normal, Vec3(0.0, 0.0, 1.0));
+    EXPECT_EQ(sets.index(sets.adapt(0.5), Vec3(0.0, 0.0, 0.01), Vec3(1.0, 0.0, 0.0), true), 1u);
+}
+
+TEST(SlabSetsHardening, GapsBelowCoordinatePrecisionAreWellDefined) {
+    // gap 1e-9 at coordinates around 1e3 (and far smaller gaps): no loop, no division
+    // by zero, no NaN; the same point always gets the same answer. Below the
+    // precision of d (|d| / gap >= 2^52) the slabs degrade to a fixed pattern of
+    // rounding, which is documented in the reference manual.
+    for (double g : {1e-6, 1e-9, 1e-13, 1e-17, 1e-300, std::numeric_limits<double>::min()}) {
+        QMapParams p;
+        p.gap.value = g;
+        p.width.value = 0.5 * g;
+        const SlabSets sets(p);
+        const SlabSets::Adapted a = sets.adapt(0.5);
+        for (int s = 0; s < 3; ++s) {
+            EXPECT_TRUE(std::isfinite(a.g[s]) && a.g[s] > 0.0);
+            EXPECT_TRUE(std::isfinite(a.invG[s])) << g;
+        }
+        test::Random rng(7);
+        int in = 0;
+        for (int i = 0; i < 2000; ++i) {
+            const Vec3 x = rng.vec(999.0, 1001.0), n = rng.unit();
+            const unsigned r = sets.index(a, x, n, true);
+            EXPECT_LT(r, 8u);
+            EXPECT_EQ(sets.index(a, x, n, true), r);
+            in += r != 0;
+        }
+        if (g == 1e-9) {  // still resolved: about 7/8 of points have some slab (cross-hatch of 3 sets)
+            EXPECT_GT(in, 1500);
+            EXPECT_LT(in, 1900);
+        }
+    }
 }
 
 }  // namespace

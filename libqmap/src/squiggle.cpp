@@ -18,11 +18,11 @@ Squiggle::Squiggle(const SquiggleParams& p)
     noiseText_ = amplitudeNoise.toString() + ", " + wavelengthNoise.toString();
 }
 
-Vec3 Squiggle::operator()(const Vec3& y, double I) const {
+Vec3 Squiggle::apply(const Vec3& y, double a, double lambda) const {
     if (identity_) return y;
     const glm::dvec2 noise = noise_(y);                               // A(y), Lambda(y)
-    const double amplitude = amplitude_.at(I) * noise.x;              // a A(y)
-    const double turns = 1.0 / (wavelength_.at(I) * noise.y);         // 1 / (lambda Lambda(y))
+    const double amplitude = a * noise.x;                             // a A(y)
+    const double turns = 1.0 / (lambda * noise.y);                    // 1 / (lambda Lambda(y))
     const double x2 = y.x * y.x, y2 = y.y * y.y, z2 = y.z * y.z;
     // cos(2 pi r / (lambda Lambda)) = cosTurns(r / (lambda Lambda))
     return Vec3(y.x + amplitude * detail::cosTurns(std::sqrt(y2 + z2) * turns),   // Eq. 5, i = 1

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
+#include <limits>
+
 namespace qmap {
 namespace {
 
@@ -125,6 +127,20 @@ TEST(QMapFrame, ScaleHalfMakesMarksHalfAsLarge) {
         const Vec3 p = rng.vec(-3.0, 3.0);
         EXPECT_EQ(a.inside(p, Vec3(0, 0, 1), 0.5), b.inside(2.0 * p, Vec3(0, 0, 1), 0.5)) << p.x;
     }
+}
+
+// ---- Hardening (issue 6) ------------------------------------------------------------
+
+TEST(QMapFrameHardening, TinyAndHugeNormalsNormaliseInQmapSpace) {
+    const QMap q{QMapParams{}};
+    EXPECT_EQ(q.normalToQmapSpace(Vec3(1e-200, 0.0, 0.0)), Vec3(1.0, 0.0, 0.0));  // was left at 1e-200
+    EXPECT_EQ(q.normalToQmapSpace(Vec3(0.0, 1e200, 0.0)), Vec3(0.0, 1.0, 0.0));   // was 0
+    EXPECT_NEAR(glm::length(q.normalToQmapSpace(Vec3(1e-160, -1e-160, 1e-160))), 1.0, 1e-15);
+    EXPECT_EQ(q.normalToQmapSpace(Vec3(0.0)), Vec3(0.0));  // no normal stays no normal
+    const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+    EXPECT_EQ(q.normalToQmapSpace(Vec3(nan, 0.0, 1.0)), Vec3(0.0));  // non-finite: no normal (no Eq. 10)
+    EXPECT_EQ(q.normalToQmapSpace(Vec3(inf, 0.0, 1.0)), Vec3(0.0));
+    EXPECT_EQ(q.normalToQmapSpace(Vec3(0.0, 0.0, 2.0)), Vec3(0.0, 0.0, 1.0));  // the ordinary path
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include "format.h"
 
 #include <cmath>
+#include <limits>
 
 namespace qmap {
 
@@ -32,6 +33,24 @@ Rule ruleOf(Keyword k) {
     case Keyword::NoiseRange: case Keyword::Seed: return Rule::Finite;
     }
     return Rule::Finite;
+}
+
+Keyword baseOf(Keyword value) {
+    switch (value) {
+    case Keyword::Width: return Keyword::WidthBase;
+    case Keyword::Amplitude: return Keyword::AmplitudeBase;
+    case Keyword::Wavelength: return Keyword::WavelengthBase;
+    default: return Keyword::GapBase;
+    }
+}
+
+Keyword bandsOf(Keyword value) {
+    switch (value) {
+    case Keyword::Width: return Keyword::WidthBands;
+    case Keyword::Amplitude: return Keyword::AmplitudeBands;
+    case Keyword::Wavelength: return Keyword::WavelengthBands;
+    default: return Keyword::GapBands;
+    }
 }
 
 bool whole(double v) { return std::isfinite(v) && std::floor(v) == v; }
@@ -89,6 +108,15 @@ public:
         this->value(where, value, a.value);
         this->value(where, base, a.base);
         this->value(where, bands, a.bands);
+        adapted(where, a, value);
+    }
+    // The adapted value in every band (Eq. 8, 9), once its three parts are each allowed.
+    void adapted(const std::string& where, const Adaptive& a, Keyword value) {
+        const Keyword base = baseOf(value), bands = bandsOf(value);
+        if (checkValue(value, a.value).empty() && checkValue(base, a.base).empty() &&
+            checkValue(bands, a.bands).empty()) {
+            add(where.empty() ? keywordName(base) : where + "." + keywordName(base), checkAdaptive(value, a));
+        }
     }
     void noise(const std::string& where, const NoiseBoxParams& n, bool wavelength) {
         value(where, Keyword::NoiseRange, n.lo);
@@ -102,6 +130,10 @@ public:
     }
     void composite(const std::string& where, const CompositeParams& c) {
         add(where + ".color", checkColour(c.colour));
+        if (c.colourMap.size() > kMaxColourMapEntries) {
+            add(where + ".color_map", "color_map may hold at most " + std::to_string(kMaxColourMapEntries) +
+                                          " entries (got " + std::to_string(c.colourMap.size()) + ")");
+        }
         for (std::size_t i = 0; i < c.colourMap.size(); ++i) {
             const ColourMapEntry& e = c.colourMap[i];
             const std::string at = where + ".color_map[" + std::to_string(i) + "]";
@@ -153,6 +185,41 @@ std::string checkValue(Keyword k, double v) {
     return std::string(keywordName(k)) + " must be " + range(r, std::isfinite(v)) + " (got " + number(v) + ")";
 }
 
+// Eq. 8, 9: value * base^(+-k) is monotonic in k, so its extreme is the top
+// band k = bands - 1 (k = 0 is the value itself, already checked). It is
+// computed exactly as AdaptiveTable computes it. gap and wavelength divide,
+// so they must stay > 0; every quantity must stay finite.
+std::string checkAdaptive(Keyword value, const Adaptive& a) {
+    if (!(a.bands >= 2.0) || !std::isfinite(a.bands)) return "";
+    const bool down = value == Keyword::Width;  // Eq. 9: w0 * wb^-k
+    const double k = a.bands - 1.0;
+    const double top = a.value * std::pow(a.base, down ? -k : k);
+    const bool positive = value == Keyword::Gap || value == Keyword::Wavelength;
+    if (std::isfinite(top) && (!positive || top > 0.0)) return "";
+    const std::string v = keywordName(value), b = keywordName(baseOf(value)), n = keywordName(bandsOf(value));
+    const std::string sign = down ? "-" : "";
+    return v + " adapted over " + n + " must stay " + (positive ? "a finite number > 0" : "finite") + " (got " + v +
+           " * " + b + "^" + sign + "(" + n + " - 1) = " + number(a.value) + " * " + number(a.base) + "^" + sign +
+           number(k) + " = " + number(top) + ")";
+}
+
+// Eq. 5 divides by lambda Lambda(y): its smallest value, the smallest adapted
+// wavelength times the noise range's lo, must leave 1 / (lambda Lambda) finite.
+std::string checkSquiggleWavelength(const SquiggleParams& s) {
+    const Adaptive& w = s.wavelength;
+    const NoiseBoxParams& n = s.wavelengthNoise;
+    if (!checkValue(Keyword::Wavelength, w.value).empty() || !checkValue(Keyword::WavelengthBase, w.base).empty() ||
+        !checkValue(Keyword::WavelengthBands, w.bands).empty() || !checkWavelengthRange(n.lo, n.hi).empty() ||
+        !checkAdaptive(Keyword::Wavelength, w).empty()) {
+        return "";  // reported on its own
+    }
+    const double top = w.bands >= 2.0 ? w.value * std::pow(w.base, w.bands - 1.0) : w.value;
+    const double smallest = std::fmin(w.value, top) * n.lo;
+    if (smallest >= std::numeric_limits<double>::min()) return "";
+    return "wavelength * wavelength_noise range must stay >= " + number(std::numeric_limits<double>::min()) +
+           " (got " + number(std::fmin(w.value, top)) + " * " + number(n.lo) + " = " + number(smallest) + ")";
+}
+
 std::string checkRange(double lo, double hi) {
     if (!std::isfinite(lo) || !std::isfinite(hi)) {
         return "range must be finite (got <" + number(lo) + ", " + number(hi) + ">)";
@@ -202,7 +269,11 @@ std::string checkMark(const std::string& mark, std::size_t slabSets) {
 }
 
 std::string checkMarksCount(std::size_t count) {
-    if (count >= 1) return "";
+    if (count >= 1 && count <= kMaxMarks) return "";
+    if (count > kMaxMarks) {
+        return "marks may hold at most " + std::to_string(kMaxMarks) + " mark expressions (got " +
+               std::to_string(count) + ")";
+    }
     return "marks must hold at least one mark expression (got 0)";
 }
 
@@ -223,6 +294,7 @@ std::vector<Problem> validate(const QMapParams& p) {
     c.adaptive("", p.squiggle.wavelength, Keyword::Wavelength, Keyword::WavelengthBase, Keyword::WavelengthBands);
     c.noise("amplitude_noise", p.squiggle.amplitudeNoise, false);
     c.noise("wavelength_noise", p.squiggle.wavelengthNoise, true);
+    if (p.squiggle.amplitude.value != 0.0) c.add("wavelength", checkSquiggleWavelength(p.squiggle));
     // N
     if (p.fracture) {
         c.value("fracture", Keyword::FractureAngle, p.fracture->angle);
@@ -239,6 +311,15 @@ std::vector<Problem> validate(const QMapParams& p) {
         const std::string at = "slab_set[" + std::to_string(i) + "]";
         c.add(at + ".normal", checkSlabNormal(s.normal));
         if (!finite(s.origin)) c.add(at + ".origin", "origin must be finite (got " + detail::vec(s.origin) + ")");
+        // The set's own gap and width: its overrides over the block's values.
+        if (s.gap || s.gapBase || s.gapBands) {
+            c.adapted(at, Adaptive{s.gap.value_or(p.gap.value), s.gapBase.value_or(p.gap.base),
+                                   s.gapBands.value_or(p.gap.bands)}, Keyword::Gap);
+        }
+        if (s.width || s.widthBase || s.widthBands) {
+            c.adapted(at, Adaptive{s.width.value_or(p.width.value), s.widthBase.value_or(p.width.base),
+                                   s.widthBands.value_or(p.width.bands)}, Keyword::Width);
+        }
         if (s.gap) c.value(at, Keyword::Gap, *s.gap);
         if (s.gapBase) c.value(at, Keyword::GapBase, *s.gapBase);
         if (s.gapBands) c.value(at, Keyword::GapBands, *s.gapBands);

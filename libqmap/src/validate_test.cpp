@@ -266,5 +266,99 @@ TEST(Validate, EveryProblemIsReportedAtOnce) {
     }
 }
 
+// ---- Hardening (issue 6): regressions from fuzz/qmap_params_fuzz.cpp ------------------
+
+TEST(ValidateHardening, AdaptedGapMustStayFiniteAndPositive) {
+    // gap 1 gap_base 1e-300 gap_bands 4: 1e-900 underflows to 0 in the top band and
+    // SlabSets::adapt divided by zero (the fuzzer's first UBSan report in libqmap).
+    expectRejected([](QMapParams& p) { p.gap = Adaptive{1.0, 1e-300, 4.0}; }, "gap_base",
+                   "gap adapted over gap_bands must stay a finite number > 0 "
+                   "(got gap * gap_base^(gap_bands - 1) = 1 * 1e-300^3 = 0)");
+    expectRejected([](QMapParams& p) { p.gap = Adaptive{1.0, 1e300, 3.0}; }, "gap_base",
+                   "gap adapted over gap_bands must stay a finite number > 0 "
+                   "(got gap * gap_base^(gap_bands - 1) = 1 * 1e+300^2 = inf)");
+    EXPECT_TRUE(validate([] { QMapParams p; p.gap = Adaptive{1.0, 2.0, 1000.0}; return p; }()).empty());  // 2^999
+    EXPECT_TRUE(validate([] { QMapParams p; p.gap = Adaptive{1.0, 1e-300, 1.0}; return p; }()).empty());  // one band
+}
+
+TEST(ValidateHardening, AdaptedWidthAmplitudeWavelengthMustStayFinite) {
+    expectRejected([](QMapParams& p) { p.width = Adaptive{0.1, 1e-200, 3.0}; }, "width_base",
+                   "width adapted over width_bands must stay finite "
+                   "(got width * width_base^-(width_bands - 1) = 0.1 * 1e-200^-2 = inf)");
+    EXPECT_TRUE(validate([] { QMapParams p; p.width = Adaptive{0.1, 1e200, 3.0}; return p; }()).empty());  // -> 0
+    expectRejected([](QMapParams& p) { p.squiggle.amplitude = Adaptive{0.2, 1e200, 3.0}; }, "amplitude_base",
+                   "amplitude adapted over amplitude_bands must stay finite "
+                   "(got amplitude * amplitude_base^(amplitude_bands - 1) = 0.2 * 1e+200^2 = inf)");
+    expectRejected(
+        [](QMapParams& p) {
+            p.squiggle.amplitude.value = 0.2;
+            p.squiggle.wavelength = Adaptive{1.0, 1e-200, 3.0};
+        },
+        "wavelength_base",
+        "wavelength adapted over wavelength_bands must stay a finite number > 0 "
+        "(got wavelength * wavelength_base^(wavelength_bands - 1) = 1 * 1e-200^2 = 0)");
+}
+
+TEST(ValidateHardening, SlabSetOverridesAreCheckedWithTheBlockValues) {
+    expectRejected(
+        [](QMapParams& p) {
+            p.gap.bands = 4.0;
+            SlabSetParams s;
+            s.gapBase = 1e-300;  // with the block's gap 1 and gap_bands 4
+            p.slabSets = {s};
+            p.marks = {"01"};
+        },
+        "slab_set[0].gap_base",
+        "gap adapted over gap_bands must stay a finite number > 0 "
+        "(got gap * gap_base^(gap_bands - 1) = 1 * 1e-300^3 = 0)");
+}
+
+TEST(ValidateHardening, SquiggleWavelengthTimesNoiseMustNotUnderflow) {
+    // wavelength 1e-200 and wavelength_noise range <1e-200, 1e-200> are each > 0, but
+    // lambda Lambda = 1e-400 = 0 and Eq. 5 divided by it.
+    expectRejected(
+        [](QMapParams& p) {
+            p.squiggle.amplitude.value = 0.2;
+            p.squiggle.wavelength.value = 1e-200;
+            p.squiggle.wavelengthNoise.lo = p.squiggle.wavelengthNoise.hi = 1e-200;
+        },
+        "wavelength", "wavelength * wavelength_noise range must stay >= 2.2250738585072014e-308 (got 1e-200 * 1e-200 = 0)");
+    QMapParams ok;  // no squiggle (amplitude 0): the wavelength is never used
+    ok.squiggle.wavelength.value = 1e-200;
+    ok.squiggle.wavelengthNoise.lo = ok.squiggle.wavelengthNoise.hi = 1e-200;
+    EXPECT_TRUE(validate(ok).empty());
+}
+
+TEST(ValidateHardening, MarkAndColourMapTablesAreBounded) {
+    EXPECT_EQ(checkMarksCount(kMaxMarks), "");
+    EXPECT_EQ(checkMarksCount(kMaxMarks + 1), "marks may hold at most 256 mark expressions (got 257)");
+    expectRejected([](QMapParams& p) { p.marks.assign(300, "00000001"); }, "marks",
+                   "marks may hold at most 256 mark expressions (got 300)");
+    expectRejected(
+        [](QMapParams& p) {
+            for (int i = 0; i < 257; ++i) p.in.colourMap.push_back(ColourMapEntry{i / 256.0, Rgb{}, 1.0});
+        },
+        "in.color_map", "color_map may hold at most 256 entries (got 257)");
+}
+
+TEST(ValidateHardening, LargestTablesStayBelowTheDocumentedBound) {
+    QMapParams p;  // every table at its limit
+    p.squiggle.amplitude = Adaptive{0.1, 1.01, 4096.0};
+    p.squiggle.wavelength = Adaptive{1.0, 1.01, 4096.0};
+    p.squiggle.amplitudeNoise = NoiseBoxParams{0.5, 1.5, 64.0, 4.0, 1.0};
+    p.squiggle.wavelengthNoise = NoiseBoxParams{0.5, 1.5, 64.0, 3.0, 2.0};  // not shareable: two lattices
+    p.fracture = FractureParams{15.0, 4.0, 64.0, 3.0};
+    p.gap = Adaptive{1.0, 1.001, 4096.0};
+    p.width = Adaptive{0.1, 1.001, 4096.0};
+    p.marks.assign(kMaxMarks, "01111111");
+    for (std::size_t i = 0; i < kMaxColourMapEntries; ++i) {
+        p.in.colourMap.push_back(ColourMapEntry{i / 256.0, Rgb{}, 1.0});
+        p.out.colourMap.push_back(ColourMapEntry{i / 256.0, Rgb{}, 1.0});
+    }
+    ASSERT_TRUE(validate(p).empty()) << validate(p).front().message;
+    const QMap q(p);
+    EXPECT_LT(q.tableBytes(), std::size_t{24} << 20);
+}
+
 }  // namespace
 }  // namespace qmap

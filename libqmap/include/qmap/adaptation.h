@@ -37,6 +37,9 @@ public:
         return values_[k];
     }
     bool constant() const { return bands_ == 0.0 || base_ == 1.0; }
+    // How many values at() chooses from by (size_t)(count * I), 0 when the
+    // power is computed on the fly (more than kMaxTabulated bands).
+    std::size_t tabulated() const { return values_.size(); }
     double value() const { return value_; }  // the unadapted value
     std::size_t bytes() const { return values_.size() * sizeof(double); }
     std::string toString() const;

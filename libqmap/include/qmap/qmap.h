@@ -114,6 +114,17 @@ struct QMapParams {
 // The parser calls the single-value checks as it reads each keyword (so the
 // error names the right line) and validate() at the closing brace.
 // ---------------------------------------------------------------------------
+// Limits on the tables a Q-map allocates (every one is a validate() error):
+//   noise box and fracture samples 1..64 (lattices of N^3 doubles, 2 MB each;
+//   fracture tables of N_N^3 3x3 matrices, 18.9 MB), at most kMaxMarks mark
+//   expressions, at most kMaxColourMapEntries colour-map entries per case
+//   (POV-Ray's own colour_map limit), and 0..3 slab sets. Per-band tables of
+//   gap, width, amplitude and wavelength stop at 4096 bands (32 KB each);
+//   more bands are computed on the fly. One Q-map's tables thus stay below
+//   24 MB (QMap::tableBytes()).
+constexpr std::size_t kMaxMarks = 256;
+constexpr std::size_t kMaxColourMapEntries = 256;
+
 enum class Keyword {
     Gap, GapBase, GapBands, Width, WidthBase, WidthBands,
     Amplitude, AmplitudeBase, AmplitudeBands,
@@ -124,6 +135,15 @@ enum class Keyword {
 };
 const char* keywordName(Keyword k);  // the scene keyword, e.g. "gap_base"
 std::string checkValue(Keyword k, double v);
+// The adapted value (Eq. 8, 9) in the top band, value * base^(+-(bands - 1)),
+// for a value, base and bands each allowed: finite, and > 0 for gap and
+// wavelength (they divide). `value` names the quantity: Gap, Width,
+// Amplitude or Wavelength.
+std::string checkAdaptive(Keyword value, const Adaptive& a);
+// Eq. 5 divides by lambda Lambda(y): the smallest adapted wavelength times the
+// wavelength_noise range's lo must be a normal double (>= DBL_MIN), so that
+// 1 / (lambda Lambda) is finite. Checked by validate() when amplitude != 0.
+std::string checkSquiggleWavelength(const SquiggleParams& s);
 std::string checkRange(double lo, double hi);              // noise box range
 std::string checkWavelengthRange(double lo, double hi);    // wavelength_noise range: also lo > 0
 std::string checkColour(const Colour& c);                  // finite, opacity in 0..1
@@ -131,7 +151,7 @@ std::string checkColourMapOrder(double previous, double value);  // values non-d
 std::string checkSlabNormal(const Vec3& n);                // non-zero, finite
 std::string checkSlabSetCount(std::size_t count);          // 0..3
 std::string checkMark(const std::string& mark, std::size_t slabSets);  // length 2^S, 0/1 only
-std::string checkMarksCount(std::size_t count);            // >= 1
+std::string checkMarksCount(std::size_t count);            // 1..kMaxMarks
 
 // The default mark expression for S slab sets when a scene writes no
 // `marks`: cross-hatch, "in where any set is in" ("01", "0111", "01111111").

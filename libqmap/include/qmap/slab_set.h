@@ -18,6 +18,10 @@ bool inSlab(double d, double g, double w);
 // of unit length).
 double adjustedWidth(double w, const Vec3& n, const Vec3& m);
 
+// m / |m| for a finite non-zero m, exact in range for every such m (tiny and
+// huge components included); <0, 0, 1> for a zero or non-finite m.
+Vec3 unitNormal(const Vec3& m);
+
 // One compiled slab set: unit normal m, origin q, adapted gap and width.
 struct SlabSet {
     Vec3 normal{0.0, 0.0, 1.0};  // m, unit length
@@ -55,6 +59,9 @@ public:
 private:
     int count_ = 0;
     SlabSet sets_[kMaxSets];
+    // The normals and q . m as structure of arrays for index(); zero for
+    // unused sets.
+    double mx_[kMaxSets] = {}, my_[kMaxSets] = {}, mz_[kMaxSets] = {}, od_[kMaxSets] = {};
 };
 
 }  // namespace qmap

@@ -23,7 +23,16 @@ public:
 
     // True when a = 0 at every intensity: R is the identity.
     bool identity() const { return identity_; }
-    Vec3 operator()(const Vec3& y, double I) const;
+    Vec3 operator()(const Vec3& y, double I) const {
+        return identity_ ? y : apply(y, amplitude_.at(I), wavelength_.at(I));
+    }
+    // The same with a and lambda already adapted (a = amplitudeAt(I), ...):
+    // the hot path reads them from a per-band table.
+    Vec3 apply(const Vec3& y, double amplitude, double wavelength) const;
+    double amplitudeAt(double I) const { return amplitude_.at(I); }
+    double wavelengthAt(double I) const { return wavelength_.at(I); }
+    const AdaptiveTable& amplitudeTable() const { return amplitude_; }
+    const AdaptiveTable& wavelengthTable() const { return wavelength_; }
 
     std::size_t bytes() const;
     std::string toString() const;
