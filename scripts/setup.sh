@@ -41,6 +41,7 @@ PKGS=(
   fonts-dejavu-core
   faketime
   slurm-wlm munge
+  clang python3 time
 )
 stamp=/var/lib/povray-qmap-setup.stamp
 want=$(printf '%s\n' "${PKGS[@]}" | sha1sum | cut -c1-12)

@@ -4,3 +4,7 @@ if(QMAP_BUILD_POVRAY)
   add_subdirectory(scenes)   # the style library and the figure scenes
   add_subdirectory(farm)     # animations through a local Slurm cluster
 endif()
+
+# Sanitizer builds, memory bounds, many Q-maps, I/O restrictions (POV-Ray parts check
+# QMAP_BUILD_POVRAY themselves).
+add_subdirectory(hardening)
