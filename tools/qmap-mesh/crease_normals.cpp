@@ -5,14 +5,6 @@
 namespace qmesh {
 namespace {
 
-std::uint32_t find_root(std::vector<std::uint32_t>& parent, std::uint32_t x) {
-  while (parent[x] != x) {
-    parent[x] = parent[parent[x]];
-    x = parent[x];
-  }
-  return x;
-}
-
 // Corner id (3 * face + k) of vertex v in face f.
 std::uint32_t corner_of(const TriMesh& m, std::uint32_t f, std::uint32_t v) {
   const Tri& t = m.tris[f];

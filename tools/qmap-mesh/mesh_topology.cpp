@@ -85,8 +85,6 @@ std::vector<Vec3> face_normals(const TriMesh& m) {
   return n;
 }
 
-namespace {
-
 std::uint32_t find_root(std::vector<std::uint32_t>& parent, std::uint32_t x) {
   while (parent[x] != x) {
     parent[x] = parent[parent[x]];
@@ -94,8 +92,6 @@ std::uint32_t find_root(std::vector<std::uint32_t>& parent, std::uint32_t x) {
   }
   return x;
 }
-
-}  // namespace
 
 std::size_t orient_closed_components_outward(TriMesh& m) {
   const std::vector<Edge> edges = build_edges(m);

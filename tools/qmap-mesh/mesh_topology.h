@@ -31,6 +31,9 @@ std::size_t drop_unused_points(TriMesh& m);
 // normals point outwards. Returns the number of components flipped.
 std::size_t orient_closed_components_outward(TriMesh& m);
 
+// Union-find over element ids: the root of x's set, halving paths on the way.
+std::uint32_t find_root(std::vector<std::uint32_t>& parent, std::uint32_t x);
+
 // Unit face normals (zero vector for a degenerate face).
 std::vector<Vec3> face_normals(const TriMesh& m);
 
