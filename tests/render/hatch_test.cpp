@@ -139,23 +139,34 @@ void expect_falling(const ToneTable& t) {
         << t.bins[i - 1] << "\n" << t.text;
 }
 
-// With width_adjust off a slab set inks the fraction w / g of any surface, whatever its
-// orientation (the slabs are solid texture), so on the sphere the ink fraction depends on
-// the intensity alone: the bands' gaps 0.1, 0.2, 0.4, 0.8 (Eq. 8) with width 0.025 ink
-// 1 - (1 - w/g)^3 = 0.58, 0.33, 0.18, 0.09 of the surface (Eq. 11 as interpreted, Eq. 14).
-TEST(Hatch, ToneFollowsIntensity) {
-  const fs::path dir = fresh_dir("Hatch", "ToneFollowsIntensity");
-  Image plain = render_hatch(config().stock, dir, "stock_plain", 0);
-  Image hatch = render_hatch(config().patched, dir, "patched_hatch_no_adjust", 1, 2, 0);
+// Renders the plain sphere with stock POV-Ray and the adapting hatch with povray-qmap
+// (width_adjust on or off), checks that the hatch is binary on the sphere, and gives the ink
+// fraction per adaptation band, which must fall from band to band with ink and paper in each.
+void render_tone_pair(const char* test, int width_adjust, Image& plain, Image& hatch,
+                      ToneTable& bands) {
+  const fs::path dir = fresh_dir("Hatch", test);
+  plain = render_hatch(config().stock, dir, "stock_plain", 0);
+  hatch = render_hatch(config().patched, dir,
+                       width_adjust ? "patched_hatch" : "patched_hatch_no_adjust", 1, 2,
+                       width_adjust);
   ASSERT_TRUE(plain.valid()) << plain.error;
   ASSERT_TRUE(hatch.valid()) << hatch.error;
   ASSERT_EQ(plain.width, hatch.width);
   ASSERT_EQ(plain.height, hatch.height);
   expect_binary_sphere(plain, hatch);
+  bands = band_table(plain, hatch);
+  expect_falling(bands);
+  expect_mixed(bands);
+}
 
-  ToneTable t = band_table(plain, hatch);
-  expect_falling(t);
-  expect_mixed(t);
+// With width_adjust off a slab set inks the fraction w / g of any surface, whatever its
+// orientation (the slabs are solid texture), so on the sphere the ink fraction depends on
+// the intensity alone: the bands' gaps 0.1, 0.2, 0.4, 0.8 (Eq. 8) with width 0.025 ink
+// 1 - (1 - w/g)^3 = 0.58, 0.33, 0.18, 0.09 of the surface (Eq. 11 as interpreted, Eq. 14).
+TEST(Hatch, ToneFollowsIntensity) {
+  Image plain, hatch;
+  ToneTable t;
+  ASSERT_NO_FATAL_FAILURE(render_tone_pair("ToneFollowsIntensity", 0, plain, hatch, t));
   constexpr double kTolerance = 0.04;  // a band holds only a few lines of its set
   for (size_t i = 0; i < t.fraction.size(); ++i) {
     const double f = 0.025 / (0.1 * std::pow(2.0, t.bins[i]));
@@ -174,18 +185,9 @@ TEST(Hatch, ToneFollowsIntensity) {
 // fraction also varies with orientation inside a band (the planes' spacing on the surface
 // is g / |n x m|), but from band to band it must fall, and the marks are thin lines.
 TEST(Hatch, ToneBandsAndThinLines) {
-  const fs::path dir = fresh_dir("Hatch", "ToneBandsAndThinLines");
-  Image plain = render_hatch(config().stock, dir, "stock_plain", 0);
-  Image hatch = render_hatch(config().patched, dir, "patched_hatch", 1, 2, 1);
-  ASSERT_TRUE(plain.valid()) << plain.error;
-  ASSERT_TRUE(hatch.valid()) << hatch.error;
-  ASSERT_EQ(plain.width, hatch.width);
-  ASSERT_EQ(plain.height, hatch.height);
-  expect_binary_sphere(plain, hatch);
-
-  ToneTable t = band_table(plain, hatch);
-  expect_falling(t);
-  expect_mixed(t);
+  Image plain, hatch;
+  ToneTable t;
+  ASSERT_NO_FATAL_FAILURE(render_tone_pair("ToneBandsAndThinLines", 1, plain, hatch, t));
 
   // Ink forms thin runs: for each ink pixel take the shorter of its horizontal and vertical
   // run of ink. Slabs 0.025 wide are about 3 pixels; a posterised (solid) region would give
