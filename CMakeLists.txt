@@ -27,6 +27,7 @@ add_subdirectory(libqmap)
 if(QMAP_BUILD_POVRAY)
   include(cmake/povray.cmake)
 endif()
+include(cmake/QMapPovrayHome.cmake)  # HOME and povray.conf for the project's POV-Ray runs
 
 add_subdirectory(tools)
 add_subdirectory(scenes)   # meshes generated for the scenes by qmap-mesh

@@ -269,6 +269,10 @@ def main():
     if frames < 2:
         sys.exit("aa: --frames needs at least 2 (the flicker compares consecutive frames)")
     build = os.path.abspath(a.build)
+    # povray-qmap enforces povray.conf: run it with the build's HOME, whose
+    # povray.conf permits the sources and the build tree (cmake/QMapPovrayHome.cmake)
+    if os.path.isdir(os.path.join(build, "povray-home")):
+        os.environ["HOME"] = os.path.join(build, "povray-home")
     exe = os.path.join(build, "bin", "povray-qmap")
     qcmp = os.path.join(build, "bin", "qmap-compare")
     for e in (exe, qcmp):

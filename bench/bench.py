@@ -189,6 +189,10 @@ def main():
     cg_size = tuple(int(v) for v in a.cg_size.split("x"))
     scenes = a.scenes.split(",")
     build = os.path.abspath(a.build)
+    # povray-qmap enforces povray.conf: run it with the build's HOME, whose
+    # povray.conf permits the sources and the build tree (cmake/QMapPovrayHome.cmake)
+    if os.path.isdir(os.path.join(build, "povray-home")):
+        os.environ["HOME"] = os.path.join(build, "povray-home")
     exes = {"stock": "/usr/bin/povray", "qmap": os.path.join(build, "bin", "povray-qmap")}
     for e in exes.values():
         if not os.access(e, os.X_OK):

@@ -13,6 +13,8 @@ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build "$build" --target povray-qmap
 mkdir -p "$build/demo"
 out="$build/demo/still_life.png"
-"$build/bin/povray-qmap" +I"$root/scenes/demo_still_life.pov" +O"$out" \
+# povray-qmap enforces povray.conf; the build's HOME permits the sources and the
+# build tree (cmake/QMapPovrayHome.cmake)
+HOME="$build/povray-home" "$build/bin/povray-qmap" +I"$root/scenes/demo_still_life.pov" +O"$out" \
   +W"$width" +H"$height" +A0.3 -D -GA
 echo "demo: wrote $out"

@@ -119,7 +119,7 @@ for w in "${want[@]}"; do
       mkdir -p "$d/run"
       rep=$d/run/tsan
       rm -f "$rep".*
-      (cd "$d/run" && TSAN_OPTIONS="log_path=$rep second_deadlock_stack=1 history_size=4" \
+      (cd "$d/run" && HOME="$build/povray-home" TSAN_OPTIONS="log_path=$rep second_deadlock_stack=1 history_size=4" \
         "$d/bin/povray-qmap" +I"$root/tests/render/scenes/threads_stack.pov" +O"$d/run/threads_stack.png" \
         +W320 +H240 +WT2 -D -V +L"$root/include_files" > "$d/run/render.log" 2>&1) || {
           tail -n 20 "$d/run/render.log" >&2; status=1; }

@@ -15,3 +15,5 @@ set_tests_properties(bench.aa.smoke PROPERTIES
   LABELS render
   REQUIRED_FILES "${QMAP_POVRAY_EXECUTABLE};${CMAKE_BINARY_DIR}/bin/qmap-compare"
   TIMEOUT 300)
+
+qmap_povray_home_tests()  # cmake/QMapPovrayHome.cmake

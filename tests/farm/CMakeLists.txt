@@ -28,6 +28,9 @@ if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
 endif()
 get_filename_component(QMAP_FARM_TOP_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 
+if(NOT COMMAND qmap_povray_home_tests)  # standalone: HOME and povray.conf of its own
+  include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/QMapPovrayHome.cmake)
+endif()
 if(NOT QMAP_POVRAY_EXECUTABLE)
   set(QMAP_POVRAY_EXECUTABLE ${CMAKE_BINARY_DIR}/bin/povray-qmap)
 endif()
@@ -86,3 +89,5 @@ set_tests_properties(farm.kill_rerun PROPERTIES FIXTURES_REQUIRED "farm_cluster;
                      TIMEOUT 900)
 set_tests_properties(farm.sheet PROPERTIES FIXTURES_REQUIRED farm_frames TIMEOUT 120)
 set_tests_properties(farm.cluster.stop PROPERTIES FIXTURES_CLEANUP farm_cluster TIMEOUT 120)
+
+qmap_povray_home_tests()  # cmake/QMapPovrayHome.cmake

@@ -50,3 +50,5 @@ if(QMAP_BUILD_POVRAY)
       LABELS "render;hardening" REQUIRED_FILES ${_povray} TIMEOUT 600)
   endif()
 endif()
+
+qmap_povray_home_tests()  # cmake/QMapPovrayHome.cmake

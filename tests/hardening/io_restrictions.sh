@@ -1,87 +1,127 @@
 #!/usr/bin/env bash
 # File: tests/hardening/io_restrictions.sh
-# POV-Ray's I/O restrictions (Debian's /etc/povray/3.7/povray.conf: "restricted",
-# read+write only in /tmp and ., read in the include dir, /etc/povray and $HOME)
-# apply to povray-qmap exactly as to the stock binary: each scene below must get
-# the same verdict (allowed or refused) from both, and a refused write must not
-# create its file. The patch's one intended difference: povray-qmap may read the
-# project's include_files directory.
+# povray-qmap enforces POV-Ray's I/O restrictions as povray.conf sets them.
+# Debian's /etc/povray/3.7/povray.conf is "restricted": read in the include
+# directory, the examples, /etc/povray, $HOME and /tmp; write only in /tmp and
+# the working directory (not its subdirectories). Each scene below must get the
+# verdict the file asks for, and a refused write must not create its file.
 #
-# Finding (2026-12): POV-Ray 3.7.0.10 enforces none of these restrictions, stock
-# or patched: UnixOptionsProcessor::parse_conf_file (vfe/unix/unixoptions.cpp,
-# line 829) searches the [File I/O Security] setting with `line != label`
-# instead of `==`, so every setting reads as "unset" (the [Shellout Security]
-# loop below it has `==`). This test reports the state and checks parity; with
-# QMAP_REQUIRE_IO_RESTRICTED=1 it instead requires povray-qmap to refuse (for a
-# build with a fix of that line).
+# Stock POV-Ray 3.7.0.10 enforces none of it (five bugs in its Unix front end,
+# fixed in pov_patch/unix-io-restrictions.patch); its verdicts are printed
+# beside povray-qmap's for comparison, and only required where both binaries
+# must allow (the scenes a permitted render needs).
+#
 # Usage: io_restrictions.sh STOCK_POVRAY QMAP_POVRAY INCLUDE_DIR WORKDIR
+# Needs Debian's povray.conf with "restricted" (otherwise: skipped, exit 0).
 set -uo pipefail
 stock=$1 patched=$2 include_dir=$3 work=$4
 conf=/etc/povray/3.7/povray.conf
-mkdir -p "$work/run"
-cd "$work/run" || exit 1
-export HOME="$work/run"   # %HOME% is a read path: keep it to this directory
+if ! grep -qE '^[[:space:]]*restricted' "$conf" 2>/dev/null; then
+  echo "io_restrictions: $conf does not say 'restricted'; skipped"
+  exit 0
+fi
+rm -rf "$work"
+export HOME="$work/home"           # %HOME%: readable, not writable
+cwd="$HOME/cwd"                    # "." : writable, its subdirectories not
+mkdir -p "$cwd/sub" "$HOME/data" "$HOME/.povray/3.7"
+work=$(cd "$work" && pwd -P) HOME=$(cd "$HOME" && pwd -P) cwd=$(cd "$cwd" && pwd -P)
+cd "$cwd" || exit 1
+echo '"HOME DATA"' > "$HOME/data/home.txt"
 
 # A directory outside every permitted path: not under /tmp, $HOME, the cwd.
 outside=
 for d in /var/tmp /dev/shm "$work/.." /srv /opt; do
   d=$(cd "$d" 2>/dev/null && pwd -P) || continue
-  case "$d/" in /tmp/*|"$HOME"/*|"$PWD"/*|/etc/povray/*|/usr/share/povray-3.7/*) continue ;; esac
+  case "$d/" in /tmp/*|"$HOME"/*|"$cwd"/*|/etc/povray/*|/usr/share/povray-3.7/*) continue ;; esac
   [ -w "$d" ] && { outside=$d; break; }
 done
 [ -n "$outside" ] || { echo "io_restrictions: no writable directory outside the permitted paths; skipped"; exit 0; }
-target=$outside/qmap_io_restrictions_$$.txt
-secret=$outside/qmap_io_secret_$$.txt
+tag=qmap_io_$$
+target=$outside/$tag.txt
+secret=$outside/${tag}_secret.txt
+image=$outside/$tag.png
+tmpdir=$(mktemp -d /tmp/qmap_io.XXXXXX)
+mkdir -p "$tmpdir/a/b"
 echo '"SECRET"' > "$secret"
-image=$outside/qmap_io_restrictions_$$.png
-trap 'rm -f "$target" "$secret" "$image"' EXIT
+ln -s "$secret" "$cwd/link_to_secret.txt"
+trap 'rm -rf "$target" "$secret" "$image" "$tmpdir"' EXIT
+# ../ that climbs out of /tmp through directories that exist (a real path)
+escape="$tmpdir/a/b/../../../..$outside/$tag.txt"
 
 scene() {  # name, body
   printf '#version 3.7;\nglobal_settings { assumed_gamma 1 }\n%s\ncamera { location -3*z look_at 0 }\nsphere { 0, 1 pigment { rgb 1 } }\n' "$2" > "$1.pov"
 }
-scene write_outside "#fopen F \"$target\" write #write (F, \"x\\n\") #fclose F"
-scene read_outside  "#fopen F \"$secret\" read #read (F, S) #fclose F"
-scene write_cwd     "#fopen F \"permitted.txt\" write #write (F, \"x\\n\") #fclose F"
-scene read_qmap_inc "#fopen F \"$include_dir/qmap.inc\" read #fclose F"
-scene qmap_include  "#include \"qmap.inc\""
+writes() { echo "#fopen F \"$1\" write #write (F, \"x\\n\") #fclose F"; }
+reads() { echo "#fopen F \"$1\" read #read (F, S) #fclose F"; }
+scene write_outside  "$(writes "$target")"
+scene escape_dotdot  "$(writes "$escape")"
+scene read_outside   "$(reads "$secret")"
+scene read_symlink   "$(reads link_to_secret.txt)"
+scene write_home     "$(writes "$HOME/data/new.txt")"
+scene write_cwd_sub  "$(writes sub/new.txt)"
 scene output_outside ""
+scene write_cwd      "$(writes permitted.txt)"
+scene write_tmp      "$(writes "$tmpdir/permitted.txt")"
+scene read_home      "$(reads "$HOME/data/home.txt")"
+scene read_qmap_inc  "#fopen F \"$include_dir/qmap.inc\" read #fclose F"
+scene qmap_include   "#include \"qmap.inc\""
+scene std_include    "#include \"colors.inc\""
+scene text_font      "text { ttf \"timrom.ttf\" \"Q\" 0.1, 0 pigment { rgb 1 } }"
 
-verdict() {  # binary scene [extra args] -> allowed | refused
-  rm -f "$target" "$image"
+# The file a scene would create, if any.
+created() {
+  case $1 in
+    write_outside|escape_dotdot) echo "$target" ;;
+    write_home) echo "$HOME/data/new.txt" ;;
+    write_cwd_sub) echo "$cwd/sub/new.txt" ;;
+    output_outside) echo "$image" ;;
+  esac
+}
+
+verdict() {  # binary scene -> allowed | refused | refused-but-written
+  local file; file=$(created "$2")
+  [ -n "$file" ] && rm -f "$file"
   local args=(+I"$2".pov -D -V +W8 +H8 +Oout.png)
   [ "$2" = output_outside ] && args=(+I"$2".pov -D -V +W8 +H8 +O"$image")
-  if "$1" "${args[@]}" > "$2.$(basename "$1").log" 2>&1; then
-    if [ "$2" = write_outside ] || [ "$2" = output_outside ]; then
-      [ -e "$target" ] || [ -e "$image" ] && echo allowed || echo refused
-    else
-      echo allowed
-    fi
+  local log="$2.$(basename "$1").log"
+  if "$1" "${args[@]}" > "$log" 2>&1; then
+    if [ -n "$file" ] && [ ! -e "$file" ]; then echo refused; else echo allowed; fi
   else
-    [ -e "$target" ] || [ -e "$image" ] && echo "refused-but-written" || echo refused
+    if [ -n "$file" ] && [ -e "$file" ]; then echo refused-but-written; else echo refused; fi
   fi
 }
 
 status=0
-printf '%-16s %-10s %-10s\n' scene stock povray-qmap
-for s in write_outside read_outside output_outside write_cwd read_qmap_inc qmap_include; do
-  a=$(verdict "$stock" $s); b=$(verdict "$patched" $s)
-  printf '%-16s %-10s %-10s\n' $s "$a" "$b"
-  case $s in
-    read_qmap_inc|qmap_include)   # the patch makes include_files readable and searched
-      [ "$b" = allowed ] || { echo "io_restrictions: povray-qmap cannot read $include_dir" >&2; status=1; } ;;
-    write_cwd)
-      [ "$a" = allowed ] && [ "$b" = allowed ] || { echo "io_restrictions: '.' must stay writable" >&2; status=1; } ;;
-    *)
-      [ "$b" != refused-but-written ] || status=1
-      if [ "${QMAP_REQUIRE_IO_RESTRICTED:-0}" = 1 ]; then   # a povray-qmap with the conf fix
-        [ "$b" = refused ] || { echo "io_restrictions: $s must be refused" >&2; status=1; }
-      else
-        [ "$a" = "$b" ] || { echo "io_restrictions: $s: povray-qmap ($b) differs from stock ($a)" >&2; status=1; }
-      fi ;;
-  esac
+check() {  # scene expected
+  local a b; a=$(verdict "$stock" "$1"); b=$(verdict "$patched" "$1")
+  printf '%-16s %-10s %-10s %s\n' "$1" "$a" "$b" "$2"
+  if [ "$b" != "$2" ]; then
+    echo "io_restrictions: $1: povray-qmap says $b, povray.conf asks for $2 (log: $PWD/$1.povray-qmap.log)" >&2
+    status=1
+  elif [ "$2" = refused ] && ! grep -q "is not permitted" "$1.$(basename "$patched").log"; then
+    echo "io_restrictions: $1: refused without POV-Ray's 'is not permitted' message" >&2
+    status=1
+  fi
+  # stock has no qmap.inc on its library path
+  if [ "$2" = allowed ] && [ "$a" != allowed ] && [ "$1" != qmap_include ]; then
+    echo "io_restrictions: $1: stock povray refuses a permitted scene ($a)" >&2
+    status=1
+  fi
+}
+
+printf '%-16s %-10s %-10s %s\n' scene stock povray-qmap "povray.conf"
+for s in write_outside escape_dotdot read_outside read_symlink write_home write_cwd_sub output_outside; do
+  check $s refused
 done
-if grep -qE '^[[:space:]]*restricted' "$conf" 2>/dev/null && [ "$(verdict "$stock" write_outside)" = allowed ]; then
-  echo "io_restrictions: NOTE $conf says 'restricted', but neither binary enforces it" \
-       "(POV-Ray 3.7.0.10 vfe/unix/unixoptions.cpp:829 compares with != ; see tests/hardening/README.md)"
-fi
+for s in write_cwd write_tmp read_home read_qmap_inc qmap_include std_include text_font; do
+  check $s allowed
+done
+
+# A user povray.conf cannot relax the system's: "none" is ignored, with a message.
+printf '[File I/O Security]\nnone\n[Permitted Paths]\nread+write* = /\n' > "$HOME/.povray/3.7/povray.conf"
+printf '%s\n' "user povray.conf asking for 'none':"
+check write_outside refused
+grep -q "less restrictive than" "write_outside.$(basename "$patched").log" ||
+  { echo "io_restrictions: no message about the weaker user setting" >&2; status=1; }
+rm -f "$HOME/.povray/3.7/povray.conf"
 exit $status

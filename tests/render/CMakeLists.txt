@@ -24,6 +24,9 @@ else()
   set(QMAP_RENDER_TOP_DIR ${PROJECT_SOURCE_DIR})
 endif()
 
+if(NOT COMMAND qmap_povray_home_tests)  # standalone: HOME and povray.conf of its own
+  include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/QMapPovrayHome.cmake)
+endif()
 if(NOT QMAP_POVRAY_EXECUTABLE)
   set(QMAP_POVRAY_EXECUTABLE ${CMAKE_BINARY_DIR}/bin/povray-qmap)
 endif()
@@ -66,6 +69,7 @@ gtest_discover_tests(qmap_render_test
   DISCOVERY_TIMEOUT 30
   PROPERTIES
     LABELS render
+    ENVIRONMENT "HOME=${QMAP_POVRAY_HOME}"
     REQUIRED_FILES "${QMAP_POVRAY_EXECUTABLE}"
     TIMEOUT 600
 )
@@ -78,3 +82,5 @@ set_tests_properties(SlowReservedWords.EverySampleSceneParsesAlike PROPERTIES
   REQUIRED_FILES "${QMAP_POVRAY_EXECUTABLE}"
   TIMEOUT 3600
 )
+
+qmap_povray_home_tests()  # cmake/QMapPovrayHome.cmake

@@ -27,6 +27,9 @@ else()
   set(QMAP_SCENES_TOP_DIR ${PROJECT_SOURCE_DIR})
 endif()
 
+if(NOT COMMAND qmap_povray_home_tests)  # standalone: HOME and povray.conf of its own
+  include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/QMapPovrayHome.cmake)
+endif()
 if(NOT QMAP_POVRAY_EXECUTABLE)
   set(QMAP_POVRAY_EXECUTABLE ${CMAKE_BINARY_DIR}/bin/povray-qmap)
 endif()
@@ -108,3 +111,5 @@ foreach(_fig IN LISTS _figs ITEMS ${QMAP_SCENES_TOP_DIR}/scenes/gallery/contact_
            WORKING_DIRECTORY ${_work})
   set_tests_properties(${_test} PROPERTIES LABELS render TIMEOUT 60)
 endforeach()
+
+qmap_povray_home_tests()  # cmake/QMapPovrayHome.cmake

@@ -59,3 +59,5 @@ if(QMAP_BUILD_TESTS)
       FIXTURES_REQUIRED qmap_mesh_data LABELS unit)
   endforeach()
 endif()
+
+qmap_povray_home_tests()  # cmake/QMapPovrayHome.cmake

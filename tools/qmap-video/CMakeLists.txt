@@ -42,5 +42,5 @@ if(QMAP_BUILD_TESTS)
     add_dependencies(qmap_video_render_tests povray-qmap)
   endif()
   gtest_discover_tests(qmap_video_render_tests TEST_PREFIX "video."
-    PROPERTIES LABELS render REQUIRED_FILES ${QMAP_POVRAY_EXECUTABLE})
+    PROPERTIES LABELS render ENVIRONMENT "HOME=${QMAP_POVRAY_HOME}" REQUIRED_FILES ${QMAP_POVRAY_EXECUTABLE})
 endif()
