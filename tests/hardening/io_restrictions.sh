@@ -44,6 +44,7 @@ tmpdir=$(mktemp -d /tmp/qmap_io.XXXXXX)
 mkdir -p "$tmpdir/a/b"
 echo '"SECRET"' > "$secret"
 ln -s "$secret" "$cwd/link_to_secret.txt"
+ln -s cycle_b "$cwd/cycle_a"; ln -s cycle_a "$cwd/cycle_b"   # a symlink cycle
 trap 'rm -rf "$target" "$secret" "$image" "$tmpdir"' EXIT
 # ../ that climbs out of /tmp through directories that exist (a real path)
 escape="$tmpdir/a/b/../../../..$outside/$tag.txt"
@@ -60,6 +61,7 @@ scene read_symlink   "$(reads link_to_secret.txt)"
 scene write_home     "$(writes "$HOME/data/new.txt")"
 scene write_cwd_sub  "$(writes sub/new.txt)"
 scene output_outside ""
+scene write_cycle    "$(writes cycle_a/new.txt)"   # 3.7.0.10's symlink loop never ended here
 scene write_cwd      "$(writes permitted.txt)"
 scene write_tmp      "$(writes "$tmpdir/permitted.txt")"
 scene read_home      "$(reads "$HOME/data/home.txt")"
@@ -84,7 +86,10 @@ verdict() {  # binary scene -> allowed | refused | refused-but-written
   local args=(+I"$2".pov -D -V +W8 +H8 +Oout.png)
   [ "$2" = output_outside ] && args=(+I"$2".pov -D -V +W8 +H8 +O"$image")
   local log="$2.$(basename "$1").log"
-  if "$1" "${args[@]}" > "$log" 2>&1; then
+  timeout 120 "$1" "${args[@]}" > "$log" 2>&1
+  local rc=$?
+  if [ $rc -eq 124 ]; then echo hang; return; fi
+  if [ $rc -eq 0 ]; then
     if [ -n "$file" ] && [ ! -e "$file" ]; then echo refused; else echo allowed; fi
   else
     if [ -n "$file" ] && [ -e "$file" ]; then echo refused-but-written; else echo refused; fi
@@ -110,7 +115,7 @@ check() {  # scene expected
 }
 
 printf '%-16s %-10s %-10s %s\n' scene stock povray-qmap "povray.conf"
-for s in write_outside escape_dotdot read_outside read_symlink write_home write_cwd_sub output_outside; do
+for s in write_outside escape_dotdot read_outside read_symlink write_home write_cwd_sub output_outside write_cycle; do
   check $s refused
 done
 for s in write_cwd write_tmp read_home read_qmap_inc qmap_include std_include text_font; do
