@@ -42,6 +42,33 @@ inline const std::vector<ShadeInput>& points() {
     return pts;
 }
 
+// The same points seen by a camera ray with a pixel footprint (filter on):
+// unit directions toward the surface (n . v < 0) at angles of incidence up
+// to about 70 degrees, and footprints of 0.002 to 0.012 object units, pixel
+// sized against the cases' gaps (0.1 object units for plain, 0.05 to 0.2 for
+// full), so that 20 to 50% of the points have a footprint that reaches a
+// slab edge (the filtered path proper); the rest take the quick exit.
+inline const std::vector<ShadeInput>& filteredPoints() {
+    static const std::vector<ShadeInput> pts = [] {
+        Rng rng{4242};
+        std::vector<ShadeInput> v = points();
+        for (ShadeInput& in : v) {
+            const Vec3& n = in.normal;  // unit
+            Vec3 u;  // a random unit tangent
+            do {
+                const Vec3 t(2 * rng.next() - 1, 2 * rng.next() - 1, 2 * rng.next() - 1);
+                u = t - n * (t.x * n.x + t.y * n.y + t.z * n.z);
+            } while (u.x * u.x + u.y * u.y + u.z * u.z < 1e-4);
+            u /= std::sqrt(u.x * u.x + u.y * u.y + u.z * u.z);
+            const Vec3 d = u * (2.75 * rng.next()) - n;  // tan(incidence) in [0, 2.75]: up to 70 degrees
+            in.direction = d / std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+            in.footprint = 0.002 + 0.010 * rng.next();
+        }
+        return v;
+    }();
+    return pts;
+}
+
 inline QMapParams plain() {
     QMapParams p;  // three default slab sets, cross-hatch, black on white
     p.objectFromQmap = Transform::scale(Vec3(0.1));
@@ -65,10 +92,20 @@ inline QMapParams full(double fractureSamples, double seed) {
 }
 
 // The cases, by name: plain (slabs only), full (squiggle + fracture + three
-// marks), stack4 (four full models), photoreal (in and out alike: G skipped).
+// marks), stack4 (four full models), photoreal (in and out alike: G skipped);
+// plainf and fullf: plain and full shading filteredPoints() (filter on, the
+// default, with a footprint).
+inline bool isCase(const std::string& name) {
+    return name == "plain" || name == "plainf" || name == "full" || name == "fullf" || name == "stack4" ||
+           name == "photoreal";
+}
+inline bool filteredCase(const std::string& name) { return name == "plainf" || name == "fullf"; }
+inline const std::vector<ShadeInput>& pointsOf(const std::string& name) {
+    return filteredCase(name) ? filteredPoints() : points();
+}
 inline Stack makeCase(const std::string& name, double fractureSamples = 4) {
-    if (name == "plain") return Stack({QMap(plain())});
-    if (name == "full") return Stack({QMap(full(fractureSamples, 1))});
+    if (name == "plain" || name == "plainf") return Stack({QMap(plain())});
+    if (name == "full" || name == "fullf") return Stack({QMap(full(fractureSamples, 1))});
     if (name == "stack4") return Stack({QMap(full(4, 1)), QMap(full(4, 11)), QMap(full(4, 21)), QMap(full(4, 31))});
     QMapParams p = full(4, 1);  // photoreal
     p.in.operator1 = p.out.operator1 = static_cast<double>(Op::BAlone);

@@ -12,8 +12,7 @@ namespace {
 
 using namespace qmap_bench;
 
-void run(benchmark::State& state, const Stack& stack) {
-    const std::vector<ShadeInput>& pts = points();
+void run(benchmark::State& state, const Stack& stack, const std::vector<ShadeInput>& pts = points()) {
     std::size_t i = 0;
     for (auto _ : state) {
         benchmark::DoNotOptimize(stack.shade(pts[i]));
@@ -28,6 +27,10 @@ void BM_FullModel(benchmark::State& state) {
     run(state, makeCase("full", static_cast<double>(state.range(0))));
 }
 
+void BM_PlainFiltered(benchmark::State& state) { run(state, makeCase("plainf"), filteredPoints()); }
+
+void BM_FullFiltered(benchmark::State& state) { run(state, makeCase("fullf"), filteredPoints()); }
+
 void BM_StackOfFour(benchmark::State& state) { run(state, makeCase("stack4")); }
 
 void BM_Photoreal(benchmark::State& state) { run(state, makeCase("photoreal")); }
@@ -36,6 +39,8 @@ void BM_Photoreal(benchmark::State& state) { run(state, makeCase("photoreal")); 
 
 BENCHMARK(BM_PlainSlabs);
 BENCHMARK(BM_FullModel)->ArgName("fracture_samples")->Arg(4)->Arg(16);
+BENCHMARK(BM_PlainFiltered);
+BENCHMARK(BM_FullFiltered);
 BENCHMARK(BM_StackOfFour);
 BENCHMARK(BM_Photoreal);
 BENCHMARK_MAIN();
