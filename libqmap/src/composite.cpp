@@ -52,7 +52,16 @@ Op toOp(double index) {
 
 CompositeCase::CompositeCase(const CompositeParams& p)
     : colour_(p.colour), map_(p.colourMap), o1_(toOp(p.operator1)), o2_(toOp(p.operator2)),
-      restoreLight_(p.restoreLight), restoreDiffuse_(p.restoreDiffuse) {}
+      restoreLight_(p.restoreLight), restoreDiffuse_(p.restoreDiffuse) {
+    auto readsOnlyA = [](Op op) { return op == Op::Clear || op == Op::AAlone; };
+    constant_ = map_.empty() && readsOnlyA(o1_) && readsOnlyA(o2_);
+    readsZ_ = o1_ != Op::Clear && o1_ != Op::BAlone;
+    if (constant_) {  // B is not read: any colour gives the same bits
+        const Colour unused{};
+        const Colour x = composite(o1_, colour_, unused);
+        result_ = Pipeline{x, composite(o2_, x, unused)};
+    }
+}
 
 Colour CompositeCase::colour(double I) const {
     if (map_.empty()) return colour_;

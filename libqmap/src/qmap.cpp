@@ -289,11 +289,6 @@ std::size_t QMap::tableBytes() const {
            t.in.bytes() + t.out.bytes();
 }
 
-double intensity(const Rgb& light) {
-    const double m = std::max(light.r, std::max(light.g, light.b));
-    return m > 0.0 ? (m < 1.0 ? m : 1.0) : 0.0;  // clamp to [0, 1]; NaN -> 0
-}
-
 // ---------------------------------------------------------------------------
 // Stack (Fig. 12)
 // ---------------------------------------------------------------------------
@@ -313,26 +308,42 @@ Colour mix(const Colour& in, const Colour& out, double P) {  // P in + (1 - P) o
     return Colour{out.r + P * (in.r - out.r), out.g + P * (in.g - out.g), out.b + P * (in.b - out.b),
                   out.a + P * (in.a - out.a)};
 }
+
+// One Q-map's compositing block (Fig. 12) for its coverage P: the in case,
+// the out case, or, with P strictly between 0 and 1 (filter on), the two
+// weighted by P.
+Pipeline compositeStep(const QMap::Tables& t, double P, double I, const Pipeline& p, const Colour& L,
+                       const Colour& D) {
+    if (P >= 1.0) return t.in.apply(I, p, L, D);  // X' = O1(Z, X), Y' = O2(X', Y)
+    if (P <= 0.0) return t.out.apply(I, p, L, D);
+    const Pipeline pin = t.in.apply(I, p, L, D), pout = t.out.apply(I, p, L, D);
+    return Pipeline{mix(pin.x, pout.x, P), mix(pin.y, pout.y, P)};
+}
 }  // namespace
 
 ShadeResult Stack::shade(const ShadeInput& in) const {
     if (maps_.empty()) return premultiply(in.light, 1.0);
     const double I = intensity(in.light);  // one I for every Q-map
-    const QMapParams& first = maps_.front().params();
+    const QMap& front = maps_.front();
+    const QMap::Tables& t0 = *front.tables_;
+    const double P0 = t0.caseIndependent ? 0.0 : front.coverage(in, I);  // 0 or 1 unless filtered
+    // One Q-map whose cases are constant (CompositeCase::constant): Y' is
+    // the case's own, or the mix of the two, and reads neither L nor D.
+    if (maps_.size() == 1) {
+        const bool in1 = P0 >= 1.0, out1 = P0 <= 0.0;
+        if (in1 && t0.in.constant()) return t0.in.result().y;
+        if (out1 && t0.out.constant()) return t0.out.result().y;
+        if (!in1 && !out1 && t0.in.constant() && t0.out.constant())
+            return mix(t0.in.result().y, t0.out.result().y, P0);
+    }
+    const QMapParams& first = front.params();
     const Colour L = premultiply(in.light, first.lightOpacity);
     const Colour D = premultiply(in.diffuse, first.diffuseOpacity.value_or(in.diffuseOpacity));
-    Pipeline p{L, D};  // X_prev, Y_prev of the first Q-map
-    for (const QMap& m : maps_) {
+    Pipeline p = compositeStep(t0, P0, I, Pipeline{L, D}, L, D);  // X_prev, Y_prev of the first: L, D
+    for (std::size_t i = 1; i < maps_.size(); ++i) {
+        const QMap& m = maps_[i];
         const QMap::Tables& t = *m.tables_;
-        const double P = t.caseIndependent ? 0.0 : m.coverage(in, I);  // 0 or 1 unless filtered
-        if (P >= 1.0) {
-            p = t.in.apply(I, p, L, D);  // X' = O1(Z, X), Y' = O2(X', Y)
-        } else if (P <= 0.0) {
-            p = t.out.apply(I, p, L, D);
-        } else {  // part of the footprint in: the two cases weighted by coverage
-            const Pipeline pin = t.in.apply(I, p, L, D), pout = t.out.apply(I, p, L, D);
-            p = Pipeline{mix(pin.x, pout.x, P), mix(pin.y, pout.y, P)};
-        }
+        p = compositeStep(t, t.caseIndependent ? 0.0 : m.coverage(in, I), I, p, L, D);
     }
     return p.y;
 }

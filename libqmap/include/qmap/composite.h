@@ -32,10 +32,17 @@ public:
     // I, clamped to the end entries, then premultiplied.
     Colour colour(double I) const;
 
+    // A constant case hands on the same (X', Y') whatever X_prev, Y_prev, L,
+    // D and I are: a constant Z, O_1 Clear or A alone (X' = 0 or Z), O_2
+    // Clear or A alone (Y' = 0 or X'). result() is that pipeline.
+    bool constant() const { return constant_; }
+    const Pipeline& result() const { return result_; }
+
     Pipeline apply(double I, const Pipeline& prev, const Colour& L, const Colour& D) const {
+        if (constant_) return result_;
         const Colour& X = restoreLight_ ? L : prev.x;
         const Colour& Y = restoreDiffuse_ ? D : prev.y;
-        const Colour x = composite(o1_, colour(I), X);
+        const Colour x = composite(o1_, readsZ_ ? colour(I) : Colour{}, X);  // Clear, B alone: no Z
         return Pipeline{x, composite(o2_, x, Y)};
     }
 
@@ -53,6 +60,8 @@ private:
     std::vector<ColourMapEntry> map_;
     Op o1_ = Op::AAlone, o2_ = Op::AAlone;
     bool restoreLight_ = false, restoreDiffuse_ = false;
+    bool constant_ = false, readsZ_ = true;
+    Pipeline result_;
 };
 
 }  // namespace qmap

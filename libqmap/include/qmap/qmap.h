@@ -261,7 +261,12 @@ private:
 };
 
 // Intensity used by every adaptation: I = clamp(max(r, g, b), 0, 1).
-double intensity(const Rgb& light);
+inline double intensity(const Rgb& light) {
+    const double gb = light.g < light.b ? light.b : light.g;  // std::max(r, std::max(g, b))
+    const double m = light.r < gb ? gb : light.r;
+    return m > 0.0 ? (m < 1.0 ? m : 1.0) : 0.0;  // clamp to [0, 1]; NaN -> 0
+}
+
 
 // A stack of Q-maps applied in order (Fig. 12). light/diffuse opacity come
 // from the first Q-map. An empty stack returns L with opacity 1. With a
