@@ -7,7 +7,9 @@
 #include <qmap/slab_set.h>
 #include <qmap/squiggle.h>
 
+#include "footprint.h"
 #include "format.h"
+#include "slab_fold.h"
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
@@ -182,6 +184,55 @@ bool QMap::markAt(const Vec3& x, const Vec3& n, double I) const {
     return Marks::classify(t.marks.select(I), t.slabs.index(a, x, n, t.widthAdjust));
 }
 
+namespace {
+using Band = QMap::Tables::Band;
+
+// G on the general path (Eq. 1, 4, 5, 7, 10-14): M, R and N, then the sets
+// of each image; the band's early outs are taken.
+bool insideImages(const QMap& m, const QMap::Tables& t, const Band& b, const Vec3& p, const Vec3& n, bool allIn) {
+    Vec3 ny(0.0);
+    bool adjust = t.widthAdjust && !allIn;  // all in: the normal is not needed
+    if (adjust) {
+        ny = m.normalToQmapSpace(n);                          // Eq. 4
+        adjust = ny.x != 0.0 || ny.y != 0.0 || ny.z != 0.0;  // no normal: no Eq. 10
+    }
+    const Vec3 z = t.squiggle.apply(m.toQmapSpace(p), b.amplitude, b.wavelength);  // Eq. 1, 5
+
+    Vec3 images[QMap::kMaxImages], normals[QMap::kMaxImages];
+    const int count = t.fracture(z, ny, images, adjust ? normals : nullptr);  // Eq. 7
+    if (count == 0) return false;                // blank region: out
+    if (allIn) return true;                      // every r is in
+
+    for (int i = 0; i < count; ++i) {            // in if any image is in
+        if (Marks::classify(b.mask, t.slabs.index(b.slabs, images[i], normals[i], adjust))) return true;
+    }
+    return false;
+}
+
+// The same, filtered: f[s] is set s's footprint extent.
+double coverageImages(const QMap& m, const QMap::Tables& t, const Band& b, const ShadeInput& in, bool allIn,
+                      const double* f) {
+    Vec3 ny(0.0);
+    bool adjust = t.widthAdjust && !allIn;
+    if (adjust) {
+        ny = m.normalToQmapSpace(in.normal);                 // Eq. 4
+        adjust = ny.x != 0.0 || ny.y != 0.0 || ny.z != 0.0;  // no normal: no Eq. 10
+    }
+    const Vec3 z = t.squiggle.apply(m.toQmapSpace(in.position), b.amplitude, b.wavelength);  // Eq. 1, 5
+    Vec3 images[QMap::kMaxImages], normals[QMap::kMaxImages];
+    const int count = t.fracture(z, ny, images, adjust ? normals : nullptr);  // Eq. 7
+    if (count == 0) return 0.0;
+    if (allIn) return 1.0;
+    const SlabSets::Adapted& a = b.slabs;
+    const double* mark = b.markPolynomial;
+    if (count == 1) return t.slabs.coverage(a, images[0], normals[0], adjust, f, mark);
+    double missed = 1.0;  // any image in: 1 - prod_i (1 - P_i)
+    for (int i = 0; i < count && missed > 0.0; ++i)
+        missed *= 1.0 - t.slabs.coverage(a, images[i], normals[i], adjust, f, mark);
+    return 1.0 - missed;
+}
+}  // namespace
+
 bool QMap::inside(const Vec3& p, const Vec3& n, double I) const {
     const Tables& t = *tables_;
     Tables::Band scratch;
@@ -190,95 +241,36 @@ bool QMap::inside(const Vec3& p, const Vec3& n, double I) const {
     if (mask == 0) return false;               // nothing is ever in
     const bool allIn = mask == t.marks.allIn();
     if (allIn && t.fracture.identity()) return true;  // one image, and every r is in
-
-    const SlabSets::Adapted& a = b.slabs;        // Eq. 8, 9
-    if (t.plain) {  // one image, the sets folded into object space
-        double d[SlabSets::kMaxSets], halfW[SlabSets::kMaxSets];
-        if (t.slabs.foldedSets(a, folded_, p, n, t.widthAdjust, d, halfW))
-            return Marks::classify(mask, t.slabs.indexOf(a, d, halfW));
-    }
-
-    Vec3 ny(0.0);
-    bool adjust = t.widthAdjust && !allIn;  // all in: the normal is not needed
-    if (adjust) {
-        ny = normalToQmapSpace(n);                          // Eq. 4
-        adjust = ny.x != 0.0 || ny.y != 0.0 || ny.z != 0.0;  // no normal: no Eq. 10
-    }
-    const Vec3 z = t.squiggle.apply(toQmapSpace(p), b.amplitude, b.wavelength);  // Eq. 1, 5
-
-    Vec3 images[kMaxImages], normals[kMaxImages];
-    const int count = t.fracture(z, ny, images, adjust ? normals : nullptr);  // Eq. 7
-    if (count == 0) return false;                // blank region: out
-    if (allIn) return true;                      // every r is in
-
-    for (int i = 0; i < count; ++i) {            // in if any image is in
-        if (Marks::classify(mask, t.slabs.index(a, images[i], normals[i], adjust))) return true;
-    }
-    return false;
+    double P;  // plain: one image, the sets folded into object space
+    if (t.plain && detail::foldedCoverage(t.slabs, b.slabs, folded_, p, n, t.widthAdjust, mask, b.markPolynomial,
+                                          nullptr, &P))
+        return P != 0.0;
+    return insideImages(*this, t, b, p, n, allIn);
 }
 
-// The footprint is a square of edge W (ShadeInput::footprint) across the ray
-// v, projected along v onto the surface's tangent plane. For a linear function
-// of the point with gradient G, the sum of squares of its changes along the
-// projected edges is W^2 |H|^2, H = G - n (G . v) / (n . v), whatever the
-// square's roll about v; a box of that variance has width W |H|. So set s's
-// footprint extent is f_s = W |H_s| with G_s = M^T m_s (d of Eq. 13). Face-on,
-// |H_s| = |G_s| |n x m_s| (Eq. 10's factor). The squiggle's and the fracture
-// rotation's own derivatives are left out (see docs/qmap-reference.md).
+// G averaged over the footprint (see detail::Footprint for each set's extent).
 double QMap::coverage(const ShadeInput& in, double I) const {
-    const double W = in.footprint;
-    if (!params_.filter || !(W > 0.0) || !std::isfinite(W)) return inside(in.position, in.normal, I) ? 1.0 : 0.0;
     const Tables& t = *tables_;
     Tables::Band scratch;
     const Tables::Band& b = t.band(I, scratch);  // Eq. 8, 9, 14 for I's band
     const unsigned mask = b.mask;
-    if (mask == 0) return 0.0;
+    if (mask == 0) return 0.0;                        // nothing is ever in
     const bool allIn = mask == t.marks.allIn();
-    if (allIn && t.fracture.identity()) return 1.0;
-
-    // Each set's extent along its normal (see above). Grazing rays are held
-    // to |cos| >= 1e-6; with no usable direction the ray is taken face-on.
-    const Vec3& n = in.normal;
-    const Vec3& v = in.direction;
-    double nv = glm::dot(n, v);
-    const double least = 1e-6 * std::sqrt(glm::dot(n, n) * glm::dot(v, v));
-    const bool faceOn = !(least > 0.0) || !std::isfinite(least) || !std::isfinite(nv);
-    if (!faceOn && !(std::fabs(nv) >= least)) nv = nv < 0.0 ? -least : least;
-    const double nn = glm::dot(n, n);
+    if (allIn && t.fracture.identity()) return 1.0;  // one image, and every r is in
+    const double W = in.footprint;
+    const bool filtered = params_.filter && W > 0.0 && std::isfinite(W);
+    double P;  // plain: one image, the sets folded into object space
+    if (t.plain && detail::foldedCoverage(t.slabs, b.slabs, folded_, in.position, in.normal, t.widthAdjust, mask,
+                                          b.markPolynomial, filtered ? &in : nullptr, &P))
+        return P;
+    if (!filtered) return insideImages(*this, t, b, in.position, in.normal, allIn) ? 1.0 : 0.0;
+    const detail::Footprint fp(in);
     double f[SlabSets::kMaxSets] = {};
     for (int s = 0; s < t.slabs.count(); ++s) {
         const Vec3& G = slabGradient_[s];
-        Vec3 H = G;
-        if (!faceOn) H -= n * (glm::dot(G, v) / nv);
-        else if (nn > 0.0 && std::isfinite(nn)) H -= n * (glm::dot(G, n) / nn);
-        const double extent = W * std::sqrt(glm::dot(H, H));
-        f[s] = std::isfinite(extent) ? extent : 0.0;
+        f[s] = fp.extent(G.x, G.y, G.z);
     }
-
-    const SlabSets::Adapted& a = b.slabs;  // Eq. 8, 9
-    const double* mark = b.markPolynomial;
-    if (t.plain) {  // one image, the sets folded into object space
-        double d[SlabSets::kMaxSets], halfW[SlabSets::kMaxSets];
-        if (t.slabs.foldedSets(a, folded_, in.position, n, t.widthAdjust, d, halfW))
-            return t.slabs.coverageOf(a, d, halfW, f, mark);
-    }
-
-    Vec3 ny(0.0);
-    bool adjust = t.widthAdjust && !allIn;
-    if (adjust) {
-        ny = normalToQmapSpace(n);                           // Eq. 4
-        adjust = ny.x != 0.0 || ny.y != 0.0 || ny.z != 0.0;  // no normal: no Eq. 10
-    }
-    const Vec3 z = t.squiggle.apply(toQmapSpace(in.position), b.amplitude, b.wavelength);  // Eq. 1, 5
-    Vec3 images[kMaxImages], normals[kMaxImages];
-    const int count = t.fracture(z, ny, images, adjust ? normals : nullptr);  // Eq. 7
-    if (count == 0) return 0.0;
-    if (allIn) return 1.0;
-    if (count == 1) return t.slabs.coverage(a, images[0], normals[0], adjust, f, mark);
-    double missed = 1.0;  // any image in: 1 - prod_i (1 - P_i)
-    for (int i = 0; i < count && missed > 0.0; ++i)
-        missed *= 1.0 - t.slabs.coverage(a, images[i], normals[i], adjust, f, mark);
-    return 1.0 - missed;
+    return coverageImages(*this, t, b, in, allIn, f);
 }
 
 bool QMap::usesFootprint() const { return params_.filter && !tables_->caseIndependent; }

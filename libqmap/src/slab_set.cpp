@@ -5,6 +5,7 @@
 
 #include "fastmath.h"
 #include "format.h"
+#include "slab_fold.h"
 
 #include <glm/geometric.hpp>
 
@@ -63,7 +64,7 @@ SlabSets::SlabSets(const QMapParams& p) {
 }
 
 SlabSets::Adapted SlabSets::adapt(double I) const {
-    Adapted a{};
+    Adapted a{{1.0, 1.0, 1.0}, {1.0, 1.0, 1.0}, {0.0, 0.0, 0.0}};
     for (int s = 0; s < count_; ++s) {
         a.g[s] = sets_[s].gap.at(I);
         a.invG[s] = 1.0 / a.g[s];
@@ -97,11 +98,10 @@ unsigned SlabSets::index(const Adapted& a, const Vec3& x, const Vec3& n, bool ad
 
 unsigned SlabSets::indexOf(const Adapted& a, const double* d, const double* halfW) const {
     unsigned r = 0;
-    for (int s = 0; s < kMaxSets; ++s) {  // the bits of unused sets are masked off
-        const double g = s < count_ ? a.g[s] : 1.0, invG = s < count_ ? a.invG[s] : 1.0;
-        const double e = d[s] - g * detail::fastFloor(d[s] * invG);  // Eq. 12
-        const bool in = (e < halfW[s]) | (e > g - halfW[s]);         // Eq. 11
-        r |= static_cast<unsigned>(in) << s;                         // Eq. 14
+    for (int s = 0; s < kMaxSets; ++s) {  // the bits of unused sets (g = 1) are masked off
+        const double e = d[s] - a.g[s] * detail::fastFloor(d[s] * a.invG[s]);  // Eq. 12
+        const bool in = (e < halfW[s]) | (e > a.g[s] - halfW[s]);               // Eq. 11
+        r |= static_cast<unsigned>(in) << s;                                    // Eq. 14
     }
     return r & ((1u << count_) - 1u);
 }
@@ -116,57 +116,17 @@ SlabSets::Folded SlabSets::fold(const Mat4& qmapFromObject, const Mat3& objectFr
         f.gx[s] = G.x, f.gy[s] = G.y, f.gz[s] = G.z;
         f.k[s] = glm::dot(t, m) - od_[s];
         f.nx[s] = N.x, f.ny[s] = N.y, f.nz[s] = N.z;
+        const double length = std::sqrt(glm::dot(G, G));
+        f.gLength[s] = length > 1e-50 && length < 1e50 ? length : HUGE_VAL;
     }
     f.Q = objectFromQmap * glm::transpose(objectFromQmap);
     return f;
 }
 
-bool SlabSets::foldedSets(const Adapted& a, const Folded& f, const Vec3& p, const Vec3& n, bool adjust, double* d,
-                          double* halfW) const {
-    if (adjust) {
-        const double nq2 = glm::dot(n, f.Q * n);  // |n_q|^2
-        if (!(nq2 > 1e-280 && nq2 < 1e280)) return false;
-        const double inv = 1.0 / nq2;
-        for (int s = 0; s < kMaxSets; ++s) {
-            const double c = n.x * f.nx[s] + n.y * f.ny[s] + n.z * f.nz[s];  // n_q . m |n_q|
-            const double s2 = 1.0 - c * c * inv;
-            halfW[s] = 0.5 * (a.w[s] * std::sqrt(s2 > 0.0 ? s2 : 0.0));  // Eq. 10
-        }
-    } else {
-        for (int s = 0; s < kMaxSets; ++s) halfW[s] = 0.5 * a.w[s];
-    }
-    for (int s = 0; s < kMaxSets; ++s) d[s] = p.x * f.gx[s] + p.y * f.gy[s] + p.z * f.gz[s] + f.k[s];  // Eq. 1, 13
-    return true;
-}
-
-namespace {
-// The box filter of one slab train over an interval of length f, for a point
-// whose Eq. 12 residue is e in [0, g) and whose slabs have half-width hw.
-// With t = e + hw the slabs are the intervals [k g, k g + w), w = 2 hw, and
-// the train's integral over [0, t], t >= 0, is floor(t/g) w + min(t mod g, w).
-// Below 1e-9 g the footprint is a point: the Eq. 11 test itself.
-double filteredSlab(double e, double g, double invG, double hw, double f) {
-    const double in = ((e < hw) | (e > g - hw)) ? 1.0 : 0.0;  // Eq. 11
-    // A point, or a footprint that reaches no slab edge (at hw and g - hw in
-    // residue space; the others are farther): the point test is the integral.
-    const double half = 0.5 * f;
-    if (!(f > 1e-9 * g) || (half < std::fabs(e - hw) && half < std::fabs(e - (g - hw)))) return in;
-    const double w = 2.0 * hw;
-    if (!(w < g)) return 1.0;  // the slabs touch: all in
-    if (!(f < 1e15 * g)) return w * invG;  // the train's mean
-    const double t0 = e + hw - 0.5 * f;
-    const double lo = t0 - g * detail::fastFloor(t0 * invG);  // start, in [0, g]
-    const double hi = lo + f;
-    const double k = detail::fastFloor(hi * invG);
-    const double inside = k * w + std::fmin(hi - k * g, w) - std::fmin(lo, w);
-    const double c = inside / f;
-    return c > 0.0 ? (c < 1.0 ? c : 1.0) : 0.0;
-}
-}  // namespace
 
 double slabCoverage(double d, double g, double w, double f) {
     const double e = d - g * std::floor(d / g);  // Eq. 12
-    return filteredSlab(e, g, 1.0 / g, 0.5 * w, f);
+    return detail::filteredSlab(e, g, 1.0 / g, 0.5 * w, f);
 }
 
 double SlabSets::coverage(const Adapted& a, const Vec3& x, const Vec3& n, bool adjust, const double* f,
@@ -182,7 +142,7 @@ double SlabSets::coverageOf(const Adapted& a, const double* d, const double* hal
     double c[kMaxSets] = {};  // unused sets: 0, so the polynomial drops them
     for (int s = 0; s < count_; ++s) {
         const double e = d[s] - a.g[s] * detail::fastFloor(d[s] * a.invG[s]);  // Eq. 12
-        c[s] = filteredSlab(e, a.g[s], a.invG[s], halfW[s], f[s]);             // Eq. 11, filtered
+        c[s] = detail::filteredSlab(e, a.g[s], a.invG[s], halfW[s], f[s]);     // Eq. 11, filtered
     }
     // Eq. 14 over the 2^S indices r, each with probability prod_s (c_s or 1 - c_s).
     const double p = Marks::evaluate(mark, c);

@@ -206,6 +206,7 @@ using ShadeResult = Colour;
 struct FoldedSlabs {
     double gx[3] = {}, gy[3] = {}, gz[3] = {}, k[3] = {};
     double nx[3] = {}, ny[3] = {}, nz[3] = {};
+    double gLength[3] = {};  // |G_s| (+Inf outside 1e-50..1e50), for the footprint's quick exit
     Mat3 Q{1.0};
 };
 
@@ -266,7 +267,6 @@ inline double intensity(const Rgb& light) {
     const double m = light.r < gb ? gb : light.r;
     return m > 0.0 ? (m < 1.0 ? m : 1.0) : 0.0;  // clamp to [0, 1]; NaN -> 0
 }
-
 
 // A stack of Q-maps applied in order (Fig. 12). light/diffuse opacity come
 // from the first Q-map. An empty stack returns L with opacity 1. With a

@@ -50,7 +50,8 @@ public:
     int count() const { return count_; }
     const SlabSet& operator[](int s) const { return sets_[s]; }
 
-    // The sets adapted to one intensity (Eq. 8, 9), before Eq. 10.
+    // The sets adapted to one intensity (Eq. 8, 9), before Eq. 10. Unused
+    // sets have g = 1, 1/g = 1 and w = 0.
     struct Adapted {
         double g[kMaxSets], invG[kMaxSets], w[kMaxSets];
     };
@@ -79,18 +80,14 @@ public:
     using Folded = FoldedSlabs;  // qmap.h
     // qmapFromObject is M; objectFromQmap M^-1's linear part.
     Folded fold(const Mat4& qmapFromObject, const Mat3& objectFromQmap) const;
-    // Eq. 10-13 for an object-space point p and normal n through the fold:
-    // each set's distance d_s and half width. False (nothing written) when n
-    // is zero or its Q-map length leaves the normal range: take the general
-    // path, which handles those.
-    bool foldedSets(const Adapted& a, const Folded& f, const Vec3& p, const Vec3& n, bool adjust, double* d,
-                    double* halfW) const;
-    // index() and coverage() from the sets' distances and half widths.
+    // (The folded sets' per-point evaluation is detail::foldedCoverage, in
+    // the library's src/slab_fold.h.)
+
+private:
+    // index() and coverage() from the sets' distances d_s (Eq. 13) and half widths.
     unsigned indexOf(const Adapted& a, const double* d, const double* halfW) const;
     double coverageOf(const Adapted& a, const double* d, const double* halfW, const double* f,
                       const double* mark) const;
-
-private:
     // Half of each set's Eq. 10 width (0.5 w when !adjust); unused sets 0.
     void halfWidths(const Adapted& a, const Vec3& n, bool adjust, double* halfW) const;
 

@@ -1,0 +1,100 @@
+// G of a plain Q-map (no squiggle, no fracture) on the fast path: the slab
+// sets folded into object space (SlabSets::fold), for QMap::inside and
+// QMap::coverage, and the box-filtered slab train that SlabSets::coverage
+// shares. Inline, so that the whole shading point compiles into one function.
+#pragma once
+
+#include <qmap/marks.h>
+#include <qmap/slab_set.h>
+
+#include "fastmath.h"
+#include "footprint.h"
+
+#include <glm/geometric.hpp>
+
+#include <cmath>
+
+namespace qmap::detail {
+
+// The box filter of one slab train over an interval of length f, for a point
+// whose Eq. 12 residue is e in [0, g) and whose slabs have half-width hw.
+// With t = e + hw the slabs are the intervals [k g, k g + w), w = 2 hw, and
+// the train's integral over [0, t], t >= 0, is floor(t/g) w + min(t mod g, w).
+// Below 1e-9 g the footprint is a point: the Eq. 11 test itself.
+inline double filteredSlab(double e, double g, double invG, double hw, double f) {
+    const double in = ((e < hw) | (e > g - hw)) ? 1.0 : 0.0;  // Eq. 11
+    // A point, or a footprint that reaches no slab edge (at hw and g - hw in
+    // residue space; the others are farther): the point test is the integral.
+    const double half = 0.5 * f;
+    if (!(f > 1e-9 * g) || (half < std::fabs(e - hw) && half < std::fabs(e - (g - hw)))) return in;
+    const double w = 2.0 * hw;
+    if (!(w < g)) return 1.0;  // the slabs touch: all in
+    if (!(f < 1e15 * g)) return w * invG;  // the train's mean
+    const double t0 = e + hw - 0.5 * f;
+    const double lo = t0 - g * fastFloor(t0 * invG);  // start, in [0, g]
+    const double hi = lo + f;
+    const double k = fastFloor(hi * invG);
+    const double inside = k * w + std::fmin(hi - k * g, w) - std::fmin(lo, w);
+    const double c = inside / f;
+    return c > 0.0 ? (c < 1.0 ? c : 1.0) : 0.0;
+}
+
+// The whole of G (Eq. 10-14) for the object-space point p with normal n
+// through the fold f of `sets`, for the mark `mask` (and its
+// Marks::polynomial `mark`): *P = 0 or 1, or, given a footprint (filter on,
+// footprint->footprint > 0 and finite), the coverage SlabSets::coverage
+// gives. False (nothing written) when n is zero or its Q-map length leaves
+// the normal range: take the general path, which handles those.
+inline bool foldedCoverage(const SlabSets& sets, const SlabSets::Adapted& a, const FoldedSlabs& f, const Vec3& p,
+                           const Vec3& n, bool adjust, unsigned mask, const double* mark, const ShadeInput* footprint,
+                           double* P) {
+    constexpr int kMaxSets = SlabSets::kMaxSets;
+    const int count = sets.count();
+    double halfW[kMaxSets];
+    if (adjust) {
+        const double nq2 = glm::dot(n, f.Q * n);  // |n_q|^2
+        if (!(nq2 > 1e-280 && nq2 < 1e280)) return false;
+        const double inv = 1.0 / nq2;
+        for (int s = 0; s < kMaxSets; ++s) {
+            const double c = n.x * f.nx[s] + n.y * f.ny[s] + n.z * f.nz[s];  // n_q . m |n_q|
+            const double s2 = 1.0 - c * c * inv;
+            halfW[s] = 0.5 * (a.w[s] * std::sqrt(s2 > 0.0 ? s2 : 0.0));  // Eq. 10
+        }
+    } else {
+        for (int s = 0; s < kMaxSets; ++s) halfW[s] = 0.5 * a.w[s];
+    }
+    double e[kMaxSets];
+    unsigned r = 0;
+    for (int s = 0; s < kMaxSets; ++s) {  // the bits of unused sets (g = 1) are masked off
+        const double d = p.x * f.gx[s] + p.y * f.gy[s] + p.z * f.gz[s] + f.k[s];  // Eq. 1, 13
+        e[s] = d - a.g[s] * fastFloor(d * a.invG[s]);                              // Eq. 12
+        r |= static_cast<unsigned>((e[s] < halfW[s]) | (e[s] > a.g[s] - halfW[s])) << s;  // Eq. 11, 14
+    }
+    r &= (1u << count) - 1u;
+    if (footprint) {
+        // filteredSlab() of each set, skipping its exact footprint f_s where
+        // a bound rules out an edge: then c_s is the point test, as there.
+        const Footprint fp(*footprint);
+        const double reach = fp.reach();
+        double c[kMaxSets] = {};  // unused sets: 0, so the polynomial drops them
+        bool edge = false;
+        for (int s = 0; s < count; ++s) {
+            const double g = a.g[s], hw = halfW[s];
+            c[s] = static_cast<double>((r >> s) & 1u);
+            const double half = reach * f.gLength[s];  // >= f_s / 2
+            if (half < std::fabs(e[s] - hw) && half < std::fabs(e[s] - (g - hw))) continue;
+            c[s] = filteredSlab(e[s], g, a.invG[s], hw, fp.extent(f.gx[s], f.gy[s], f.gz[s]));  // Eq. 11, filtered
+            edge = true;
+        }
+        if (edge) {  // Eq. 14 as coverageOf() evaluates it
+            const double v = Marks::evaluate(mark, c);
+            *P = v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0;
+            return true;
+        }
+        // Every c_s is 0 or 1: the polynomial is the mark (Marks::polynomial).
+    }
+    *P = Marks::classify(mask, r) ? 1.0 : 0.0;
+    return true;
+}
+
+}  // namespace qmap::detail
