@@ -28,6 +28,12 @@ inline double fastFloor(double x) {
 #endif
 }
 
+// x > 0 ? x : 0 (NaN -> 0), and std::sqrt, as overloads for code written
+// once for double and Double2 lanes.
+inline double positive(double x) { return x > 0.0 ? x : 0.0; }
+inline double sqrtLanes(double x) { return std::sqrt(x); }
+inline unsigned laneBits(bool b) { return static_cast<unsigned>(b); }
+
 // floor(x) as an integer, for |x| < 2^31 (the caller checks the range);
 // the same value as fastFloor(x).
 inline std::int32_t floorToInt(double x) {
@@ -99,6 +105,34 @@ inline bool allLanes(Mask2 m) {
 #else
     return (m[0] & m[1]) != 0;
 #endif
+}
+
+inline Double2 positive(Double2 x) { return select(x > splat(0.0), x, splat(0.0)); }
+
+// The lanes of a mask as bits: lane 0 is bit 0. (Or the bits, not the masks:
+// GCC 12 turns an | of two compare masks into a round trip through integers.)
+inline unsigned laneBits(Mask2 m) {
+#if defined(__SSE2__) && defined(__x86_64__)
+    return static_cast<unsigned>(__builtin_ia32_movmskpd((Double2)m));
+#else
+    return static_cast<unsigned>(m[0] & 1) | static_cast<unsigned>(m[1] & 1) << 1;
+#endif
+}
+
+// std::sqrt of each lane (IEEE, correctly rounded).
+inline Double2 sqrtLanes(Double2 x) {
+#if defined(__SSE2__) && defined(__x86_64__)
+    return __builtin_ia32_sqrtpd(x);
+#else
+    return Double2{std::sqrt(x[0]), std::sqrt(x[1])};
+#endif
+}
+
+// fastFloor of each lane: the same values (floor is exact).
+inline Double2 fastFloor(Double2 x) {
+    if (!allLanes(abs(x) < splat(2147483648.0))) return Double2{fastFloor(x[0]), fastFloor(x[1])};  // rare
+    const Double2 t = __builtin_convertvector(__builtin_convertvector(x, Int2), Double2);  // toward 0
+    return t - select(x < t, splat(1.0), splat(0.0));
 }
 
 // cosTurns of both lanes, with cosTurns' arithmetic.

@@ -50,26 +50,42 @@ inline bool foldedCoverage(const SlabSets& sets, const SlabSets::Adapted& a, con
                            double* P) {
     constexpr int kMaxSets = SlabSets::kMaxSets;
     const int count = sets.count();
-    double halfW[kMaxSets];
+    // Eq. 10-14 per set: half of the width on the surface, d, the residue
+    // and In_s. Written once for a lane type T (double or Double2): the
+    // arithmetic of each lane is the same, in the same order.
+    double inv = 0.0;  // 1 / |n_q|^2
     if (adjust) {
         const double nq2 = glm::dot(n, f.Q * n);  // |n_q|^2
         if (!(nq2 > 1e-280 && nq2 < 1e280)) return false;
-        const double inv = 1.0 / nq2;
-        for (int s = 0; s < kMaxSets; ++s) {
-            const double c = n.x * f.nx[s] + n.y * f.ny[s] + n.z * f.nz[s];  // n_q . m |n_q|
-            const double s2 = 1.0 - c * c * inv;
-            halfW[s] = 0.5 * (a.w[s] * std::sqrt(s2 > 0.0 ? s2 : 0.0));  // Eq. 10
-        }
-    } else {
-        for (int s = 0; s < kMaxSets; ++s) halfW[s] = 0.5 * a.w[s];
+        inv = 1.0 / nq2;
     }
-    double e[kMaxSets];
-    unsigned r = 0;
-    for (int s = 0; s < kMaxSets; ++s) {  // the bits of unused sets (g = 1) are masked off
-        const double d = p.x * f.gx[s] + p.y * f.gy[s] + p.z * f.gz[s] + f.k[s];  // Eq. 1, 13
-        e[s] = d - a.g[s] * fastFloor(d * a.invG[s]);                              // Eq. 12
-        r |= static_cast<unsigned>((e[s] < halfW[s]) | (e[s] > a.g[s] - halfW[s])) << s;  // Eq. 11, 14
+    auto halfWidth = [&](auto nx, auto ny, auto nz, auto w) {
+        if (!adjust) return 0.5 * w;
+        const auto c = n.x * nx + n.y * ny + n.z * nz;  // n_q . m |n_q|
+        return 0.5 * (w * sqrtLanes(positive(1.0 - c * c * inv)));  // Eq. 10
+    };
+    auto distance = [&](auto gx, auto gy, auto gz, auto k) { return p.x * gx + p.y * gy + p.z * gz + k; };  // Eq. 1, 13
+    auto residue = [](auto d, auto g, auto invG) { return d - g * fastFloor(d * invG); };  // Eq. 12
+    auto in = [](auto e, auto g, auto hw) { return laneBits(e < hw) | laneBits(e > g - hw); };  // Eq. 11
+    double halfW[kMaxSets], e[kMaxSets];
+    unsigned r = 0;  // Eq. 14; the bits of unused sets (g = 1) are masked off
+#if defined(__GNUC__)
+    // Sets 0 and 1 as the two lanes of a Double2, set 2 alone.
+    auto two = [](const double* x) { return Double2{x[0], x[1]}; };
+    const Double2 hw01 = halfWidth(two(f.nx), two(f.ny), two(f.nz), two(a.w));
+    const Double2 g01 = two(a.g);
+    const Double2 e01 = residue(distance(two(f.gx), two(f.gy), two(f.gz), two(f.k)), g01, two(a.invG));
+    halfW[0] = hw01[0], halfW[1] = hw01[1], e[0] = e01[0], e[1] = e01[1];
+    halfW[2] = halfWidth(f.nx[2], f.ny[2], f.nz[2], a.w[2]);
+    e[2] = residue(distance(f.gx[2], f.gy[2], f.gz[2], f.k[2]), a.g[2], a.invG[2]);
+    r = in(e01, g01, hw01) | in(e[2], a.g[2], halfW[2]) << 2;
+#else
+    for (int s = 0; s < kMaxSets; ++s) {
+        halfW[s] = halfWidth(f.nx[s], f.ny[s], f.nz[s], a.w[s]);
+        e[s] = residue(distance(f.gx[s], f.gy[s], f.gz[s], f.k[s]), a.g[s], a.invG[s]);
+        r |= in(e[s], a.g[s], halfW[s]) << s;
     }
+#endif
     r &= (1u << count) - 1u;
     if (footprint) {
         // filteredSlab() of each set, skipping its exact footprint f_s where
