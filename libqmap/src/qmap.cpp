@@ -68,7 +68,7 @@ struct QMap::Tables {
 
     // scratch holds the band when there is no table.
     const Band& band(double I, Band& scratch) const {
-        if (bands.empty()) return scratch = bandAt(I);
+        if (edges.empty()) return bands.empty() ? scratch = bandAt(I) : bands[0];  // one band, or no table
         const double x = clamp01(I);
         std::size_t j = 0;
         if (edges.size() <= 16) {

@@ -50,44 +50,61 @@ inline bool foldedCoverage(const SlabSets& sets, const SlabSets::Adapted& a, con
                            double* P) {
     constexpr int kMaxSets = SlabSets::kMaxSets;
     const int count = sets.count();
-    // Eq. 10-14 per set: half of the width on the surface, d, the residue
-    // and In_s. Written once for a lane type T (double or Double2): the
-    // arithmetic of each lane is the same, in the same order.
-    double inv = 0.0;  // 1 / |n_q|^2
-    if (adjust) {
-        const double nq2 = glm::dot(n, f.Q * n);  // |n_q|^2
-        if (!(nq2 > 1e-280 && nq2 < 1e280)) return false;
-        inv = 1.0 / nq2;
-    }
-    auto halfWidth = [&](auto nx, auto ny, auto nz, auto w) {
-        if (!adjust) return 0.5 * w;
-        const auto c = n.x * nx + n.y * ny + n.z * nz;  // n_q . m |n_q|
-        return 0.5 * (w * sqrtLanes(positive(1.0 - c * c * inv)));  // Eq. 10
+    // Eq. 10-14 per set, each step written once for a lane type (double, or
+    // Double2 for two sets at a time): every lane does the same IEEE
+    // operations in the same order.
+    auto cosine = [&](auto nx, auto ny, auto nz) { return n.x * nx + n.y * ny + n.z * nz; };  // n_q . m |n_q|
+    auto halfWidth = [](auto c, auto w, double inv) {  // Eq. 10, inv = 1 / |n_q|^2
+        return 0.5 * (w * sqrtLanes(positive(1.0 - c * c * inv)));
     };
     auto distance = [&](auto gx, auto gy, auto gz, auto k) { return p.x * gx + p.y * gy + p.z * gz + k; };  // Eq. 1, 13
     auto residue = [](auto d, auto g, auto invG) { return d - g * fastFloor(d * invG); };  // Eq. 12
     auto in = [](auto e, auto g, auto hw) { return laneBits(e < hw) | laneBits(e > g - hw); };  // Eq. 11
-    double halfW[kMaxSets], e[kMaxSets];
-    unsigned r = 0;  // Eq. 14; the bits of unused sets (g = 1) are masked off
+    // r of Eq. 14. An unused set (no normal: d = 0 or NaN; g = 1, w = 0) is
+    // never in: e = 0 or NaN, neither below 0 nor above 1.
+    unsigned r = 0;
 #if defined(__GNUC__)
     // Sets 0 and 1 as the two lanes of a Double2, set 2 alone.
-    auto two = [](const double* x) { return Double2{x[0], x[1]}; };
-    const Double2 hw01 = halfWidth(two(f.nx), two(f.ny), two(f.nz), two(a.w));
+    auto two = [](const double* x) { return Double2{x[0], x[1]}; };  // x[0], x[1] as lanes
+    Double2 hw01;
+    double hw2;
+    if (adjust) {
+        // glm::dot(n, f.Q * n), with (Q n).x and .y as lanes.
+        const Double2 qxy = two(&f.Q[0][0]) * n.x + two(&f.Q[1][0]) * n.y + two(&f.Q[2][0]) * n.z;
+        const double qz = f.Q[0][2] * n.x + f.Q[1][2] * n.y + f.Q[2][2] * n.z;
+        const Double2 t = two(&n.x) * qxy;
+        const double nq2 = t[0] + t[1] + n.z * qz;  // |n_q|^2
+        if (!(nq2 > 1e-280 && nq2 < 1e280)) return false;
+        const double inv = 1.0 / nq2;
+        hw01 = halfWidth(cosine(two(f.nx), two(f.ny), two(f.nz)), two(a.w), inv);
+        hw2 = halfWidth(cosine(f.nx[2], f.ny[2], f.nz[2]), a.w[2], inv);
+    } else {
+        hw01 = 0.5 * two(a.w);
+        hw2 = 0.5 * a.w[2];
+    }
     const Double2 g01 = two(a.g);
     const Double2 e01 = residue(distance(two(f.gx), two(f.gy), two(f.gz), two(f.k)), g01, two(a.invG));
-    halfW[0] = hw01[0], halfW[1] = hw01[1], e[0] = e01[0], e[1] = e01[1];
-    halfW[2] = halfWidth(f.nx[2], f.ny[2], f.nz[2], a.w[2]);
-    e[2] = residue(distance(f.gx[2], f.gy[2], f.gz[2], f.k[2]), a.g[2], a.invG[2]);
-    r = in(e01, g01, hw01) | in(e[2], a.g[2], halfW[2]) << 2;
+    const double e2 = residue(distance(f.gx[2], f.gy[2], f.gz[2], f.k[2]), a.g[2], a.invG[2]);
+    r = in(e01, g01, hw01) | in(e2, a.g[2], hw2) << 2;
 #else
+    double halfW[kMaxSets], e[kMaxSets];
+    if (adjust) {
+        const double nq2 = glm::dot(n, f.Q * n);  // |n_q|^2
+        if (!(nq2 > 1e-280 && nq2 < 1e280)) return false;
+        const double inv = 1.0 / nq2;
+        for (int s = 0; s < kMaxSets; ++s) halfW[s] = halfWidth(cosine(f.nx[s], f.ny[s], f.nz[s]), a.w[s], inv);
+    } else {
+        for (int s = 0; s < kMaxSets; ++s) halfW[s] = 0.5 * a.w[s];
+    }
     for (int s = 0; s < kMaxSets; ++s) {
-        halfW[s] = halfWidth(f.nx[s], f.ny[s], f.nz[s], a.w[s]);
         e[s] = residue(distance(f.gx[s], f.gy[s], f.gz[s], f.k[s]), a.g[s], a.invG[s]);
         r |= in(e[s], a.g[s], halfW[s]) << s;
     }
 #endif
-    r &= (1u << count) - 1u;
     if (footprint) {
+#if defined(__GNUC__)
+        const double halfW[kMaxSets] = {hw01[0], hw01[1], hw2}, e[kMaxSets] = {e01[0], e01[1], e2};
+#endif
         // filteredSlab() of each set, skipping its exact footprint f_s where
         // a bound rules out an edge: then c_s is the point test, as there.
         const Footprint fp(*footprint);
