@@ -9,6 +9,14 @@
 #include <emmintrin.h>
 #endif
 
+// The far side of a hot function: out of line, so that the near side does
+// not pay for its registers.
+#if defined(__GNUC__)
+#define QMAP_NOINLINE __attribute__((noinline))
+#else
+#define QMAP_NOINLINE
+#endif
+
 namespace qmap::detail {
 
 // floor(x), exactly, without a library call: truncation is exact below 2^52,
@@ -33,6 +41,11 @@ inline double fastFloor(double x) {
 inline double positive(double x) { return x > 0.0 ? x : 0.0; }
 inline double sqrtLanes(double x) { return std::sqrt(x); }
 inline unsigned laneBits(bool b) { return static_cast<unsigned>(b); }
+inline double absLanes(double x) { return std::fabs(x); }
+
+// std::fmin(x, y) as glibc computes it on x86-64 (minsd when ordered, so y
+// for equal zeros; the number when one is NaN), inline: GCC calls libm's.
+inline double minNum(double x, double y) { return x < y || y != y ? x : y; }
 
 // floor(x) as an integer, for |x| < 2^31 (the caller checks the range);
 // the same value as fastFloor(x).
@@ -108,6 +121,7 @@ inline bool allLanes(Mask2 m) {
 }
 
 inline Double2 positive(Double2 x) { return select(x > splat(0.0), x, splat(0.0)); }
+inline Double2 absLanes(Double2 x) { return abs(x); }
 
 // The lanes of a mask as bits: lane 0 is bit 0. (Or the bits, not the masks:
 // GCC 12 turns an | of two compare masks into a round trip through integers.)

@@ -18,8 +18,8 @@ namespace qmap::detail {
 // |H_s| = |G_s| |n x m_s| (Eq. 10's factor). The squiggle's and the fracture
 // rotation's own derivatives are left out (see docs/qmap-reference.md).
 struct Footprint {
-    double W;        // > 0 and finite (the caller checks)
-    Vec3 n, v;       // the normal and the ray, any lengths
+    double W;            // > 0 and finite (the caller checks)
+    const Vec3 &n, &v;   // the normal and the ray, any lengths
     double nv;       // n . v, held to |n . v| >= 1e-6 |n| |v| (grazing rays)
     double nn, vv;   // n . n, v . v
     double nvLength; // |n| |v|

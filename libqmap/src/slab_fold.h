@@ -34,9 +34,46 @@ inline double filteredSlab(double e, double g, double invG, double hw, double f)
     const double lo = t0 - g * fastFloor(t0 * invG);  // start, in [0, g]
     const double hi = lo + f;
     const double k = fastFloor(hi * invG);
-    const double inside = k * w + std::fmin(hi - k * g, w) - std::fmin(lo, w);
+    const double inside = k * w + minNum(hi - k * g, w) - minNum(lo, w);
     const double c = inside / f;
     return c > 0.0 ? (c < 1.0 ? c : 1.0) : 0.0;
+}
+
+// The filtered part of foldedCoverage, from each set's Eq. 12 residue e_s
+// and half width: filteredSlab() of each set, but the exact footprint f_s
+// only for the sets whose footprint may reach a slab edge: bit s of `near`
+// unless the bound reach |G_s| >= f_s / 2 clears both edges (at hw and g - hw
+// in residue space), as filteredSlab's own quick exit would with f_s; a
+// cleared set keeps its point test (bit s of r). False (nothing written) when
+// every set is cleared. Out of line: it keeps the binary path's registers.
+QMAP_NOINLINE inline bool filteredFolded(int count, const SlabSets::Adapted& a, const FoldedSlabs& f,
+                                         const ShadeInput& footprint, unsigned r, const double* e,
+                                         const double* halfW, const double* mark, double* P) {
+    constexpr int kMaxSets = SlabSets::kMaxSets;
+    const Footprint fp(footprint);
+    const double reach = fp.reach();
+    auto cleared = [](auto e, auto g, auto hw, auto half) {  // filteredSlab's quick exit, with half >= f / 2
+        return laneBits(half < absLanes(e - hw)) & laneBits(half < absLanes(e - (g - hw)));
+    };
+#if defined(__GNUC__)
+    auto two = [](const double* x) { return Double2{x[0], x[1]}; };  // sets 0 and 1 as lanes
+    unsigned near = ~(cleared(two(e), two(a.g), two(halfW), reach * two(f.gLength)) |
+                      cleared(e[2], a.g[2], halfW[2], reach * f.gLength[2]) << 2);
+#else
+    unsigned near = 0;
+    for (int s = 0; s < kMaxSets; ++s) near |= (cleared(e[s], a.g[s], halfW[s], reach * f.gLength[s]) ^ 1u) << s;
+#endif
+    near &= (1u << count) - 1u;
+    if (!near) return false;
+    double c[kMaxSets] = {};  // unused sets: 0, so the polynomial drops them
+    for (int s = 0; s < count; ++s) {
+        c[s] = (near >> s) & 1u ? filteredSlab(e[s], a.g[s], a.invG[s], halfW[s],
+                                               fp.extent(f.gx[s], f.gy[s], f.gz[s]))  // Eq. 11, filtered
+                                : static_cast<double>((r >> s) & 1u);
+    }
+    const double v = Marks::evaluate(mark, c);  // Eq. 14 as SlabSets::coverageOf evaluates it
+    *P = v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0;
+    return true;
 }
 
 // The whole of G (Eq. 10-14) for the object-space point p with normal n
@@ -105,25 +142,7 @@ inline bool foldedCoverage(const SlabSets& sets, const SlabSets::Adapted& a, con
 #if defined(__GNUC__)
         const double halfW[kMaxSets] = {hw01[0], hw01[1], hw2}, e[kMaxSets] = {e01[0], e01[1], e2};
 #endif
-        // filteredSlab() of each set, skipping its exact footprint f_s where
-        // a bound rules out an edge: then c_s is the point test, as there.
-        const Footprint fp(*footprint);
-        const double reach = fp.reach();
-        double c[kMaxSets] = {};  // unused sets: 0, so the polynomial drops them
-        bool edge = false;
-        for (int s = 0; s < count; ++s) {
-            const double g = a.g[s], hw = halfW[s];
-            c[s] = static_cast<double>((r >> s) & 1u);
-            const double half = reach * f.gLength[s];  // >= f_s / 2
-            if (half < std::fabs(e[s] - hw) && half < std::fabs(e[s] - (g - hw))) continue;
-            c[s] = filteredSlab(e[s], g, a.invG[s], hw, fp.extent(f.gx[s], f.gy[s], f.gz[s]));  // Eq. 11, filtered
-            edge = true;
-        }
-        if (edge) {  // Eq. 14 as coverageOf() evaluates it
-            const double v = Marks::evaluate(mark, c);
-            *P = v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0;
-            return true;
-        }
+        if (filteredFolded(count, a, f, *footprint, r, e, halfW, mark, P)) return true;
         // Every c_s is 0 or 1: the polynomial is the mark (Marks::polynomial).
     }
     *P = Marks::classify(mask, r) ? 1.0 : 0.0;
