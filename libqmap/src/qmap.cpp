@@ -318,10 +318,11 @@ ShadeResult Stack::shade(const ShadeInput& in) const {
     const double I = intensity(in.light);  // one I for every Q-map
     const QMap& front = maps_.front();
     const QMap::Tables& t0 = *front.tables_;
+    const bool one = maps_.size() == 1;  // read before the call (else it is read again after it)
     const double P0 = t0.caseIndependent ? 0.0 : front.coverage(in, I);  // 0 or 1 unless filtered
     // One Q-map whose cases are constant (CompositeCase::constant): Y' is
     // the case's own, or the mix of the two, and reads neither L nor D.
-    if (maps_.size() == 1) {
+    if (one) {
         const bool in1 = P0 >= 1.0, out1 = P0 <= 0.0;
         if (in1 && t0.in.constant()) return t0.in.result().y;
         if (out1 && t0.out.constant()) return t0.out.result().y;
