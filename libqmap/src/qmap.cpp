@@ -149,8 +149,6 @@ void QMap::transform(const Transform& t) {
 void QMap::cacheFrame() {
     qmapFromObject_ = params_.objectFromQmap.inverse;
     normalToQmap_ = glm::transpose(Mat3(params_.objectFromQmap.forward));
-    const Mat3 gradient = glm::transpose(Mat3(qmapFromObject_));  // d(M p . m)/dp = M^T m
-    for (int s = 0; s < tables_->slabs.count(); ++s) slabGradient_[s] = gradient * tables_->slabs[s].normal;
     folded_ = tables_->slabs.fold(qmapFromObject_, Mat3(params_.objectFromQmap.forward));
 }
 
@@ -209,9 +207,9 @@ bool insideImages(const QMap& m, const QMap::Tables& t, const Band& b, const Vec
     return false;
 }
 
-// The same, filtered: f[s] is set s's footprint extent.
+// The same, filtered (detail::imageCoverage for each image).
 double coverageImages(const QMap& m, const QMap::Tables& t, const Band& b, const ShadeInput& in, bool allIn,
-                      const double* f) {
+                      const FoldedSlabs& folded) {
     Vec3 ny(0.0);
     bool adjust = t.widthAdjust && !allIn;
     if (adjust) {
@@ -225,10 +223,15 @@ double coverageImages(const QMap& m, const QMap::Tables& t, const Band& b, const
     if (allIn) return 1.0;
     const SlabSets::Adapted& a = b.slabs;
     const double* mark = b.markPolynomial;
-    if (count == 1) return t.slabs.coverage(a, images[0], normals[0], adjust, f, mark);
+    const detail::Footprint fp(in);
+    const double reach = fp.reach();
+    double f[SlabSets::kMaxSets] = {-1.0, -1.0, -1.0};  // each set's extent, when needed
+    auto image = [&](int i) {
+        return detail::imageCoverage(t.slabs, a, images[i], normals[i], adjust, fp, reach, folded, f, mark);
+    };
+    if (count == 1) return image(0);
     double missed = 1.0;  // any image in: 1 - prod_i (1 - P_i)
-    for (int i = 0; i < count && missed > 0.0; ++i)
-        missed *= 1.0 - t.slabs.coverage(a, images[i], normals[i], adjust, f, mark);
+    for (int i = 0; i < count && missed > 0.0; ++i) missed *= 1.0 - image(i);
     return 1.0 - missed;
 }
 }  // namespace
@@ -264,13 +267,7 @@ double QMap::coverage(const ShadeInput& in, double I) const {
                                           b.markPolynomial, filtered ? &in : nullptr, &P))
         return P;
     if (!filtered) return insideImages(*this, t, b, in.position, in.normal, allIn) ? 1.0 : 0.0;
-    const detail::Footprint fp(in);
-    double f[SlabSets::kMaxSets] = {};
-    for (int s = 0; s < t.slabs.count(); ++s) {
-        const Vec3& G = slabGradient_[s];
-        f[s] = fp.extent(G.x, G.y, G.z);
-    }
-    return coverageImages(*this, t, b, in, allIn, f);
+    return coverageImages(*this, t, b, in, allIn, folded_);
 }
 
 bool QMap::usesFootprint() const { return params_.filter && !tables_->caseIndependent; }

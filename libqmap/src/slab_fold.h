@@ -39,6 +39,38 @@ inline double filteredSlab(double e, double g, double invG, double hw, double f)
     return c > 0.0 ? (c < 1.0 ? c : 1.0) : 0.0;
 }
 
+// SlabSets::coverage(a, x, n, adjust, f, mark) for one image x of the
+// general path (Q-map space, unit normal n), with the same arithmetic, but
+// each set's footprint extent f_s computed only when the bound reach |G_s|
+// does not clear the set's slab edges, once per shading point: fs[s] < 0
+// until then (G_s = f.gx[s], ..., of the fold).
+inline double imageCoverage(const SlabSets& sets, const SlabSets::Adapted& a, const Vec3& x, const Vec3& n,
+                            bool adjust, const Footprint& fp, double reach, const FoldedSlabs& f, double* fs,
+                            const double* mark) {
+    double c[SlabSets::kMaxSets] = {};  // unused sets: 0, so the polynomial drops them
+    for (int s = 0; s < sets.count(); ++s) {
+        const SlabSet& set = sets[s];
+        const Vec3& m = set.normal;
+        double hw = 0.5 * a.w[s];
+        if (adjust) {
+            const double cosine = n.x * m.x + n.y * m.y + n.z * m.z;  // n . m
+            hw = 0.5 * (a.w[s] * std::sqrt(positive(1.0 - cosine * cosine)));  // Eq. 10
+        }
+        const double d = (x.x * m.x + x.y * m.y + x.z * m.z) - set.originDotNormal;  // Eq. 13
+        const double g = a.g[s];
+        const double e = d - g * fastFloor(d * a.invG[s]);  // Eq. 12
+        const double half = reach * f.gLength[s];          // >= f_s / 2
+        if (half < std::fabs(e - hw) && half < std::fabs(e - (g - hw))) {
+            c[s] = ((e < hw) | (e > g - hw)) ? 1.0 : 0.0;  // Eq. 11: filteredSlab's quick exit
+        } else {
+            if (fs[s] < 0.0) fs[s] = fp.extent(f.gx[s], f.gy[s], f.gz[s]);
+            c[s] = filteredSlab(e, g, a.invG[s], hw, fs[s]);  // Eq. 11, filtered
+        }
+    }
+    const double p = Marks::evaluate(mark, c);  // Eq. 14
+    return p > 0.0 ? (p < 1.0 ? p : 1.0) : 0.0;
+}
+
 // The filtered part of foldedCoverage, from each set's Eq. 12 residue e_s
 // and half width: filteredSlab() of each set, but the exact footprint f_s
 // only for the sets whose footprint may reach a slab edge: bit s of `near`

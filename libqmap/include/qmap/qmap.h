@@ -202,7 +202,8 @@ struct ShadeInput {
 using ShadeResult = Colour;
 
 // Implementation detail of QMap (see SlabSets::fold): the slab sets carried
-// back to object space through M, for Q-maps without squiggle and fracture.
+// back to object space through M, for Q-maps without squiggle and fracture
+// (and, for the footprint, the gradients G_s of every Q-map).
 struct FoldedSlabs {
     double gx[3] = {}, gy[3] = {}, gz[3] = {}, k[3] = {};
     double nx[3] = {}, ny[3] = {}, nz[3] = {};
@@ -252,9 +253,9 @@ private:
     QMapParams params_;
     Mat4 qmapFromObject_{1.0};   // cached inverse of params_.objectFromQmap
     Mat3 normalToQmap_{1.0};     // cached transpose of its linear part
-    // Each slab set's d (Eq. 13) as a function of the object-space point has
-    // gradient M^T m_s; with a footprint it gives the extent along m_s.
-    Vec3 slabGradient_[3] = {};
+    // The slab sets through M (SlabSets::fold). Each set's d (Eq. 13) as a
+    // function of the object-space point has gradient G_s = M^T m_s (gx, gy,
+    // gz); with a footprint it gives the extent along m_s, for every Q-map.
     FoldedSlabs folded_;
     void cacheFrame();
     std::shared_ptr<const Tables> tables_;
