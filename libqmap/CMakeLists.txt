@@ -138,4 +138,8 @@ if(QMAP_BUILD_BENCH)
   add_executable(qmap_points bench/qmap_points.cpp)
   target_link_libraries(qmap_points PRIVATE qmap::qmap)
   target_compile_options(qmap_points PRIVATE ${QMAP_WARNINGS})
+  # Hashes of results over random Q-maps and inputs, to diff before/after.
+  add_executable(qmap_hashes bench/qmap_hashes.cpp)
+  target_link_libraries(qmap_hashes PRIVATE qmap::qmap)
+  target_compile_options(qmap_hashes PRIVATE ${QMAP_WARNINGS})
 endif()
