@@ -9,6 +9,14 @@
 #include <emmintrin.h>
 #endif
 
+// The far side of a hot function: out of line, so that the near side does
+// not pay for its registers.
+#if defined(__GNUC__)
+#define QMAP_NOINLINE __attribute__((noinline))
+#else
+#define QMAP_NOINLINE
+#endif
+
 namespace qmap::detail {
 
 // floor(x), exactly, without a library call: truncation is exact below 2^52,
@@ -27,6 +35,17 @@ inline double fastFloor(double x) {
     return static_cast<double>(t - static_cast<std::int64_t>(static_cast<double>(t) > x));
 #endif
 }
+
+// x > 0 ? x : 0 (NaN -> 0), and std::sqrt, as overloads for code written
+// once for double and Double2 lanes.
+inline double positive(double x) { return x > 0.0 ? x : 0.0; }
+inline double sqrtLanes(double x) { return std::sqrt(x); }
+inline unsigned laneBits(bool b) { return static_cast<unsigned>(b); }
+inline double absLanes(double x) { return std::fabs(x); }
+
+// std::fmin(x, y) as glibc computes it on x86-64 (minsd when ordered, so y
+// for equal zeros; the number when one is NaN), inline: GCC calls libm's.
+inline double minNum(double x, double y) { return x < y || y != y ? x : y; }
 
 // floor(x) as an integer, for |x| < 2^31 (the caller checks the range);
 // the same value as fastFloor(x).
@@ -99,6 +118,35 @@ inline bool allLanes(Mask2 m) {
 #else
     return (m[0] & m[1]) != 0;
 #endif
+}
+
+inline Double2 positive(Double2 x) { return select(x > splat(0.0), x, splat(0.0)); }
+inline Double2 absLanes(Double2 x) { return abs(x); }
+
+// The lanes of a mask as bits: lane 0 is bit 0. (Or the bits, not the masks:
+// GCC 12 turns an | of two compare masks into a round trip through integers.)
+inline unsigned laneBits(Mask2 m) {
+#if defined(__SSE2__) && defined(__x86_64__)
+    return static_cast<unsigned>(__builtin_ia32_movmskpd((Double2)m));
+#else
+    return static_cast<unsigned>(m[0] & 1) | static_cast<unsigned>(m[1] & 1) << 1;
+#endif
+}
+
+// std::sqrt of each lane (IEEE, correctly rounded).
+inline Double2 sqrtLanes(Double2 x) {
+#if defined(__SSE2__) && defined(__x86_64__)
+    return __builtin_ia32_sqrtpd(x);
+#else
+    return Double2{std::sqrt(x[0]), std::sqrt(x[1])};
+#endif
+}
+
+// fastFloor of each lane: the same values (floor is exact).
+inline Double2 fastFloor(Double2 x) {
+    if (!allLanes(abs(x) < splat(2147483648.0))) return Double2{fastFloor(x[0]), fastFloor(x[1])};  // rare
+    const Double2 t = __builtin_convertvector(__builtin_convertvector(x, Int2), Double2);  // toward 0
+    return t - select(x < t, splat(1.0), splat(0.0));
 }
 
 // cosTurns of both lanes, with cosTurns' arithmetic.

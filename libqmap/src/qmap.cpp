@@ -7,7 +7,9 @@
 #include <qmap/slab_set.h>
 #include <qmap/squiggle.h>
 
+#include "footprint.h"
 #include "format.h"
+#include "slab_fold.h"
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
@@ -66,7 +68,7 @@ struct QMap::Tables {
 
     // scratch holds the band when there is no table.
     const Band& band(double I, Band& scratch) const {
-        if (bands.empty()) return scratch = bandAt(I);
+        if (edges.empty()) return bands.empty() ? scratch = bandAt(I) : bands[0];  // one band, or no table
         const double x = clamp01(I);
         std::size_t j = 0;
         if (edges.size() <= 16) {
@@ -147,8 +149,6 @@ void QMap::transform(const Transform& t) {
 void QMap::cacheFrame() {
     qmapFromObject_ = params_.objectFromQmap.inverse;
     normalToQmap_ = glm::transpose(Mat3(params_.objectFromQmap.forward));
-    const Mat3 gradient = glm::transpose(Mat3(qmapFromObject_));  // d(M p . m)/dp = M^T m
-    for (int s = 0; s < tables_->slabs.count(); ++s) slabGradient_[s] = gradient * tables_->slabs[s].normal;
     folded_ = tables_->slabs.fold(qmapFromObject_, Mat3(params_.objectFromQmap.forward));
 }
 
@@ -182,6 +182,60 @@ bool QMap::markAt(const Vec3& x, const Vec3& n, double I) const {
     return Marks::classify(t.marks.select(I), t.slabs.index(a, x, n, t.widthAdjust));
 }
 
+namespace {
+using Band = QMap::Tables::Band;
+
+// G on the general path (Eq. 1, 4, 5, 7, 10-14): M, R and N, then the sets
+// of each image; the band's early outs are taken.
+bool insideImages(const QMap& m, const QMap::Tables& t, const Band& b, const Vec3& p, const Vec3& n, bool allIn) {
+    Vec3 ny(0.0);
+    bool adjust = t.widthAdjust && !allIn;  // all in: the normal is not needed
+    if (adjust) {
+        ny = m.normalToQmapSpace(n);                          // Eq. 4
+        adjust = ny.x != 0.0 || ny.y != 0.0 || ny.z != 0.0;  // no normal: no Eq. 10
+    }
+    const Vec3 z = t.squiggle.apply(m.toQmapSpace(p), b.amplitude, b.wavelength);  // Eq. 1, 5
+
+    Vec3 images[QMap::kMaxImages], normals[QMap::kMaxImages];
+    const int count = t.fracture(z, ny, images, adjust ? normals : nullptr);  // Eq. 7
+    if (count == 0) return false;                // blank region: out
+    if (allIn) return true;                      // every r is in
+
+    for (int i = 0; i < count; ++i) {            // in if any image is in
+        if (Marks::classify(b.mask, t.slabs.index(b.slabs, images[i], normals[i], adjust))) return true;
+    }
+    return false;
+}
+
+// The same, filtered (detail::imageCoverage for each image).
+double coverageImages(const QMap& m, const QMap::Tables& t, const Band& b, const ShadeInput& in, bool allIn,
+                      const FoldedSlabs& folded) {
+    Vec3 ny(0.0);
+    bool adjust = t.widthAdjust && !allIn;
+    if (adjust) {
+        ny = m.normalToQmapSpace(in.normal);                 // Eq. 4
+        adjust = ny.x != 0.0 || ny.y != 0.0 || ny.z != 0.0;  // no normal: no Eq. 10
+    }
+    const Vec3 z = t.squiggle.apply(m.toQmapSpace(in.position), b.amplitude, b.wavelength);  // Eq. 1, 5
+    Vec3 images[QMap::kMaxImages], normals[QMap::kMaxImages];
+    const int count = t.fracture(z, ny, images, adjust ? normals : nullptr);  // Eq. 7
+    if (count == 0) return 0.0;
+    if (allIn) return 1.0;
+    const SlabSets::Adapted& a = b.slabs;
+    const double* mark = b.markPolynomial;
+    const detail::Footprint fp(in);
+    const double reach = fp.reach();
+    double f[SlabSets::kMaxSets] = {-1.0, -1.0, -1.0};  // each set's extent, when needed
+    auto image = [&](int i) {
+        return detail::imageCoverage(t.slabs, a, images[i], normals[i], adjust, fp, reach, folded, f, mark);
+    };
+    if (count == 1) return image(0);
+    double missed = 1.0;  // any image in: 1 - prod_i (1 - P_i)
+    for (int i = 0; i < count && missed > 0.0; ++i) missed *= 1.0 - image(i);
+    return 1.0 - missed;
+}
+}  // namespace
+
 bool QMap::inside(const Vec3& p, const Vec3& n, double I) const {
     const Tables& t = *tables_;
     Tables::Band scratch;
@@ -190,95 +244,30 @@ bool QMap::inside(const Vec3& p, const Vec3& n, double I) const {
     if (mask == 0) return false;               // nothing is ever in
     const bool allIn = mask == t.marks.allIn();
     if (allIn && t.fracture.identity()) return true;  // one image, and every r is in
-
-    const SlabSets::Adapted& a = b.slabs;        // Eq. 8, 9
-    if (t.plain) {  // one image, the sets folded into object space
-        double d[SlabSets::kMaxSets], halfW[SlabSets::kMaxSets];
-        if (t.slabs.foldedSets(a, folded_, p, n, t.widthAdjust, d, halfW))
-            return Marks::classify(mask, t.slabs.indexOf(a, d, halfW));
-    }
-
-    Vec3 ny(0.0);
-    bool adjust = t.widthAdjust && !allIn;  // all in: the normal is not needed
-    if (adjust) {
-        ny = normalToQmapSpace(n);                          // Eq. 4
-        adjust = ny.x != 0.0 || ny.y != 0.0 || ny.z != 0.0;  // no normal: no Eq. 10
-    }
-    const Vec3 z = t.squiggle.apply(toQmapSpace(p), b.amplitude, b.wavelength);  // Eq. 1, 5
-
-    Vec3 images[kMaxImages], normals[kMaxImages];
-    const int count = t.fracture(z, ny, images, adjust ? normals : nullptr);  // Eq. 7
-    if (count == 0) return false;                // blank region: out
-    if (allIn) return true;                      // every r is in
-
-    for (int i = 0; i < count; ++i) {            // in if any image is in
-        if (Marks::classify(mask, t.slabs.index(a, images[i], normals[i], adjust))) return true;
-    }
-    return false;
+    double P;  // plain: one image, the sets folded into object space
+    if (t.plain && detail::foldedCoverage(t.slabs, b.slabs, folded_, p, n, t.widthAdjust, mask, b.markPolynomial,
+                                          nullptr, &P))
+        return P != 0.0;
+    return insideImages(*this, t, b, p, n, allIn);
 }
 
-// The footprint is a square of edge W (ShadeInput::footprint) across the ray
-// v, projected along v onto the surface's tangent plane. For a linear function
-// of the point with gradient G, the sum of squares of its changes along the
-// projected edges is W^2 |H|^2, H = G - n (G . v) / (n . v), whatever the
-// square's roll about v; a box of that variance has width W |H|. So set s's
-// footprint extent is f_s = W |H_s| with G_s = M^T m_s (d of Eq. 13). Face-on,
-// |H_s| = |G_s| |n x m_s| (Eq. 10's factor). The squiggle's and the fracture
-// rotation's own derivatives are left out (see docs/qmap-reference.md).
+// G averaged over the footprint (see detail::Footprint for each set's extent).
 double QMap::coverage(const ShadeInput& in, double I) const {
-    const double W = in.footprint;
-    if (!params_.filter || !(W > 0.0) || !std::isfinite(W)) return inside(in.position, in.normal, I) ? 1.0 : 0.0;
     const Tables& t = *tables_;
     Tables::Band scratch;
     const Tables::Band& b = t.band(I, scratch);  // Eq. 8, 9, 14 for I's band
     const unsigned mask = b.mask;
-    if (mask == 0) return 0.0;
+    if (mask == 0) return 0.0;                        // nothing is ever in
     const bool allIn = mask == t.marks.allIn();
-    if (allIn && t.fracture.identity()) return 1.0;
-
-    // Each set's extent along its normal (see above). Grazing rays are held
-    // to |cos| >= 1e-6; with no usable direction the ray is taken face-on.
-    const Vec3& n = in.normal;
-    const Vec3& v = in.direction;
-    double nv = glm::dot(n, v);
-    const double least = 1e-6 * std::sqrt(glm::dot(n, n) * glm::dot(v, v));
-    const bool faceOn = !(least > 0.0) || !std::isfinite(least) || !std::isfinite(nv);
-    if (!faceOn && !(std::fabs(nv) >= least)) nv = nv < 0.0 ? -least : least;
-    const double nn = glm::dot(n, n);
-    double f[SlabSets::kMaxSets] = {};
-    for (int s = 0; s < t.slabs.count(); ++s) {
-        const Vec3& G = slabGradient_[s];
-        Vec3 H = G;
-        if (!faceOn) H -= n * (glm::dot(G, v) / nv);
-        else if (nn > 0.0 && std::isfinite(nn)) H -= n * (glm::dot(G, n) / nn);
-        const double extent = W * std::sqrt(glm::dot(H, H));
-        f[s] = std::isfinite(extent) ? extent : 0.0;
-    }
-
-    const SlabSets::Adapted& a = b.slabs;  // Eq. 8, 9
-    const double* mark = b.markPolynomial;
-    if (t.plain) {  // one image, the sets folded into object space
-        double d[SlabSets::kMaxSets], halfW[SlabSets::kMaxSets];
-        if (t.slabs.foldedSets(a, folded_, in.position, n, t.widthAdjust, d, halfW))
-            return t.slabs.coverageOf(a, d, halfW, f, mark);
-    }
-
-    Vec3 ny(0.0);
-    bool adjust = t.widthAdjust && !allIn;
-    if (adjust) {
-        ny = normalToQmapSpace(n);                           // Eq. 4
-        adjust = ny.x != 0.0 || ny.y != 0.0 || ny.z != 0.0;  // no normal: no Eq. 10
-    }
-    const Vec3 z = t.squiggle.apply(toQmapSpace(in.position), b.amplitude, b.wavelength);  // Eq. 1, 5
-    Vec3 images[kMaxImages], normals[kMaxImages];
-    const int count = t.fracture(z, ny, images, adjust ? normals : nullptr);  // Eq. 7
-    if (count == 0) return 0.0;
-    if (allIn) return 1.0;
-    if (count == 1) return t.slabs.coverage(a, images[0], normals[0], adjust, f, mark);
-    double missed = 1.0;  // any image in: 1 - prod_i (1 - P_i)
-    for (int i = 0; i < count && missed > 0.0; ++i)
-        missed *= 1.0 - t.slabs.coverage(a, images[i], normals[i], adjust, f, mark);
-    return 1.0 - missed;
+    if (allIn && t.fracture.identity()) return 1.0;  // one image, and every r is in
+    const double W = in.footprint;
+    const bool filtered = params_.filter && W > 0.0 && std::isfinite(W);
+    double P;  // plain: one image, the sets folded into object space
+    if (t.plain && detail::foldedCoverage(t.slabs, b.slabs, folded_, in.position, in.normal, t.widthAdjust, mask,
+                                          b.markPolynomial, filtered ? &in : nullptr, &P))
+        return P;
+    if (!filtered) return insideImages(*this, t, b, in.position, in.normal, allIn) ? 1.0 : 0.0;
+    return coverageImages(*this, t, b, in, allIn, folded_);
 }
 
 bool QMap::usesFootprint() const { return params_.filter && !tables_->caseIndependent; }
@@ -287,11 +276,6 @@ std::size_t QMap::tableBytes() const {
     const Tables& t = *tables_;
     return sizeof(Tables) + t.squiggle.bytes() + t.fracture.bytes() + t.slabs.bytes() + t.marks.bytes() +
            t.in.bytes() + t.out.bytes();
-}
-
-double intensity(const Rgb& light) {
-    const double m = std::max(light.r, std::max(light.g, light.b));
-    return m > 0.0 ? (m < 1.0 ? m : 1.0) : 0.0;  // clamp to [0, 1]; NaN -> 0
 }
 
 // ---------------------------------------------------------------------------
@@ -313,26 +297,43 @@ Colour mix(const Colour& in, const Colour& out, double P) {  // P in + (1 - P) o
     return Colour{out.r + P * (in.r - out.r), out.g + P * (in.g - out.g), out.b + P * (in.b - out.b),
                   out.a + P * (in.a - out.a)};
 }
+
+// One Q-map's compositing block (Fig. 12) for its coverage P: the in case,
+// the out case, or, with P strictly between 0 and 1 (filter on), the two
+// weighted by P.
+Pipeline compositeStep(const QMap::Tables& t, double P, double I, const Pipeline& p, const Colour& L,
+                       const Colour& D) {
+    if (P >= 1.0) return t.in.apply(I, p, L, D);  // X' = O1(Z, X), Y' = O2(X', Y)
+    if (P <= 0.0) return t.out.apply(I, p, L, D);
+    const Pipeline pin = t.in.apply(I, p, L, D), pout = t.out.apply(I, p, L, D);
+    return Pipeline{mix(pin.x, pout.x, P), mix(pin.y, pout.y, P)};
+}
 }  // namespace
 
 ShadeResult Stack::shade(const ShadeInput& in) const {
     if (maps_.empty()) return premultiply(in.light, 1.0);
     const double I = intensity(in.light);  // one I for every Q-map
-    const QMapParams& first = maps_.front().params();
+    const QMap& front = maps_.front();
+    const QMap::Tables& t0 = *front.tables_;
+    const bool one = maps_.size() == 1;  // read before the call (else it is read again after it)
+    const double P0 = t0.caseIndependent ? 0.0 : front.coverage(in, I);  // 0 or 1 unless filtered
+    // One Q-map whose cases are constant (CompositeCase::constant): Y' is
+    // the case's own, or the mix of the two, and reads neither L nor D.
+    if (one) {
+        const bool in1 = P0 >= 1.0, out1 = P0 <= 0.0;
+        if (in1 && t0.in.constant()) return t0.in.result().y;
+        if (out1 && t0.out.constant()) return t0.out.result().y;
+        if (!in1 && !out1 && t0.in.constant() && t0.out.constant())
+            return mix(t0.in.result().y, t0.out.result().y, P0);
+    }
+    const QMapParams& first = front.params();
     const Colour L = premultiply(in.light, first.lightOpacity);
     const Colour D = premultiply(in.diffuse, first.diffuseOpacity.value_or(in.diffuseOpacity));
-    Pipeline p{L, D};  // X_prev, Y_prev of the first Q-map
-    for (const QMap& m : maps_) {
+    Pipeline p = compositeStep(t0, P0, I, Pipeline{L, D}, L, D);  // X_prev, Y_prev of the first: L, D
+    for (std::size_t i = 1; i < maps_.size(); ++i) {
+        const QMap& m = maps_[i];
         const QMap::Tables& t = *m.tables_;
-        const double P = t.caseIndependent ? 0.0 : m.coverage(in, I);  // 0 or 1 unless filtered
-        if (P >= 1.0) {
-            p = t.in.apply(I, p, L, D);  // X' = O1(Z, X), Y' = O2(X', Y)
-        } else if (P <= 0.0) {
-            p = t.out.apply(I, p, L, D);
-        } else {  // part of the footprint in: the two cases weighted by coverage
-            const Pipeline pin = t.in.apply(I, p, L, D), pout = t.out.apply(I, p, L, D);
-            p = Pipeline{mix(pin.x, pout.x, P), mix(pin.y, pout.y, P)};
-        }
+        p = compositeStep(t, t.caseIndependent ? 0.0 : m.coverage(in, I), I, p, L, D);
     }
     return p.y;
 }
