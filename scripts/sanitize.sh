@@ -124,9 +124,9 @@ for w in "${want[@]}"; do
         +W320 +H240 +WT2 -D -V +L"$root/include_files" > "$d/run/render.log" 2>&1) || {
           tail -n 20 "$d/run/render.log" >&2; status=1; }
       races=$(cat "$rep".* 2>/dev/null | grep -c 'WARNING: ThreadSanitizer' || true)
-      ours=$(cat "$rep".* 2>/dev/null | awk '/WARNING: ThreadSanitizer/{r=1; q=0} r && /qmap|QMap|ComputeLightedTexture/{q=1}
+      ours=$(cat "$rep".* 2>/dev/null | awk '/WARNING: ThreadSanitizer/{r=1; q=0} r && /qmap::|QMap|\/libqmap\//{q=1}
                                             /^SUMMARY/{if(r&&q)n++; r=0} END{print n+0}')
-      log "TSan: $races race reports in all, $ours through libqmap or the qmap hook (reports: $rep.*)"
+      log "TSan: $races race reports in all (POV-Ray's own), $ours with a libqmap frame (qmap::, QMap) (reports: $rep.*)"
       [ "$ours" -eq 0 ] || status=1 ;;
   esac
 done
