@@ -194,6 +194,7 @@ QMapParams params(Reader& r) {
         p.slabSets.push_back(ss);
     }
     p.widthAdjust = !r.flag();
+    p.filter = r.byte() >= 48;  // mostly on, as by default (issue 10)
     if (r.flag()) {
         const std::size_t S = p.slabSets.empty() ? 3 : (p.slabSets.size() > 3 ? 3 : p.slabSets.size());
         const std::size_t length = std::size_t{1} << S;
@@ -288,6 +289,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         in.light = wild ? Rgb{r.in(-10.0, 1e6), r.in(-10.0, 1e6), r.in(-10.0, 1e6)} : straight(r);
         in.diffuse = straight(r);
         in.diffuseOpacity = r.in(0.0, 1.0);
+        if (r.flag()) {  // a pixel footprint and ray direction (filtered marks), any values
+            in.direction = r.flag() ? Vec3(r.any(), r.any(), r.any()) : vec(r, -1.0, 1.0);
+            in.footprint = r.flag() ? r.any() : r.in(0.0, 0.1);
+        }
         const bool finiteIn = std::isfinite(in.light.r) && std::isfinite(in.light.g) &&
                               std::isfinite(in.light.b) && std::isfinite(in.diffuse.r) &&
                               std::isfinite(in.diffuse.g) && std::isfinite(in.diffuse.b) &&
@@ -312,6 +317,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                      images, normals);
             if (n < 0 || n > QMap::kMaxImages) fail("fracture image count out of range", std::to_string(n));
             (void)q.inside(in.position, in.normal, I);
+            const double P = q.coverage(in, I);  // filtered: a fraction; else 0 or 1
+            if (!(P >= 0.0 && P <= 1.0)) fail("coverage outside 0..1", bits(Colour{P, P, P, P}) + " for " + q.params().toString());
         }
         if (r.done()) break;
     }
