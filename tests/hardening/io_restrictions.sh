@@ -21,10 +21,25 @@ if ! grep -qE '^[[:space:]]*restricted' "$conf" 2>/dev/null; then
   exit 0
 fi
 rm -rf "$work"
-export HOME="$work/home"           # %HOME%: readable, not writable
+mkdir -p "$work"
+work=$(cd "$work" && pwd -P)
+# HOME and "." must lie outside /tmp, which the file makes writable throughout
+# (a clone under /tmp would otherwise permit every write below): the work
+# directory, or a fresh directory in /var/tmp or /dev/shm.
+base= made=
+case "$work/" in
+  /tmp/*) for d in /var/tmp /dev/shm; do
+            [ -d "$d" ] && [ -w "$d" ] || continue
+            case "$(cd "$d" && pwd -P)/" in /tmp/*) continue ;; esac
+            made=$(mktemp -d "$d/qmap_io_home.XXXXXX") && { base=$made; break; }
+          done ;;
+  *) base=$work ;;
+esac
+[ -n "$base" ] || { echo "io_restrictions: no directory outside /tmp for HOME; skipped"; exit 0; }
+export HOME="$base/home"           # %HOME%: readable, not writable
 cwd="$HOME/cwd"                    # "." : writable, its subdirectories not
 mkdir -p "$cwd/sub" "$HOME/data" "$HOME/.povray/3.7"
-work=$(cd "$work" && pwd -P) HOME=$(cd "$HOME" && pwd -P) cwd=$(cd "$cwd" && pwd -P)
+HOME=$(cd "$HOME" && pwd -P) cwd=$(cd "$cwd" && pwd -P)
 cd "$cwd" || exit 1
 echo '"HOME DATA"' > "$HOME/data/home.txt"
 
@@ -45,7 +60,7 @@ mkdir -p "$tmpdir/a/b"
 echo '"SECRET"' > "$secret"
 ln -s "$secret" "$cwd/link_to_secret.txt"
 ln -s cycle_b "$cwd/cycle_a"; ln -s cycle_a "$cwd/cycle_b"   # a symlink cycle
-trap 'rm -rf "$target" "$secret" "$image" "$tmpdir"' EXIT
+trap 'cp "$cwd"/*.log "$work"/ 2>/dev/null; rm -rf "$target" "$secret" "$image" "$tmpdir" ${made:+"$made"}' EXIT
 # ../ that climbs out of /tmp through directories that exist (a real path)
 escape="$tmpdir/a/b/../../../..$outside/$tag.txt"
 
@@ -101,7 +116,7 @@ check() {  # scene expected
   local a b; a=$(verdict "$stock" "$1"); b=$(verdict "$patched" "$1")
   printf '%-16s %-10s %-10s %s\n' "$1" "$a" "$b" "$2"
   if [ "$b" != "$2" ]; then
-    echo "io_restrictions: $1: povray-qmap says $b, povray.conf asks for $2 (log: $PWD/$1.povray-qmap.log)" >&2
+    echo "io_restrictions: $1: povray-qmap says $b, povray.conf asks for $2 (log: $work/$1.$(basename "$patched").log)" >&2
     status=1
   elif [ "$2" = refused ] && ! grep -q "is not permitted" "$1.$(basename "$patched").log"; then
     echo "io_restrictions: $1: refused without POV-Ray's 'is not permitted' message" >&2
