@@ -140,6 +140,18 @@ def nan_count(exr):
     return sum(int(x) for x in m.group(1).split()) if m else 0
 
 
+def ub_in_libqmap(err):
+    """A UBSan report whose stack has a libqmap frame. libqmap's sanitizer build
+    aborts on its own undefined behaviour (-fno-sanitize-recover); POV-Ray
+    3.7.0.10 has some of its own (parse.cpp's Post_Process casts every compound
+    object, light sources too, to CSG), which UBSan reports and goes on."""
+    for report in err.split("runtime error:")[1:]:
+        frames = re.findall(r"^\s+#\d+ .*$", report.split("\n\n")[0], re.M)
+        if any(re.search(r"qmap::|QMap|/libqmap/", f) for f in frames):
+            return True
+    return False
+
+
 def run(povray, scene, work, timeout):
     """('ok' | 'error' | 'crash' | 'hang' | 'nan', detail)."""
     pov = os.path.join(work, "scene.pov")
@@ -160,7 +172,7 @@ def run(povray, scene, work, timeout):
     err = p.stderr
     if p.returncode < 0:
         return "crash", "signal %s\n%s" % (signal.Signals(-p.returncode).name, err[-2000:])
-    if "AddressSanitizer" in err or "runtime error:" in err or "ThreadSanitizer" in err:
+    if "AddressSanitizer" in err or "ThreadSanitizer" in err or ub_in_libqmap(err):
         return "crash", err[-4000:]
     if p.returncode != 0:
         if "Parse Error" in err or "Fatal error" in err or "Render failed" in err:

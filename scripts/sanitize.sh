@@ -108,24 +108,20 @@ for w in "${want[@]}"; do
             -DQMAP_POVRAY_EXECUTABLE="$d/bin/povray-qmap" \
             "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined -fno-omit-frame-pointer -g" >/dev/null
       cmake --build "$d/render-tests" -j "$jobs" >/dev/null
-      # POV-Ray 3.7.0.10 has undefined behaviour of its own (e.g. parse.cpp's
-      # Post_Process casts every compound object, light sources too, to CSG):
-      # UBSan reports go to files and the run goes on; a report with a libqmap
-      # frame fails it, the others are listed. ASan errors stop the process
-      # (and fail its test) whoever makes them.
-      rep=$d/reports
-      rm -rf "$rep"; mkdir -p "$rep"
-      export ASAN_OPTIONS=detect_leaks=0:halt_on_error=1:log_path=$rep/asan
-      export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=0:log_path=$rep/ubsan
+      # libqmap's sanitizer build aborts on its own undefined behaviour
+      # (-fno-sanitize-recover=all). POV-Ray 3.7.0.10 has some of its own
+      # (parse.cpp's Post_Process casts every compound object, light sources
+      # too, to CSG): UBSan reports it on stderr and goes on, and
+      # parser_fuzz.py counts a report only when it has a libqmap frame. ASan
+      # errors stop the process (and fail its test) whoever makes them, but
+      # for one of POV-Ray's own at every exit: vfe.cpp deletes its
+      # UnixShelloutProcessing through a shared_ptr<ShelloutProcessing> whose
+      # destructor is not virtual (new-delete-type-mismatch), so that check is off.
+      export ASAN_OPTIONS=detect_leaks=0:halt_on_error=1:new_delete_type_mismatch=0
+      export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=0
       (cd "$d/render-tests" && QMAP_POVRAY="$d/bin/povray-qmap" ctest --output-on-failure -LE slow -j1) || status=1
       python3 "$root/fuzz/parser_fuzz.py" --povray "$d/bin/povray-qmap" --timeout 120 \
-        --replay "$root/fuzz/corpus/parser" "$root/tests/hardening/scenes" || status=1
-      asan=$(cat "$rep"/asan.* 2>/dev/null | grep -c '^==[0-9]*==ERROR: AddressSanitizer' || true)
-      ours=$(cat "$rep"/ubsan.* 2>/dev/null | awk '/runtime error:/{if(r&&q)n++; r=1; q=0} r && /qmap::|QMap|\/libqmap\//{q=1}
-                                                  END{if(r&&q)n++; print n+0}')
-      cat "$rep"/ubsan.* 2>/dev/null | grep -o '[^ ]*: runtime error: [^0-9]*' | sort | uniq -c | sort -rn > "$rep/ubsan-sites.txt"
-      log "ASan: $asan error reports; UBSan: $(cat "$rep"/ubsan.* 2>/dev/null | grep -c 'runtime error:' || true) reports at $(wc -l < "$rep/ubsan-sites.txt") sites, $ours with a libqmap frame (qmap::, QMap) (sites: $rep/ubsan-sites.txt)"
-      [ "$asan" -eq 0 ] && [ "$ours" -eq 0 ] || status=1 ;;
+        --replay "$root/fuzz/corpus/parser" "$root/tests/hardening/scenes" || status=1 ;;
     tsan-render)
       d=$out/tsan-render
       pov_under thread "$d"
