@@ -7,7 +7,7 @@
 //   qmap_hashes [groups]  > before.txt   (old libqmap)
 //   qmap_hashes [groups]  > after.txt    (new libqmap); diff the two
 // The count of fractional coverages goes to stderr.
-#include <qmap/qmap.h>
+#include "bench_cases.h"  // qmap_bench::Rng (splitmix64)
 
 #include <cmath>
 #include <cstdint>
@@ -16,14 +16,7 @@
 #include <limits>
 #include <vector>
 using namespace qmap;
-struct Rng {
-    std::uint64_t s;
-    double next() {
-        std::uint64_t x = (s += 0x9E3779B97F4A7C15ull);
-        x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-        x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-        return static_cast<double>((x ^ (x >> 31)) >> 11) * 0x1.0p-53;
-    }
+struct Rng : qmap_bench::Rng {  // the benchmark's generator, with ranges
     double u(double a, double b) { return a + (b - a) * next(); }
     int i(int n) { return static_cast<int>(next() * n); }
     Vec3 vec(double a, double b) { return Vec3(u(a, b), u(a, b), u(a, b)); }
@@ -156,7 +149,7 @@ int main(int argc, char** argv) {
     std::uint64_t total = 1469598103934665603ull;
     long partial = 0, allpts = 0;
     for (int g = 0; g < groups; ++g) {
-        Rng r{static_cast<std::uint64_t>(g) * 7919 + 1};
+        Rng r{{static_cast<std::uint64_t>(g) * 7919 + 1}};
         int kind = g % 10 < 7 ? 0 : g % 10 < 9 ? 1 : 2;
         std::vector<QMap> maps;
         int nmaps = r.i(5) == 0 ? 2 + r.i(3) : 1;
