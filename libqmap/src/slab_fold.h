@@ -1,7 +1,7 @@
 // G of a plain Q-map (no squiggle, no fracture) on the fast path: the slab
 // sets folded into object space (SlabSets::fold), for QMap::inside and
-// QMap::coverage, and the box-filtered slab train that SlabSets::coverage
-// shares. Inline, so that the whole shading point compiles into one function.
+// QMap::coverage, and the box-filtered slab train (also slabCoverage's).
+// Inline, so that the whole shading point compiles into one function.
 #pragma once
 
 #include <qmap/marks.h>
@@ -39,11 +39,14 @@ inline double filteredSlab(double e, double g, double invG, double hw, double f)
     return c > 0.0 ? (c < 1.0 ? c : 1.0) : 0.0;
 }
 
-// SlabSets::coverage(a, x, n, adjust, f, mark) for one image x of the
-// general path (Q-map space, unit normal n), with the same arithmetic, but
-// each set's footprint extent f_s computed only when the bound reach |G_s|
-// does not clear the set's slab edges, once per shading point: fs[s] < 0
-// until then (G_s = f.gx[s], ..., of the fold).
+// The filtered counterpart of Marks::classify(mask, sets.index(a, x, n,
+// adjust)) for one image x of the general path (Q-map space, unit normal n):
+// the probability sum_r b_r prod_s (c_s or 1 - c_s) that the mark is in, with
+// c_s = filteredSlab() of set s over its footprint extent f_s (Eq. 14, sets
+// independent; `mark` is the mark's Marks::polynomial). Each f_s is
+// computed only when the bound reach |G_s| does not clear the set's slab
+// edges, once per shading point: fs[s] < 0 until then (G_s = f.gx[s], ...,
+// of the fold).
 inline double imageCoverage(const SlabSets& sets, const SlabSets::Adapted& a, const Vec3& x, const Vec3& n,
                             bool adjust, const Footprint& fp, double reach, const FoldedSlabs& f, double* fs,
                             const double* mark) {
@@ -103,7 +106,7 @@ QMAP_NOINLINE inline bool filteredFolded(int count, const SlabSets::Adapted& a, 
                                                fp.extent(f.gx[s], f.gy[s], f.gz[s]))  // Eq. 11, filtered
                                 : static_cast<double>((r >> s) & 1u);
     }
-    const double v = Marks::evaluate(mark, c);  // Eq. 14 as SlabSets::coverageOf evaluates it
+    const double v = Marks::evaluate(mark, c);  // Eq. 14 as imageCoverage evaluates it
     *P = v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0;
     return true;
 }
@@ -111,8 +114,8 @@ QMAP_NOINLINE inline bool filteredFolded(int count, const SlabSets::Adapted& a, 
 // The whole of G (Eq. 10-14) for the object-space point p with normal n
 // through the fold f of `sets`, for the mark `mask` (and its
 // Marks::polynomial `mark`): *P = 0 or 1, or, given a footprint (filter on,
-// footprint->footprint > 0 and finite), the coverage SlabSets::coverage
-// gives. False (nothing written) when n is zero or its Q-map length leaves
+// footprint->footprint > 0 and finite), the coverage imageCoverage gives.
+// False (nothing written) when n is zero or its Q-map length leaves
 // the normal range: take the general path, which handles those.
 inline bool foldedCoverage(const SlabSets& sets, const SlabSets::Adapted& a, const FoldedSlabs& f, const Vec3& p,
                            const Vec3& n, bool adjust, unsigned mask, const double* mark, const ShadeInput* footprint,

@@ -129,26 +129,6 @@ double slabCoverage(double d, double g, double w, double f) {
     return detail::filteredSlab(e, g, 1.0 / g, 0.5 * w, f);
 }
 
-double SlabSets::coverage(const Adapted& a, const Vec3& x, const Vec3& n, bool adjust, const double* f,
-                          const double* mark) const {
-    double halfW[kMaxSets], d[kMaxSets];
-    halfWidths(a, n, adjust, halfW);
-    for (int s = 0; s < kMaxSets; ++s) d[s] = (x.x * mx_[s] + x.y * my_[s] + x.z * mz_[s]) - od_[s];  // Eq. 13
-    return coverageOf(a, d, halfW, f, mark);
-}
-
-double SlabSets::coverageOf(const Adapted& a, const double* d, const double* halfW, const double* f,
-                            const double* mark) const {
-    double c[kMaxSets] = {};  // unused sets: 0, so the polynomial drops them
-    for (int s = 0; s < count_; ++s) {
-        const double e = d[s] - a.g[s] * detail::fastFloor(d[s] * a.invG[s]);  // Eq. 12
-        c[s] = detail::filteredSlab(e, a.g[s], a.invG[s], halfW[s], f[s]);     // Eq. 11, filtered
-    }
-    // Eq. 14 over the 2^S indices r, each with probability prod_s (c_s or 1 - c_s).
-    const double p = Marks::evaluate(mark, c);
-    return p > 0.0 ? (p < 1.0 ? p : 1.0) : 0.0;
-}
-
 std::size_t SlabSets::bytes() const {
     std::size_t b = 0;
     for (int s = 0; s < count_; ++s) b += sets_[s].gap.bytes() + sets_[s].width.bytes();

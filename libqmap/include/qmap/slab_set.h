@@ -61,14 +61,9 @@ public:
     // n (n used only when adjust, i.e. width_adjust on).
     unsigned index(const Adapted& a, const Vec3& x, const Vec3& n, bool adjust) const;
 
-    // The filtered counterpart of Marks::classify(mask, index(...)): with
-    // f[s] the footprint's extent along set s's normal (Q-map units; 0 for a
-    // point), the probability sum_r b_r prod_s (c_s or 1 - c_s) that the mark
-    // is in, where c_s = slabCoverage(d_s, g_s, w_s, f[s]) and w_s the Eq. 10
-    // width; `mark` is the mark's Marks::polynomial. Exactly 0 or 1 when every
-    // f[s] is 0.
-    double coverage(const Adapted& a, const Vec3& x, const Vec3& n, bool adjust, const double* f,
-                    const double* mark) const;
+    // (The filtered counterpart, with each set's slab train box-filtered over
+    // the footprint, is detail::imageCoverage, in the library's
+    // src/slab_fold.h, which computes each footprint extent only when needed.)
 
     std::size_t bytes() const;
     std::string toString() const;
@@ -84,10 +79,8 @@ public:
     // the library's src/slab_fold.h.)
 
 private:
-    // index() and coverage() from the sets' distances d_s (Eq. 13) and half widths.
+    // index() from the sets' distances d_s (Eq. 13) and half widths.
     unsigned indexOf(const Adapted& a, const double* d, const double* halfW) const;
-    double coverageOf(const Adapted& a, const double* d, const double* halfW, const double* f,
-                      const double* mark) const;
     // Half of each set's Eq. 10 width (0.5 w when !adjust); unused sets 0.
     void halfWidths(const Adapted& a, const Vec3& n, bool adjust, double* halfW) const;
 
