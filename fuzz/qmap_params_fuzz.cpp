@@ -20,6 +20,7 @@
 // The same file also builds without libFuzzer, with fuzz/replay_main.cpp,
 // to replay the corpus under any compiler (tests/hardening).
 #include <qmap/qmap.h>
+#include <qmap/stack.h>
 
 #include <glm/matrix.hpp>
 
@@ -163,7 +164,7 @@ CompositeParams composite(Reader& r, const CompositeParams& base) {
 
 QMapParams params(Reader& r) {
     QMapParams p;
-    p.objectFromQmap = transform(r);
+    p.objectFromQMap = transform(r);
     if (r.flag()) {  // R
         p.squiggle.amplitude = adaptive(r, 0.2, 0.0, 2.0);
         p.squiggle.wavelength = adaptive(r, 1.0, 0.0, 4.0);
@@ -194,7 +195,7 @@ QMapParams params(Reader& r) {
         p.slabSets.push_back(ss);
     }
     p.widthAdjust = !r.flag();
-    p.filter = r.byte() >= 48;  // mostly on, as by default (issue 10)
+    p.filter = r.byte() >= 48;  // mostly on, as by default
     if (r.flag()) {
         const std::size_t S = p.slabSets.empty() ? 3 : (p.slabSets.size() > 3 ? 3 : p.slabSets.size());
         const std::size_t length = std::size_t{1} << S;
@@ -313,7 +314,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         for (std::size_t m = 0; m < stack.size(); ++m) {
             Vec3 images[QMap::kMaxImages], normals[QMap::kMaxImages];
             const QMap& q = stack[m];
-            const int n = q.fracture(q.squiggle(q.toQmapSpace(in.position), I), q.normalToQmapSpace(in.normal),
+            const int n = q.fracture(q.squiggle(q.toQMapSpace(in.position), I), q.normalToQMapSpace(in.normal),
                                      images, normals);
             if (n < 0 || n > QMap::kMaxImages) fail("fracture image count out of range", std::to_string(n));
             (void)q.inside(in.position, in.normal, I);

@@ -39,7 +39,10 @@ add_library(qmap STATIC
   src/marks.cpp
   src/composite.cpp
   src/validate.cpp
+  src/band_table.cpp
   src/qmap.cpp
+  src/reader.cpp
+  src/stack.cpp
 )
 add_library(qmap::qmap ALIAS qmap)
 target_compile_features(qmap PUBLIC cxx_std_17)
@@ -107,6 +110,7 @@ if(QMAP_BUILD_TESTS)
     src/composite_test.cpp
     src/validate_test.cpp
     src/qmap_test.cpp
+    src/reader_test.cpp
     src/filter_test.cpp
   )
   target_link_libraries(qmap_tests PRIVATE qmap::qmap GTest::gtest_main Threads::Threads)
@@ -134,12 +138,15 @@ if(QMAP_BUILD_BENCH)
   add_executable(qmap_bench bench/qmap_bench.cpp)
   target_link_libraries(qmap_bench PRIVATE qmap::qmap benchmark::benchmark)
   target_compile_options(qmap_bench PRIVATE ${QMAP_WARNINGS})
+  target_include_directories(qmap_bench PRIVATE src)
   # A fixed number of points through one case, for callgrind (bench/run.sh).
   add_executable(qmap_points bench/qmap_points.cpp)
   target_link_libraries(qmap_points PRIVATE qmap::qmap)
   target_compile_options(qmap_points PRIVATE ${QMAP_WARNINGS})
+  target_include_directories(qmap_points PRIVATE src)
   # Hashes of results over random Q-maps and inputs, to diff before/after.
   add_executable(qmap_hashes bench/qmap_hashes.cpp)
   target_link_libraries(qmap_hashes PRIVATE qmap::qmap)
   target_compile_options(qmap_hashes PRIVATE ${QMAP_WARNINGS})
+  target_include_directories(qmap_hashes PRIVATE src)
 endif()

@@ -4,6 +4,9 @@
 #pragma once
 
 #include <qmap/qmap.h>
+#include <qmap/stack.h>
+
+#include "test_models.h"
 
 #include <cmath>
 #include <cstdint>
@@ -71,25 +74,12 @@ inline const std::vector<ShadeInput>& filteredPoints() {
 
 inline QMapParams plain() {
     QMapParams p;  // three default slab sets, cross-hatch, black on white
-    p.objectFromQmap = Transform::scale(Vec3(0.1));
+    p.objectFromQMap = Transform::scale(Vec3(0.1));
     return p;
 }
 
-inline QMapParams full(double fractureSamples, double seed) {
-    QMapParams p;
-    p.objectFromQmap = Transform::scale(Vec3(0.1)).followedBy(Transform::rotate(Vec3(10, 20, 30)));
-    p.squiggle.amplitude = Adaptive{0.1, 2.0, 2.0};
-    p.squiggle.wavelength = Adaptive{0.7, 1.0, 0.0};
-    p.squiggle.amplitudeNoise = NoiseBoxParams{0.5, 1.5, 8.0, 4.0, seed};
-    p.squiggle.wavelengthNoise = NoiseBoxParams{0.8, 1.2, 8.0, 4.0, seed + 1};
-    p.fracture = FractureParams{15.0, 4.0, fractureSamples, seed + 2};
-    p.gap = Adaptive{0.5, 2.0, 3.0};
-    p.width = Adaptive{0.1, 2.0, 3.0};
-    p.marks = {"11111111", "01111111", "00000001"};
-    p.out.colourMap = {ColourMapEntry{0.0, Rgb{0.2, 0.2, 0.3}, 1.0}, ColourMapEntry{1.0, Rgb{1, 1, 0.9}, 1.0}};
-    p.out.operator2 = static_cast<double>(Op::AOverB);
-    return p;
-}
+// The benchmark's full model: marks at scale 0.1.
+inline QMapParams full(double fractureSamples, double seed) { return test::fullModel(fractureSamples, seed, 0.1); }
 
 // The cases, by name: plain (slabs only), full (squiggle + fracture + three
 // marks), stack4 (four full models), photoreal (in and out alike: G skipped);

@@ -93,7 +93,7 @@ QMapParams params(Rng& r, int kind) {
     if (r.i(2)) t = Transform::scale(Vec3(r.u(0.05, 1)));
     if (r.i(2)) t = t.followedBy(Transform::rotate(r.vec(-180, 180)));
     if (r.i(2)) t = t.followedBy(Transform::translate(r.vec(-3, 3)));
-    p.objectFromQmap = t;
+    p.objectFromQMap = t;
     int sets = r.i(4);  // 0 = default three
     for (int s = 0; s < sets; ++s) {
         SlabSetParams ss;

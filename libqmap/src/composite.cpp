@@ -59,7 +59,7 @@ CompositeCase::CompositeCase(const CompositeParams& p)
     if (constant_) {  // B is not read: any colour gives the same bits
         const Colour unused{};
         const Colour x = composite(o1_, colour_, unused);
-        result_ = Pipeline{x, composite(o2_, x, unused)};
+        result_ = Channels{x, composite(o2_, x, unused)};
     }
 }
 
@@ -87,8 +87,8 @@ bool CompositeCase::sameEffectAs(const CompositeCase& other) const {
     return colour_ == other.colour_;
 }
 
-std::string Pipeline::toString() const {
-    return "Pipeline{x " + x.toString() + ", y " + y.toString() + "}";
+std::string Channels::toString() const {
+    return "Channels{x " + x.toString() + ", y " + y.toString() + "}";
 }
 
 std::string CompositeCase::toString() const {

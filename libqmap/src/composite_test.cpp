@@ -87,22 +87,22 @@ const Colour kX{0.1, 0.1, 0.1, 0.5}, kY{0.2, 0.0, 0.2, 0.4};
 
 TEST(CompositeCase, XPrimeIsO1OfZAndXThenYPrimeIsO2OfXPrimeAndY) {
     const CompositeCase c(block(kZ, Op::AOverB, Op::AXorB));
-    const Pipeline out = c.apply(0.5, Pipeline{kX, kY}, kL, kD);
+    const Channels out = c.apply(0.5, Channels{kX, kY}, kL, kD);
     EXPECT_EQ(out.x, composite(Op::AOverB, kZ, kX));
     EXPECT_EQ(out.y, composite(Op::AXorB, out.x, kY));
 }
 
 TEST(CompositeCase, RestoreFlagsBringBackLightAndDiffuse) {
     const CompositeCase light(block(kZ, Op::BAlone, Op::BAlone, true, false));
-    EXPECT_EQ(light.apply(0.5, Pipeline{kX, kY}, kL, kD).x, kL);
-    EXPECT_EQ(light.apply(0.5, Pipeline{kX, kY}, kL, kD).y, kY);
+    EXPECT_EQ(light.apply(0.5, Channels{kX, kY}, kL, kD).x, kL);
+    EXPECT_EQ(light.apply(0.5, Channels{kX, kY}, kL, kD).y, kY);
     const CompositeCase diffuse(block(kZ, Op::BAlone, Op::BAlone, false, true));
-    EXPECT_EQ(diffuse.apply(0.5, Pipeline{kX, kY}, kL, kD).x, kX);
-    EXPECT_EQ(diffuse.apply(0.5, Pipeline{kX, kY}, kL, kD).y, kD);
+    EXPECT_EQ(diffuse.apply(0.5, Channels{kX, kY}, kL, kD).x, kX);
+    EXPECT_EQ(diffuse.apply(0.5, Channels{kX, kY}, kL, kD).y, kD);
 }
 
 TEST(CompositeCase, BAloneThenAAloneGivesLAndAAloneThenBAloneGivesD) {  // Interpretation
-    const Pipeline first{kL, kD};
+    const Channels first{kL, kD};
     EXPECT_EQ(CompositeCase(block(kZ, Op::BAlone, Op::AAlone)).apply(0.5, first, kL, kD).y, kL);
     EXPECT_EQ(CompositeCase(block(kZ, Op::AAlone, Op::BAlone)).apply(0.5, first, kL, kD).y, kD);
 }

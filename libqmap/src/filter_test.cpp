@@ -1,7 +1,8 @@
-// Anti-aliased marks (issue 10): slab trains box-filtered over a pixel
+// Anti-aliased marks (filter on): slab trains box-filtered over a pixel
 // footprint, and the coverage that weights the in and out composites.
 #include <qmap/marks.h>
 #include <qmap/qmap.h>
+#include <qmap/stack.h>
 #include <qmap/slab_set.h>
 
 #include "test_util.h"
@@ -169,7 +170,7 @@ TEST(QMapCoverage, TheFootprintIsCarriedThroughM) {
     // scale 0.5 halves the marks: coverage of footprint W at p equals the
     // unscaled Q-map's coverage of 2 W at 2 p.
     QMapParams half = oneSet(1.0, 0.25);
-    half.objectFromQmap = Transform::scale(Vec3(0.5));
+    half.objectFromQMap = Transform::scale(Vec3(0.5));
     const QMap scaled(half), unscaled(oneSet(1.0, 0.25));
     const Vec3 n(1.0, 0.0, 0.0), v(-1.0, 0.0, 0.2);
     for (double z0 : {0.05, 0.3, 0.61}) {
@@ -220,7 +221,7 @@ TEST(QMapFolded, PlainQMapsMatchTheGeneralPath) {
     // bit but takes the general path (M p, then the sets): the two must agree,
     // binary and filtered, but for rounding at slab edges.
     QMapParams plain;
-    plain.objectFromQmap = Transform::scale(Vec3(0.3, 0.5, 0.2))
+    plain.objectFromQMap = Transform::scale(Vec3(0.3, 0.5, 0.2))
                                .followedBy(Transform::rotate(Vec3(20.0, -35.0, 50.0)))
                                .followedBy(Transform::translate(Vec3(0.7, -1.1, 2.3)));
     plain.gap = Adaptive{0.4, 2.0, 3.0};

@@ -1,9 +1,9 @@
-// The pixel footprint at a shading point (filter on; issue 10): each slab
-// set's extent along its normal, shared by QMap::coverage's general path and
-// SlabSets::foldedCoverage.
+// The pixel footprint at a shading point (filter on): each slab set's extent
+// along its normal, shared by QMap::coverage's general path and
+// detail::foldedCoverage.
 #pragma once
 
-#include <qmap/qmap.h>
+#include <qmap/qmap.h>  // ShadeInput
 
 #include <cmath>
 

@@ -329,7 +329,7 @@ TEST(Fracture, EqualQMapsShareOneFractureTable) {
     const std::size_t before = Fracture::sharedTables();
     const QMap a(p);
     QMapParams other = p;
-    other.objectFromQmap = Transform::scale(Vec3(0.5));  // another frame and gap: other tables
+    other.objectFromQMap = Transform::scale(Vec3(0.5));  // another frame and gap: other tables
     other.gap = Adaptive{2.0, 1.0, 0.0};
     const QMap b(other);
     EXPECT_EQ(Fracture::sharedTables(), before + 1);

@@ -3,6 +3,17 @@
 
 namespace qmap {
 
+std::string defaultMark(std::size_t slabSets) {
+    const std::size_t length = std::size_t{1} << (slabSets > 3 ? 3 : slabSets);  // Eq. 14: 2^S entries
+    return "0" + std::string(length - 1, '1');
+}
+
+void keepDefaultMarks(std::vector<std::string>& marks, std::size_t slabSets) {
+    if (marks.size() != 1) return;
+    for (std::size_t s = 1; s <= 3; ++s)
+        if (marks[0] == defaultMark(s)) marks[0] = defaultMark(slabSets);
+}
+
 unsigned Marks::compile(const std::string& mark) {
     unsigned mask = 0;
     for (std::size_t r = 0; r < mark.size() && r < 32; ++r) {

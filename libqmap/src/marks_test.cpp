@@ -86,10 +86,10 @@ TEST(Marks, PrintAsTheirStrings) {
 
 namespace qmap {
 TEST(Marks, DefaultCrossHatchHasOneCharacterPerIndex) {
-    EXPECT_EQ(crossHatchMark(1), "01");
-    EXPECT_EQ(crossHatchMark(2), "0111");
-    EXPECT_EQ(crossHatchMark(3), "01111111");
-    EXPECT_EQ(crossHatchMark(3), QMapParams{}.marks.front());
-    for (std::size_t s = 1; s <= 3; ++s) EXPECT_EQ(checkMark(crossHatchMark(s), s), "");
+    EXPECT_EQ(defaultMark(1), "01");
+    EXPECT_EQ(defaultMark(2), "0111");
+    EXPECT_EQ(defaultMark(3), "01111111");
+    EXPECT_EQ(defaultMark(3), QMapParams{}.marks.front());
+    for (std::size_t s = 1; s <= 3; ++s) EXPECT_EQ(checkMark(defaultMark(s), s), "");
 }
 }  // namespace qmap

@@ -1,5 +1,6 @@
 // One Q-map's data path and the stack's compositing (Eq. 1-14, Fig. 12).
 #include <qmap/qmap.h>
+#include <qmap/stack.h>
 
 #include "test_util.h"
 
@@ -32,7 +33,7 @@ TEST(QMap, InsideFollowsTheDataPath) {
         const Vec3 p = rng.vec(-2.0, 2.0), n = rng.unit();
         const double I = rng.uniform();
         Vec3 images[QMap::kMaxImages], normals[QMap::kMaxImages];
-        const int count = q.fracture(q.squiggle(q.toQmapSpace(p), I), q.normalToQmapSpace(n), images, normals);
+        const int count = q.fracture(q.squiggle(q.toQMapSpace(p), I), q.normalToQMapSpace(n), images, normals);
         bool any = false;
         for (int k = 0; k < count; ++k) any = any || q.markAt(images[k], normals[k], I);
         EXPECT_EQ(q.inside(p, n, I), any);
@@ -60,7 +61,7 @@ TEST(QMap, CopiesShareTablesAndTransformIndependently) {
     EXPECT_EQ(a.tableBytes(), b.tableBytes());
     EXPECT_GE(a.tableBytes(), 16u * 16u * 16u * sizeof(Mat3) + 2u * 8u * 8u * 8u * sizeof(double));
     b.transform(Transform::translate(Vec3(1.0, 0.0, 0.0)));
-    EXPECT_EQ(a.toQmapSpace(Vec3(1.0, 0.0, 0.0)), Vec3(test::fullModel().objectFromQmap.inverse * glm::dvec4(1, 0, 0, 1)));
+    EXPECT_EQ(a.toQMapSpace(Vec3(1.0, 0.0, 0.0)), Vec3(test::fullModel().objectFromQMap.inverse * glm::dvec4(1, 0, 0, 1)));
     const Vec3 p(0.3, 0.4, 0.5), n(0, 0, 1);
     EXPECT_EQ(b.inside(p + Vec3(1.0, 0.0, 0.0), n, 0.4), a.inside(p, n, 0.4));
 }
@@ -153,7 +154,7 @@ TEST(Stack, Fig12CaptionExample) {
     q1.in.operator1 = test::op(Op::AAlone);
     q1.in.operator2 = test::op(Op::AOverB);
     QMapParams q2;  // point out: O1 = A_ALONE, O2 = A_PLUS_B
-    q2.objectFromQmap = Transform::translate(Vec3(0.5));  // moves the point mid-gap in every set
+    q2.objectFromQMap = Transform::translate(Vec3(0.5));  // moves the point mid-gap in every set
     q2.out.colour = out2;
     q2.out.operator1 = test::op(Op::AAlone);
     q2.out.operator2 = test::op(Op::APlusB);

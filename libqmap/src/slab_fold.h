@@ -45,10 +45,10 @@ inline double filteredSlab(double e, double g, double invG, double hw, double f)
 // c_s = filteredSlab() of set s over its footprint extent f_s (Eq. 14, sets
 // independent; `mark` is the mark's Marks::polynomial). Each f_s is
 // computed only when the bound reach |G_s| does not clear the set's slab
-// edges, once per shading point: fs[s] < 0 until then (G_s = f.gx[s], ...,
+// edges, once per shading point: fs[s] < 0 until then (G_s = f.gradientX[s], ...,
 // of the fold).
 inline double imageCoverage(const SlabSets& sets, const SlabSets::Adapted& a, const Vec3& x, const Vec3& n,
-                            bool adjust, const Footprint& fp, double reach, const FoldedSlabs& f, double* fs,
+                            bool adjust, const Footprint& fp, double reach, const detail::FoldedSlabs& f, double* fs,
                             const double* mark) {
     double c[SlabSets::kMaxSets] = {};  // unused sets: 0, so the polynomial drops them
     for (int s = 0; s < sets.count(); ++s) {
@@ -62,11 +62,11 @@ inline double imageCoverage(const SlabSets& sets, const SlabSets::Adapted& a, co
         const double d = (x.x * m.x + x.y * m.y + x.z * m.z) - set.originDotNormal;  // Eq. 13
         const double g = a.g[s];
         const double e = d - g * fastFloor(d * a.invG[s]);  // Eq. 12
-        const double half = reach * f.gLength[s];          // >= f_s / 2
+        const double half = reach * f.gradientLength[s];          // >= f_s / 2
         if (half < std::fabs(e - hw) && half < std::fabs(e - (g - hw))) {
             c[s] = ((e < hw) | (e > g - hw)) ? 1.0 : 0.0;  // Eq. 11: filteredSlab's quick exit
         } else {
-            if (fs[s] < 0.0) fs[s] = fp.extent(f.gx[s], f.gy[s], f.gz[s]);
+            if (fs[s] < 0.0) fs[s] = fp.extent(f.gradientX[s], f.gradientY[s], f.gradientZ[s]);
             c[s] = filteredSlab(e, g, a.invG[s], hw, fs[s]);  // Eq. 11, filtered
         }
     }
@@ -81,7 +81,7 @@ inline double imageCoverage(const SlabSets& sets, const SlabSets::Adapted& a, co
 // in residue space), as filteredSlab's own quick exit would with f_s; a
 // cleared set keeps its point test (bit s of r). False (nothing written) when
 // every set is cleared. Out of line: it keeps the binary path's registers.
-QMAP_NOINLINE inline bool filteredFolded(int count, const SlabSets::Adapted& a, const FoldedSlabs& f,
+QMAP_NOINLINE inline bool filteredFolded(int count, const SlabSets::Adapted& a, const detail::FoldedSlabs& f,
                                          const ShadeInput& footprint, unsigned r, const double* e,
                                          const double* halfW, const double* mark, double* P) {
     constexpr int kMaxSets = SlabSets::kMaxSets;
@@ -92,18 +92,18 @@ QMAP_NOINLINE inline bool filteredFolded(int count, const SlabSets::Adapted& a, 
     };
 #if defined(__GNUC__)
     auto two = [](const double* x) { return Double2{x[0], x[1]}; };  // sets 0 and 1 as lanes
-    unsigned near = ~(cleared(two(e), two(a.g), two(halfW), reach * two(f.gLength)) |
-                      cleared(e[2], a.g[2], halfW[2], reach * f.gLength[2]) << 2);
+    unsigned near = ~(cleared(two(e), two(a.g), two(halfW), reach * two(f.gradientLength)) |
+                      cleared(e[2], a.g[2], halfW[2], reach * f.gradientLength[2]) << 2);
 #else
     unsigned near = 0;
-    for (int s = 0; s < kMaxSets; ++s) near |= (cleared(e[s], a.g[s], halfW[s], reach * f.gLength[s]) ^ 1u) << s;
+    for (int s = 0; s < kMaxSets; ++s) near |= (cleared(e[s], a.g[s], halfW[s], reach * f.gradientLength[s]) ^ 1u) << s;
 #endif
     near &= (1u << count) - 1u;
     if (!near) return false;
     double c[kMaxSets] = {};  // unused sets: 0, so the polynomial drops them
     for (int s = 0; s < count; ++s) {
         c[s] = (near >> s) & 1u ? filteredSlab(e[s], a.g[s], a.invG[s], halfW[s],
-                                               fp.extent(f.gx[s], f.gy[s], f.gz[s]))  // Eq. 11, filtered
+                                               fp.extent(f.gradientX[s], f.gradientY[s], f.gradientZ[s]))  // Eq. 11, filtered
                                 : static_cast<double>((r >> s) & 1u);
     }
     const double v = Marks::evaluate(mark, c);  // Eq. 14 as imageCoverage evaluates it
@@ -117,7 +117,7 @@ QMAP_NOINLINE inline bool filteredFolded(int count, const SlabSets::Adapted& a, 
 // footprint->footprint > 0 and finite), the coverage imageCoverage gives.
 // False (nothing written) when n is zero or its Q-map length leaves
 // the normal range: take the general path, which handles those.
-inline bool foldedCoverage(const SlabSets& sets, const SlabSets::Adapted& a, const FoldedSlabs& f, const Vec3& p,
+inline bool foldedCoverage(const SlabSets& sets, const SlabSets::Adapted& a, const detail::FoldedSlabs& f, const Vec3& p,
                            const Vec3& n, bool adjust, unsigned mask, const double* mark, const ShadeInput* footprint,
                            double* P) {
     constexpr int kMaxSets = SlabSets::kMaxSets;
@@ -141,35 +141,35 @@ inline bool foldedCoverage(const SlabSets& sets, const SlabSets::Adapted& a, con
     Double2 hw01;
     double hw2;
     if (adjust) {
-        // glm::dot(n, f.Q * n), with (Q n).x and .y as lanes.
-        const Double2 qxy = two(&f.Q[0][0]) * n.x + two(&f.Q[1][0]) * n.y + two(&f.Q[2][0]) * n.z;
-        const double qz = f.Q[0][2] * n.x + f.Q[1][2] * n.y + f.Q[2][2] * n.z;
+        // glm::dot(n, f.normalMetric * n), with (Q n).x and .y as lanes.
+        const Double2 qxy = two(&f.normalMetric[0][0]) * n.x + two(&f.normalMetric[1][0]) * n.y + two(&f.normalMetric[2][0]) * n.z;
+        const double qz = f.normalMetric[0][2] * n.x + f.normalMetric[1][2] * n.y + f.normalMetric[2][2] * n.z;
         const Double2 t = two(&n.x) * qxy;
         const double nq2 = t[0] + t[1] + n.z * qz;  // |n_q|^2
         if (!(nq2 > 1e-280 && nq2 < 1e280)) return false;
         const double inv = 1.0 / nq2;
-        hw01 = halfWidth(cosine(two(f.nx), two(f.ny), two(f.nz)), two(a.w), inv);
-        hw2 = halfWidth(cosine(f.nx[2], f.ny[2], f.nz[2]), a.w[2], inv);
+        hw01 = halfWidth(cosine(two(f.objectNormalX), two(f.objectNormalY), two(f.objectNormalZ)), two(a.w), inv);
+        hw2 = halfWidth(cosine(f.objectNormalX[2], f.objectNormalY[2], f.objectNormalZ[2]), a.w[2], inv);
     } else {
         hw01 = 0.5 * two(a.w);
         hw2 = 0.5 * a.w[2];
     }
     const Double2 g01 = two(a.g);
-    const Double2 e01 = residue(distance(two(f.gx), two(f.gy), two(f.gz), two(f.k)), g01, two(a.invG));
-    const double e2 = residue(distance(f.gx[2], f.gy[2], f.gz[2], f.k[2]), a.g[2], a.invG[2]);
+    const Double2 e01 = residue(distance(two(f.gradientX), two(f.gradientY), two(f.gradientZ), two(f.offset)), g01, two(a.invG));
+    const double e2 = residue(distance(f.gradientX[2], f.gradientY[2], f.gradientZ[2], f.offset[2]), a.g[2], a.invG[2]);
     r = in(e01, g01, hw01) | in(e2, a.g[2], hw2) << 2;
 #else
     double halfW[kMaxSets], e[kMaxSets];
     if (adjust) {
-        const double nq2 = glm::dot(n, f.Q * n);  // |n_q|^2
+        const double nq2 = glm::dot(n, f.normalMetric * n);  // |n_q|^2
         if (!(nq2 > 1e-280 && nq2 < 1e280)) return false;
         const double inv = 1.0 / nq2;
-        for (int s = 0; s < kMaxSets; ++s) halfW[s] = halfWidth(cosine(f.nx[s], f.ny[s], f.nz[s]), a.w[s], inv);
+        for (int s = 0; s < kMaxSets; ++s) halfW[s] = halfWidth(cosine(f.objectNormalX[s], f.objectNormalY[s], f.objectNormalZ[s]), a.w[s], inv);
     } else {
         for (int s = 0; s < kMaxSets; ++s) halfW[s] = 0.5 * a.w[s];
     }
     for (int s = 0; s < kMaxSets; ++s) {
-        e[s] = residue(distance(f.gx[s], f.gy[s], f.gz[s], f.k[s]), a.g[s], a.invG[s]);
+        e[s] = residue(distance(f.gradientX[s], f.gradientY[s], f.gradientZ[s], f.offset[s]), a.g[s], a.invG[s]);
         r |= in(e[s], a.g[s], halfW[s]) << s;
     }
 #endif

@@ -50,10 +50,10 @@ SlabSets::SlabSets(const QMapParams& p) {
         set.normal = unitNormal(q.normal);
         set.origin = q.origin;
         set.originDotNormal = glm::dot(q.origin, set.normal);
-        mx_[s] = set.normal.x;
-        my_[s] = set.normal.y;
-        mz_[s] = set.normal.z;
-        od_[s] = set.originDotNormal;
+        normalX_[s] = set.normal.x;
+        normalY_[s] = set.normal.y;
+        normalZ_[s] = set.normal.z;
+        originDotNormal_[s] = set.originDotNormal;
         const Adaptive gap{q.gap.value_or(p.gap.value), q.gapBase.value_or(p.gap.base),
                            q.gapBands.value_or(p.gap.bands)};
         const Adaptive width{q.width.value_or(p.width.value), q.widthBase.value_or(p.width.base),
@@ -80,7 +80,7 @@ void SlabSets::halfWidths(const Adapted& a, const Vec3& n, bool adjust, double* 
     // results are the same bits.
     if (adjust) {
         for (int s = 0; s < kMaxSets; ++s) {
-            const double c = n.x * mx_[s] + n.y * my_[s] + n.z * mz_[s];  // n . m
+            const double c = n.x * normalX_[s] + n.y * normalY_[s] + n.z * normalZ_[s];  // n . m
             const double s2 = 1.0 - c * c;
             halfW[s] = 0.5 * (a.w[s] * std::sqrt(s2 > 0.0 ? s2 : 0.0));    // Eq. 10
         }
@@ -92,7 +92,7 @@ void SlabSets::halfWidths(const Adapted& a, const Vec3& n, bool adjust, double* 
 unsigned SlabSets::index(const Adapted& a, const Vec3& x, const Vec3& n, bool adjust) const {
     double halfW[kMaxSets], d[kMaxSets];
     halfWidths(a, n, adjust, halfW);
-    for (int s = 0; s < kMaxSets; ++s) d[s] = (x.x * mx_[s] + x.y * my_[s] + x.z * mz_[s]) - od_[s];  // Eq. 13
+    for (int s = 0; s < kMaxSets; ++s) d[s] = (x.x * normalX_[s] + x.y * normalY_[s] + x.z * normalZ_[s]) - originDotNormal_[s];  // Eq. 13
     return indexOf(a, d, halfW);
 }
 
@@ -106,20 +106,20 @@ unsigned SlabSets::indexOf(const Adapted& a, const double* d, const double* half
     return r & ((1u << count_) - 1u);
 }
 
-SlabSets::Folded SlabSets::fold(const Mat4& qmapFromObject, const Mat3& objectFromQmap) const {
-    Folded f;
+detail::FoldedSlabs SlabSets::fold(const Mat4& qmapFromObject, const Mat3& objectFromQMap) const {
+    detail::FoldedSlabs f;
     const Mat3 L(qmapFromObject);
     const Vec3 t(qmapFromObject[3]);
     for (int s = 0; s < count_; ++s) {
         const Vec3& m = sets_[s].normal;
-        const Vec3 G = glm::transpose(L) * m, N = objectFromQmap * m;
-        f.gx[s] = G.x, f.gy[s] = G.y, f.gz[s] = G.z;
-        f.k[s] = glm::dot(t, m) - od_[s];
-        f.nx[s] = N.x, f.ny[s] = N.y, f.nz[s] = N.z;
+        const Vec3 G = glm::transpose(L) * m, N = objectFromQMap * m;
+        f.gradientX[s] = G.x, f.gradientY[s] = G.y, f.gradientZ[s] = G.z;
+        f.offset[s] = glm::dot(t, m) - originDotNormal_[s];
+        f.objectNormalX[s] = N.x, f.objectNormalY[s] = N.y, f.objectNormalZ[s] = N.z;
         const double length = std::sqrt(glm::dot(G, G));
-        f.gLength[s] = length > 1e-50 && length < 1e50 ? length : HUGE_VAL;
+        f.gradientLength[s] = length > 1e-50 && length < 1e50 ? length : HUGE_VAL;
     }
-    f.Q = objectFromQmap * glm::transpose(objectFromQmap);
+    f.normalMetric = objectFromQMap * glm::transpose(objectFromQMap);
     return f;
 }
 

@@ -151,7 +151,7 @@ TEST(SlabSets, WidthAdjustNarrowsSlabsOnGrazingSurfaces) {  // Eq. 10
     EXPECT_EQ(sets.index(a, x, tilted, false), 1u);  // width_adjust off
 }
 
-// ---- Hardening (issue 6) ------------------------------------------------------------
+// ---- Hardening -----------------------------------------------------------------
 
 TEST(SlabSetsHardening, TinyAndHugeNormalsNormalise) {
     // glm::normalize(<1e-200, 0, 0>) is NaN (|m|^2 underflows) and of <1e200, 0, 0> is 0:

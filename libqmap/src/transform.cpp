@@ -1,6 +1,6 @@
 // M: the affine map from object to Q-map coordinates (Eq. 1, 4), built from
 // POV-Ray-style transform items.
-#include <qmap/types.h>
+#include <qmap/transform.h>
 
 #include "format.h"
 

@@ -1,5 +1,6 @@
 // M (Eq. 1, 4): POV-Ray-style transforms and the Q-map frame.
 #include <qmap/qmap.h>
+#include <qmap/stack.h>
 
 #include "test_util.h"
 
@@ -61,31 +62,31 @@ TEST(Transform, MatrixKeepsItsInverse) {
 
 TEST(QMapFrame, PointGoesToQmapSpaceByTheInverse) {  // Eq. 1: y = M p
     QMapParams p;
-    p.objectFromQmap = Transform::scale(Vec3(0.5));
+    p.objectFromQMap = Transform::scale(Vec3(0.5));
     const QMap q(p);
-    expectNear(q.toQmapSpace(Vec3(1.0, 2.0, 3.0)), Vec3(2.0, 4.0, 6.0));
+    expectNear(q.toQMapSpace(Vec3(1.0, 2.0, 3.0)), Vec3(2.0, 4.0, 6.0));
 }
 
 TEST(QMapFrame, ObjectTransformComposesAfterTextureTransform) {
     // qmap { scale 0.5 } on an object translated by x: p -> 2 (p - x).
     QMapParams p;
-    p.objectFromQmap = Transform::scale(Vec3(0.5));
+    p.objectFromQMap = Transform::scale(Vec3(0.5));
     QMap q(p);
     q.transform(Transform::translate(Vec3(1.0, 0.0, 0.0)));
-    expectNear(q.toQmapSpace(Vec3(1.5, 0.0, 0.0)), Vec3(1.0, 0.0, 0.0));
-    expectNear(q.toQmapSpace(Vec3(1.0, 1.0, 0.0)), Vec3(0.0, 2.0, 0.0));
+    expectNear(q.toQMapSpace(Vec3(1.5, 0.0, 0.0)), Vec3(1.0, 0.0, 0.0));
+    expectNear(q.toQMapSpace(Vec3(1.0, 1.0, 0.0)), Vec3(0.0, 2.0, 0.0));
 }
 
 TEST(QMapFrame, StackTransformMovesEveryQmap) {
     Stack s({QMap(QMapParams{}), QMap(QMapParams{})});
     s.transform(Transform::translate(Vec3(0.0, 0.0, 5.0)));
-    expectNear(s[0].toQmapSpace(Vec3(0.0, 0.0, 5.0)), Vec3(0.0));
-    expectNear(s[1].toQmapSpace(Vec3(0.0, 0.0, 5.0)), Vec3(0.0));
+    expectNear(s[0].toQMapSpace(Vec3(0.0, 0.0, 5.0)), Vec3(0.0));
+    expectNear(s[1].toQMapSpace(Vec3(0.0, 0.0, 5.0)), Vec3(0.0));
 }
 
 TEST(QMapFrame, NormalsStayPerpendicularToTransformedTangents) {  // Eq. 4
     QMapParams p;
-    p.objectFromQmap = Transform::scale(Vec3(1.0, 3.0, 0.5))
+    p.objectFromQMap = Transform::scale(Vec3(1.0, 3.0, 0.5))
                            .followedBy(Transform::rotate(Vec3(20.0, -40.0, 70.0)))
                            .followedBy(Transform::translate(Vec3(4.0, 5.0, 6.0)));
     const QMap q(p);
@@ -94,8 +95,8 @@ TEST(QMapFrame, NormalsStayPerpendicularToTransformedTangents) {  // Eq. 4
         const Vec3 n = rng.unit();
         const Vec3 t = glm::normalize(glm::cross(n, rng.unit()));
         const Vec3 base = rng.vec(-2.0, 2.0);
-        const Vec3 tangent = q.toQmapSpace(base + t) - q.toQmapSpace(base);
-        const Vec3 ny = q.normalToQmapSpace(n);
+        const Vec3 tangent = q.toQMapSpace(base + t) - q.toQMapSpace(base);
+        const Vec3 ny = q.normalToQMapSpace(n);
         EXPECT_NEAR(glm::length(ny), 1.0, 1e-12);
         EXPECT_NEAR(glm::dot(ny, glm::normalize(tangent)), 0.0, 1e-12);
     }
@@ -103,24 +104,24 @@ TEST(QMapFrame, NormalsStayPerpendicularToTransformedTangents) {  // Eq. 4
 
 TEST(QMapFrame, NormalsFollowAnObjectTransformToo) {  // Eq. 4 after QMap::transform
     QMapParams p;
-    p.objectFromQmap = Transform::scale(Vec3(0.5, 1.0, 2.0));
+    p.objectFromQMap = Transform::scale(Vec3(0.5, 1.0, 2.0));
     QMap q(p);
     q.transform(Transform::rotate(Vec3(0.0, 0.0, 45.0)).followedBy(Transform::scale(Vec3(1.0, 3.0, 1.0))));
     test::Random rng(8);
     for (int i = 0; i < 100; ++i) {
         const Vec3 n = rng.unit();
         const Vec3 t = glm::normalize(glm::cross(n, rng.unit()));
-        const Vec3 tangent = q.toQmapSpace(t) - q.toQmapSpace(Vec3(0.0));
-        EXPECT_NEAR(glm::dot(q.normalToQmapSpace(n), glm::normalize(tangent)), 0.0, 1e-12);
+        const Vec3 tangent = q.toQMapSpace(t) - q.toQMapSpace(Vec3(0.0));
+        EXPECT_NEAR(glm::dot(q.normalToQMapSpace(n), glm::normalize(tangent)), 0.0, 1e-12);
     }
 }
 
 TEST(QMapFrame, ScaleHalfMakesMarksHalfAsLarge) {
     QMapParams half;
-    half.objectFromQmap = Transform::scale(Vec3(0.5));
+    half.objectFromQMap = Transform::scale(Vec3(0.5));
     half.widthAdjust = false;
     QMapParams unit = half;
-    unit.objectFromQmap = Transform{};
+    unit.objectFromQMap = Transform{};
     const QMap a(half), b(unit);
     test::Random rng(3);
     for (int i = 0; i < 2000; ++i) {
@@ -129,18 +130,18 @@ TEST(QMapFrame, ScaleHalfMakesMarksHalfAsLarge) {
     }
 }
 
-// ---- Hardening (issue 6) ------------------------------------------------------------
+// ---- Hardening -----------------------------------------------------------------
 
 TEST(QMapFrameHardening, TinyAndHugeNormalsNormaliseInQmapSpace) {
     const QMap q{QMapParams{}};
-    EXPECT_EQ(q.normalToQmapSpace(Vec3(1e-200, 0.0, 0.0)), Vec3(1.0, 0.0, 0.0));  // was left at 1e-200
-    EXPECT_EQ(q.normalToQmapSpace(Vec3(0.0, 1e200, 0.0)), Vec3(0.0, 1.0, 0.0));   // was 0
-    EXPECT_NEAR(glm::length(q.normalToQmapSpace(Vec3(1e-160, -1e-160, 1e-160))), 1.0, 1e-15);
-    EXPECT_EQ(q.normalToQmapSpace(Vec3(0.0)), Vec3(0.0));  // no normal stays no normal
+    EXPECT_EQ(q.normalToQMapSpace(Vec3(1e-200, 0.0, 0.0)), Vec3(1.0, 0.0, 0.0));  // was left at 1e-200
+    EXPECT_EQ(q.normalToQMapSpace(Vec3(0.0, 1e200, 0.0)), Vec3(0.0, 1.0, 0.0));   // was 0
+    EXPECT_NEAR(glm::length(q.normalToQMapSpace(Vec3(1e-160, -1e-160, 1e-160))), 1.0, 1e-15);
+    EXPECT_EQ(q.normalToQMapSpace(Vec3(0.0)), Vec3(0.0));  // no normal stays no normal
     const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
-    EXPECT_EQ(q.normalToQmapSpace(Vec3(nan, 0.0, 1.0)), Vec3(0.0));  // non-finite: no normal (no Eq. 10)
-    EXPECT_EQ(q.normalToQmapSpace(Vec3(inf, 0.0, 1.0)), Vec3(0.0));
-    EXPECT_EQ(q.normalToQmapSpace(Vec3(0.0, 0.0, 2.0)), Vec3(0.0, 0.0, 1.0));  // the ordinary path
+    EXPECT_EQ(q.normalToQMapSpace(Vec3(nan, 0.0, 1.0)), Vec3(0.0));  // non-finite: no normal (no Eq. 10)
+    EXPECT_EQ(q.normalToQMapSpace(Vec3(inf, 0.0, 1.0)), Vec3(0.0));
+    EXPECT_EQ(q.normalToQMapSpace(Vec3(0.0, 0.0, 2.0)), Vec3(0.0, 0.0, 1.0));  // the ordinary path
 }
 
 }  // namespace

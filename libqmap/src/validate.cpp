@@ -1,6 +1,8 @@
 // The contract's Errors list: every invalid value gives one sentence naming
 // the scene keyword, the allowed range and the value got.
-#include <qmap/qmap.h>
+#include <qmap/validate.h>
+
+#include <qmap/composite.h>
 
 #include "format.h"
 
@@ -268,6 +270,11 @@ std::string checkMark(const std::string& mark, std::size_t slabSets) {
            std::to_string(slabSets) + " slab sets (got \"" + mark + "\")";
 }
 
+std::string checkMarkCharacters(const std::string& mark) {
+    if (mark.find_first_not_of("01") == std::string::npos) return "";
+    return "marks entries hold only the characters 0 and 1 (got \"" + mark + "\")";
+}
+
 std::string checkMarksCount(std::size_t count) {
     if (count >= 1 && count <= kMaxMarks) return "";
     if (count > kMaxMarks) {
@@ -277,17 +284,12 @@ std::string checkMarksCount(std::size_t count) {
     return "marks must hold at least one mark expression (got 0)";
 }
 
-std::string crossHatchMark(std::size_t slabSets) {
-    const std::size_t length = std::size_t{1} << slabSets;  // Eq. 14: 2^S entries
-    return "0" + std::string(length - 1, '1');
-}
-
 std::vector<Problem> validate(const QMapParams& p) {
     std::vector<Problem> problems;
     Collector c(problems);
 
-    if (!finite(p.objectFromQmap.forward) || !finite(p.objectFromQmap.inverse)) {
-        c.add("transform", "transform must be finite and invertible (got " + p.objectFromQmap.toString() + ")");
+    if (!finite(p.objectFromQMap.forward) || !finite(p.objectFromQMap.inverse)) {
+        c.add("transform", "transform must be finite and invertible (got " + p.objectFromQMap.toString() + ")");
     }
     // R
     c.adaptive("", p.squiggle.amplitude, Keyword::Amplitude, Keyword::AmplitudeBase, Keyword::AmplitudeBands);
@@ -340,16 +342,13 @@ std::vector<Problem> validate(const QMapParams& p) {
     return problems;
 }
 
-namespace {
-std::string joined(const std::vector<Problem>& problems) {
-    std::string s = "invalid qmap:";
-    for (const Problem& p : problems) s += " " + p.message + ";";
-    if (!problems.empty()) s.pop_back();
+std::string sentences(const std::vector<Problem>& problems) {
+    std::string s;
+    for (std::size_t i = 0; i < problems.size(); ++i) s += (i ? "; " : "") + problems[i].message;
     return s;
 }
-}  // namespace
 
 InvalidParams::InvalidParams(std::vector<Problem> problems)
-    : std::runtime_error(joined(problems)), problems_(std::move(problems)) {}
+    : std::runtime_error("invalid qmap: " + sentences(problems)), problems_(std::move(problems)) {}
 
 }  // namespace qmap

@@ -220,7 +220,7 @@ TEST(Validate, NonFiniteNumbersAreRejectedEverywhere) {
                    "range must be a finite number (got inf)");
     expectRejected([](QMapParams& p) { p.out.colour.g = kNaN; }, "out.color",
                    "color must be finite (got Colour{1, nan, 1, a 1})");
-    expectRejected([](QMapParams& p) { p.objectFromQmap = Transform::scale(Vec3(0.0, 1.0, 1.0)); }, "transform",
+    expectRejected([](QMapParams& p) { p.objectFromQMap = Transform::scale(Vec3(0.0, 1.0, 1.0)); }, "transform",
                    "transform must be finite and invertible (got " + Transform::scale(Vec3(0.0, 1.0, 1.0)).toString() + ")");
 }
 
@@ -266,7 +266,7 @@ TEST(Validate, EveryProblemIsReportedAtOnce) {
     }
 }
 
-// ---- Hardening (issue 6): regressions from fuzz/qmap_params_fuzz.cpp ------------------
+// ---- Hardening: regressions from fuzz/qmap_params_fuzz.cpp ------------------
 
 TEST(ValidateHardening, AdaptedGapMustStayFiniteAndPositive) {
     // gap 1 gap_base 1e-300 gap_bands 4: 1e-900 underflows to 0 in the top band and
@@ -358,6 +358,25 @@ TEST(ValidateHardening, LargestTablesStayBelowTheDocumentedBound) {
     ASSERT_TRUE(validate(p).empty()) << validate(p).front().message;
     const QMap q(p);
     EXPECT_LT(q.tableBytes(), std::size_t{24} << 20);
+}
+
+}  // namespace
+}  // namespace qmap
+
+namespace qmap {
+namespace {
+
+// Values are printed as a scene writes them, with the fewest digits that read
+// back exactly; scientific notation only far from 1.
+TEST(ValidateMessages, PrintValuesAsWritten) {
+    EXPECT_EQ(checkValue(Keyword::Gap, -200), "gap must be > 0 (got -200)");
+    EXPECT_EQ(checkValue(Keyword::NoiseSamples, 100000), "samples must be a whole number in 1..64 (got 100000)");
+    EXPECT_EQ(checkValue(Keyword::FractureAngle, 180.5), "angle must be in 0..180 (got 180.5)");
+    EXPECT_EQ(checkValue(Keyword::Width, -0.0001), "width must be >= 0 (got -0.0001)");
+    EXPECT_EQ(checkValue(Keyword::Width, -0.1), "width must be >= 0 (got -0.1)");
+    EXPECT_EQ(checkValue(Keyword::Width, -1e-7), "width must be >= 0 (got -1e-07)");
+    EXPECT_EQ(checkValue(Keyword::GapBands, -1e20), "gap_bands must be a whole number >= 0 (got -1e+20)");
+    EXPECT_EQ(checkValue(Keyword::Operator, 0.1 + 0.2), "operators must be a whole number in 0..13 (got 0.30000000000000004)");
 }
 
 }  // namespace

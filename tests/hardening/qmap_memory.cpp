@@ -8,6 +8,7 @@
 // and QMap::tableBytes() (the shared, immutable tables). The heap actually
 // allocated is also measured with mallinfo2 over 10,000 distinct Q-maps.
 #include <qmap/qmap.h>
+#include <qmap/stack.h>
 
 #include <malloc.h>
 
@@ -29,7 +30,7 @@ std::size_t paramHeap(const QMapParams& p) {
 
 QMapParams hatch(int i) {  // the README's example, varied so that no two share tables
     QMapParams p;
-    p.objectFromQmap = Transform::scale(Vec3(0.05 + i * 1e-6));
+    p.objectFromQMap = Transform::scale(Vec3(0.05 + i * 1e-6));
     p.gap = Adaptive{1.0 + i * 1e-6, 2.0, 3.0};
     p.width = Adaptive{0.25, 1.0, 0.0};
     p.marks = {"01111111", "00000001"};

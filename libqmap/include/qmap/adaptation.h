@@ -1,7 +1,7 @@
 // Intensity adaptation (Eq. 8, 9): a quantity that steps with the light.
 #pragma once
 
-#include <qmap/qmap.h>
+#include <qmap/params.h>
 
 #include <string>
 #include <vector>

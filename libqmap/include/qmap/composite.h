@@ -1,15 +1,26 @@
 // K: colour and compositing (Eq. 3, Fig. 12).
 #pragma once
 
-#include <qmap/qmap.h>
+#include <qmap/colour.h>
+#include <qmap/params.h>
 
 #include <string>
 #include <vector>
 
 namespace qmap {
 
-// The two colours a compositing block hands on (X', Y').
-struct Pipeline {
+// The operator jump table (contract table; qmap.inc names QM_*).
+enum class Op : int {
+    Clear = 0, AAlone = 1, BAlone = 2, AOverB = 3, BOverA = 4, AInB = 5, BInA = 6,
+    AOutB = 7, BOutA = 8, AAtopB = 9, BAtopA = 10, AXorB = 11, APlusB = 12, AReplB = 13,
+};
+constexpr int kOperatorCount = 14;
+Colour composite(Op op, const Colour& A, const Colour& B);  // O(A, B), Eq. 3
+const char* opName(Op op);  // "QM_A_OVER_B", ...
+
+// The two channels a compositing block hands to the next (Fig. 12): X', the
+// light channel, and Y', the result channel (the last Y' is the point's colour).
+struct Channels {
     Colour x, y;
     std::string toString() const;
 };
@@ -36,14 +47,14 @@ public:
     // D and I are: a constant Z, O_1 Clear or A alone (X' = 0 or Z), O_2
     // Clear or A alone (Y' = 0 or X'). result() is that pipeline.
     bool constant() const { return constant_; }
-    const Pipeline& result() const { return result_; }
+    const Channels& result() const { return result_; }
 
-    Pipeline apply(double I, const Pipeline& prev, const Colour& L, const Colour& D) const {
+    Channels apply(double I, const Channels& prev, const Colour& L, const Colour& D) const {
         if (constant_) return result_;
         const Colour& X = restoreLight_ ? L : prev.x;
         const Colour& Y = restoreDiffuse_ ? D : prev.y;
         const Colour x = composite(o1_, readsZ_ ? colour(I) : Colour{}, X);  // Clear, B alone: no Z
-        return Pipeline{x, composite(o2_, x, Y)};
+        return Channels{x, composite(o2_, x, Y)};
     }
 
     // True when this case gives the same result as `other` whatever Z is
@@ -61,7 +72,7 @@ private:
     Op o1_ = Op::AAlone, o2_ = Op::AAlone;
     bool restoreLight_ = false, restoreDiffuse_ = false;
     bool constant_ = false, readsZ_ = true;
-    Pipeline result_;
+    Channels result_;
 };
 
 }  // namespace qmap

@@ -1,7 +1,8 @@
 // N, the multi-valued "fracture" transform (Eq. 7).
 #pragma once
 
-#include <qmap/qmap.h>
+#include <qmap/params.h>
+#include <qmap/vec.h>
 
 #include <cstdint>
 #include <memory>

@@ -1,12 +1,20 @@
 // G's mark expressions and the table H (Eq. 14, Fig. 9).
 #pragma once
 
-#include <qmap/qmap.h>
-
+#include <cstddef>
 #include <string>
 #include <vector>
 
 namespace qmap {
+
+// The mark expression a block uses when it writes no `marks`: cross-hatch,
+// "in where any set is in", for its number of slab sets ("01", "0111",
+// "01111111"; the contract's default for 1, 2 and 3 sets).
+std::string defaultMark(std::size_t slabSets);
+// The marks a block ends with when it writes none of its own but sets its
+// slab sets (`slab_set`): inherited marks that are a default mark become
+// the default for the block's final number of sets; other marks stay.
+void keepDefaultMarks(std::vector<std::string>& marks, std::size_t slabSets);
 
 // A mark expression of 2^S characters '0'/'1' compiled to a bit mask: bit r
 // is character r (left to right), the status for r = In_0 + 2 In_1 + 4 In_2.

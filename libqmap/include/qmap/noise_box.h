@@ -2,7 +2,8 @@
 // function of position.
 #pragma once
 
-#include <qmap/qmap.h>
+#include <qmap/params.h>
+#include <qmap/vec.h>
 
 #include <glm/vec2.hpp>
 

@@ -2,7 +2,9 @@
 #pragma once
 
 #include <qmap/adaptation.h>
-#include <qmap/qmap.h>
+#include <qmap/detail/folded_slabs.h>
+#include <qmap/params.h>
+#include <qmap/vec.h>
 
 #include <string>
 #include <vector>
@@ -62,21 +64,17 @@ public:
     unsigned index(const Adapted& a, const Vec3& x, const Vec3& n, bool adjust) const;
 
     // (The filtered counterpart, with each set's slab train box-filtered over
-    // the footprint, is detail::imageCoverage, in the library's
-    // src/slab_fold.h, which computes each footprint extent only when needed.)
+    // the footprint, is internal to the library: it computes each footprint
+    // extent only when needed.)
 
     std::size_t bytes() const;
     std::string toString() const;
 
     // The sets carried back to object space through M (Eq. 1, 4, 13), for
-    // Q-maps without squiggle and fracture: d_s = p . G_s + k_s with
-    // G_s = M^T m_s, and Eq. 10's cosine n_q . m_s / |n_q| with
-    // n_q . m_s = n . N_s (N_s = M^-1 m_s) and |n_q|^2 = n . (Q n), Q = M^-1 M^-T.
-    using Folded = FoldedSlabs;  // qmap.h
-    // qmapFromObject is M; objectFromQmap M^-1's linear part.
-    Folded fold(const Mat4& qmapFromObject, const Mat3& objectFromQmap) const;
-    // (The folded sets' per-point evaluation is detail::foldedCoverage, in
-    // the library's src/slab_fold.h.)
+    // Q-maps without squiggle and fracture (detail::FoldedSlabs says how);
+    // qmapFromObject is M, objectFromQMap M^-1's linear part. The folded
+    // sets' per-point evaluation is internal to the library.
+    detail::FoldedSlabs fold(const Mat4& qmapFromObject, const Mat3& objectFromQMap) const;
 
 private:
     // index() from the sets' distances d_s (Eq. 13) and half widths.
@@ -86,9 +84,10 @@ private:
 
     int count_ = 0;
     SlabSet sets_[kMaxSets];
-    // The normals and q . m as structure of arrays for index(); zero for
-    // unused sets.
-    double mx_[kMaxSets] = {}, my_[kMaxSets] = {}, mz_[kMaxSets] = {}, od_[kMaxSets] = {};
+    // The normals m_s and q . m_s as structure of arrays for index(); zero
+    // for unused sets.
+    double normalX_[kMaxSets] = {}, normalY_[kMaxSets] = {}, normalZ_[kMaxSets] = {};
+    double originDotNormal_[kMaxSets] = {};
 };
 
 }  // namespace qmap

@@ -3,7 +3,8 @@
 
 #include <qmap/adaptation.h>
 #include <qmap/noise_box.h>
-#include <qmap/qmap.h>
+#include <qmap/params.h>
+#include <qmap/vec.h>
 
 #include <string>
 

@@ -1,5 +1,5 @@
 // Uses an installed libqmap: one photoreal Q-map must give L back.
-#include <qmap/qmap.h>
+#include <qmap/stack.h>
 
 #include <cstdio>
 

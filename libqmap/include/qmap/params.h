@@ -1,0 +1,101 @@
+// What a scene writes in one qmap block: the parameters of M, R, N, G and K,
+// each with its default and allowed range (docs/qmap-reference.md);
+// validate() (qmap/validate.h) reports every value outside them.
+#pragma once
+
+#include <qmap/colour.h>
+#include <qmap/transform.h>
+#include <qmap/vec.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace qmap {
+
+// An intensity-adapted quantity (Eq. 8, 9): value * base^(+-k), where the band
+// k = min(floor(bands * I), bands - 1), and k = 0 when bands = 0.
+struct Adaptive {
+    double value = 1.0;  // g0 / w0 / a / lambda
+    double base = 1.0;   // gb / wb: > 0
+    double bands = 0.0;  // gr / wr: whole number >= 0
+};
+
+// A noise box {[lo, hi], N, D} (Eq. 6): seeded values at the N^3 lattice
+// vertices over a cube of edge D, repeated periodically, read by trilinear
+// interpolation at N * (y/D - floor(y/D)).
+struct NoiseBoxParams {
+    double lo = 1.0, hi = 1.0;  // range <lo, hi>: lo <= hi
+    double samples = 4.0;       // N: whole, 1..64
+    double period = 1.0;        // D: > 0
+    double seed = 0.0;          // any finite number; its integer part is used
+};
+
+// R (Eq. 5, 6).
+struct SquiggleParams {
+    Adaptive amplitude{0.0, 1.0, 0.0};   // a: >= 0 (0 = no squiggle)
+    Adaptive wavelength{1.0, 1.0, 0.0};  // lambda: > 0
+    NoiseBoxParams amplitudeNoise;       // A
+    NoiseBoxParams wavelengthNoise;      // Lambda
+};
+
+// N (Eq. 7).
+struct FractureParams {
+    double angle = 0.0;    // theta, degrees: 0..180
+    double period = 1.0;   // D_N: > 0
+    double samples = 1.0;  // N_N: whole, 1..64
+    double seed = 0.0;
+};
+
+// One slab set (Eq. 10-13). Unset overrides take the block-level values.
+struct SlabSetParams {
+    Vec3 normal{0.0, 0.0, 1.0};  // m: non-zero; normalised by the library
+    Vec3 origin{0.0, 0.0, 0.0};  // q
+    std::optional<double> gap, gapBase, gapBands;
+    std::optional<double> width, widthBase, widthBands;
+};
+
+// K for one case (in or out), Fig. 12.
+struct CompositeParams {
+    // Constant colour, or a colour map over I (used when colourMap is non-empty).
+    // `colour` is premultiplied like every Colour: premultiply(rgb, 1 - filter - transmit).
+    Colour colour{1.0, 1.0, 1.0, 1.0};
+    std::vector<ColourMapEntry> colourMap;  // entries sorted by value, values in 0..1
+    double operator1 = 1.0;                 // O_1: whole, 0..13 (see Op)
+    double operator2 = 1.0;                 // O_2: whole, 0..13
+    bool restoreLight = false;              // f_1
+    bool restoreDiffuse = false;            // f_2
+};
+
+struct QMapParams {
+    // M's inverse: the accumulated POV-Ray-style transform that carries Q-map
+    // space to object space. A point p is mapped to y = M p = objectFromQMap^-1 p.
+    Transform objectFromQMap;
+
+    SquiggleParams squiggle;
+    std::optional<FractureParams> fracture;  // absent: N is the identity
+
+    Adaptive gap{1.0, 1.0, 0.0};    // g0 [1], gb [1], gr [0]; g0 > 0
+    Adaptive width{0.1, 1.0, 0.0};  // w0 [0.1], wb [1], wr [0]; w0 >= 0
+    std::vector<SlabSetParams> slabSets;  // 0..3; empty = the three major planes (z, x, y)
+    bool widthAdjust = true;              // Eq. 10 on/off
+
+    std::vector<std::string> marks{"01111111"};  // H, darkest first; 2^S chars of 0/1
+
+    CompositeParams in{Colour{0.0, 0.0, 0.0, 1.0}, {}, 1.0, 1.0, false, false};
+    CompositeParams out{Colour{1.0, 1.0, 1.0, 1.0}, {}, 1.0, 1.0, false, false};
+
+    // Anti-aliased marks: when the renderer gives a pixel footprint
+    // (ShadeInput::footprint > 0), each slab set's pulse train is box-filtered
+    // over the footprint and the marks become a coverage in [0, 1] (see
+    // QMap::coverage). Off, or with no footprint: binary marks.
+    bool filter = true;
+
+    // Read from the first Q-map of a stack only (see Stack).
+    double lightOpacity = 1.0;                  // 0..1
+    std::optional<double> diffuseOpacity;       // 0..1; absent: the pigment's own
+
+    std::string toString() const;
+};
+
+}  // namespace qmap

@@ -1,0 +1,62 @@
+// Everything of G and R that depends on the intensity I only through its
+// bands (Eq. 8, 9, 14), tabulated per interval of I between consecutive band
+// edges of all a Q-map's tables (marks, every set's gap and width, amplitude,
+// wavelength): a shading point looks its interval up once instead of adapting
+// six to eight tables.
+#pragma once
+
+#include <qmap/marks.h>
+#include <qmap/slab_set.h>
+#include <qmap/squiggle.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <vector>
+
+namespace qmap::detail {
+
+// I clamped to [0, 1] (NaN -> 0), as every table lookup clamps it.
+inline double clamp01(double I) { return I > 0.0 ? (I < 1.0 ? I : 1.0) : 0.0; }
+
+// One interval's values. Plain data: a scratch Band costs nothing to declare.
+struct Band {
+    unsigned mask;                                   // the entry of H (Eq. 14)
+    double markPolynomial[Marks::kPolynomialTerms];  // the same, for coverages (filter on)
+    SlabSets::Adapted slabs;                         // g, 1/g, w per set (Eq. 8, 9)
+    double amplitude, wavelength;                    // a, lambda (Eq. 5)
+};
+
+// The band of I computed from the tables themselves.
+Band bandAt(const Squiggle& squiggle, const SlabSets& slabs, const Marks& marks, double I);
+
+// The edges are exact: edge e of a table of n values is the smallest double x
+// with (size_t)(n * x) >= e, so an interval gives the very value the table's
+// own lookup would. Empty (find() gives null, and the tables are used
+// directly) when there are more than kMaxEdges edges or a table is not
+// tabulated.
+class BandTable {
+public:
+    static constexpr std::size_t kMaxEdges = 64;
+
+    BandTable() = default;
+    BandTable(const Squiggle& squiggle, const SlabSets& slabs, const Marks& marks);
+
+    // The band of I, or null when there is no table.
+    const Band* find(double I) const {
+        if (edges_.empty()) return bands_.empty() ? nullptr : &bands_[0];  // no table, or one band
+        const double x = clamp01(I);
+        std::size_t j = 0;
+        if (edges_.size() <= 16) {
+            for (const double e : edges_) j += x >= e;  // branch-free: I is random
+        } else {
+            j = static_cast<std::size_t>(std::upper_bound(edges_.begin(), edges_.end(), x) - edges_.begin());
+        }
+        return &bands_[j];
+    }
+
+private:
+    std::vector<double> edges_;  // sorted, unique, in (0, 1]
+    std::vector<Band> bands_;    // bands_[j]: I with j edges <= I
+};
+
+}  // namespace qmap::detail

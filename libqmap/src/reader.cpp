@@ -1,0 +1,301 @@
+// The qmap block's grammar and the contract's rules for what a scene writes.
+#include <qmap/reader.h>
+
+#include <qmap/marks.h>
+#include <qmap/validate.h>
+
+
+namespace qmap {
+
+namespace {
+
+struct Entry {
+    Section section;
+    const char* keyword;
+    ItemKind kind;
+    Keyword number = Keyword::Gap;      // Number: the check and the field
+    Section nested = Section::Block;    // Nested: the section it opens
+};
+
+constexpr ItemKind N = ItemKind::Number;
+
+// Every item of every section (docs/qmap-reference.md, section 2).
+const Entry kItems[] = {
+    {Section::Block, "gap", N, Keyword::Gap},
+    {Section::Block, "gap_base", N, Keyword::GapBase},
+    {Section::Block, "gap_bands", N, Keyword::GapBands},
+    {Section::Block, "width", N, Keyword::Width},
+    {Section::Block, "width_base", N, Keyword::WidthBase},
+    {Section::Block, "width_bands", N, Keyword::WidthBands},
+    {Section::Block, "light_opacity", N, Keyword::LightOpacity},
+    {Section::Block, "diffuse_opacity", N, Keyword::DiffuseOpacity},
+    {Section::Block, "width_adjust", ItemKind::Flag},
+    {Section::Block, "filter", ItemKind::Flag},
+    {Section::Block, "squiggle", ItemKind::Nested, Keyword::Gap, Section::Squiggle},
+    {Section::Block, "fracture", ItemKind::Nested, Keyword::Gap, Section::Fracture},
+    {Section::Block, "slab_set", ItemKind::Nested, Keyword::Gap, Section::SlabSet},
+    {Section::Block, "marks", ItemKind::Nested, Keyword::Gap, Section::Marks},
+    {Section::Block, "in", ItemKind::Nested, Keyword::Gap, Section::In},
+    {Section::Block, "out", ItemKind::Nested, Keyword::Gap, Section::Out},
+
+    {Section::Squiggle, "amplitude", N, Keyword::Amplitude},
+    {Section::Squiggle, "amplitude_base", N, Keyword::AmplitudeBase},
+    {Section::Squiggle, "amplitude_bands", N, Keyword::AmplitudeBands},
+    {Section::Squiggle, "wavelength", N, Keyword::Wavelength},
+    {Section::Squiggle, "wavelength_base", N, Keyword::WavelengthBase},
+    {Section::Squiggle, "wavelength_bands", N, Keyword::WavelengthBands},
+    {Section::Squiggle, "amplitude_noise", ItemKind::Nested, Keyword::Gap, Section::AmplitudeNoise},
+    {Section::Squiggle, "wavelength_noise", ItemKind::Nested, Keyword::Gap, Section::WavelengthNoise},
+
+    {Section::AmplitudeNoise, "range", ItemKind::Range},
+    {Section::AmplitudeNoise, "samples", N, Keyword::NoiseSamples},
+    {Section::AmplitudeNoise, "period", N, Keyword::NoisePeriod},
+    {Section::AmplitudeNoise, "seed", N, Keyword::Seed},
+    {Section::WavelengthNoise, "range", ItemKind::Range},
+    {Section::WavelengthNoise, "samples", N, Keyword::NoiseSamples},
+    {Section::WavelengthNoise, "period", N, Keyword::NoisePeriod},
+    {Section::WavelengthNoise, "seed", N, Keyword::Seed},
+
+    {Section::Fracture, "angle", N, Keyword::FractureAngle},
+    {Section::Fracture, "period", N, Keyword::FracturePeriod},
+    {Section::Fracture, "samples", N, Keyword::FractureSamples},
+    {Section::Fracture, "seed", N, Keyword::Seed},
+
+    {Section::SlabSet, "normal", ItemKind::Vector},
+    {Section::SlabSet, "origin", ItemKind::Vector},
+    {Section::SlabSet, "gap", N, Keyword::Gap},
+    {Section::SlabSet, "gap_base", N, Keyword::GapBase},
+    {Section::SlabSet, "gap_bands", N, Keyword::GapBands},
+    {Section::SlabSet, "width", N, Keyword::Width},
+    {Section::SlabSet, "width_base", N, Keyword::WidthBase},
+    {Section::SlabSet, "width_bands", N, Keyword::WidthBands},
+
+    {Section::In, "operators", ItemKind::Operators},
+    {Section::In, "restore_light", ItemKind::Flag},
+    {Section::In, "restore_diffuse", ItemKind::Flag},
+    {Section::In, "color_map", ItemKind::ColourMap},
+    {Section::In, "colour_map", ItemKind::ColourMap},
+    {Section::Out, "operators", ItemKind::Operators},
+    {Section::Out, "restore_light", ItemKind::Flag},
+    {Section::Out, "restore_diffuse", ItemKind::Flag},
+    {Section::Out, "color_map", ItemKind::ColourMap},
+    {Section::Out, "colour_map", ItemKind::ColourMap},
+};
+
+const Entry* find(Section section, std::string_view keyword) {
+    for (const Entry& e : kItems)
+        if (e.section == section && keyword == e.keyword) return &e;
+    return nullptr;
+}
+
+// The part of an adapted quantity (Eq. 8, 9) that `k` names.
+double& part(Adaptive& a, Keyword k) {
+    switch (k) {
+    case Keyword::GapBase: case Keyword::WidthBase: case Keyword::AmplitudeBase: case Keyword::WavelengthBase:
+        return a.base;
+    case Keyword::GapBands: case Keyword::WidthBands: case Keyword::AmplitudeBands: case Keyword::WavelengthBands:
+        return a.bands;
+    default: return a.value;
+    }
+}
+
+bool isGap(Keyword k) { return k == Keyword::Gap || k == Keyword::GapBase || k == Keyword::GapBands; }
+bool isAmplitude(Keyword k) {
+    return k == Keyword::Amplitude || k == Keyword::AmplitudeBase || k == Keyword::AmplitudeBands;
+}
+
+// A slab set's own override of the block's gap or width.
+std::optional<double>& override(SlabSetParams& s, Keyword k) {
+    switch (k) {
+    case Keyword::Gap: return s.gap;
+    case Keyword::GapBase: return s.gapBase;
+    case Keyword::GapBands: return s.gapBands;
+    case Keyword::Width: return s.width;
+    case Keyword::WidthBase: return s.widthBase;
+    default: return s.widthBands;
+    }
+}
+
+const char* sectionName(Section section) {
+    switch (section) {
+    case Section::Block: return "qmap";
+    case Section::Squiggle: return "squiggle";
+    case Section::AmplitudeNoise: return "amplitude_noise";
+    case Section::WavelengthNoise: return "wavelength_noise";
+    case Section::Fracture: return "fracture";
+    case Section::SlabSet: return "slab_set";
+    case Section::Marks: return "marks";
+    case Section::In: return "in";
+    case Section::Out: return "out";
+    }
+    return "?";
+}
+
+std::string notAnItem(Section section, std::string_view keyword) {
+    return std::string(keyword) + " is not an item of " + sectionName(section);
+}
+
+}  // namespace
+
+BlockReader::BlockReader(const QMap& base) : params_(base.params()), base_(base) {}
+
+Item BlockReader::item(Section section, std::string_view keyword) {
+    const Entry* e = find(section, keyword);
+    return e ? Item{e->kind, e->nested} : Item{};
+}
+
+SlabSetParams& BlockReader::slabSet() {
+    if (params_.slabSets.empty()) params_.slabSets.emplace_back();  // an item before any slab_set { }
+    return params_.slabSets.back();
+}
+
+CompositeParams& BlockReader::composite(Section section) {
+    return section == Section::In ? params_.in : params_.out;
+}
+
+NoiseBoxParams& BlockReader::noise(Section section) {
+    return section == Section::WavelengthNoise ? params_.squiggle.wavelengthNoise : params_.squiggle.amplitudeNoise;
+}
+
+std::string BlockReader::number(Section section, std::string_view keyword, double value) {
+    const Entry* e = find(section, keyword);
+    if (!e || e->kind != ItemKind::Number) return notAnItem(section, keyword);
+    modified_ = true;
+    const Keyword k = e->number;
+    switch (section) {
+    case Section::Block:
+        if (k == Keyword::LightOpacity) params_.lightOpacity = value;
+        else if (k == Keyword::DiffuseOpacity) params_.diffuseOpacity = value;
+        else part(isGap(k) ? params_.gap : params_.width, k) = value;
+        break;
+    case Section::SlabSet: override(slabSet(), k) = value; break;
+    case Section::Squiggle:
+        part(isAmplitude(k) ? params_.squiggle.amplitude : params_.squiggle.wavelength, k) = value;
+        break;
+    case Section::AmplitudeNoise:
+    case Section::WavelengthNoise: {
+        NoiseBoxParams& n = noise(section);
+        (k == Keyword::NoiseSamples ? n.samples : k == Keyword::NoisePeriod ? n.period : n.seed) = value;
+        break;
+    }
+    case Section::Fracture: {
+        FractureParams& f = params_.fracture ? *params_.fracture : params_.fracture.emplace();
+        (k == Keyword::FractureAngle ? f.angle
+         : k == Keyword::FracturePeriod ? f.period
+         : k == Keyword::FractureSamples ? f.samples
+                                          : f.seed) = value;
+        break;
+    }
+    default: break;
+    }
+    return checkValue(k, value);
+}
+
+void BlockReader::flag(Section section, std::string_view keyword, bool on) {
+    modified_ = true;
+    if (keyword == "width_adjust") params_.widthAdjust = on;
+    else if (keyword == "filter") params_.filter = on;
+    else if (takesColour(section) && keyword == "restore_light") composite(section).restoreLight = on;
+    else if (takesColour(section) && keyword == "restore_diffuse") composite(section).restoreDiffuse = on;
+}
+
+std::string BlockReader::vector(Section section, std::string_view keyword, const Vec3& value) {
+    if (section != Section::SlabSet || (keyword != "normal" && keyword != "origin")) return notAnItem(section, keyword);
+    modified_ = true;
+    if (keyword == "origin") {
+        slabSet().origin = value;  // validate() checks that it is finite
+        return "";
+    }
+    slabSet().normal = value;
+    return checkSlabNormal(value);
+}
+
+std::string BlockReader::range(Section section, double lo, double hi) {
+    modified_ = true;
+    NoiseBoxParams& n = noise(section);
+    n.lo = lo;
+    n.hi = hi;
+    return checkRange(lo, hi);
+}
+
+std::string BlockReader::operators(Section section, double first, double second) {
+    modified_ = true;
+    CompositeParams& c = composite(section);
+    c.operator1 = first;
+    c.operator2 = second;
+    const std::string problem = checkValue(Keyword::Operator, first);
+    return problem.empty() ? checkValue(Keyword::Operator, second) : problem;
+}
+
+std::string BlockReader::colour(Section section, const Rgb& rgb, double filter, double transmit) {
+    modified_ = true;
+    CompositeParams& c = composite(section);
+    c.colour = premultiply(rgb, opacityOf(filter, transmit));
+    c.colourMap.clear();
+    return checkColour(c.colour);
+}
+
+void BlockReader::clearColourMap(Section section) {
+    modified_ = true;
+    composite(section).colourMap.clear();
+}
+
+std::string BlockReader::colourMapEntry(Section section, double value, const Rgb& rgb, double filter,
+                                        double transmit) {
+    std::vector<ColourMapEntry>& map = composite(section).colourMap;
+    const ColourMapEntry e = ColourMapEntry::fromFilterTransmit(value, rgb, filter, transmit);
+    std::string problem = checkValue(Keyword::ColourMapValue, value);
+    if (problem.empty() && !map.empty()) problem = checkColourMapOrder(map.back().value, value);
+    if (problem.empty()) problem = checkColour(e.premultiplied());
+    map.push_back(e);
+    return problem;
+}
+
+std::string BlockReader::mark(const std::string& expression) {
+    params_.marks.push_back(expression);
+    return checkMarkCharacters(expression);
+}
+
+std::string BlockReader::open(Section section) {
+    modified_ = true;
+    switch (section) {
+    case Section::SlabSet:
+        if (!slabSetsGiven_) params_.slabSets.clear();
+        slabSetsGiven_ = true;
+        params_.slabSets.emplace_back();
+        return checkSlabSetCount(params_.slabSets.size());
+    case Section::Fracture:
+        if (!params_.fracture) params_.fracture.emplace();
+        return "";
+    case Section::Marks:
+        marksGiven_ = true;
+        params_.marks.clear();
+        return "";
+    default: return "";
+    }
+}
+
+std::string BlockReader::close(Section section) {
+    if (section == Section::Marks) return checkMarksCount(params_.marks.size());
+    if (section == Section::WavelengthNoise) {
+        const NoiseBoxParams& n = params_.squiggle.wavelengthNoise;
+        return checkWavelengthRange(n.lo, n.hi);  // Lambda divides (Eq. 5)
+    }
+    return "";
+}
+
+void BlockReader::transform(const Transform& t) { moved_ = moved_.followedBy(t); }
+
+QMap BlockReader::build() const {
+    if (base_ && !modified_) {  // only moved: keep the base's shared tables
+        QMap moved(*base_);
+        moved.transform(moved_);
+        return moved;
+    }
+    QMapParams p = params_;
+    p.objectFromQMap = p.objectFromQMap.followedBy(moved_);
+    if (!marksGiven_ && slabSetsGiven_) keepDefaultMarks(p.marks, p.slabSets.size());
+    return QMap(p);
+}
+
+}  // namespace qmap
