@@ -401,7 +401,7 @@ def report(raw, out_dir, base, crops):
                 "scene": s[2], "method": m[1], "available": have,
                 "spp": raw["times"][key][0]["rays_per_pixel"] if have else None,
                 "rmse": q.get("rmse") if have and m[0] != REFERENCE else None,
-                "trace_s": t, "time_ratio": t / base_t if t and base_t else None,
+                "trace_s": t, "time_ratio": t / base_t if t is not None and base_t else None,  # a 0 s render is 0x; a 0 s base has no ratio
                 "Ir_M": irv / 1e6 if irv else None,
                 "Ir_ratio": irv / base_ir if irv and base_ir else None,
                 "moire": q.get("moire") if have and m[0] != REFERENCE else None,

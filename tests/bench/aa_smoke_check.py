@@ -74,8 +74,14 @@ def main():
         want = {2: True, 3: not ref, 4: True, 5: True,
                 6: scene == "tone sphere" and "1 spp" in method, 7: scene == "tone sphere" and "1 spp" in method,
                 8: plane and not ref, 9: plane}
+        # A base render that took 0.000 s (below the timer's resolution at the smoke size) has no
+        # time ratio: every other cell is still checked.
+        b = (i // len(METHODS)) * len(METHODS) + 1  # the scene's 1 spp, filter off row
+        base_zero = b < len(rows) and len(rows[b]) > 4 and rows[b][4] == "0.000"
         for col, numeric in want.items():
             c = cells[col]
+            if col == 5 and base_zero and c == "-":
+                continue
             if numeric:
                 check(bool(NUMBER.match(c)), "%s: cell %d is %r, expected a number" % (where, col + 1, c))
             else:
