@@ -1,5 +1,7 @@
-# Command-line tools: qmap-compare (image comparison, OpenImageIO) and
-# qmap-mesh (mesh -> POV-Ray mesh2 with crease normals and edges, CGAL).
+# Command-line tools: qmap-compare (image comparison, OpenImageIO),
+# qmap-mesh (mesh -> POV-Ray mesh2 with crease normals and edges, CGAL) and
+# qmap-video (pictures and clips Q-mapped by povray-qmap), on the shared
+# qmap_tool_common (common/: command line, running programs, files).
 # Used as add_subdirectory(tools) of the superbuild; needs C++17 and, for the
 # tests, enable_testing() and QMAP_BUILD_TESTS.
 cmake_minimum_required(VERSION 3.18)
@@ -11,7 +13,7 @@ endif()
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set(QMAP_TOOLS_WARNINGS -Wall -Wextra -Wpedantic)
 endif()
-# Both tools land in build/bin, next to povray-qmap (cmake/povray.cmake).
+# The tools land in build/bin, next to povray-qmap (cmake/povray.cmake).
 if(CMAKE_RUNTIME_OUTPUT_DIRECTORY)
   set(QMAP_TOOLS_BIN_DIR ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 else()
@@ -27,6 +29,7 @@ if(QMAP_BUILD_TESTS)
   include(GoogleTest)
 endif()
 
+add_subdirectory(common)
 add_subdirectory(qmap-compare)
 add_subdirectory(qmap-mesh)
 add_subdirectory(qmap-video)
