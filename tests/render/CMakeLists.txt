@@ -30,6 +30,9 @@ endif()
 if(NOT QMAP_POVRAY_EXECUTABLE)
   set(QMAP_POVRAY_EXECUTABLE ${CMAKE_BINARY_DIR}/bin/povray-qmap)
 endif()
+if(NOT TARGET qmap_tool_common)  # on its own: running programs, files (tools/common)
+  add_subdirectory(${QMAP_RENDER_TOP_DIR}/tools/common ${CMAKE_CURRENT_BINARY_DIR}/tools-common)
+endif()
 set(QMAP_STOCK_POVRAY /usr/bin/povray CACHE FILEPATH
     "Stock POV-Ray 3.7 the render tests compare povray-qmap against")
 set(QMAP_POV_EXAMPLES_DIR /usr/share/doc/povray/examples CACHE PATH
@@ -49,7 +52,8 @@ add_executable(qmap_render_test
   parse_errors_test.cpp
   qmap_inc_test.cpp
 )
-target_link_libraries(qmap_render_test PRIVATE GTest::gtest_main OpenImageIO::OpenImageIO)
+target_link_libraries(qmap_render_test PRIVATE qmap_tool_common GTest::gtest_main
+                      OpenImageIO::OpenImageIO)
 target_compile_definitions(qmap_render_test PRIVATE
   QMAP_POVRAY_DEFAULT="${QMAP_POVRAY_EXECUTABLE}"
   QMAP_POVRAY_STOCK_DEFAULT="${QMAP_STOCK_POVRAY}"

@@ -1,43 +1,15 @@
 // File: tests/render/povray_runner.cpp
 #include "povray_runner.h"
 
-#include <chrono>
-#include <csignal>
 #include <cstdlib>
-#include <cstring>
-#include <fcntl.h>
-#include <fstream>
-#include <sstream>
-#include <sys/wait.h>
-#include <thread>
-#include <unistd.h>
+#include <stdexcept>
 
 namespace qmap_test {
 
-std::string RunResult::status() const {
-  std::ostringstream s;
-  if (!started)
-    s << "could not start";
-  else if (timed_out)
-    s << "timed out after " << seconds << " s";
-  else if (exited)
-    s << "exit " << exit_code;
-  else
-    s << "signal " << signal << " (" << strsignal(signal) << ")";
-  return s.str();
-}
-
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 void write_text(const fs::path& file, const std::string& text) {
   fs::create_directories(file.parent_path());
-  std::ofstream out(file, std::ios::binary);
-  out << text;
+  std::string error;
+  if (!qmap::tool::write_file(file, text, error)) throw std::runtime_error(error);
 }
 
 std::string tail(const std::string& text, int max_lines) {
@@ -49,54 +21,18 @@ std::string tail(const std::string& text, int max_lines) {
 
 RunResult run_process(const std::vector<std::string>& argv, const fs::path& cwd,
                       const fs::path& scratch_dir, double timeout_seconds) {
-  RunResult r;
-  for (const auto& a : argv) r.command += (r.command.empty() ? "" : " ") + a;
   fs::create_directories(scratch_dir);
-  const fs::path out_file = scratch_dir / "stdout.txt", err_file = scratch_dir / "stderr.txt";
-
-  std::vector<char*> cargv;
-  for (const auto& a : argv) cargv.push_back(const_cast<char*>(a.c_str()));
-  cargv.push_back(nullptr);
-
-  const auto t0 = std::chrono::steady_clock::now();
-  const pid_t pid = fork();
-  if (pid < 0) return r;
-  if (pid == 0) {  // child
-    setpgid(0, 0);
-    int o = open(out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    int e = open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    int n = open("/dev/null", O_RDONLY);
-    if (o < 0 || e < 0 || n < 0 || dup2(n, 0) < 0 || dup2(o, 1) < 0 || dup2(e, 2) < 0) _exit(127);
-    if (chdir(cwd.c_str()) != 0) _exit(126);
-    execv(cargv[0], cargv.data());
-    _exit(127);
-  }
-  r.started = true;
-  int status = 0;
-  for (;;) {
-    const pid_t w = waitpid(pid, &status, WNOHANG);
-    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (w == pid) break;
-    if (w < 0) { r.started = false; return r; }
-    if (r.seconds > timeout_seconds) {
-      r.timed_out = true;
-      kill(-pid, SIGKILL);  // the child's own process group (setpgid above)
-      waitpid(pid, &status, 0);
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  if (!r.timed_out) {
-    if (WIFEXITED(status)) {
-      r.exited = true;
-      r.exit_code = WEXITSTATUS(status);
-      if (r.exit_code == 127 || r.exit_code == 126) r.started = fs::exists(argv[0]);
-    } else if (WIFSIGNALED(status)) {
-      r.signal = WTERMSIG(status);
-    }
-  }
-  r.out = read_text(out_file);
-  r.err = read_text(err_file);
+  qmap::tool::RunOptions options;
+  options.cwd = cwd;
+  options.stdout_file = scratch_dir / "stdout.txt";
+  options.stderr_file = scratch_dir / "stderr.txt";
+  options.timeout_seconds = timeout_seconds;
+  options.poll_seconds = 0.02;
+  RunResult r;
+  static_cast<qmap::tool::RunResult&>(r) = qmap::tool::run_program(argv, options);
+  for (const auto& a : argv) r.command += (r.command.empty() ? "" : " ") + a;
+  r.out = read_text(options.stdout_file);
+  r.err = read_text(options.stderr_file);
   return r;
 }
 

@@ -8,28 +8,24 @@
 #include <string>
 #include <vector>
 
+#include "common/process.h"
+#include "common/text_file.h"
+
 namespace qmap_test {
 
 namespace fs = std::filesystem;
 
-// How a child process ended.
-struct RunResult {
-  bool started = false;    // fork/exec worked
-  bool exited = false;     // normal exit; exit_code is valid
-  int exit_code = -1;
-  int signal = 0;          // the signal that killed it, 0 if none
-  bool timed_out = false;  // killed by us after the timeout
-  double seconds = 0.0;
-  std::string out;         // stdout
-  std::string err;         // stderr
-  std::string command;     // the command line, for messages
-
-  bool ok() const { return exited && exit_code == 0; }
-  // "exit 1", "signal 11 (Segmentation fault)", "timed out after 60 s", ...
-  std::string status() const;
+// How a child process ended (started, exited, exit_code, signal, timed_out, seconds; ok() and
+// status(): "exit 1", "signal 11 (Segmentation fault)", "timed out after 60 s", ...), and what
+// it printed.
+struct RunResult : qmap::tool::RunResult {
+  std::string out;      // stdout
+  std::string err;      // stderr
+  std::string command;  // the command line, for messages
 };
 
-// Runs argv[0] with argv, in directory cwd, with a timeout in seconds.
+// Runs argv[0] with argv, in directory cwd, with a timeout in seconds (tools/common's
+// run_program: the child and what it starts are killed at the timeout).
 // stdout and stderr are captured through files in scratch_dir.
 RunResult run_process(const std::vector<std::string>& argv, const fs::path& cwd,
                       const fs::path& scratch_dir, double timeout_seconds);
@@ -71,7 +67,8 @@ RunResult render(const fs::path& binary, const fs::path& scene, const fs::path& 
                  const RenderOptions& opts);
 
 // Reads a whole text file ("" if it cannot be read).
-std::string read_text(const fs::path& file);
+using qmap::tool::read_text;
+// Writes a text file, creating its directory; throws std::runtime_error when it cannot.
 void write_text(const fs::path& file, const std::string& text);
 
 // The last `max_lines` lines of a (long) POV-Ray message text.

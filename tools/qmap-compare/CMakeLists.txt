@@ -6,7 +6,7 @@ add_library(qmap_compare_core STATIC
   tone_plot.cpp
   compare_args.cpp)
 target_include_directories(qmap_compare_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(qmap_compare_core PUBLIC OpenImageIO::OpenImageIO)
+target_link_libraries(qmap_compare_core PUBLIC qmap_tool_common OpenImageIO::OpenImageIO)
 target_compile_options(qmap_compare_core PRIVATE ${QMAP_TOOLS_WARNINGS})
 
 add_executable(qmap-compare main.cpp)

@@ -2,9 +2,9 @@
 #pragma once
 
 #include <string>
-
 #include <vector>
 
+#include "common/args.h"
 #include "image_stats.h"
 #include "tone_curve.h"
 
@@ -14,6 +14,7 @@ namespace qcmp {
 constexpr int kExitSame = 0;       // agree within the threshold
 constexpr int kExitDifferent = 1;  // differ beyond it
 constexpr int kExitTrouble = 2;    // bad usage, unreadable input, size mismatch, write failure
+static_assert(kExitTrouble == qmap::tool::kExitUsage, "a bad command line is trouble");
 
 struct CompareOptions {
   std::string reference, test;
@@ -30,11 +31,7 @@ struct CompareOptions {
   bool help = false;
 };
 
-struct CompareParse {
-  bool ok = false;
-  std::string error;
-  CompareOptions options;
-};
+using CompareParse = qmap::tool::Parsed<CompareOptions>;
 
 CompareParse parse_compare_args(const std::vector<std::string>& args);  // without argv[0]
 

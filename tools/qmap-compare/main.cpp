@@ -4,11 +4,11 @@
 
 #include <cctype>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <string>
 #include <vector>
 
+#include "common/text_file.h"
 #include "compare_args.h"
 #include "image_stats.h"
 #include "lowfreq.h"
@@ -44,17 +44,6 @@ bool write_image(const OIIO::ImageBuf& img, const std::string& path, std::string
   return true;
 }
 
-bool write_text(const std::string& path, const std::string& text, std::string& error) {
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-  f.close();
-  if (!f) {
-    error = path + ": cannot write file";
-    return false;
-  }
-  return true;
-}
-
 std::string num(const char* format, double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, format, v);
@@ -64,16 +53,10 @@ std::string num(const char* format, double v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const CompareParse args = parse_compare_args(std::vector<std::string>(argv + 1, argv + argc));
-  if (!args.ok) {
-    std::cerr << "qmap-compare: " << args.error << "\n" << compare_usage();
-    return kExitTrouble;
-  }
+  const CompareParse args = parse_compare_args(qmap::tool::arguments(argc, argv));
+  if (const auto status = qmap::tool::usage_exit("qmap-compare", args, compare_usage()))
+    return *status;
   const CompareOptions& o = args.options;
-  if (o.help) {
-    std::cout << compare_usage();
-    return kExitSame;
-  }
 
   OIIO::ImageBuf ref_buf, test_buf;
   std::string error;
@@ -133,7 +116,7 @@ int main(int argc, char** argv) {
   }
   if (!o.tone.empty() || !o.plot.empty()) {
     const auto curve = tone_curve(ref, test, o.bins, o.ink_threshold);
-    if (!o.tone.empty() && !write_text(o.tone, tone_csv(curve), error)) {
+    if (!o.tone.empty() && !qmap::tool::write_file(o.tone, tone_csv(curve), error)) {
       std::cerr << "qmap-compare: " << error << "\n";
       write_ok = false;
     }

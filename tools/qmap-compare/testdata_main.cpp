@@ -1,21 +1,18 @@
 // qmap-compare-testdata DIR: writes the synthetic images the CLI tests compare.
 #include <OpenImageIO/imagebuf.h>
 
-#include <filesystem>
-#include <fstream>
 #include <iostream>
+#include <string>
 
+#include "common/testdata.h"
+#include "common/text_file.h"
 #include "test_images.h"
 
-int main(int argc, char** argv) {
-  using namespace qcmp::testing;
-  if (argc != 2) {
-    std::cerr << "usage: qmap-compare-testdata DIR\n";
-    return 2;
-  }
-  std::error_code ec;
-  std::filesystem::create_directories(argv[1], ec);
-  const std::string d = std::string(argv[1]) + "/";
+namespace {
+
+using namespace qcmp::testing;
+
+bool write_images(const std::string& d) {
   bool ok = true;
   auto save = [&](const OIIO::ImageBuf& img, const std::string& name) {
     if (!img.write(d + name, OIIO::TypeDesc::UINT8)) {
@@ -68,7 +65,16 @@ int main(int argc, char** argv) {
   save(line_screen_moire(128, 96), "moire.png");
   save(fine_grating(128, 96), "fine.png");
   save(qcmp::testing::grey(128, 96, [](int, int) { return 0.25; }), "flat.png");
-  std::ofstream(d + "not_image.png") << "this is not a PNG file\n";
-  if (!ok) return 1;
-  return 0;
+  std::string error;
+  if (!qmap::tool::write_file(d + "not_image.png", "this is not a PNG file\n", error)) {
+    std::cerr << error << "\n";
+    ok = false;
+  }
+  return ok;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return qmap::tool::testdata_main(argc, argv, "qmap-compare-testdata", write_images);
 }

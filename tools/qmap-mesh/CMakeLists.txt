@@ -9,6 +9,7 @@ add_library(qmap_mesh_core STATIC
   mesh_convert.cpp
   atomic_file.cpp)
 target_include_directories(qmap_mesh_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(qmap_mesh_core PUBLIC qmap_tool_common)
 target_compile_options(qmap_mesh_core PRIVATE ${QMAP_TOOLS_WARNINGS})
 
 add_library(qmap_mesh_io STATIC mesh_io.cpp)

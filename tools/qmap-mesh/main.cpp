@@ -2,7 +2,6 @@
 // optionally the profile and inner edges seen from an eye point.
 #include <iostream>
 #include <string>
-#include <vector>
 
 #include "atomic_file.h"
 #include "mesh_args.h"
@@ -11,16 +10,9 @@
 
 int main(int argc, char** argv) {
   using namespace qmesh;
-  const ParseResult args = parse_mesh_args(std::vector<std::string>(argv + 1, argv + argc));
-  if (!args.ok) {
-    std::cerr << "qmap-mesh: " << args.error << "\n" << mesh_usage();
-    return 2;
-  }
+  const ParseResult args = parse_mesh_args(qmap::tool::arguments(argc, argv));
+  if (const auto status = qmap::tool::usage_exit("qmap-mesh", args, mesh_usage())) return *status;
   const MeshOptions& o = args.options;
-  if (o.help) {
-    std::cout << mesh_usage();
-    return 0;
-  }
 
   ReadResult in = read_mesh_file(o.input);
   if (!in.ok) {

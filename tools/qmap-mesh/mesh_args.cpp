@@ -7,6 +7,11 @@
 #include "pov_writer.h"
 
 namespace qmesh {
+
+using qmap::tool::ArgParser;
+using qmap::tool::store;
+using Value = const std::string&;  // of an option
+
 namespace {
 
 bool parse_double(const std::string& s, double& out) {
@@ -45,59 +50,34 @@ const char* mesh_usage() {
 }
 
 ParseResult parse_mesh_args(const std::vector<std::string>& args) {
+  bool have_radius = false;  // --radius given
   ParseResult r;
   MeshOptions& o = r.options;
-  bool have_radius = false;
-  auto fail = [&](const std::string& msg) {
-    r.ok = false;
-    r.error = msg;
-    return r;
-  };
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&](std::string& out) {
-      if (i + 1 >= args.size()) return false;
-      out = args[++i];
-      return true;
-    };
-    std::string v;
-    if (a == "-h" || a == "--help") {
-      o.help = true;
-      r.ok = true;
-      return r;
-    } else if (a == "-o" || a == "--output") {
-      if (!value(o.output)) return fail(a + " needs a file name");
-    } else if (a == "--name") {
-      if (!value(o.name)) return fail("--name needs an identifier");
-    } else if (a == "--crease") {
-      if (!value(v) || !parse_double(v, o.crease_deg) || o.crease_deg < 0 || o.crease_deg > 180)
-        return fail("--crease needs an angle in degrees between 0 and 180");
-    } else if (a == "--edges") {
-      o.edges = true;
-    } else if (a == "--eye") {
-      if (!value(v) || !parse_vec3(v, o.eye)) return fail("--eye needs X,Y,Z (three numbers)");
-      o.have_eye = true;
-    } else if (a == "--radius") {
-      if (!value(v) || !parse_double(v, o.radius) || !(o.radius > 0))
-        return fail("--radius needs a positive number");
-      have_radius = true;
-    } else if (a.size() > 1 && a[0] == '-') {
-      return fail("unknown option " + a);
-    } else if (o.input.empty()) {
-      o.input = a;
-    } else {
-      return fail("more than one input file (" + o.input + ", " + a + ")");
-    }
-  }
-  if (o.input.empty()) return fail("no input file");
-  if (o.output.empty()) return fail("no output file (-o OUTPUT.inc)");
-  if (o.name.empty()) return fail("no --name IDENT");
+  ArgParser p;
+  p.option({"-o", "--output"}, "a file name", store(o.output));
+  p.option({"--name"}, "an identifier", store(o.name));
+  p.option({"--crease"}, "an angle in degrees between 0 and 180", [&o](Value v) {
+    return parse_double(v, o.crease_deg) && o.crease_deg >= 0 && o.crease_deg <= 180;
+  });
+  p.flag({"--edges"}, o.edges);
+  p.option({"--eye"}, "X,Y,Z (three numbers)",
+           [&o](Value v) { return o.have_eye = parse_vec3(v, o.eye); });
+  p.option({"--radius"}, "a positive number",
+           [&](Value v) { return have_radius = parse_double(v, o.radius) && o.radius > 0; });
+  p.positional([&o](Value a) {
+    if (!o.input.empty()) return "more than one input file (" + o.input + ", " + a + ")";
+    o.input = a;
+    return std::string();
+  });
+  if (!r.take(p.parse(args))) return r;
+  if (o.input.empty()) return r.fail("no input file");
+  if (o.output.empty()) return r.fail("no output file (-o OUTPUT.inc)");
+  if (o.name.empty()) return r.fail("no --name IDENT");
   const std::string problem = pov_identifier_problem(o.name);
-  if (!problem.empty()) return fail("--name " + o.name + ": " + problem);
-  if (o.edges && !o.have_eye) return fail("--edges needs --eye X,Y,Z");
-  if (!o.edges && o.have_eye) return fail("--eye is only used with --edges");
-  if (!o.edges && have_radius) return fail("--radius is only used with --edges");
-  r.ok = true;
+  if (!problem.empty()) return r.fail("--name " + o.name + ": " + problem);
+  if (o.edges && !o.have_eye) return r.fail("--edges needs --eye X,Y,Z");
+  if (!o.edges && o.have_eye) return r.fail("--eye is only used with --edges");
+  if (!o.edges && have_radius) return r.fail("--radius is only used with --edges");
   return r;
 }
 

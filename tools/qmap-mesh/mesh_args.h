@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "common/args.h"
 #include "tri_mesh.h"
 
 namespace qmesh {
@@ -24,11 +25,7 @@ struct MeshOptions {
   bool help = false;
 };
 
-struct ParseResult {
-  bool ok = false;
-  std::string error;
-  MeshOptions options;
-};
+using ParseResult = qmap::tool::Parsed<MeshOptions>;
 
 // args excludes the program name.
 ParseResult parse_mesh_args(const std::vector<std::string>& args);

@@ -1,30 +1,27 @@
 // qmap-mesh-testdata DIR: writes the small meshes the CLI tests read.
-#include <filesystem>
-#include <fstream>
 #include <iostream>
+#include <string>
+#include <utility>
 
+#include "common/testdata.h"
+#include "common/text_file.h"
 #include "test_meshes.h"
 
-int main(int argc, char** argv) {
-  using namespace qmesh;
-  using namespace qmesh::testing;
-  if (argc != 2) {
-    std::cerr << "usage: qmap-mesh-testdata DIR\n";
-    return 2;
-  }
-  std::error_code ec;
-  std::filesystem::create_directories(argv[1], ec);
-  const std::string d = std::string(argv[1]) + "/";
+namespace {
+
+using namespace qmesh;
+using namespace qmesh::testing;
+
+bool write_meshes(const std::string& d) {
   TriMesh inverted = cube();
   for (Tri& t : inverted.tris) std::swap(t[1], t[2]);
   bool ok = write_off(d + "cube.off", cube()) && write_obj_quads_cube(d + "cube_quads.obj") &&
             write_ascii_ply(d + "ico.ply", icosphere(2)) &&
             write_ascii_stl(d + "tetra.stl", tetrahedron()) &&
             write_off(d + "inverted_cube.off", inverted) && write_off(d + "square.off", square());
+  std::string error;
   auto text = [&](const std::string& name, const char* body) {
-    std::ofstream f(d + name);
-    f << body;
-    ok = ok && bool(f);
+    ok = qmap::tool::write_file(d + name, body, error) && ok;
   };
   text("garbage.off", "this is not a mesh\n");
   text("empty.off", "OFF\n0 0 0\n");
@@ -34,9 +31,12 @@ int main(int argc, char** argv) {
        "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
        "0 0 0\n1 0\n");
   text("cube.txt", "not a mesh format\n");
-  if (!ok) {
-    std::cerr << "qmap-mesh-testdata: cannot write into " << argv[1] << "\n";
-    return 1;
-  }
-  return 0;
+  if (!ok) std::cerr << "qmap-mesh-testdata: cannot write into " << d << "\n";
+  return ok;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return qmap::tool::testdata_main(argc, argv, "qmap-mesh-testdata", write_meshes);
 }

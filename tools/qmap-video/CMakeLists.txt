@@ -2,9 +2,9 @@
 # (include_files/qmap.inc's QMap_Image_Frame), OpenImageIO for reading and converting.
 add_library(qmap_video_core STATIC
   video_args.cpp
-  frame_plan.cpp
-  process.cpp)
+  frame_plan.cpp)
 target_include_directories(qmap_video_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(qmap_video_core PUBLIC qmap_tool_common)  # args, running programs, files
 target_compile_options(qmap_video_core PRIVATE ${QMAP_TOOLS_WARNINGS})
 
 get_filename_component(QMAP_VIDEO_INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../../include_files
@@ -31,7 +31,7 @@ if(QMAP_BUILD_TESTS)
     set(QMAP_POVRAY_EXECUTABLE ${QMAP_TOOLS_BIN_DIR}/povray-qmap)
   endif()
   add_executable(qmap_video_render_tests video_render_test.cpp)
-  target_link_libraries(qmap_video_render_tests PRIVATE GTest::gtest_main
+  target_link_libraries(qmap_video_render_tests PRIVATE qmap_tool_common GTest::gtest_main
                         OpenImageIO::OpenImageIO)
   target_compile_definitions(qmap_video_render_tests PRIVATE
     QMAP_VIDEO_EXE="$<TARGET_FILE:qmap-video>"

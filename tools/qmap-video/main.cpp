@@ -12,14 +12,15 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
+#include <functional>
 #include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "common/process.h"
+#include "common/text_file.h"
 #include "frame_plan.h"
-#include "process.h"
 #include "video_args.h"
 
 #ifndef QMAP_VIDEO_INCLUDE_DIR
@@ -28,6 +29,8 @@
 
 namespace fs = std::filesystem;
 using namespace qvid;
+using qmap::tool::find_on_path;
+using qmap::tool::self_directory;
 
 namespace {
 
@@ -63,18 +66,25 @@ struct TempDir {
   }
 };
 
-std::string read_text(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using qmap::tool::read_text;
 
 void write_text(const fs::path& p, const std::string& text) {
-  std::ofstream f(p, std::ios::binary);
-  f << text;
-  f.close();
-  if (!f) fail(p.string() + ": cannot write file");
+  std::string error;
+  if (!qmap::tool::write_file(p, text, error)) fail(error);
+}
+
+// Runs argv in `cwd` (empty: here) with stdout and stderr appended to `log`. Returns the exit
+// status, 128 + the signal that ended it, or -1 when it could not start (`error` says why).
+int run_logged(const std::vector<std::string>& argv, const fs::path& cwd, const fs::path& log,
+               std::string& error, std::function<void()> poll = {}) {
+  qmap::tool::RunOptions options;
+  options.cwd = cwd;
+  options.stdout_file = options.stderr_file = log;
+  options.append = true;
+  options.poll = std::move(poll);
+  const qmap::tool::RunResult r = qmap::tool::run_program(argv, options);
+  error = r.error;
+  return r.status_code();
 }
 
 std::string oiio_error(const std::string& fallback) {
@@ -205,10 +215,10 @@ std::vector<std::string> extract_clip(const std::string& ffmpeg, const std::stri
   fs::create_directories(sub);
   const fs::path log = dir / "ffmpeg.log";
   std::string err;
-  const int rc = run_program({ffmpeg, "-nostdin", "-loglevel", "error", "-i",
-                              fs::absolute(clip).string(), "-vsync", "0",
-                              (sub / "f_%06d.png").string()},
-                             "", log.string(), err);
+  const int rc = run_logged({ffmpeg, "-nostdin", "-loglevel", "error", "-i",
+                             fs::absolute(clip).string(), "-vsync", "0",
+                             (sub / "f_%06d.png").string()},
+                            "", log, err);
   if (rc != 0)
     fail(clip + ": ffmpeg could not read the clip" + (err.empty() ? "" : " (" + err + ")") +
          "\n" + log_excerpt(log));
@@ -220,9 +230,9 @@ std::vector<std::string> extract_clip(const std::string& ffmpeg, const std::stri
     const std::string ffprobe = find_on_path("ffprobe");
     if (!ffprobe.empty()) {
       const fs::path out = dir / "ffprobe.txt";
-      if (run_program({ffprobe, "-v", "error", "-select_streams", "v:0", "-show_entries",
-                       "stream=r_frame_rate", "-of", "csv=p=0", fs::absolute(clip).string()},
-                      "", out.string(), err) == 0) {
+      if (run_logged({ffprobe, "-v", "error", "-select_streams", "v:0", "-show_entries",
+                      "stream=r_frame_rate", "-of", "csv=p=0", fs::absolute(clip).string()},
+                     "", out, err) == 0) {
         double num = 0, den = 1;
         if (std::sscanf(read_text(out).c_str(), "%lf/%lf", &num, &den) >= 1 && num > 0 &&
             den > 0)
@@ -340,7 +350,7 @@ int run(const VideoOptions& o) {
   };
   const fs::path log = tmp.path / "povray.log";
   std::string err;
-  const int rc = run_program(argv, tmp.path.string(), log.string(), err, [&]() {
+  const int rc = run_logged(argv, tmp.path, log, err, [&]() {
     if (done + 1 < count) report();
   });
   if (rc != 0) {
@@ -389,7 +399,7 @@ int run(const VideoOptions& o) {
     argv.push_back(o.video);
     const fs::path log = tmp.path / "ffmpeg-out.log";
     std::string err;
-    const int rc = run_program(argv, "", log.string(), err);
+    const int rc = run_logged(argv, "", log, err);
     if (rc != 0)
       fail(o.video + ": ffmpeg could not write the clip" + (err.empty() ? "" : " (" + err + ")") +
            "\n" + log_excerpt(log));
@@ -404,15 +414,8 @@ int run(const VideoOptions& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const VideoParse args = parse_video_args(std::vector<std::string>(argv + 1, argv + argc));
-  if (!args.ok) {
-    std::cerr << "qmap-video: " << args.error << "\n" << video_usage();
-    return kExitUsage;
-  }
-  if (args.options.help) {
-    std::cout << video_usage();
-    return kExitOk;
-  }
+  const VideoParse args = parse_video_args(qmap::tool::arguments(argc, argv));
+  if (const auto status = qmap::tool::usage_exit("qmap-video", args, video_usage())) return *status;
   try {
     return run(args.options);
   } catch (const Failure& f) {

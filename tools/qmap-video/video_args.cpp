@@ -60,71 +60,52 @@ std::string normalize_style(const std::string& text) {
 VideoParse parse_video_args(const std::vector<std::string>& args) {
   VideoParse r;
   VideoOptions& o = r.options;
-  auto fail = [&r](const std::string& msg) {
-    r.ok = false;
-    r.error = msg;
-    return r;
-  };
-  bool have_style = false;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&](std::string& out) {
-      if (i + 1 >= args.size()) return false;
-      out = args[++i];
-      return true;
+  using Value = const std::string&;
+  qmap::tool::ArgParser p;
+  auto non_empty = [](std::string& target) {
+    return [&target](Value v) {
+      target = v;
+      return !v.empty();
     };
-    std::string v;
-    if (a == "-h" || a == "--help") {
-      o.help = true;
-      r.ok = true;
-      return r;
-    } else if (a == "-o" || a == "--output") {
-      if (!value(v) || v.empty()) return fail(a + " needs an output directory");
-      o.outdir = v;
-    } else if (a == "--style") {
-      if (!value(v)) return fail("--style needs a style name, e.g. QMap_F_Cross_Hatch");
-      o.style = normalize_style(v);
-      if (o.style.empty()) return fail("--style: '" + v + "' is not a style identifier");
-      have_style = true;
-    } else if (a == "--size") {
-      if (!value(v) || !parse_size(v, o.width, o.height))
-        return fail("--size needs WxH, whole numbers up to 16384, one of them may be 0 "
-                    "(keep the aspect ratio), got '" + v + "'");
-    } else if (a == "--time-scale") {
-      if (!value(v) || !parse_double(v, o.time_scale) || o.time_scale < 0)
-        return fail("--time-scale needs a number >= 0, got '" + v + "'");
-    } else if (a == "--mark-scale") {
-      if (!value(v) || !parse_double(v, o.mark_scale) || o.mark_scale <= 0)
-        return fail("--mark-scale needs a number > 0 (pixels per style unit), got '" + v + "'");
-    } else if (a == "--fps") {
-      if (!value(v) || !parse_double(v, o.fps) || o.fps <= 0 || o.fps > 1000)
-        return fail("--fps needs a number in (0, 1000], got '" + v + "'");
-    } else if (a == "--threads") {
-      if (!value(v) || !parse_whole(v, 1, 512, o.threads))
-        return fail("--threads needs a whole number in 1..512, got '" + v + "'");
-    } else if (a == "--video") {
-      if (!value(v) || v.empty()) return fail("--video needs an output clip, e.g. out.mp4");
-      o.video = v;
-    } else if (a == "--force") {
-      o.force = true;
-    } else if (a == "--antialias") {
-      o.antialias = true;
-    } else if (a == "--keep-temp") {
-      o.keep_temp = true;
-    } else if (a == "-q" || a == "--quiet") {
-      o.quiet = true;
-    } else if (a == "--") {
-      for (++i; i < args.size(); ++i) o.inputs.push_back(args[i]);
-    } else if (a.size() > 1 && a[0] == '-') {
-      return fail("unknown option '" + a + "'");
-    } else {
-      o.inputs.push_back(a);
-    }
-  }
-  if (o.inputs.empty()) return fail("no INPUT given");
-  if (o.outdir.empty()) return fail("no output directory given (-o OUTDIR)");
-  if (!have_style) return fail("no style given (--style QMap_F_<Name>)");
-  r.ok = true;
+  };
+  // The messages quote the value rejected, also an absent one: "--fps needs ..., got ''".
+  auto quoting = [&p](const char* name, const std::string& needs,
+                      qmap::tool::ArgParser::Accept accept) {
+    p.checked_option({name}, needs + ", got ''", [=](Value v) {
+      return accept(v) ? std::string() : name + (" needs " + needs) + ", got '" + v + "'";
+    });
+  };
+  p.option({"-o", "--output"}, "an output directory", non_empty(o.outdir));
+  bool have_style = false;
+  p.checked_option({"--style"}, "a style name, e.g. QMap_F_Cross_Hatch", [&](Value v) {
+    o.style = normalize_style(v);
+    have_style = !o.style.empty();
+    return have_style ? std::string() : "--style: '" + v + "' is not a style identifier";
+  });
+  quoting("--size", "WxH, whole numbers up to 16384, one of them may be 0 (keep the aspect ratio)",
+          [&o](Value v) { return parse_size(v, o.width, o.height); });
+  quoting("--time-scale", "a number >= 0",
+          [&o](Value v) { return parse_double(v, o.time_scale) && o.time_scale >= 0; });
+  quoting("--mark-scale", "a number > 0 (pixels per style unit)",
+          [&o](Value v) { return parse_double(v, o.mark_scale) && o.mark_scale > 0; });
+  quoting("--fps", "a number in (0, 1000]",
+          [&o](Value v) { return parse_double(v, o.fps) && o.fps > 0 && o.fps <= 1000; });
+  quoting("--threads", "a whole number in 1..512",
+          [&o](Value v) { return parse_whole(v, 1, 512, o.threads); });
+  p.option({"--video"}, "an output clip, e.g. out.mp4", non_empty(o.video));
+  p.flag({"--force"}, o.force);
+  p.flag({"--antialias"}, o.antialias);
+  p.flag({"--keep-temp"}, o.keep_temp);
+  p.flag({"-q", "--quiet"}, o.quiet);
+  p.positional([&o](Value a) {
+    o.inputs.push_back(a);
+    return std::string();
+  });
+  p.quote_unknown_options().double_dash_ends_options();
+  if (!r.take(p.parse(args))) return r;
+  if (o.inputs.empty()) return r.fail("no INPUT given");
+  if (o.outdir.empty()) return r.fail("no output directory given (-o OUTDIR)");
+  if (!have_style) return r.fail("no style given (--style QMap_F_<Name>)");
   return r;
 }
 

@@ -4,13 +4,15 @@
 #include <string>
 #include <vector>
 
+#include "common/args.h"
+
 namespace qvid {
 
 // Exit statuses (as qmap-mesh): 0 success, 1 trouble with an input, an output or a render,
 // 2 a bad command line (the usage text follows the message).
 constexpr int kExitOk = 0;
 constexpr int kExitFailed = 1;
-constexpr int kExitUsage = 2;
+constexpr int kExitUsage = qmap::tool::kExitUsage;
 
 constexpr double kDefaultMarkScale = 100;  // pixels per style unit
 constexpr double kDefaultFps = 25;
@@ -33,11 +35,7 @@ struct VideoOptions {
   bool help = false;
 };
 
-struct VideoParse {
-  bool ok = false;
-  std::string error;
-  VideoOptions options;
-};
+using VideoParse = qmap::tool::Parsed<VideoOptions>;
 
 VideoParse parse_video_args(const std::vector<std::string>& args);  // without argv[0]
 

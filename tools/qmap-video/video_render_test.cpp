@@ -3,7 +3,7 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cmath>
@@ -11,11 +11,15 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "common/process.h"
+#include "common/text_file.h"
+
 namespace fs = std::filesystem;
+
+using qmap::tool::read_text;
 
 namespace {
 
@@ -27,12 +31,6 @@ struct ToolRun {
   std::string output;  // stdout and stderr
 };
 
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 // A per-test work directory, emptied first.
 fs::path work_dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
@@ -43,18 +41,18 @@ fs::path work_dir() {
   return d;
 }
 
-ToolRun run_video(const std::vector<std::string>& args, const std::string& env = "") {
-  const fs::path log = fs::path(QMAP_VIDEO_WORK_DIR) / ("run-" + std::to_string(::getpid()) + ".log");
-  std::string cmd = env + (env.empty() ? "" : " ") + quote(QMAP_VIDEO_EXE);
-  for (const std::string& a : args) cmd += " " + quote(a);
-  cmd += " > " + quote(log.string()) + " 2>&1";
+// Runs qmap-video with `args`, and `env` ("NAME=VALUE") added to the environment.
+ToolRun run_video(const std::vector<std::string>& args, const std::vector<std::string>& env = {}) {
+  qmap::tool::RunOptions options;
+  options.stdout_file = options.stderr_file =
+      fs::path(QMAP_VIDEO_WORK_DIR) / ("run-" + std::to_string(::getpid()) + ".log");
+  options.environment = env;
+  std::vector<std::string> argv = {QMAP_VIDEO_EXE};
+  argv.insert(argv.end(), args.begin(), args.end());
+  const qmap::tool::RunResult run = qmap::tool::run_program(argv, options);
   ToolRun r;
-  const int st = std::system(cmd.c_str());
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  std::ifstream f(log);
-  std::stringstream s;
-  s << f.rdbuf();
-  r.output = s.str();
+  r.status = run.exited ? run.exit_code : -1;
+  r.output = read_text(options.stdout_file) + run.error;
   return r;
 }
 
@@ -100,13 +98,6 @@ Rgb picture(int x, int y) {
   const float dx = x - 0.3f * kW, dy = y - 0.5f * kH;
   if (dx * dx + dy * dy < 20 * 20) return {0.9f * v, 0.4f, 0.2f};
   return {v, v, v};
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
 }
 
 }  // namespace
@@ -301,7 +292,7 @@ TEST(QMapVideo, ExistingOutputNeedsForce) {
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("frame_0002.png: exists"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("--force"), std::string::npos) << r.output;
-  EXPECT_EQ(slurp(d / "out/frame_0002.png"), "keep me");
+  EXPECT_EQ(read_text(d / "out/frame_0002.png"), "keep me");
   EXPECT_FALSE(fs::exists(d / "out/frame_0001.png"));  // nothing written at all
 
   std::vector<std::string> forced = args;
@@ -315,7 +306,7 @@ TEST(QMapVideo, VideoWithoutFfmpegSaysSo) {
   const fs::path d = work_dir();
   write_image(d / "a.png", picture);
   fs::create_directories(d / "empty-path");
-  const std::string env = "PATH=" + quote((d / "empty-path").string()) + " QMAP_FFMPEG=";
+  const std::vector<std::string> env = {"PATH=" + (d / "empty-path").string(), "QMAP_FFMPEG="};
   const ToolRun r = run_video({(d / "a.png").string(), "-o", (d / "out").string(), "--style",
                            "QMap_F_Hatch", "--video", (d / "out.mp4").string()},
                           env);
@@ -340,7 +331,7 @@ TEST(QMapVideo, RenderFailureIsReported) {
   fs::create_directories(d / "inc");
   { std::ofstream(d / "inc/qmap_styles.inc")
         << "#include \"qmap.inc\"\n#declare QMap_F_Broken = finish { qmap { gap -1 } }\n"; }
-  const std::string env = "QMAP_INCLUDE_DIR=" + quote((d / "inc").string());
+  const std::vector<std::string> env = {"QMAP_INCLUDE_DIR=" + (d / "inc").string()};
   const ToolRun r = run_video({(d / "a.png").string(), (d / "a.png").string(), "-o",
                                (d / "out").string(), "--style", "QMap_F_Broken"}, env);
   EXPECT_EQ(r.status, 1) << r.output;
@@ -365,17 +356,17 @@ TEST(QMapVideo, ClipInAndOutThroughFfmpeg) {
          " cp \"$STUB_FRAME\" \"$d/f_000002.png\";;\n  *) echo clip > \"$last\";;\nesac\n";
   }
   fs::permissions(stub, fs::perms::owner_all);
-  const std::string env = "QMAP_FFMPEG=" + quote(stub.string()) + " STUB_LOG=" +
-                          quote((d / "stub.log").string()) + " STUB_FRAME=" +
-                          quote((d / "frame.png").string());
+  const std::vector<std::string> env = {"QMAP_FFMPEG=" + stub.string(),
+                                        "STUB_LOG=" + (d / "stub.log").string(),
+                                        "STUB_FRAME=" + (d / "frame.png").string()};
   const ToolRun r = run_video({(d / "clip.mp4").string(), "-o", (d / "out").string(), "--style",
                                "QMap_F_Cross_Hatch", "--video", (d / "out.mp4").string()},
                               env);
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(fs::exists(d / "out/frame_0002.png"));
   EXPECT_FALSE(fs::exists(d / "out/frame_0003.png"));
-  EXPECT_EQ(slurp(d / "out.mp4"), "clip\n");
-  const std::string log = slurp(d / "stub.log");
+  EXPECT_EQ(read_text(d / "out.mp4"), "clip\n");
+  const std::string log = read_text(d / "stub.log");
   EXPECT_NE(log.find("clip.mp4"), std::string::npos) << log;
   EXPECT_NE(log.find("-framerate 25"), std::string::npos) << log;
   EXPECT_NE(log.find("frame_%04d.png"), std::string::npos) << log;

@@ -1,9 +1,7 @@
 // Unit tests of qmap-video's pure parts.
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <sstream>
-
+#include "common/text_file.h"
 #include "frame_plan.h"
 #include "video_args.h"
 
@@ -71,10 +69,8 @@ TEST(Args, Size) {
 }
 
 TEST(Plan, StyleNamesOfTheLibrary) {
-  std::ifstream f(QMAP_VIDEO_STYLES_INC);
-  std::stringstream s;
-  s << f.rdbuf();
-  const std::vector<std::string> names = parse_style_names(s.str());
+  const std::vector<std::string> names =
+      parse_style_names(qmap::tool::read_text(QMAP_VIDEO_STYLES_INC));
   ASSERT_EQ(names.size(), 23u);
   EXPECT_EQ(names.front(), "QMap_F_Photoreal");
   EXPECT_EQ(names[1], "QMap_F_Cross_Hatch");
