@@ -21,6 +21,7 @@ else()
 endif()
 
 include(${CMAKE_CURRENT_LIST_DIR}/../cmake/QMapOpenImageIO.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/../cmake/QMapCliTest.cmake)  # qmap_add_cli_tests()
 
 find_package(CGAL CONFIG REQUIRED)
 

@@ -30,21 +30,9 @@ if(QMAP_BUILD_TESTS)
   # Synthetic images with known answers for the CLI tests.
   add_executable(qmap-compare-testdata testdata_main.cpp test_images.cpp)
   target_link_libraries(qmap-compare-testdata PRIVATE qmap_compare_core)
-  set(_data ${CMAKE_CURRENT_BINARY_DIR}/cli-data)
-  add_test(NAME tools.qmap-compare.cli.testdata COMMAND qmap-compare-testdata ${_data})
-  set_tests_properties(tools.qmap-compare.cli.testdata PROPERTIES
-    FIXTURES_SETUP qmap_compare_data LABELS unit)
-  foreach(_case identical identical_formats small_diff_exact small_diff_within big_diff
-                grey_vs_rgb alpha size_mismatch region region_errors lowfreq unreadable missing usage outputs
-                unwritable_output)
-    add_test(NAME tools.qmap-compare.cli.${_case}
-      COMMAND ${CMAKE_COMMAND}
-        -DCASE=${_case}
-        -DQMAP_COMPARE=$<TARGET_FILE:qmap-compare>
-        -DDATA=${_data}
-        -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-work/${_case}
-        -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_cli_test.cmake)
-    set_tests_properties(tools.qmap-compare.cli.${_case} PROPERTIES
-      FIXTURES_REQUIRED qmap_compare_data LABELS unit)
-  endforeach()
+  qmap_add_cli_tests(PREFIX tools.qmap-compare.cli PROGRAM qmap-compare
+    TESTDATA qmap-compare-testdata SCRIPT compare_cli_test.cmake
+    CASES identical identical_formats small_diff_exact small_diff_within big_diff grey_vs_rgb
+          alpha size_mismatch region region_errors lowfreq unreadable missing usage outputs
+          unwritable_output)
 endif()

@@ -1,24 +1,6 @@
-# CLI tests of qmap-compare: cmake -DCASE=... -DQMAP_COMPARE=... -DDATA=... -DWORK=...
-#   -P compare_cli_test.cmake
-file(REMOVE_RECURSE "${WORK}")
-file(MAKE_DIRECTORY "${WORK}")
-
-# run(<expected exit code> args...) -> OUT, ERR
-function(run expected)
-  execute_process(COMMAND "${QMAP_COMPARE}" ${ARGN}
-    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc STREQUAL "${expected}")
-    message(FATAL_ERROR "qmap-compare ${ARGN}\nexit ${rc}, expected ${expected}\nstdout: ${out}\nstderr: ${err}")
-  endif()
-  set(OUT "${out}" PARENT_SCOPE)
-  set(ERR "${err}" PARENT_SCOPE)
-endfunction()
-
-function(expect_match text regex)
-  if(NOT text MATCHES "${regex}")
-    message(FATAL_ERROR "expected to match '${regex}':\n${text}")
-  endif()
-endfunction()
+# CLI tests of qmap-compare, one CASE per test (qmap_add_cli_tests in CMakeLists.txt):
+#   cmake -DCASE=... -DPROGRAM=qmap-compare -DDATA=... -DWORK=... -P compare_cli_test.cmake
+include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/QMapCliTest.cmake)  # run(), expect_match()
 
 set(R "${DATA}/ref.png")
 

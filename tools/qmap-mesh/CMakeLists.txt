@@ -35,11 +35,6 @@ if(QMAP_BUILD_TESTS)
   add_executable(qmap-mesh-testdata testdata_main.cpp)
   target_link_libraries(qmap-mesh-testdata PRIVATE qmap_mesh_testmeshes)
 
-  set(_data ${CMAKE_CURRENT_BINARY_DIR}/cli-data)
-  add_test(NAME tools.qmap-mesh.cli.testdata COMMAND qmap-mesh-testdata ${_data})
-  set_tests_properties(tools.qmap-mesh.cli.testdata PROPERTIES
-    FIXTURES_SETUP qmap_mesh_data LABELS unit)
-
   find_program(QMAP_STOCK_POVRAY povray PATHS /usr/bin NO_DEFAULT_PATH)
   set(_cases off_cube obj_quads ply_ico stl_tetra inverted open_square crease_flags
              bad_garbage bad_empty bad_index bad_truncated bad_missing bad_extension
@@ -47,18 +42,9 @@ if(QMAP_BUILD_TESTS)
   if(QMAP_STOCK_POVRAY)
     list(APPEND _cases povray_cube povray_ico povray_empty_edges)
   endif()
-  foreach(_case IN LISTS _cases)
-    add_test(NAME tools.qmap-mesh.cli.${_case}
-      COMMAND ${CMAKE_COMMAND}
-        -DCASE=${_case}
-        -DQMAP_MESH=$<TARGET_FILE:qmap-mesh>
-        -DDATA=${_data}
-        -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli-work/${_case}
-        -DPOVRAY=${QMAP_STOCK_POVRAY}
-        -P ${CMAKE_CURRENT_SOURCE_DIR}/mesh_cli_test.cmake)
-    set_tests_properties(tools.qmap-mesh.cli.${_case} PROPERTIES
-      FIXTURES_REQUIRED qmap_mesh_data LABELS unit)
-  endforeach()
+  qmap_add_cli_tests(PREFIX tools.qmap-mesh.cli PROGRAM qmap-mesh
+    TESTDATA qmap-mesh-testdata SCRIPT mesh_cli_test.cmake
+    CASES ${_cases} DEFINES POVRAY=${QMAP_STOCK_POVRAY})
 endif()
 
 qmap_povray_home_tests()  # cmake/QMapPovrayHome.cmake

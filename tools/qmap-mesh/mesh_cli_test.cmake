@@ -1,36 +1,7 @@
-# CLI tests of qmap-mesh: cmake -DCASE=... -DQMAP_MESH=... -DDATA=... -DWORK=...
-#   [-DPOVRAY=/usr/bin/povray] -P mesh_cli_test.cmake
-file(REMOVE_RECURSE "${WORK}")
-file(MAKE_DIRECTORY "${WORK}")
-
-# run(<expected exit code> args...) -> OUT, ERR
-function(run expected)
-  execute_process(COMMAND "${QMAP_MESH}" ${ARGN}
-    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc STREQUAL "${expected}")
-    message(FATAL_ERROR "qmap-mesh ${ARGN}\nexit ${rc}, expected ${expected}\nstdout: ${out}\nstderr: ${err}")
-  endif()
-  string(STRIP "${out}" out)
-  set(OUT "${out}" PARENT_SCOPE)
-  set(ERR "${err}" PARENT_SCOPE)
-endfunction()
-
-function(expect_match text regex)
-  if(NOT text MATCHES "${regex}")
-    message(FATAL_ERROR "expected to match '${regex}':\n${text}")
-  endif()
-endfunction()
-
-# Nothing may be left in WORK but the files named.
-function(expect_only_files)
-  file(GLOB left RELATIVE "${WORK}" "${WORK}/*" "${WORK}/.*")
-  list(SORT left)
-  set(want ${ARGN})
-  list(SORT want)
-  if(NOT "${left}" STREQUAL "${want}")
-    message(FATAL_ERROR "files in ${WORK}: '${left}', expected '${want}'")
-  endif()
-endfunction()
+# CLI tests of qmap-mesh, one CASE per test (qmap_add_cli_tests in CMakeLists.txt):
+#   cmake -DCASE=... -DPROGRAM=qmap-mesh -DDATA=... -DWORK=... [-DPOVRAY=/usr/bin/povray]
+#         -P mesh_cli_test.cmake
+include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/QMapCliTest.cmake)  # run(), expect_*()
 
 function(expect_bad input message_regex)
   run(1 "${input}" -o "${WORK}/out.inc" --name Bad)
