@@ -24,16 +24,8 @@
 cmake_minimum_required(VERSION 3.18)
 if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   project(povray_qmap_farm_tests NONE)
-  enable_testing()
 endif()
-get_filename_component(QMAP_FARM_TOP_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
-
-if(NOT COMMAND qmap_povray_home_tests)  # standalone: HOME and povray.conf of its own
-  include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/QMapPovrayHome.cmake)
-endif()
-if(NOT QMAP_POVRAY_EXECUTABLE)
-  set(QMAP_POVRAY_EXECUTABLE ${CMAKE_BINARY_DIR}/bin/povray-qmap)
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/QMapTestDirectory.cmake)
 if(NOT QMAP_COMPARE_EXECUTABLE)
   if(TARGET qmap-compare)
     set(QMAP_COMPARE_EXECUTABLE $<TARGET_FILE:qmap-compare>)
@@ -56,7 +48,7 @@ set(_state /tmp/qmap-farm-ctest-${_hash})
 if(TARGET qmap-farm AND QMAP_FARM_EXECUTABLE)
   set(_farm ${QMAP_FARM_EXECUTABLE})
 else()
-  set(_farm ${QMAP_FARM_TOP_DIR}/tools/qmap-farm/qmap-farm)
+  set(_farm ${QMAP_TOP_DIR}/tools/qmap-farm/qmap-farm)
 endif()
 set(_env
   QMAP_FARM=${_farm}
@@ -64,7 +56,7 @@ set(_env
   QMAP_COMPARE=${QMAP_COMPARE_EXECUTABLE}
   FARM_STATE=${_state}
   FARM_WORK=${_work}
-  FARM_SCENES=${QMAP_FARM_TOP_DIR}/scenes
+  FARM_SCENES=${QMAP_TOP_DIR}/scenes
   FARM_TESTS=${CMAKE_CURRENT_SOURCE_DIR}
   FARM_MESH_DIR=${QMAP_FARM_MESH_SAMPLES_DIR})
 set(_run bash ${CMAKE_CURRENT_SOURCE_DIR}/farm_test.sh)

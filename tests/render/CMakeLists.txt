@@ -13,25 +13,10 @@
 cmake_minimum_required(VERSION 3.18)
 if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   project(povray_qmap_render_tests LANGUAGES CXX)
-  set(CMAKE_CXX_STANDARD 17)
-  set(CMAKE_CXX_STANDARD_REQUIRED ON)
-  if(NOT CMAKE_BUILD_TYPE)
-    set(CMAKE_BUILD_TYPE Release)
-  endif()
-  enable_testing()
-  get_filename_component(QMAP_RENDER_TOP_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
-else()
-  set(QMAP_RENDER_TOP_DIR ${PROJECT_SOURCE_DIR})
 endif()
-
-if(NOT COMMAND qmap_povray_home_tests)  # standalone: HOME and povray.conf of its own
-  include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/QMapPovrayHome.cmake)
-endif()
-if(NOT QMAP_POVRAY_EXECUTABLE)
-  set(QMAP_POVRAY_EXECUTABLE ${CMAKE_BINARY_DIR}/bin/povray-qmap)
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/QMapTestDirectory.cmake)
 if(NOT TARGET qmap_tool_common)  # on its own: running programs, files (tools/common)
-  add_subdirectory(${QMAP_RENDER_TOP_DIR}/tools/common ${CMAKE_CURRENT_BINARY_DIR}/tools-common)
+  add_subdirectory(${QMAP_TOP_DIR}/tools/common ${CMAKE_CURRENT_BINARY_DIR}/tools-common)
 endif()
 set(QMAP_STOCK_POVRAY /usr/bin/povray CACHE FILEPATH
     "Stock POV-Ray 3.7 the render tests compare povray-qmap against")
@@ -57,7 +42,7 @@ target_link_libraries(qmap_render_test PRIVATE qmap_tool_common GTest::gtest_mai
 target_compile_definitions(qmap_render_test PRIVATE
   QMAP_POVRAY_DEFAULT="${QMAP_POVRAY_EXECUTABLE}"
   QMAP_POVRAY_STOCK_DEFAULT="${QMAP_STOCK_POVRAY}"
-  QMAP_INCLUDE_DIR_DEFAULT="${QMAP_RENDER_TOP_DIR}/include_files"
+  QMAP_INCLUDE_DIR_DEFAULT="${QMAP_TOP_DIR}/include_files"
   QMAP_POV_EXAMPLES_DIR_DEFAULT="${QMAP_POV_EXAMPLES_DIR}"
   QMAP_RENDER_SCENE_DIR_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/scenes"
   QMAP_RENDER_WORK_DIR_DEFAULT="${CMAKE_CURRENT_BINARY_DIR}/work"

@@ -19,20 +19,8 @@
 cmake_minimum_required(VERSION 3.18)
 if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   project(povray_qmap_scene_tests LANGUAGES CXX)
-  set(CMAKE_CXX_STANDARD 17)
-  set(CMAKE_CXX_STANDARD_REQUIRED ON)
-  enable_testing()
-  get_filename_component(QMAP_SCENES_TOP_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
-else()
-  set(QMAP_SCENES_TOP_DIR ${PROJECT_SOURCE_DIR})
 endif()
-
-if(NOT COMMAND qmap_povray_home_tests)  # standalone: HOME and povray.conf of its own
-  include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/QMapPovrayHome.cmake)
-endif()
-if(NOT QMAP_POVRAY_EXECUTABLE)
-  set(QMAP_POVRAY_EXECUTABLE ${CMAKE_BINARY_DIR}/bin/povray-qmap)
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/QMapTestDirectory.cmake)
 include(${CMAKE_CURRENT_LIST_DIR}/../../cmake/QMapOpenImageIO.cmake)
 add_executable(qmap_styles_distinct styles_distinct.cpp)
 target_link_libraries(qmap_styles_distinct PRIVATE OpenImageIO::OpenImageIO)
@@ -41,7 +29,7 @@ set(QMAP_MESH_SAMPLES_DIR /usr/share/doc/povray/examples/camera/mesh_camera CACH
 set(QMAP_STYLE_MIN_DIFF_PERCENT 5 CACHE STRING
     "Minimum percentage of pixels (of 96x96) by which two style renders must differ")
 
-set(_inc ${QMAP_SCENES_TOP_DIR}/include_files)
+set(_inc ${QMAP_TOP_DIR}/include_files)
 set(_work ${CMAKE_CURRENT_BINARY_DIR}/out)
 file(MAKE_DIRECTORY ${_work})
 # POV-Ray's restricted I/O lets it write only below "." (and /tmp): run in ${_work}.
@@ -94,8 +82,8 @@ add_test(NAME scenes.styles_list
 set_tests_properties(scenes.styles_list PROPERTIES LABELS render)
 
 # ---- figure scenes and the contact sheet: parse + tiny render ---------------------------
-file(GLOB _figs ${QMAP_SCENES_TOP_DIR}/scenes/fig*.pov)
-foreach(_fig IN LISTS _figs ITEMS ${QMAP_SCENES_TOP_DIR}/scenes/gallery/contact_sheet.pov)
+file(GLOB _figs ${QMAP_TOP_DIR}/scenes/fig*.pov)
+foreach(_fig IN LISTS _figs ITEMS ${QMAP_TOP_DIR}/scenes/gallery/contact_sheet.pov)
   get_filename_component(_stem ${_fig} NAME_WE)
   if(_stem STREQUAL "fig14_bunny_mesh" AND NOT QMAP_SCENE_MESH_DIR)
     continue()  # its bunny.inc is made by the superbuild's qmap-mesh step
