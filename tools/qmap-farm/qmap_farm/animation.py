@@ -42,19 +42,29 @@ def parse_ini(lines: Iterable[str]) -> dict[str, str]:
 
 def read_ini(path: str) -> dict[str, str]:
     """The key=value pairs of an .ini file before its first [section], keys lower-cased."""
-    with open(path, encoding="latin-1") as f:
-        return parse_ini(f)
+    try:
+        with open(path, encoding="latin-1") as f:
+            return parse_ini(f)
+    except OSError as e:
+        die(f"{path}: cannot read it: {e.strerror}")
 
 
 def ini_bool(value: object) -> bool:
     return str(value).strip().lower() in ("on", "true", "yes", "1")
 
 
-def ini_int(opts: dict[str, str], key: str, where: str) -> int:
+def ini_float(opts: dict[str, str], key: str, where: str) -> float:
     try:
-        return int(float(opts[key]))
+        value = float(opts[key])
     except ValueError:
         die(f"{where}: {key} = {opts[key]!r} is not a number")
+    if value != value or value in (float("inf"), float("-inf")):
+        die(f"{where}: {key} = {opts[key]!r} is not a number")
+    return value
+
+
+def ini_int(opts: dict[str, str], key: str, where: str) -> int:
+    return int(ini_float(opts, key, where))
 
 
 def parse_frames(text: str | None) -> tuple[int, int]:
@@ -126,7 +136,7 @@ class Animation:
                                   if "final_frame" in opts else 1, self.initial)
             lo, hi = self.initial, self.final
             for key in ("subset_start_frame", "subset_end_frame"):
-                if key in opts and 0.0 < float(opts[key]) < 1.0:
+                if key in opts and 0.0 < ini_float(opts, key, where) < 1.0:
                     die(f"{where}: a fractional {key} is not supported; use --frames")
             if "subset_start_frame" in opts:
                 lo = max(ini_int(opts, "subset_start_frame", where), self.initial)

@@ -4,6 +4,7 @@ import os
 import re
 
 from .animation import Animation
+from .common import die
 
 
 def frame_complete(path: str) -> bool:
@@ -55,9 +56,15 @@ def pick_frames(names: list[str]) -> list[tuple[int, str]]:
 
 
 def frames_in(folder: str, anim: Animation | None = None) -> list[tuple[int, str]]:
-    """[(frame number, path)] of the finished frames in folder, in frame order."""
+    """[(frame number, path)] of the finished frames in folder, in frame order. A folder that
+    does not exist, or cannot be listed, is a usage error (die)."""
     if anim is not None:
         return [(f, os.path.join(folder, anim.name(f))) for f in anim.frames
                 if os.path.exists(os.path.join(folder, anim.name(f)))]
-    names = [n for n in os.listdir(folder) if os.path.isfile(os.path.join(folder, n))]
+    if not os.path.isdir(folder):
+        die(f"{folder}: " + ("is not a folder" if os.path.exists(folder) else "no such folder"))
+    try:
+        names = [n for n in os.listdir(folder) if os.path.isfile(os.path.join(folder, n))]
+    except OSError as e:
+        die(f"{folder}: cannot list the folder: {e.strerror}")
     return [(n, os.path.join(folder, name)) for n, name in pick_frames(names)]

@@ -52,15 +52,21 @@ def concat_list(frames: list[tuple[int, str]], fps: float) -> str:
     return "".join(f"file '{path}'\nduration {1.0 / fps}\n" for _, path in frames)
 
 
+def check_fps(fps: float) -> None:
+    if not fps > 0 or fps == float("inf"):
+        die(f"--fps {fps:g}: must be a number of frames per second above 0")
+
+
 def make_video(folder: str, output: str, fps: float, anim: Animation | None = None) -> int:
+    check_fps(fps)
+    frames = frames_in(folder, anim)     # a missing folder or no frames: a usage error first
+    if not frames:
+        die(f"{folder}: no frames to make a video of")
     ffmpeg = shutil.which("ffmpeg")
     if not ffmpeg:
         print(f"{PROG}: ffmpeg is not installed (Debian package ffmpeg): no video made. "
               f"The frames are in {folder}.", file=sys.stderr, flush=True)
         return EXIT_MEDIA
-    frames = frames_in(folder, anim)
-    if not frames:
-        die(f"{folder}: no frames to make a video of")
     lst = os.path.join(folder, FARM_DIR, "video-frames.txt")
     os.makedirs(os.path.dirname(lst), exist_ok=True)
     with open(lst, "w") as f:

@@ -12,7 +12,7 @@ from . import slurm
 from .animation import Animation, check_pov_args, parse_clock, parse_frames, parse_size
 from .common import (EXIT_FAILED_FRAMES, EXIT_OK, EXIT_SLURM, FARM_DIR, die, say)
 from .frames import count_done, frame_complete, missing_frames
-from .media import find_oiiotool, make_sheet, make_video
+from .media import check_fps, find_oiiotool, make_sheet, make_video
 
 # the folder of the qmap-farm entry point (and of this package): povray-qmap is looked for there
 TOOL_DIR = os.path.dirname(os.path.dirname(os.path.realpath(__file__)))
@@ -63,6 +63,8 @@ def cmd_render(args: argparse.Namespace, pov_args: list[str]) -> int:
     size = parse_size(args.size) if args.size else None
     if args.chunk < 1:
         die("--chunk must be at least 1")
+    if args.video:
+        check_fps(args.fps)
     if args.video and not shutil.which("ffmpeg"):
         die("--video: ffmpeg is not installed (Debian package ffmpeg); nothing rendered")
     povray = find_povray(args.povray)

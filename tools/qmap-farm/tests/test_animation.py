@@ -42,6 +42,11 @@ class ParseIni(FarmTestCase):
             self.assertEqual(A.read_ini(path), {"initial_frame": "3", "final_frame": "7",
                                                 "output_file_name": "caf\u00e9_"})
 
+    def test_read_ini_missing_file_dies(self) -> None:
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "none.ini")
+            self.assertDies(A.read_ini, path, message=f"{path}: cannot read it")
+
 
 class IniValues(FarmTestCase):
     def test_ini_bool(self) -> None:
@@ -56,7 +61,7 @@ class IniValues(FarmTestCase):
         self.assertEqual(A.ini_int({"k": "-3"}, "k", "x.ini"), -3)
 
     def test_ini_int_not_a_number_dies(self) -> None:
-        for bad in ("twelve", "", "nan"):
+        for bad in ("twelve", "", "nan", "inf", "1e999"):
             self.assertDies(A.ini_int, {"final_frame": bad}, "final_frame", "x.ini",
                             message=f"x.ini: final_frame = {bad!r} is not a number")
 
@@ -181,6 +186,8 @@ class AnimationFromIni(FarmTestCase):
     def test_bad_numbers_die(self) -> None:
         self.assertDies(self.anim, {"initial_frame": "one", "final_frame": "4"},
                         message="/s/fig01.ini: initial_frame = 'one' is not a number")
+        self.assertDies(self.anim, {"final_frame": "4", "subset_start_frame": "abc"},
+                        message="/s/fig01.ini: subset_start_frame = 'abc' is not a number")
 
     def test_unsupported_type_dies(self) -> None:
         self.assertDies(self.anim, {"final_frame": "4", "output_file_type": "S"},

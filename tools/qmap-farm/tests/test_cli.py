@@ -37,6 +37,29 @@ class CommandLine(FarmTestCase):
         for command in ("render", "contact-sheet", "video", "local-cluster"):
             self.assertIn(command, p.stdout)
 
+    def test_contact_sheet_of_a_missing_folder(self) -> None:
+        with tempfile.TemporaryDirectory() as d:
+            missing = os.path.join(d, "missing", "dir")
+            self.assertOneLineError(farm("contact-sheet", missing, cwd=d), 2,
+                                    f"qmap-farm: error: {missing}: no such folder")
+            self.assertEqual(os.listdir(d), [])          # no contact_sheet.png
+
+    def test_video_of_a_missing_folder(self) -> None:
+        with tempfile.TemporaryDirectory() as d:
+            missing = os.path.join(d, "missing", "dir")
+            p = farm("video", missing, "-o", os.path.join(d, "v.mp4"))
+            self.assertOneLineError(p, 2, f"qmap-farm: error: {missing}: no such folder")
+            self.assertNotIn("The frames are in", p.stderr)
+
+    def test_a_file_is_not_a_folder(self) -> None:
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "a1.png")
+            open(path, "w").close()
+            self.assertOneLineError(farm("contact-sheet", path), 2,
+                                    f"qmap-farm: error: {path}: is not a folder")
+            self.assertOneLineError(farm("video", path), 2,
+                                    f"qmap-farm: error: {path}: is not a folder")
+
     def test_options_after_dashes_are_for_render_only(self) -> None:
         with tempfile.TemporaryDirectory() as d:
             self.assertOneLineError(farm("contact-sheet", d, "--", "+A"), 2,
@@ -54,6 +77,10 @@ class CommandLine(FarmTestCase):
             self.assertOneLineError(farm("render", scene, "--frames", "0-3", "--", "+Ox"), 2,
                                     "qmap-farm: error: +Ox: qmap-farm sets this option "
                                     "itself (see --frames, --ini, --out)")
+            self.assertOneLineError(farm("render", scene, "--frames", "0-3", "--video", "v.mp4",
+                                         "--fps", "0", cwd=d), 2,
+                                    "qmap-farm: error: --fps 0: must be a number of frames "
+                                    "per second above 0")
             self.assertFalse(os.path.exists(os.path.join(d, "a-frames")))
 
     def test_argparse_errors_exit_2(self) -> None:

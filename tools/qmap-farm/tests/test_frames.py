@@ -86,6 +86,15 @@ class FramesIn(Folder):
     def test_empty_folder(self) -> None:
         self.assertEqual(frames_in(self.dir), [])
 
+    def test_missing_folder_dies(self) -> None:
+        missing = os.path.join(self.dir, "missing", "dir")
+        line = self.assertDies(frames_in, missing)
+        self.assertEqual(line, f"qmap-farm: error: {missing}: no such folder")
+
+    def test_a_file_dies(self) -> None:
+        path = self.put("anim1.png")
+        self.assertDies(frames_in, path, message=f"{path}: is not a folder")
+
     def test_with_an_animation(self) -> None:
         a = Animation("/s/anim.pov", None, (0, 11), None)
         self.put("anim03.png")

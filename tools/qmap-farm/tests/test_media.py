@@ -30,6 +30,12 @@ class Sheet(FarmTestCase):
                                "/f/a2.png", "--text:x=3:y=13:size=12:font=DejaVuSans:color=1,0,0", "2",
                                "--mosaic:pad=2", "2x1", "-o", "/o/sheet.png"])
 
+    def test_missing_folder_is_one_line_exit_2(self) -> None:
+        with tempfile.TemporaryDirectory() as d:
+            missing = os.path.join(d, "missing")
+            line = self.assertDies(media.make_sheet, missing, "s.png", None)
+            self.assertEqual(line, f"qmap-farm: error: {missing}: no such folder")
+
     def test_no_frames_dies(self) -> None:
         with tempfile.TemporaryDirectory() as d:
             self.assertDies(media.make_sheet, d, "s.png", None,
@@ -40,6 +46,25 @@ class Video(FarmTestCase):
     def test_concat_list(self) -> None:
         self.assertEqual(media.concat_list([(1, "/f/a1.png"), (2, "/f/a2.png")], 4),
                          "file '/f/a1.png'\nduration 0.25\nfile '/f/a2.png'\nduration 0.25\n")
+
+    def test_bad_fps_dies(self) -> None:
+        for fps in (0.0, -24.0, float("nan"), float("inf")):
+            self.assertDies(media.check_fps, fps, message="--fps")
+        media.check_fps(0.5)
+
+    def test_missing_folder_is_an_error_not_a_frames_folder(self) -> None:
+        with tempfile.TemporaryDirectory() as d:
+            missing = os.path.join(d, "missing", "dir")
+            for path in (d, ""):                 # whether or not ffmpeg is on PATH
+                with mock.patch.dict(os.environ, {"PATH": path}):
+                    line = self.assertDies(media.make_video, missing, "v.mp4", 24.0)
+                    self.assertEqual(line, f"qmap-farm: error: {missing}: no such folder")
+                    self.assertNotIn("The frames are in", line)
+
+    def test_no_frames_is_an_error(self) -> None:
+        with tempfile.TemporaryDirectory() as d, mock.patch.dict(os.environ, {"PATH": d}):
+            self.assertDies(media.make_video, d, "v.mp4", 24.0,
+                            message=f"{d}: no frames to make a video of")
 
     def test_frames_without_ffmpeg_exit_4(self) -> None:
         with tempfile.TemporaryDirectory() as d, mock.patch.dict(os.environ, {"PATH": d}):
