@@ -4,6 +4,7 @@
 
 //    Persistence of Vision Ray Tracer version 3.7 Include File (povray-qmap)
 //    File: qmap.inc
+//    Last updated: 2026.12.17
 //    Description: constants and macros for the qmap { } finish item of povray-qmap
 //                 (P. Hall, "Nonphotorealistic Rendering by Q-mapping", CGF 18(1), 1999).
 //

@@ -4,6 +4,7 @@
 
 //    Persistence of Vision Ray Tracer version 3.7 Include File (povray-qmap)
 //    File: qmap_objects.inc
+//    Last updated: 2026.12.17
 //    Description: CSG models of the objects in the scenes of P. Hall, "Nonphotorealistic
 //                 Rendering by Q-mapping", CGF 18(1), 1999 (still life of Figs. 7, 10, 11,
 //                 13, 14): bottle, crate, table, ball, snowman with hat, wall, boat.

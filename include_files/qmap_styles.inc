@@ -4,6 +4,7 @@
 
 //    Persistence of Vision Ray Tracer version 3.7 Include File (povray-qmap)
 //    File: qmap_styles.inc
+//    Last updated: 2026.12.17
 //    Description: a library of Q-map drawing styles for povray-qmap, after the styles of
 //                 P. Hall, "Nonphotorealistic Rendering by Q-mapping", CGF 18(1), 1999
 //                 (Figs. 2, 10, 11, 13, 14): hatching, half-tone, pen-and-ink, ink wash,

@@ -3,10 +3,9 @@
 // for Venus) starts photoreal (clock = 0) and ends as an ink drawing (clock = 1).
 //
 // Render the animation (24 frames, 320x320):
-//   povray-qmap fig01_style_animation.ini +L../include_files \
-//       +L/usr/share/doc/povray/examples/camera/mesh_camera
+//   povray-qmap fig01_style_animation.ini +L/usr/share/doc/povray/examples/camera/mesh_camera
 // One still (the middle frame):
-//   povray-qmap +Ifig01_style_animation.pov +K0.5 +W320 +H320 +L../include_files \
+//   povray-qmap +Ifig01_style_animation.pov +K0.5 +W320 +H320 \
 //       +L/usr/share/doc/povray/examples/camera/mesh_camera
 //
 // How: a stack of two Q-maps on the vase.

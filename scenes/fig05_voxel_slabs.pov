@@ -9,9 +9,9 @@
 // The voxel grid is the Q-map frame: `scale 1/Voxels` makes one Q-map unit one voxel.
 //
 // spiral.df3 is found through the library path: it ships in POV-Ray's include directory
-// (/usr/share/povray-3.7/include, already on the default Library_Path of povray.ini), so
-// Render: povray-qmap +Ifig05_voxel_slabs.pov +W480 +H480 +A0.3 +L../include_files
-// (on another system add +L<dir holding spiral.df3>).
+// (/usr/share/povray-3.7/include, already on the default Library_Path of povray.ini); on
+// another system add +L<dir holding spiral.df3>.
+// Render: povray-qmap +Ifig05_voxel_slabs.pov +W480 +H480 +A0.3
 #version 3.7;
 #include "qmap_styles.inc"
 

@@ -4,7 +4,7 @@
 // the table with blemishes from the multi-valued fracture (N, Eq. 7), and a fracture on
 // the wall behind the bottle (broken, rotated blocks of hatching with blank cracks).
 //
-// Render: povray-qmap +Ifig07_squiggle_fracture.pov +W640 +H480 +A0.3 +L../include_files \
+// Render: povray-qmap +Ifig07_squiggle_fracture.pov +W640 +H480 +A0.3 \
 //             +L/usr/share/doc/povray/examples/camera/mesh_camera
 #version 3.7;
 #include "qmap_styles.inc"

@@ -6,7 +6,7 @@
 // The last row repeats the idea with intensity: the marks list is indexed by light
 // intensity, so one sphere shows four expressions from dark to light.
 //
-// Render: povray-qmap +Ifig09_mark_expressions.pov +W800 +H600 +A0.3 +L../include_files
+// Render: povray-qmap +Ifig09_mark_expressions.pov +W800 +H600 +A0.3
 #version 3.7;
 #include "qmap_styles.inc"
 

@@ -10,7 +10,7 @@
 //    roles are reversed; the brightest region is always out. The hat is darker than the
 //    body, so it supports only three of these regions.
 //
-// Render: povray-qmap +Ifig10_binary_textures.pov +W720 +H480 +A0.3 +L../include_files \
+// Render: povray-qmap +Ifig10_binary_textures.pov +W720 +H480 +A0.3 \
 //             +L/usr/share/doc/povray/examples/camera/mesh_camera
 #version 3.7;
 #include "qmap_styles.inc"

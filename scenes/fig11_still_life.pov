@@ -5,7 +5,7 @@
 // it are drawn too, since refracted views of Q-mapped objects are Q-mapped).
 // CSG models from qmap_objects.inc: bottle, crate, ball, table, wall.
 //
-// Render: povray-qmap +Ifig11_still_life.pov +W640 +H480 +A0.3 +L../include_files
+// Render: povray-qmap +Ifig11_still_life.pov +W640 +H480 +A0.3
 #version 3.7;
 #include "qmap_styles.inc"
 #include "qmap_objects.inc"

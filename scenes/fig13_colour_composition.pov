@@ -9,7 +9,7 @@
 //    black, broken up by squiggle and fracture; a second Q-map raises restore_light where
 //    in, so small "mirrors" show the reflected light (QMap_Fur).
 //
-// Render: povray-qmap +Ifig13_colour_composition.pov +W640 +H400 +A0.3 +L../include_files
+// Render: povray-qmap +Ifig13_colour_composition.pov +W640 +H400 +A0.3
 #version 3.7;
 #include "qmap_styles.inc"
 #include "qmap_objects.inc"

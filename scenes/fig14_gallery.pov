@@ -6,7 +6,7 @@
 // the bottle with the reversed (pale) shadow, the falling bottle with tinged shadow, and
 // the cut-away figure. Figures are the mesh2 vase of POV-Ray's samples.
 //
-// Render: povray-qmap +Ifig14_gallery.pov +W800 +H450 +A0.3 +L../include_files \
+// Render: povray-qmap +Ifig14_gallery.pov +W800 +H450 +A0.3 \
 //             +L/usr/share/doc/povray/examples/camera/mesh_camera
 #version 3.7;
 #include "qmap_styles.inc"

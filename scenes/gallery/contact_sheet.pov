@@ -5,7 +5,7 @@
 // up here once it is added there.
 // Produces docs/images/contact_sheet.png:
 //   cd scenes/gallery && povray-qmap +Icontact_sheet.pov +O../../docs/images/contact_sheet.png \
-//       +W800 +H600 -A +L../../include_files
+//       +W800 +H600 -A
 // (without anti-aliasing the PNG stays under 150 KB; add +A0.3 for a smoother sheet)
 #version 3.7;
 #include "qmap_styles.inc"
