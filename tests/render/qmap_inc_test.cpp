@@ -2,7 +2,8 @@
 // include_files/qmap.inc: its constants are the contract's (qmap-block.md,
 // operator table and mark rule), its include guard restores the caller's
 // #version, QMap_Photoreal reproduces stock, the macros build working Q-maps
-// and stop with #error on invalid arguments.
+// and stop with #error on invalid arguments. include_files/qmap_image.inc: its
+// guard, that qmap.inc still provides it, and its argument checks.
 #include <gtest/gtest.h>
 
 #include <regex>
@@ -124,6 +125,94 @@ TEST(QMapInc, MacrosRejectBadArguments) {
     std::ostringstream s;
     s << kSceneHead << "#include \"qmap.inc\"\n"
       << "sphere { 0, 1 pigment { color rgb 1 } finish { " << c.call << " } }\n";
+    write_text(dir / "misuse.pov", s.str());
+    RunResult r = render(config().patched, dir / "misuse.pov", dir / "o.png", tiny());
+    const std::string messages = r.out + r.err;
+    ASSERT_TRUE(r.exited) << r.status();
+    EXPECT_NE(r.exit_code, 0) << c.call << " was accepted";
+    const size_t at = messages.find("Parse Error:");
+    ASSERT_NE(at, std::string::npos) << c.call << ": no parse error\n" << tail(messages, 8);
+    const std::string error = messages.substr(at, messages.find("Fatal", at) - at);
+    EXPECT_TRUE(std::regex_search(error, std::regex(std::string("\\b") + c.parameter + "\\b")))
+        << c.call << ": the error does not name " << c.parameter << ": " << error;
+  }
+}
+
+// A 32x24 binary PPM: the left half black, the right half white.
+void write_half_dark_ppm(const fs::path& file) {
+  std::string ppm = "P6\n32 24\n255\n";
+  for (int y = 0; y < 24; ++y)
+    for (int x = 0; x < 32; ++x) ppm.append(3, x < 16 ? '\0' : '\xff');
+  write_text(file, ppm);
+}
+
+const char* kImageFinish =
+    "#declare Ink = finish { qmap { QMap_Hatch(0.3, rgb 0) scale 0.05 } }\n"
+    "QMap_Image(\"half.ppm\", Ink)\n";
+
+TEST(QMapImageInc, GuardAndTrace) {
+  const fs::path dir = fresh_dir("QMapImageInc", "GuardAndTrace");
+  std::ostringstream s;
+  s << "#version 3.6;\n#include \"qmap_image.inc\"\n"
+    << "#include \"qmap_image.inc\"  // guarded: harmless twice\n"
+    << "#if (version != 3.6) #error \"qmap_image.inc did not restore the caller's #version\" #end\n"
+    << "#ifdef (QM_A_ALONE) #error \"qmap_image.inc should not need qmap.inc\" #end\n"
+    << kSceneHead << "sphere { 0, 1 pigment { color rgb 1 } }\n";
+  write_text(dir / "guard.pov", s.str());
+  RenderOptions o = tiny();
+  o.extra = {"Declare=View_POV_Include_Stack=1", "+GD"};
+  RunResult r = render(config().patched, dir / "guard.pov", dir / "o.png", o);
+  EXPECT_TRUE(r.ok()) << r.status() << "\n" << tail(r.out + r.err, 10);
+  EXPECT_NE((r.out + r.err).find("including qmap_image.inc"), std::string::npos)
+      << "no View_POV_Include_Stack trace line";
+}
+
+// qmap.inc includes qmap_image.inc, so a scene that includes only qmap.inc (written when
+// the macros lived there) draws the same picture as one that includes qmap_image.inc.
+TEST(QMapImageInc, QMapIncStillProvidesQMapImage) {
+  const fs::path dir = fresh_dir("QMapImageInc", "QMapIncStillProvidesQMapImage");
+  write_half_dark_ppm(dir / "half.ppm");
+  write_text(dir / "old.pov", std::string("#version 3.7;\n#include \"qmap.inc\"\n") + kImageFinish);
+  write_text(dir / "new.pov", std::string("#version 3.7;\n#include \"qmap_image.inc\"\n"
+                                          "#include \"qmap.inc\"\n") + kImageFinish);
+  RenderOptions o;
+  o.width = 64;
+  o.height = 48;
+  o.extra = {"File_Gamma=1.0"};
+  RunResult r_old = render(config().patched, dir / "old.pov", dir / "old.png", o);
+  ASSERT_TRUE(r_old.ok()) << r_old.status() << "\n" << tail(r_old.out + r_old.err);
+  RunResult r_new = render(config().patched, dir / "new.pov", dir / "new.png", o);
+  ASSERT_TRUE(r_new.ok()) << r_new.status() << "\n" << tail(r_new.out + r_new.err);
+  const Image img = read_image(dir / "new.png");
+  ASSERT_TRUE(img.valid()) << img.error;
+  const ImageDiff d = diff(read_image(dir / "old.png"), img);
+  EXPECT_TRUE(d.identical()) << "only qmap.inc vs qmap_image.inc: " << d.summary();
+  // The picture is the image, drawn: dense hatching (gap 1) on its black half, sparse lines
+  // (gap 8, the same line width) on its white half.
+  long ink_left = 0, ink_right = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x)
+      (x < img.width / 2 ? ink_left : ink_right) += img.intensity(x, y) < 128;
+  const long half = long(img.width / 2) * img.height;
+  EXPECT_GT(ink_left, half / 5) << "the black half has too little ink";
+  EXPECT_GT(ink_left, 2 * ink_right) << "the white half is not lighter than the black half";
+  EXPECT_GT(half - ink_right, half / 2) << "the white half shows too little paper";
+}
+
+TEST(QMapImageInc, MacrosRejectBadArguments) {
+  const MacroMisuse cases[] = {
+      {"frame_negative", "QMap_Image_Frame(\"a.png\", F, -1, 0, 100)", "Frame"},
+      {"time_scale_negative", "QMap_Image_Frame(\"a.png\", F, 0, -0.5, 100)", "Time_Scale"},
+      {"mark_scale_zero", "QMap_Image_Frame(\"a.png\", F, 0, 0, 0)", "Mark_Scale"},
+      {"no_extension", "QMap_Image(\"photo\", F)", "File"},
+      {"unknown_type", "QMap_Image(\"photo.xyz\", F)", "File"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    const fs::path dir = fresh_dir("QMapImageInc", std::string("misuse_") + c.name);
+    std::ostringstream s;
+    s << "#version 3.7;\n#include \"qmap_image.inc\"\n#declare F = finish { diffuse 1 }\n"
+      << c.call << "\n";
     write_text(dir / "misuse.pov", s.str());
     RunResult r = render(config().patched, dir / "misuse.pov", dir / "o.png", tiny());
     const std::string messages = r.out + r.err;

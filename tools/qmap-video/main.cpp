@@ -1,5 +1,5 @@
 // qmap-video: a picture, an image sequence or a clip, Q-mapped frame by frame with
-// povray-qmap (include_files/qmap.inc's QMap_Image_Frame) into OUTDIR/frame_NNNN.png and,
+// povray-qmap (include_files/qmap_image.inc's QMap_Image_Frame) into OUTDIR/frame_NNNN.png and,
 // with ffmpeg, a clip. Frame f's pixel (x, y) is the Q-map point (x, y, f * time scale).
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>

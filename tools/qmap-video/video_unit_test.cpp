@@ -115,7 +115,8 @@ TEST(Plan, Size) {
 TEST(Plan, Scene) {
   EXPECT_EQ(pov_string("a\"b\\c"), "\"a\\\"b\\\\c\"");
   const std::string s = clip_scene("QMap_F_Hatch", 0.5, 100);
-  EXPECT_NE(s.find("#include \"qmap_styles.inc\""), std::string::npos);
+  EXPECT_NE(s.find("#include \"qmap_styles.inc\"\n#include \"qmap_image.inc\""),
+            std::string::npos);
   EXPECT_NE(s.find("QMap_Image_Frame(concat(\"in_\", str(QMap_Video_Frame, -6, 0), \".png\"), "
                    "QMap_F_Hatch,\n                 QMap_Video_Frame, 0.5, 100)"),
             std::string::npos)
