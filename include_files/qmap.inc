@@ -10,10 +10,10 @@
 //
 //    Usage: #include "qmap.inc", then use the operator constants in
 //    `in { operators O_1, O_2 }` / `out { operators O_1, O_2 }`, the mark constants in
-//    `marks { ... }`, the identifier QMap_Photoreal, or the macros QMap_Hatch() and
-//    QMap_Blend(), e.g.
+//    `marks { ... }`, the identifier QMap_Photoreal, or the macros QMap_Cross_Hatch_Block()
+//    and QMap_Blend(), which expand to a qmap block, e.g.
 //
-//        finish { diffuse 0.8 QMap_Hatch(0.2, rgb 0) }
+//        finish { diffuse 0.8 QMap_Cross_Hatch_Block(0.2, rgb 0) }
 //        finish { diffuse 0.8 qmap { QMap_Photoreal } }
 //
 //    The operator indices and the mark-expression rule are fixed by the scene-language
@@ -83,15 +83,18 @@
    }
 
 // --------------------------------------------------------------------------------------------
-// Adaptive cross-hatching: ink lines on white paper. The gap doubles in each of four tone
-// bands (gap 1 in the darkest quarter of intensity, 8 in the brightest), so lighter regions
-// get fewer lines. Scale the result to the object: qmap { QMap_Hatch(0.2, rgb 0) scale 0.05 }.
-// Usage: QMap_Hatch(Density, Ink)
+// Adaptive cross-hatching: ink lines in up to three directions on white paper, as a qmap
+// block (the finish style QMap_Cross_Hatch of qmap_styles.inc is a similar whole finish).
+// The gap doubles in each of four tone bands (gap 1 in the darkest quarter of intensity, 8 in
+// the brightest), so lighter regions get fewer lines. Scale the result to the object:
+// qmap { QMap_Cross_Hatch_Block(0.2, rgb 0) scale 0.05 }.
+// Usage: QMap_Cross_Hatch_Block(Density, Ink)
 //    Density   fraction of the gap each slab covers in the darkest band, in (0, 1]
 //    Ink       colour of the marks, e.g. rgb 0
-#macro QMap_Hatch(Density, Ink)
+#macro QMap_Cross_Hatch_Block(Density, Ink)
    #if (Density <= 0 | Density > 1)
-      #error concat("QMap_Hatch: Density must be in (0, 1], got ", str(Density, 0, -1), "\n")
+      #error concat("QMap_Cross_Hatch_Block: Density must be in (0, 1], got ",
+                    str(Density, 0, -1), "\n")
    #end
    qmap {
       gap 1  gap_base 2  gap_bands 4
@@ -100,6 +103,18 @@
       in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
       out { color rgb 1  operators QM_A_ALONE, QM_A_ALONE }
    }
+#end
+
+// Deprecated: the old name of QMap_Cross_Hatch_Block (it draws cross-hatching, unlike
+// QMap_F_Hatch, whose new name is QMap_F_Parallel_Hatch). The same Q-map, with a warning.
+// Usage: QMap_Hatch(Density, Ink)
+#macro QMap_Hatch(Density, Ink)
+   #warning concat("QMap_Hatch is deprecated: use QMap_Cross_Hatch_Block, ",
+                   "the same cross-hatching qmap block\n")
+   #if (Density <= 0 | Density > 1)
+      #error concat("QMap_Hatch: Density must be in (0, 1], got ", str(Density, 0, -1), "\n")
+   #end
+   QMap_Cross_Hatch_Block(Density, Ink)
 #end
 
 // --------------------------------------------------------------------------------------------

@@ -11,7 +11,9 @@
 //
 //    Usage: #include "qmap_objects.inc", then place an identifier with its own texture:
 //
-//        object { QMap_Obj_Bottle pigment { rgb <0.3, 0.6, 0.35> } finish { QMap_F_Hatch } }
+//        object { QMap_Obj_Bottle
+//           pigment { rgb <0.3, 0.6, 0.35> } finish { QMap_F_Parallel_Hatch }
+//        }
 //
 //    The identifiers carry geometry only (no texture), so any style of qmap_styles.inc
 //    can be put on them; QMap_Snowman() is a macro because its hat takes a second texture.

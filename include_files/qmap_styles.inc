@@ -21,7 +21,7 @@
 //    Mark size: every identifier is tuned for objects about 1 unit across (the reference
 //    sphere of the contact sheet has radius 1): the marks are about 0.04 - 0.1 units apart.
 //    For other sizes use the macro's Scale parameter, or scale the texture, which scales the
-//    Q-maps with it: texture { pigment { .. } finish { QMap_F_Hatch } scale 3 }.
+//    Q-maps with it: texture { pigment { .. } finish { QMap_F_Parallel_Hatch } scale 3 }.
 //    Styles that use the diffuse colour D (sci-vis, ink wash, pastel, toon, pop-art, ...)
 //    show the object's pigment; the ink-on-paper styles ignore it except through the
 //    intensity I that adapts the marks (darker pigments get more ink).
@@ -90,16 +90,16 @@
 #declare QMap_F_Cross_Hatch = QMap_Cross_Hatch(0.25, rgb 0, 0.05)
 
 // ============================================================================================
-// 3. Hatch: parallel lines of one direction (slab set normal <0.3, 1, 0.2>) whose width
-//    swells in the dark (width adaptation, 5 bands), dark grey ink on white.
+// 3. Parallel hatch: parallel lines of one direction (slab set normal <0.3, 1, 0.2>) whose
+//    width swells in the dark (width adaptation, 5 bands), dark grey ink on white.
 // ============================================================================================
-// Usage: QMap_Hatch_Lines(Width, Ink, Scale)
+// Usage: QMap_Parallel_Hatch(Width, Ink, Scale)
 //    Width     line width in the darkest band, as a fraction of the gap, in (0, 1]
 //    Ink       colour of the lines
 //    Scale     distance between the lines, world units, > 0
-#macro QMap_Hatch_Lines(Width, Ink, Scale)
-   QMap_Styles_Check_Unit("QMap_Hatch_Lines", "Width", Width)
-   QMap_Styles_Check_Scale("QMap_Hatch_Lines", Scale)
+#macro QMap_Parallel_Hatch(Width, Ink, Scale)
+   QMap_Styles_Check_Unit("QMap_Parallel_Hatch", "Width", Width)
+   QMap_Styles_Check_Scale("QMap_Parallel_Hatch", Scale)
    finish {
       ambient 0.1 diffuse 0.8
       qmap {
@@ -113,7 +113,7 @@
       }
    }
 #end
-#declare QMap_F_Hatch = QMap_Hatch_Lines(0.8, rgb 0.1, 0.07)
+#declare QMap_F_Parallel_Hatch = QMap_Parallel_Hatch(0.8, rgb 0.1, 0.07)
 
 // ============================================================================================
 // 4. Half-tone: black dots on white (mark "0001" of two slab sets), larger in the dark
@@ -697,19 +697,38 @@
 // --------------------------------------------------------------------------------------------
 #declare QMap_Styles_Count = 23;
 #declare QMap_Styles = array[QMap_Styles_Count] {
-   QMap_F_Photoreal, QMap_F_Cross_Hatch, QMap_F_Hatch, QMap_F_Half_Tone, QMap_F_Pen_And_Ink,
-   QMap_F_Ink_Wash, QMap_F_Pastel, QMap_F_Copperplate, QMap_F_Scribble, QMap_F_Stipple,
+   QMap_F_Photoreal, QMap_F_Cross_Hatch, QMap_F_Parallel_Hatch, QMap_F_Half_Tone,
+   QMap_F_Pen_And_Ink, QMap_F_Ink_Wash, QMap_F_Pastel, QMap_F_Copperplate, QMap_F_Scribble,
+   QMap_F_Stipple,
    QMap_F_Wood, QMap_F_Marble, QMap_F_Fur, QMap_F_Toon, QMap_F_Highlight,
    QMap_F_Reversed_Shadow, QMap_F_Tinted_Shadow, QMap_F_Cut_Away, QMap_F_Sci_Vis,
    QMap_F_Pop_Art, QMap_F_Weave, QMap_F_Blueprint, QMap_F_Charcoal
 }
 #declare QMap_Style_Names = array[QMap_Styles_Count] {
-   "Photoreal", "Cross_Hatch", "Hatch", "Half_Tone", "Pen_And_Ink",
+   "Photoreal", "Cross_Hatch", "Parallel_Hatch", "Half_Tone", "Pen_And_Ink",
    "Ink_Wash", "Pastel", "Copperplate", "Scribble", "Stipple",
    "Wood", "Marble", "Fur", "Toon", "Highlight",
    "Reversed_Shadow", "Tinted_Shadow", "Cut_Away", "Sci_Vis",
    "Pop_Art", "Weave", "Blueprint", "Charcoal"
 }
+
+// --------------------------------------------------------------------------------------------
+// Deprecated names, kept so older scenes keep working; they give the same Q-maps. They are
+// not styles of their own: not in QMap_Styles[], and indented, since tests/scenes takes each
+// `#declare QMap_F_` at the start of a line for a style (qmap-video's --style, which accepts
+// indented ones too, still takes QMap_F_Hatch).
+//    QMap_F_Hatch      -> QMap_F_Parallel_Hatch  (parallel lines; cross-hatching is
+//                         QMap_F_Cross_Hatch)
+//    QMap_Hatch_Lines  -> QMap_Parallel_Hatch    (warns when used)
+// --------------------------------------------------------------------------------------------
+   #declare QMap_F_Hatch = QMap_F_Parallel_Hatch;
+
+#macro QMap_Hatch_Lines(Width, Ink, Scale)
+   #warning "QMap_Hatch_Lines is deprecated: use QMap_Parallel_Hatch, the same style\n"
+   QMap_Styles_Check_Unit("QMap_Hatch_Lines", "Width", Width)
+   QMap_Styles_Check_Scale("QMap_Hatch_Lines", Scale)
+   QMap_Parallel_Hatch(Width, Ink, Scale)
+#end
 
 #version QMap_Styles_Inc_Temp;
 #end

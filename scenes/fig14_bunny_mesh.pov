@@ -25,5 +25,5 @@ object { Bunny_Profile_Edges
   pigment { color rgb 0.05 } finish { ambient 1 diffuse 0 }
 }
 plane { y, -0.494
-  texture { pigment { color rgb 1 } finish { QMap_F_Hatch } scale 0.25 }
+  texture { pigment { color rgb 1 } finish { QMap_F_Parallel_Hatch } scale 0.25 }
 }

@@ -2,7 +2,9 @@
 // include_files/qmap.inc: its constants are the contract's (qmap-block.md,
 // operator table and mark rule), its include guard restores the caller's
 // #version, QMap_Photoreal reproduces stock, the macros build working Q-maps
-// and stop with #error on invalid arguments. include_files/qmap_image.inc: its
+// and stop with #error on invalid arguments; the deprecated QMap_Hatch is
+// QMap_Cross_Hatch_Block with a warning, and qmap_styles.inc's deprecated
+// QMap_F_Hatch / QMap_Hatch_Lines are its parallel-hatch style. include_files/qmap_image.inc: its
 // guard, that qmap.inc still provides it, and its argument checks.
 #include <gtest/gtest.h>
 
@@ -100,8 +102,26 @@ TEST(QMapInc, HatchDeclaredAndModified) {
       ink += img.is_rgb(x, y, 0, 0, 0);
       paper += img.is_rgb(x, y, 255, 255, 255);
     }
-  EXPECT_GT(ink, 200) << "QMap_Hatch drew no ink";
-  EXPECT_GT(paper, 200) << "QMap_Hatch left no paper";
+  EXPECT_GT(ink, 200) << "QMap_Cross_Hatch_Block drew no ink";
+  EXPECT_GT(paper, 200) << "QMap_Cross_Hatch_Block left no paper";
+}
+
+TEST(QMapInc, DeprecatedHatchIsCrossHatchBlock) {
+  const fs::path dir = fresh_dir("QMapInc", "DeprecatedHatchIsCrossHatchBlock");
+  RenderOptions o;
+  o.quiet = false;
+  o.extra = {"Declare=Style=8"};
+  RunResult r = render(config().patched, config().scene_dir / "hatch_sphere.pov",
+                       dir / "style8.png", o);
+  ASSERT_TRUE(r.ok()) << r.status() << "\n" << tail(r.out + r.err);
+  // POV-Ray wraps long messages: compare with the white space collapsed
+  const std::string messages = std::regex_replace(r.out + r.err, std::regex("\\s+"), " ");
+  EXPECT_NE(messages.find("Parse Warning: QMap_Hatch is deprecated: use QMap_Cross_Hatch_Block"),
+            std::string::npos)
+      << "no deprecation warning:\n" << tail(r.out + r.err);
+  const ImageDiff d = diff(read_image(dir / "style8.png"),
+                           render_style(config().patched, dir, 7));
+  EXPECT_TRUE(d.identical()) << "QMap_Hatch vs QMap_Cross_Hatch_Block: " << d.summary();
 }
 
 struct MacroMisuse {
@@ -112,6 +132,8 @@ struct MacroMisuse {
 
 TEST(QMapInc, MacrosRejectBadArguments) {
   const MacroMisuse cases[] = {
+      {"cross_hatch_density_zero", "QMap_Cross_Hatch_Block(0, rgb 0)", "Density"},
+      {"cross_hatch_density_over", "QMap_Cross_Hatch_Block(1.5, rgb 0)", "Density"},
       {"hatch_density_zero", "QMap_Hatch(0, rgb 0)", "Density"},
       {"hatch_density_over", "QMap_Hatch(1.5, rgb 0)", "Density"},
       {"blend_t_negative", "QMap_Blend(1, 0.1, rgb 0, 2, 0.2, rgb 1, -0.1)", "T"},
@@ -138,6 +160,58 @@ TEST(QMapInc, MacrosRejectBadArguments) {
   }
 }
 
+// qmap_styles.inc's old names of the parallel-hatch style draw exactly what the new ones do;
+// the macro warns.
+TEST(QMapStylesInc, DeprecatedHatchNamesAreParallelHatch) {
+  const fs::path dir = fresh_dir("QMapStylesInc", "DeprecatedHatchNamesAreParallelHatch");
+  const std::pair<const char*, const char*> pairs[] = {
+      {"finish { QMap_F_Hatch }", "finish { QMap_F_Parallel_Hatch }"},
+      {"QMap_Hatch_Lines(0.3, rgb <0.3, 0, 0>, 0.04)",
+       "QMap_Parallel_Hatch(0.3, rgb <0.3, 0, 0>, 0.04)"}};
+  int n = 0;
+  for (const auto& [old_name, new_name] : pairs) {
+    SCOPED_TRACE(old_name);
+    Image img[2];
+    std::string messages;
+    for (int k = 0; k < 2; ++k) {
+      const std::string stem = "s" + std::to_string(n) + (k ? "_new" : "_old");
+      write_text(dir / (stem + ".pov"),
+                 std::string(kSceneHead) + "#include \"qmap_styles.inc\"\n"
+                     "background { color rgb <0, 1, 0> }\n"
+                     "sphere { 0, 1.2 pigment { color rgb <1, 0.6, 0.3> } " +
+                     (k ? new_name : old_name) + " }\n");
+      RenderOptions o;
+      o.quiet = false;
+      RunResult r = render(config().patched, dir / (stem + ".pov"), dir / (stem + ".png"), o);
+      ASSERT_TRUE(r.ok()) << r.status() << "\n" << tail(r.out + r.err);
+      if (!k) messages = std::regex_replace(r.out + r.err, std::regex("\\s+"), " ");
+      img[k] = read_image(dir / (stem + ".png"));
+    }
+    const ImageDiff d = diff(img[0], img[1]);
+    EXPECT_TRUE(d.identical()) << old_name << " vs " << new_name << ": " << d.summary();
+    // on the sphere (not the green background): white paper, and lines (filtered over the
+    // pixel, so often only tinted)
+    long sphere = 0, paper = 0;
+    for (int y = 0; y < img[1].height; ++y)
+      for (int x = 0; x < img[1].width; ++x) {
+        if (img[1].is_rgb(x, y, 0, 255, 0)) continue;
+        ++sphere;
+        paper += img[1].is_rgb(x, y, 255, 255, 255);
+      }
+    EXPECT_GT(sphere, 3000) << "no sphere";
+    EXPECT_GT(sphere - paper, sphere / 10)
+        << new_name << " drew too few lines: " << sphere - paper << " of " << sphere;
+    EXPECT_GT(paper, sphere / 10)
+        << new_name << " left too little paper: " << paper << " of " << sphere;
+    if (n == 1)
+      EXPECT_NE(messages.find("Parse Warning: QMap_Hatch_Lines is deprecated: use "
+                              "QMap_Parallel_Hatch"),
+                std::string::npos)
+          << "no deprecation warning";
+    ++n;
+  }
+}
+
 // A 32x24 binary PPM: the left half black, the right half white.
 void write_half_dark_ppm(const fs::path& file) {
   std::string ppm = "P6\n32 24\n255\n";
@@ -147,7 +221,7 @@ void write_half_dark_ppm(const fs::path& file) {
 }
 
 const char* kImageFinish =
-    "#declare Ink = finish { qmap { QMap_Hatch(0.3, rgb 0) scale 0.05 } }\n"
+    "#declare Ink = finish { qmap { QMap_Cross_Hatch_Block(0.3, rgb 0) scale 0.05 } }\n"
     "QMap_Image(\"half.ppm\", Ink)\n";
 
 TEST(QMapImageInc, GuardAndTrace) {

@@ -258,7 +258,7 @@ TEST(QMapVideo, OtherFormatsAndSize) {
 TEST(QMapVideo, MissingFileIsRejected) {
   const fs::path d = work_dir();
   const ToolRun r = run_video({(d / "nope.png").string(), "-o", (d / "out").string(), "--style",
-                           "QMap_F_Hatch"});
+                           "QMap_F_Parallel_Hatch"});
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("nope.png: no such file"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(d / "out/frame_0001.png"));
@@ -269,7 +269,7 @@ TEST(QMapVideo, UnreadableImageIsRejected) {
   write_image(d / "good.png", picture);
   { std::ofstream(d / "garbage.png") << "this is not a PNG file\n"; }
   const ToolRun r = run_video({(d / "good.png").string(), (d / "garbage.png").string(), "-o",
-                           (d / "out").string(), "--style", "QMap_F_Hatch"});
+                           (d / "out").string(), "--style", "QMap_F_Parallel_Hatch"});
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("garbage.png: cannot read image"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(d / "out/frame_0001.png"));  // nothing rendered
@@ -296,7 +296,7 @@ TEST(QMapVideo, ExistingOutputNeedsForce) {
   fs::create_directories(d / "out");
   { std::ofstream(d / "out/frame_0002.png") << "keep me"; }
   const std::vector<std::string> args = {(d / "a.png").string(), (d / "a.png").string(), "-o",
-                                         (d / "out").string(), "--style", "QMap_F_Hatch"};
+                                         (d / "out").string(), "--style", "QMap_F_Parallel_Hatch"};
   const ToolRun r = run_video(args);
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("frame_0002.png: exists"), std::string::npos) << r.output;
@@ -317,17 +317,17 @@ TEST(QMapVideo, VideoWithoutFfmpegSaysSo) {
   fs::create_directories(d / "empty-path");
   const std::string env = "PATH=" + quote((d / "empty-path").string()) + " QMAP_FFMPEG=";
   const ToolRun r = run_video({(d / "a.png").string(), "-o", (d / "out").string(), "--style",
-                           "QMap_F_Hatch", "--video", (d / "out.mp4").string()},
+                           "QMap_F_Parallel_Hatch", "--video", (d / "out.mp4").string()},
                           env);
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("needs ffmpeg, which is not installed"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(d / "out/frame_0001.png"));
   const ToolRun c = run_video({(d / "clip.mp4").string(), "-o", (d / "out").string(), "--style",
-                           "QMap_F_Hatch"}, env);
+                           "QMap_F_Parallel_Hatch"}, env);
   EXPECT_EQ(c.status, 1) << c.output;  // a missing clip is reported as missing first
   { std::ofstream(d / "clip.mp4") << "x"; }
   const ToolRun c2 = run_video({(d / "clip.mp4").string(), "-o", (d / "out").string(), "--style",
-                            "QMap_F_Hatch"}, env);
+                            "QMap_F_Parallel_Hatch"}, env);
   EXPECT_EQ(c2.status, 1) << c2.output;
   EXPECT_NE(c2.output.find("reading a video clip needs ffmpeg"), std::string::npos) << c2.output;
 }

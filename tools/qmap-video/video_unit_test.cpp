@@ -14,11 +14,11 @@ VideoParse parse(std::vector<std::string> a) { return parse_video_args(a); }
 }  // namespace
 
 TEST(Args, Minimal) {
-  const VideoParse r = parse({"a.png", "b.jpg", "-o", "out", "--style", "QMap_F_Hatch"});
+  const VideoParse r = parse({"a.png", "b.jpg", "-o", "out", "--style", "QMap_F_Parallel_Hatch"});
   ASSERT_TRUE(r.ok) << r.error;
   EXPECT_EQ(r.options.inputs, (std::vector<std::string>{"a.png", "b.jpg"}));
   EXPECT_EQ(r.options.outdir, "out");
-  EXPECT_EQ(r.options.style, "QMap_F_Hatch");
+  EXPECT_EQ(r.options.style, "QMap_F_Parallel_Hatch");
   EXPECT_EQ(r.options.time_scale, 0);
   EXPECT_EQ(r.options.mark_scale, kDefaultMarkScale);
   EXPECT_FALSE(r.options.force);
@@ -43,14 +43,16 @@ TEST(Args, AllOptions) {
 }
 
 TEST(Args, Errors) {
-  EXPECT_NE(parse({"-o", "o", "--style", "Hatch"}).error.find("no INPUT"), std::string::npos);
-  EXPECT_NE(parse({"a.png", "--style", "Hatch"}).error.find("-o OUTDIR"), std::string::npos);
+  EXPECT_NE(parse({"-o", "o", "--style", "Parallel_Hatch"}).error.find("no INPUT"),
+            std::string::npos);
+  EXPECT_NE(parse({"a.png", "--style", "Parallel_Hatch"}).error.find("-o OUTDIR"),
+            std::string::npos);
   EXPECT_NE(parse({"a.png", "-o", "o"}).error.find("no style"), std::string::npos);
   EXPECT_FALSE(parse({"a.png", "-o", "o", "--style", "Bad-Name"}).ok);
-  EXPECT_FALSE(parse({"a.png", "-o", "o", "--style", "Hatch", "--size", "10"}).ok);
-  EXPECT_FALSE(parse({"a.png", "-o", "o", "--style", "Hatch", "--time-scale", "-1"}).ok);
-  EXPECT_FALSE(parse({"a.png", "-o", "o", "--style", "Hatch", "--mark-scale", "0"}).ok);
-  EXPECT_FALSE(parse({"a.png", "-o", "o", "--style", "Hatch", "--bogus"}).ok);
+  EXPECT_FALSE(parse({"a.png", "-o", "o", "--style", "Parallel_Hatch", "--size", "10"}).ok);
+  EXPECT_FALSE(parse({"a.png", "-o", "o", "--style", "Parallel_Hatch", "--time-scale", "-1"}).ok);
+  EXPECT_FALSE(parse({"a.png", "-o", "o", "--style", "Parallel_Hatch", "--mark-scale", "0"}).ok);
+  EXPECT_FALSE(parse({"a.png", "-o", "o", "--style", "Parallel_Hatch", "--bogus"}).ok);
   EXPECT_FALSE(parse({"a.png", "-o"}).ok);
   EXPECT_TRUE(parse({"--help"}).options.help);
 }
@@ -75,10 +77,14 @@ TEST(Plan, StyleNamesOfTheLibrary) {
   std::stringstream s;
   s << f.rdbuf();
   const std::vector<std::string> names = parse_style_names(s.str());
-  ASSERT_EQ(names.size(), 23u);
+  // the 23 styles, then the deprecated name QMap_F_Hatch (of QMap_F_Parallel_Hatch), which
+  // --style still accepts
+  ASSERT_EQ(names.size(), 24u);
   EXPECT_EQ(names.front(), "QMap_F_Photoreal");
   EXPECT_EQ(names[1], "QMap_F_Cross_Hatch");
-  EXPECT_EQ(names.back(), "QMap_F_Charcoal");
+  EXPECT_EQ(names[2], "QMap_F_Parallel_Hatch");
+  EXPECT_EQ(names[22], "QMap_F_Charcoal");
+  EXPECT_EQ(names.back(), "QMap_F_Hatch");
 }
 
 TEST(Plan, StyleNamesIgnoreCommentsAndOtherDeclares) {
@@ -114,11 +120,11 @@ TEST(Plan, Size) {
 
 TEST(Plan, Scene) {
   EXPECT_EQ(pov_string("a\"b\\c"), "\"a\\\"b\\\\c\"");
-  const std::string s = clip_scene("QMap_F_Hatch", 0.5, 100);
+  const std::string s = clip_scene("QMap_F_Parallel_Hatch", 0.5, 100);
   EXPECT_NE(s.find("#include \"qmap_styles.inc\"\n#include \"qmap_image.inc\""),
             std::string::npos);
   EXPECT_NE(s.find("QMap_Image_Frame(concat(\"in_\", str(QMap_Video_Frame, -6, 0), \".png\"), "
-                   "QMap_F_Hatch,\n                 QMap_Video_Frame, 0.5, 100)"),
+                   "QMap_F_Parallel_Hatch,\n                 QMap_Video_Frame, 0.5, 100)"),
             std::string::npos)
       << s;
   EXPECT_EQ(input_frame_name(3), "in_000003.png");

@@ -14,7 +14,9 @@
 //   Declare=Style=2          the sphere with qmap { QMap_Photoreal } (qmap_inc_test.cpp)
 //   Declare=Style=3/4        QMap_Blend(...) at T = 0 and the explicit style A it must equal
 //   Declare=Style=5/6        QMap_Blend(...) at T = 1 and the explicit style B it must equal
-//   Declare=Style=7          a #declared QMap_Hatch(0.25, rgb 0), modified by scale 0.1
+//   Declare=Style=7          a #declared QMap_Cross_Hatch_Block(0.25, rgb 0), modified by
+//                            scale 0.1
+//   Declare=Style=8          Style 7 through the deprecated name QMap_Hatch (must be equal)
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 
@@ -27,6 +29,9 @@ global_settings { assumed_gamma 1.0 }
   #include "qmap.inc"
 #end
 #if (Style = 7)
+  #declare Hatch_Pen = QMap_Cross_Hatch_Block(0.25, rgb 0)
+#end
+#if (Style = 8)
   #declare Hatch_Pen = QMap_Hatch(0.25, rgb 0)
 #end
 
@@ -74,6 +79,7 @@ sphere { <0, 0, 0>, 1
                in { color rgb <0, 0, 0.6> operators 1, 1 } out { color rgb 1 operators 1, 1 } }
       #break
       #case (7)
+      #case (8)
         qmap { Hatch_Pen scale 0.1 }
       #break
     #end
