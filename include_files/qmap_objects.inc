@@ -4,13 +4,16 @@
 
 //    Persistence of Vision Ray Tracer version 3.7 Include File (povray-qmap)
 //    File: qmap_objects.inc
+//    Last updated: 2026.12.17
 //    Description: CSG models of the objects in the scenes of P. Hall, "Nonphotorealistic
 //                 Rendering by Q-mapping", CGF 18(1), 1999 (still life of Figs. 7, 10, 11,
 //                 13, 14): bottle, crate, table, ball, snowman with hat, wall, boat.
 //
 //    Usage: #include "qmap_objects.inc", then place an identifier with its own texture:
 //
-//        object { QMap_Obj_Bottle pigment { rgb <0.3, 0.6, 0.35> } finish { QMap_F_Hatch } }
+//        object { QMap_Obj_Bottle
+//           pigment { rgb <0.3, 0.6, 0.35> } finish { QMap_F_Parallel_Hatch }
+//        }
 //
 //    The identifiers carry geometry only (no texture), so any style of qmap_styles.inc
 //    can be put on them; QMap_Snowman() is a macro because its hat takes a second texture.

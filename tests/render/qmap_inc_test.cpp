@@ -2,7 +2,10 @@
 // include_files/qmap.inc: its constants are the contract's (qmap-block.md,
 // operator table and mark rule), its include guard restores the caller's
 // #version, QMap_Photoreal reproduces stock, the macros build working Q-maps
-// and stop with #error on invalid arguments.
+// and stop with #error on invalid arguments; the deprecated QMap_Hatch is
+// QMap_Cross_Hatch_Block with a warning, and qmap_styles.inc's deprecated
+// QMap_F_Hatch / QMap_Hatch_Lines are its parallel-hatch style. include_files/qmap_image.inc: its
+// guard, that qmap.inc still provides it, and its argument checks.
 #include <gtest/gtest.h>
 
 #include <regex>
@@ -99,8 +102,26 @@ TEST(QMapInc, HatchDeclaredAndModified) {
       ink += img.is_rgb(x, y, 0, 0, 0);
       paper += img.is_rgb(x, y, 255, 255, 255);
     }
-  EXPECT_GT(ink, 200) << "QMap_Hatch drew no ink";
-  EXPECT_GT(paper, 200) << "QMap_Hatch left no paper";
+  EXPECT_GT(ink, 200) << "QMap_Cross_Hatch_Block drew no ink";
+  EXPECT_GT(paper, 200) << "QMap_Cross_Hatch_Block left no paper";
+}
+
+TEST(QMapInc, DeprecatedHatchIsCrossHatchBlock) {
+  const fs::path dir = fresh_dir("QMapInc", "DeprecatedHatchIsCrossHatchBlock");
+  RenderOptions o;
+  o.quiet = false;
+  o.extra = {"Declare=Style=8"};
+  RunResult r = render(config().patched, config().scene_dir / "hatch_sphere.pov",
+                       dir / "style8.png", o);
+  ASSERT_TRUE(r.ok()) << r.status() << "\n" << tail(r.out + r.err);
+  // POV-Ray wraps long messages: compare with the white space collapsed
+  const std::string messages = std::regex_replace(r.out + r.err, std::regex("\\s+"), " ");
+  EXPECT_NE(messages.find("Parse Warning: QMap_Hatch is deprecated: use QMap_Cross_Hatch_Block"),
+            std::string::npos)
+      << "no deprecation warning:\n" << tail(r.out + r.err);
+  const ImageDiff d = diff(read_image(dir / "style8.png"),
+                           render_style(config().patched, dir, 7));
+  EXPECT_TRUE(d.identical()) << "QMap_Hatch vs QMap_Cross_Hatch_Block: " << d.summary();
 }
 
 struct MacroMisuse {
@@ -111,6 +132,8 @@ struct MacroMisuse {
 
 TEST(QMapInc, MacrosRejectBadArguments) {
   const MacroMisuse cases[] = {
+      {"cross_hatch_density_zero", "QMap_Cross_Hatch_Block(0, rgb 0)", "Density"},
+      {"cross_hatch_density_over", "QMap_Cross_Hatch_Block(1.5, rgb 0)", "Density"},
       {"hatch_density_zero", "QMap_Hatch(0, rgb 0)", "Density"},
       {"hatch_density_over", "QMap_Hatch(1.5, rgb 0)", "Density"},
       {"blend_t_negative", "QMap_Blend(1, 0.1, rgb 0, 2, 0.2, rgb 1, -0.1)", "T"},
@@ -124,6 +147,146 @@ TEST(QMapInc, MacrosRejectBadArguments) {
     std::ostringstream s;
     s << kSceneHead << "#include \"qmap.inc\"\n"
       << "sphere { 0, 1 pigment { color rgb 1 } finish { " << c.call << " } }\n";
+    write_text(dir / "misuse.pov", s.str());
+    RunResult r = render(config().patched, dir / "misuse.pov", dir / "o.png", tiny());
+    const std::string messages = r.out + r.err;
+    ASSERT_TRUE(r.exited) << r.status();
+    EXPECT_NE(r.exit_code, 0) << c.call << " was accepted";
+    const size_t at = messages.find("Parse Error:");
+    ASSERT_NE(at, std::string::npos) << c.call << ": no parse error\n" << tail(messages, 8);
+    const std::string error = messages.substr(at, messages.find("Fatal", at) - at);
+    EXPECT_TRUE(std::regex_search(error, std::regex(std::string("\\b") + c.parameter + "\\b")))
+        << c.call << ": the error does not name " << c.parameter << ": " << error;
+  }
+}
+
+// qmap_styles.inc's old names of the parallel-hatch style draw exactly what the new ones do;
+// the macro warns.
+TEST(QMapStylesInc, DeprecatedHatchNamesAreParallelHatch) {
+  const fs::path dir = fresh_dir("QMapStylesInc", "DeprecatedHatchNamesAreParallelHatch");
+  const std::pair<const char*, const char*> pairs[] = {
+      {"finish { QMap_F_Hatch }", "finish { QMap_F_Parallel_Hatch }"},
+      {"QMap_Hatch_Lines(0.3, rgb <0.3, 0, 0>, 0.04)",
+       "QMap_Parallel_Hatch(0.3, rgb <0.3, 0, 0>, 0.04)"}};
+  int n = 0;
+  for (const auto& [old_name, new_name] : pairs) {
+    SCOPED_TRACE(old_name);
+    Image img[2];
+    std::string messages;
+    for (int k = 0; k < 2; ++k) {
+      const std::string stem = "s" + std::to_string(n) + (k ? "_new" : "_old");
+      write_text(dir / (stem + ".pov"),
+                 std::string(kSceneHead) + "#include \"qmap_styles.inc\"\n"
+                     "background { color rgb <0, 1, 0> }\n"
+                     "sphere { 0, 1.2 pigment { color rgb <1, 0.6, 0.3> } " +
+                     (k ? new_name : old_name) + " }\n");
+      RenderOptions o;
+      o.quiet = false;
+      RunResult r = render(config().patched, dir / (stem + ".pov"), dir / (stem + ".png"), o);
+      ASSERT_TRUE(r.ok()) << r.status() << "\n" << tail(r.out + r.err);
+      if (!k) messages = std::regex_replace(r.out + r.err, std::regex("\\s+"), " ");
+      img[k] = read_image(dir / (stem + ".png"));
+    }
+    const ImageDiff d = diff(img[0], img[1]);
+    EXPECT_TRUE(d.identical()) << old_name << " vs " << new_name << ": " << d.summary();
+    // on the sphere (not the green background): white paper, and lines (filtered over the
+    // pixel, so often only tinted)
+    long sphere = 0, paper = 0;
+    for (int y = 0; y < img[1].height; ++y)
+      for (int x = 0; x < img[1].width; ++x) {
+        if (img[1].is_rgb(x, y, 0, 255, 0)) continue;
+        ++sphere;
+        paper += img[1].is_rgb(x, y, 255, 255, 255);
+      }
+    EXPECT_GT(sphere, 3000) << "no sphere";
+    EXPECT_GT(sphere - paper, sphere / 10)
+        << new_name << " drew too few lines: " << sphere - paper << " of " << sphere;
+    EXPECT_GT(paper, sphere / 10)
+        << new_name << " left too little paper: " << paper << " of " << sphere;
+    if (n == 1)
+      EXPECT_NE(messages.find("Parse Warning: QMap_Hatch_Lines is deprecated: use "
+                              "QMap_Parallel_Hatch"),
+                std::string::npos)
+          << "no deprecation warning";
+    ++n;
+  }
+}
+
+// A 32x24 binary PPM: the left half black, the right half white.
+void write_half_dark_ppm(const fs::path& file) {
+  std::string ppm = "P6\n32 24\n255\n";
+  for (int y = 0; y < 24; ++y)
+    for (int x = 0; x < 32; ++x) ppm.append(3, x < 16 ? '\0' : '\xff');
+  write_text(file, ppm);
+}
+
+const char* kImageFinish =
+    "#declare Ink = finish { qmap { QMap_Cross_Hatch_Block(0.3, rgb 0) scale 0.05 } }\n"
+    "QMap_Image(\"half.ppm\", Ink)\n";
+
+TEST(QMapImageInc, GuardAndTrace) {
+  const fs::path dir = fresh_dir("QMapImageInc", "GuardAndTrace");
+  std::ostringstream s;
+  s << "#version 3.6;\n#include \"qmap_image.inc\"\n"
+    << "#include \"qmap_image.inc\"  // guarded: harmless twice\n"
+    << "#if (version != 3.6) #error \"qmap_image.inc did not restore the caller's #version\" #end\n"
+    << "#ifdef (QM_A_ALONE) #error \"qmap_image.inc should not need qmap.inc\" #end\n"
+    << kSceneHead << "sphere { 0, 1 pigment { color rgb 1 } }\n";
+  write_text(dir / "guard.pov", s.str());
+  RenderOptions o = tiny();
+  o.extra = {"Declare=View_POV_Include_Stack=1", "+GD"};
+  RunResult r = render(config().patched, dir / "guard.pov", dir / "o.png", o);
+  EXPECT_TRUE(r.ok()) << r.status() << "\n" << tail(r.out + r.err, 10);
+  EXPECT_NE((r.out + r.err).find("including qmap_image.inc"), std::string::npos)
+      << "no View_POV_Include_Stack trace line";
+}
+
+// qmap.inc includes qmap_image.inc, so a scene that includes only qmap.inc (written when
+// the macros lived there) draws the same picture as one that includes qmap_image.inc.
+TEST(QMapImageInc, QMapIncStillProvidesQMapImage) {
+  const fs::path dir = fresh_dir("QMapImageInc", "QMapIncStillProvidesQMapImage");
+  write_half_dark_ppm(dir / "half.ppm");
+  write_text(dir / "old.pov", std::string("#version 3.7;\n#include \"qmap.inc\"\n") + kImageFinish);
+  write_text(dir / "new.pov", std::string("#version 3.7;\n#include \"qmap_image.inc\"\n"
+                                          "#include \"qmap.inc\"\n") + kImageFinish);
+  RenderOptions o;
+  o.width = 64;
+  o.height = 48;
+  o.extra = {"File_Gamma=1.0"};
+  RunResult r_old = render(config().patched, dir / "old.pov", dir / "old.png", o);
+  ASSERT_TRUE(r_old.ok()) << r_old.status() << "\n" << tail(r_old.out + r_old.err);
+  RunResult r_new = render(config().patched, dir / "new.pov", dir / "new.png", o);
+  ASSERT_TRUE(r_new.ok()) << r_new.status() << "\n" << tail(r_new.out + r_new.err);
+  const Image img = read_image(dir / "new.png");
+  ASSERT_TRUE(img.valid()) << img.error;
+  const ImageDiff d = diff(read_image(dir / "old.png"), img);
+  EXPECT_TRUE(d.identical()) << "only qmap.inc vs qmap_image.inc: " << d.summary();
+  // The picture is the image, drawn: dense hatching (gap 1) on its black half, sparse lines
+  // (gap 8, the same line width) on its white half.
+  long ink_left = 0, ink_right = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x)
+      (x < img.width / 2 ? ink_left : ink_right) += img.intensity(x, y) < 128;
+  const long half = long(img.width / 2) * img.height;
+  EXPECT_GT(ink_left, half / 5) << "the black half has too little ink";
+  EXPECT_GT(ink_left, 2 * ink_right) << "the white half is not lighter than the black half";
+  EXPECT_GT(half - ink_right, half / 2) << "the white half shows too little paper";
+}
+
+TEST(QMapImageInc, MacrosRejectBadArguments) {
+  const MacroMisuse cases[] = {
+      {"frame_negative", "QMap_Image_Frame(\"a.png\", F, -1, 0, 100)", "Frame"},
+      {"time_scale_negative", "QMap_Image_Frame(\"a.png\", F, 0, -0.5, 100)", "Time_Scale"},
+      {"mark_scale_zero", "QMap_Image_Frame(\"a.png\", F, 0, 0, 0)", "Mark_Scale"},
+      {"no_extension", "QMap_Image(\"photo\", F)", "File"},
+      {"unknown_type", "QMap_Image(\"photo.xyz\", F)", "File"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    const fs::path dir = fresh_dir("QMapImageInc", std::string("misuse_") + c.name);
+    std::ostringstream s;
+    s << "#version 3.7;\n#include \"qmap_image.inc\"\n#declare F = finish { diffuse 1 }\n"
+      << c.call << "\n";
     write_text(dir / "misuse.pov", s.str());
     RunResult r = render(config().patched, dir / "misuse.pov", dir / "o.png", tiny());
     const std::string messages = r.out + r.err;
