@@ -156,7 +156,7 @@ if [ ! -f configure ] || [ "$(cat .qmap-prebuild.sig 2>/dev/null)" != "$prebuild
 fi
 
 # ---------------------------------------------------------------------------
-# 5. configure: Debian's flags (shared/pov-internals.md section 1) minus -g,
+# 5. configure: Debian's flags (as debian/rules passes them) minus -g,
 #    with dependency tracking left on; only when its inputs changed.
 # ---------------------------------------------------------------------------
 export PKG_CONFIG_PATH="$pcdir${PKG_CONFIG_PATH:+:$PKG_CONFIG_PATH}"
