@@ -60,13 +60,30 @@ T voxel(const T* v, std::ptrdiff_t dy, std::ptrdiff_t dx, const double f[3]) {
     return c0 + f[0] * (c1 - c0);
 }
 
+// The derivative of voxel() along each of u's axes (x, y, z), in lattice
+// units: the trilinear interpolation's gradient within the voxel.
+template <class T>
+void voxelGradient(const T* v, std::ptrdiff_t dy, std::ptrdiff_t dx, const double f[3], T d[3]) {
+    const T c00 = v[0] + f[2] * (v[1] - v[0]);
+    const T c01 = v[dy] + f[2] * (v[dy + 1] - v[dy]);
+    const T c10 = v[dx] + f[2] * (v[dx + 1] - v[dx]);
+    const T c11 = v[dx + dy] + f[2] * (v[dx + dy + 1] - v[dx + dy]);
+    d[0] = (c10 + f[1] * (c11 - c10)) - (c00 + f[1] * (c01 - c00));
+    d[1] = (c01 - c00) + f[0] * ((c11 - c10) - (c01 - c00));
+    const T e0 = (v[1] - v[0]) + f[1] * ((v[dy + 1] - v[dy]) - (v[1] - v[0]));
+    const T e1 = (v[dx + 1] - v[dx]) + f[1] * ((v[dx + dy + 1] - v[dx + dy]) - (v[dx + 1] - v[dx]));
+    d[2] = e0 + f[0] * (e1 - e0);
+}
+
+// The voxel of y (u = y N/D) in a lattice of N + 1 vertices per edge: its
+// first vertex, and the fractions f of u within it.
+//
 // |u| >= 2^24 cells, or NaN: the cells and residues from floors of doubles.
 template <class T>
-T farVoxel(const T* lattice, int samples, const Vec3& u) {
+const T* farCell(const T* lattice, int samples, const Vec3& u, double f[3]) {
     const double n = static_cast<double>(samples), invN = 1.0 / n;
     const std::ptrdiff_t n1 = samples + 1;
     std::ptrdiff_t cell[3];
-    double f[3];
     for (int a = 0; a < 3; ++a) {
         const double g = detail::fastFloor(u[a]);
         f[a] = u[a] - g;
@@ -75,28 +92,47 @@ T farVoxel(const T* lattice, int samples, const Vec3& u) {
         if (!(c >= 0.0 && c < n)) c = 0.0;            // huge |y|, NaN
         cell[a] = static_cast<std::ptrdiff_t>(c);
     }
-    return voxel(lattice + (cell[0] * n1 + cell[1]) * n1 + cell[2], n1, n1 * n1, f);
+    return lattice + (cell[0] * n1 + cell[1]) * n1 + cell[2];
 }
 
 // Below 2^24 cells (every point of a sensible scene) the cell and its residue
 // are integers.
 template <class T>
-T trilinear(const T* lattice, int samples, double scale, const detail::SmallModulus& mod, const Vec3& y) {
+const T* cellOf(const T* lattice, int samples, double scale, const detail::SmallModulus& mod, const Vec3& y,
+                double f[3]) {
     const Vec3 u = y * scale;
     if (!(std::fabs(u.x) < detail::kIntegerCells && std::fabs(u.y) < detail::kIntegerCells &&
           std::fabs(u.z) < detail::kIntegerCells)) {
-        return farVoxel(lattice, samples, u);
+        return farCell(lattice, samples, u, f);
     }
     const std::int32_t g[3] = {detail::floorToInt(u.x), detail::floorToInt(u.y), detail::floorToInt(u.z)};
-    const double f[3] = {u.x - static_cast<double>(g[0]), u.y - static_cast<double>(g[1]),
-                         u.z - static_cast<double>(g[2])};
+    f[0] = u.x - static_cast<double>(g[0]);
+    f[1] = u.y - static_cast<double>(g[1]);
+    f[2] = u.z - static_cast<double>(g[2]);
     const std::ptrdiff_t n1 = samples + 1, n2 = n1 * n1;
     const auto cell = [&mod, &g](int a) { return static_cast<std::ptrdiff_t>(mod(g[a])); };
-    const T* v = lattice + cell(0) * n2 + cell(1) * n1 + cell(2);
-    return voxel(v, n1, n2, f);
+    return lattice + cell(0) * n2 + cell(1) * n1 + cell(2);
+}
+
+template <class T>
+T trilinear(const T* lattice, int samples, double scale, const detail::SmallModulus& mod, const Vec3& y) {
+    double f[3];
+    const T* v = cellOf(lattice, samples, scale, mod, y, f);
+    const std::ptrdiff_t n1 = samples + 1;
+    return voxel(v, n1, n1 * n1, f);
 }
 
 }  // namespace
+
+Vec3 NoiseBox::gradient(const Vec3& y) const {
+    if (lattice_.empty()) return Vec3(0.0);
+    const detail::SmallModulus mod{static_cast<std::uint32_t>(n_), modBias_, modMul_};
+    double f[3], d[3];
+    const double* v = cellOf(lattice_.data(), n_, scale_, mod, y, f);
+    const std::ptrdiff_t n1 = n_ + 1;
+    voxelGradient(v, n1, n1 * n1, f, d);
+    return Vec3(d[0], d[1], d[2]) * scale_;  // du/dy = N / D
+}
 
 double NoiseBox::interpolate(const Vec3& y) const {
     const detail::SmallModulus mod{static_cast<std::uint32_t>(n_), modBias_, modMul_};
@@ -121,6 +157,23 @@ glm::dvec2 NoisePair::operator()(const Vec3& y) const {
     if (lattice_.empty()) return glm::dvec2(a_(y), b_(y));
     const detail::SmallModulus mod{static_cast<std::uint32_t>(n_), modBias_, modMul_};
     return trilinear(lattice_.data(), n_, scale_, mod, y);
+}
+
+glm::dvec2 NoisePair::withGradients(const Vec3& y, Vec3& a, Vec3& b) const {
+    if (lattice_.empty()) {
+        a = a_.gradient(y);
+        b = b_.gradient(y);
+        return glm::dvec2(a_(y), b_(y));
+    }
+    const detail::SmallModulus mod{static_cast<std::uint32_t>(n_), modBias_, modMul_};
+    double f[3];
+    glm::dvec2 d[3];
+    const glm::dvec2* v = cellOf(lattice_.data(), n_, scale_, mod, y, f);  // one cell for both
+    const std::ptrdiff_t n1 = n_ + 1;
+    voxelGradient(v, n1, n1 * n1, f, d);
+    a = Vec3(d[0].x, d[1].x, d[2].x) * scale_;
+    b = Vec3(d[0].y, d[1].y, d[2].y) * scale_;
+    return voxel(v, n1, n1 * n1, f);  // the values operator() gives
 }
 
 std::string NoiseBox::toString() const {

@@ -61,15 +61,38 @@ int QMap::fracture(const Vec3& z, const Vec3& n, Vec3* images, Vec3* normals) co
     return tables_->fracture(z, n, images, normals);
 }
 
-bool QMap::markAt(const Vec3& x, const Vec3& n, double I) const {
+bool QMap::markAt(const Vec3& x, const Vec3& n, double I, const double* widthChange) const {
     const detail::Tables& t = *tables_;
     const SlabSets::Adapted a = t.slabs.adapt(I);
-    return Marks::classify(t.marks.select(I), t.slabs.index(a, x, n, t.widthAdjust));
+    return Marks::classify(t.marks.select(I), t.slabs.index(a, x, n, t.widthAdjust, widthChange));
 }
 
 namespace {
 using detail::Band;
 using detail::Tables;
+
+// Eq. 10 through R (warpedWidthChange): each set's change of its width
+// factor at y, the point before R, with unit normal n; null when R does not
+// bend the slabs here (no squiggle, a = 0 in this band, or no Eq. 10).
+bool bendsSlabs(const Tables& t, const Band& b, bool adjust) {
+    return adjust && !t.squiggle.identity() && b.amplitude != 0.0;
+}
+const double* widthChanges(const Tables& t, const Mat3& J, const Vec3& n, double* change) {
+    for (int s = 0; s < t.slabs.count(); ++s) change[s] = warpedWidthChange(J, t.slabs[s].normal, n);
+    return change;
+}
+
+// z = R(y) (Eq. 5), and where R bends the slabs the change of each set's
+// Eq. 10 factor (widthChange null elsewhere).
+Vec3 squiggled(const Tables& t, const Band& b, const Vec3& y, const Vec3& n, bool adjust, double* change,
+               const double*& widthChange) {
+    widthChange = nullptr;
+    if (!bendsSlabs(t, b, adjust)) return t.squiggle.apply(y, b.amplitude, b.wavelength);
+    Mat3 J;
+    const Vec3 z = t.squiggle.applyWithJacobian(y, b.amplitude, b.wavelength, J);
+    widthChange = widthChanges(t, J, n, change);
+    return z;
+}
 
 // G on the general path (Eq. 1, 4, 5, 7, 10-14): M, R and N, then the sets
 // of each image; the band's early outs are taken.
@@ -80,7 +103,9 @@ bool insideImages(const QMap& m, const Tables& t, const Band& b, const Vec3& p, 
         ny = m.normalToQMapSpace(n);                          // Eq. 4
         adjust = ny.x != 0.0 || ny.y != 0.0 || ny.z != 0.0;  // no normal: no Eq. 10
     }
-    const Vec3 z = t.squiggle.apply(m.toQMapSpace(p), b.amplitude, b.wavelength);  // Eq. 1, 5
+    double change[SlabSets::kMaxSets];
+    const double* widthChange;  // Eq. 10 through R
+    const Vec3 z = squiggled(t, b, m.toQMapSpace(p), ny, adjust, change, widthChange);  // Eq. 1, 5
 
     Vec3 images[QMap::kMaxImages], normals[QMap::kMaxImages];
     const int count = t.fracture(z, ny, images, adjust ? normals : nullptr);  // Eq. 7
@@ -88,7 +113,7 @@ bool insideImages(const QMap& m, const Tables& t, const Band& b, const Vec3& p, 
     if (allIn) return true;                      // every r is in
 
     for (int i = 0; i < count; ++i) {            // in if any image is in
-        if (Marks::classify(b.mask, t.slabs.index(b.slabs, images[i], normals[i], adjust))) return true;
+        if (Marks::classify(b.mask, t.slabs.index(b.slabs, images[i], normals[i], adjust, widthChange))) return true;
     }
     return false;
 }
@@ -102,7 +127,9 @@ double coverageImages(const QMap& m, const Tables& t, const Band& b, const Shade
         ny = m.normalToQMapSpace(in.normal);                 // Eq. 4
         adjust = ny.x != 0.0 || ny.y != 0.0 || ny.z != 0.0;  // no normal: no Eq. 10
     }
-    const Vec3 z = t.squiggle.apply(m.toQMapSpace(in.position), b.amplitude, b.wavelength);  // Eq. 1, 5
+    double change[SlabSets::kMaxSets];
+    const double* widthChange;  // Eq. 10 through R
+    const Vec3 z = squiggled(t, b, m.toQMapSpace(in.position), ny, adjust, change, widthChange);  // Eq. 1, 5
     Vec3 images[QMap::kMaxImages], normals[QMap::kMaxImages];
     const int count = t.fracture(z, ny, images, adjust ? normals : nullptr);  // Eq. 7
     if (count == 0) return 0.0;
@@ -113,7 +140,8 @@ double coverageImages(const QMap& m, const Tables& t, const Band& b, const Shade
     const double reach = fp.reach();
     double f[SlabSets::kMaxSets] = {-1.0, -1.0, -1.0};  // each set's extent, when needed
     auto image = [&](int i) {
-        return detail::imageCoverage(t.slabs, a, images[i], normals[i], adjust, fp, reach, folded, f, mark);
+        return detail::imageCoverage(t.slabs, a, images[i], normals[i], adjust, fp, reach, folded, f, mark,
+                                     widthChange);
     };
     if (count == 1) return image(0);
     double missed = 1.0;  // any image in: 1 - prod_i (1 - P_i)
@@ -121,6 +149,15 @@ double coverageImages(const QMap& m, const Tables& t, const Band& b, const Shade
     return 1.0 - missed;
 }
 }  // namespace
+
+bool QMap::widthChange(const Vec3& y, const Vec3& n, double I, double* change) const {
+    const detail::Tables& t = *tables_;
+    Band scratch;
+    const Band& b = t.band(I, scratch);
+    if (!bendsSlabs(t, b, t.widthAdjust)) return false;
+    widthChanges(t, t.squiggle.jacobian(y, b.amplitude, b.wavelength), n, change);
+    return true;
+}
 
 bool QMap::inside(const Vec3& p, const Vec3& n, double I) const {
     const detail::Tables& t = *tables_;

@@ -25,7 +25,7 @@ TEST(Intensity, IsTheLargestChannelClampedToUnit) {
 }
 
 TEST(QMap, InsideFollowsTheDataPath) {
-    // In iff any image of N(R(M p)) is in the grid (Eq. 1, 5, 7, 14).
+    // In iff any image of N(R(M p)) is in the grid (Eq. 1, 5, 7, 10, 14).
     const QMap q(test::fullModel());
     test::Random rng(21);
     int in = 0;
@@ -33,9 +33,12 @@ TEST(QMap, InsideFollowsTheDataPath) {
         const Vec3 p = rng.vec(-2.0, 2.0), n = rng.unit();
         const double I = rng.uniform();
         Vec3 images[QMap::kMaxImages], normals[QMap::kMaxImages];
-        const int count = q.fracture(q.squiggle(q.toQMapSpace(p), I), q.normalToQMapSpace(n), images, normals);
+        const Vec3 y = q.toQMapSpace(p), ny = q.normalToQMapSpace(n);
+        double buffer[3];
+        const double* change = q.widthChange(y, ny, I, buffer) ? buffer : nullptr;  // Eq. 10 through R
+        const int count = q.fracture(q.squiggle(y, I), ny, images, normals);
         bool any = false;
-        for (int k = 0; k < count; ++k) any = any || q.markAt(images[k], normals[k], I);
+        for (int k = 0; k < count; ++k) any = any || q.markAt(images[k], normals[k], I, change);
         EXPECT_EQ(q.inside(p, n, I), any);
         in += any;
     }

@@ -46,10 +46,11 @@ inline double filteredSlab(double e, double g, double invG, double hw, double f)
 // independent; `mark` is the mark's Marks::polynomial). Each f_s is
 // computed only when the bound reach |G_s| does not clear the set's slab
 // edges, once per shading point: fs[s] < 0 until then (G_s = f.gradientX[s], ...,
-// of the fold).
+// of the fold). widthChange, when given, adds to each set's Eq. 10 factor
+// (warpedWidthChange).
 inline double imageCoverage(const SlabSets& sets, const SlabSets::Adapted& a, const Vec3& x, const Vec3& n,
                             bool adjust, const Footprint& fp, double reach, const detail::FoldedSlabs& f, double* fs,
-                            const double* mark) {
+                            const double* mark, const double* widthChange) {
     double c[SlabSets::kMaxSets] = {};  // unused sets: 0, so the polynomial drops them
     for (int s = 0; s < sets.count(); ++s) {
         const SlabSet& set = sets[s];
@@ -57,7 +58,9 @@ inline double imageCoverage(const SlabSets& sets, const SlabSets::Adapted& a, co
         double hw = 0.5 * a.w[s];
         if (adjust) {
             const double cosine = n.x * m.x + n.y * m.y + n.z * m.z;  // n . m
-            hw = 0.5 * (a.w[s] * std::sqrt(positive(1.0 - cosine * cosine)));  // Eq. 10
+            double sine = std::sqrt(positive(1.0 - cosine * cosine));  // |n x m|
+            if (widthChange) sine = positive(sine + widthChange[s]);   // through R
+            hw = 0.5 * (a.w[s] * sine);                                // Eq. 10
         }
         const double d = (x.x * m.x + x.y * m.y + x.z * m.z) - set.originDotNormal;  // Eq. 13
         const double g = a.g[s];

@@ -18,6 +18,11 @@ bool inSlab(double d, double g, double w) {
     return e < 0.5 * w || e > g - 0.5 * w;       // Eq. 11 (centred slabs)
 }
 
+double warpedWidthChange(const Mat3& J, const Vec3& m, const Vec3& n) {
+    const Vec3 g = m + glm::transpose(J) * m;  // (I + J)^T m: the slab's normal pulled back through R
+    return glm::length(glm::cross(g, n)) - glm::length(glm::cross(m, n));
+}
+
 // |n x m| = sin of the angle = sqrt(1 - (n . m)^2) for unit n and m.
 double adjustedWidth(double w, const Vec3& n, const Vec3& m) {
     const double c = glm::dot(n, m);
@@ -73,7 +78,8 @@ SlabSets::Adapted SlabSets::adapt(double I) const {
     return a;
 }
 
-void SlabSets::halfWidths(const Adapted& a, const Vec3& n, bool adjust, double* halfW) const {
+void SlabSets::halfWidths(const Adapted& a, const Vec3& n, bool adjust, const double* widthChange,
+                          double* halfW) const {
     // Always kMaxSets sets (unused ones are zero normals with g = 1), so the
     // loops unroll and the compiler keeps everything in registers. The
     // arithmetic is glm::dot's and adjustedWidth's, in the same order, so the
@@ -82,16 +88,19 @@ void SlabSets::halfWidths(const Adapted& a, const Vec3& n, bool adjust, double* 
         for (int s = 0; s < kMaxSets; ++s) {
             const double c = n.x * normalX_[s] + n.y * normalY_[s] + n.z * normalZ_[s];  // n . m
             const double s2 = 1.0 - c * c;
-            halfW[s] = 0.5 * (a.w[s] * std::sqrt(s2 > 0.0 ? s2 : 0.0));    // Eq. 10
+            double sine = std::sqrt(s2 > 0.0 ? s2 : 0.0);                  // |n x m|
+            if (widthChange) sine = sine + widthChange[s] > 0.0 ? sine + widthChange[s] : 0.0;  // through R
+            halfW[s] = 0.5 * (a.w[s] * sine);                              // Eq. 10
         }
     } else {
         for (int s = 0; s < kMaxSets; ++s) halfW[s] = 0.5 * a.w[s];
     }
 }
 
-unsigned SlabSets::index(const Adapted& a, const Vec3& x, const Vec3& n, bool adjust) const {
+unsigned SlabSets::index(const Adapted& a, const Vec3& x, const Vec3& n, bool adjust,
+                         const double* widthChange) const {
     double halfW[kMaxSets], d[kMaxSets];
-    halfWidths(a, n, adjust, halfW);
+    halfWidths(a, n, adjust, widthChange, halfW);
     for (int s = 0; s < kMaxSets; ++s) d[s] = (x.x * normalX_[s] + x.y * normalY_[s] + x.z * normalZ_[s]) - originDotNormal_[s];  // Eq. 13
     return indexOf(a, d, halfW);
 }

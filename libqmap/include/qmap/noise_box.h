@@ -28,6 +28,9 @@ public:
     double operator()(const Vec3& y) const {
         return lattice_.empty() ? lo_ : interpolate(y);
     }
+    // The gradient of the value at y (per unit of y): the trilinear
+    // interpolation's, piecewise constant along each axis; 0 when constant.
+    Vec3 gradient(const Vec3& y) const;
     // The stored value at lattice vertex (i, j, k), indices taken modulo N.
     double vertex(int i, int j, int k) const;
 
@@ -57,6 +60,8 @@ public:
     NoisePair() = default;
     NoisePair(const NoiseBox& a, const NoiseBox& b);
     glm::dvec2 operator()(const Vec3& y) const;  // (a(y), b(y))
+    // (a(y), b(y)) as operator() gives them, and their gradients.
+    glm::dvec2 withGradients(const Vec3& y, Vec3& a, Vec3& b) const;
     std::size_t bytes() const { return a_.bytes() + b_.bytes() + lattice_.size() * sizeof(glm::dvec2); }
 
 private:

@@ -66,8 +66,13 @@ public:
     // normals is null) and returns how many; both arrays need kMaxImages room.
     static constexpr int kMaxImages = 27;
     int fracture(const Vec3& z, const Vec3& n, Vec3* images, Vec3* normals) const;
-    // Eq. 10-14: mark status of one Q-map-space point with its unit normal.
-    bool markAt(const Vec3& x, const Vec3& n, double I) const;
+    // Eq. 10 through R (warpedWidthChange): each slab set's change of its
+    // width factor at y, a Q-map-space point before R, with unit normal n;
+    // false (nothing written) where R does not bend the slabs.
+    bool widthChange(const Vec3& y, const Vec3& n, double I, double* change) const;
+    // Eq. 10-14: mark status of one Q-map-space point with its unit normal
+    // (and R's width changes at its point before R, when it has them).
+    bool markAt(const Vec3& x, const Vec3& n, double I, const double* widthChange = nullptr) const;
     // The whole of G for an object-space point: true when any image is in.
     bool inside(const Vec3& p, const Vec3& n, double I) const;
     // G averaged over a pixel footprint (filter on): the fraction P in [0, 1]

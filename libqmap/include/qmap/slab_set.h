@@ -27,6 +27,12 @@ double slabCoverage(double d, double g, double w, double f);
 // of unit length).
 double adjustedWidth(double w, const Vec3& n, const Vec3& m);
 
+// Eq. 10 through a warp of Jacobian J (the squiggle's, Eq. 5): R bends the
+// slabs, so the factor that keeps the band on the surface w wide is
+// |(I + J)^T m x n| in place of |m x n| (n, m unit; exact to first order in
+// the band's width). Returned as the change to |m x n|.
+double warpedWidthChange(const Mat3& J, const Vec3& m, const Vec3& n);
+
 // m / |m| for a finite non-zero m, exact in range for every such m (tiny and
 // huge components included); <0, 0, 1> for a zero or non-finite m.
 Vec3 unitNormal(const Vec3& m);
@@ -60,8 +66,10 @@ public:
     Adapted adapt(double I) const;
 
     // Eq. 10-14: r = sum over sets of In_s << s for point x with unit normal
-    // n (n used only when adjust, i.e. width_adjust on).
-    unsigned index(const Adapted& a, const Vec3& x, const Vec3& n, bool adjust) const;
+    // n (n used only when adjust, i.e. width_adjust on). widthChange, when
+    // given, adds to each set's Eq. 10 factor (warpedWidthChange).
+    unsigned index(const Adapted& a, const Vec3& x, const Vec3& n, bool adjust,
+                   const double* widthChange = nullptr) const;
 
     // (The filtered counterpart, with each set's slab train box-filtered over
     // the footprint, is internal to the library: it computes each footprint
@@ -80,7 +88,7 @@ private:
     // index() from the sets' distances d_s (Eq. 13) and half widths.
     unsigned indexOf(const Adapted& a, const double* d, const double* halfW) const;
     // Half of each set's Eq. 10 width (0.5 w when !adjust); unused sets 0.
-    void halfWidths(const Adapted& a, const Vec3& n, bool adjust, double* halfW) const;
+    void halfWidths(const Adapted& a, const Vec3& n, bool adjust, const double* widthChange, double* halfW) const;
 
     int count_ = 0;
     SlabSet sets_[kMaxSets];

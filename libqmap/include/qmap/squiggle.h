@@ -13,7 +13,9 @@ namespace qmap {
 // Eq. 5: each component of y moves by
 //   dy_i = a A(y) cos(2 pi sqrt(y_j^2 + y_k^2) / (lambda Lambda(y))),
 // (i, j, k) in {(1,2,3), (2,3,1), (3,1,2)}, with a and lambda adapted to I
-// (Eq. 8 form) and A, Lambda noise boxes read at y. Normals are unchanged.
+// (Eq. 8 form) and A, Lambda noise boxes read at y. R bends the slab sets'
+// planes; Eq. 10 follows them through R's Jacobian (jacobian(),
+// warpedWidthChange in slab_set.h).
 class Squiggle {
 public:
     static constexpr std::uint64_t kAmplitudeStream = 0xA;
@@ -32,6 +34,15 @@ public:
     Vec3 apply(const Vec3& y, double amplitude, double wavelength) const {
         return identity_ ? y : squiggled(y, amplitude, wavelength);  // inline: no call without a squiggle
     }
+    // J_R at y, dR/dy - I (column m: the derivative along y_m), analytic:
+    // the noise boxes are trilinear. Zero for the identity.
+    Mat3 jacobian(const Vec3& y, double amplitude, double wavelength) const {
+        Mat3 J;
+        applyWithJacobian(y, amplitude, wavelength, J);
+        return J;
+    }
+    // apply() and J_R at once, from one noise lookup (the same bits as apply).
+    Vec3 applyWithJacobian(const Vec3& y, double amplitude, double wavelength, Mat3& J) const;
     double amplitudeAt(double I) const { return amplitude_.at(I); }
     double wavelengthAt(double I) const { return wavelength_.at(I); }
     const AdaptiveTable& amplitudeTable() const { return amplitude_; }
