@@ -140,5 +140,35 @@ TEST(CompositeCase, CasesThatIgnoreZHaveTheSameEffect) {
     EXPECT_FALSE(a.sameEffectAs(c));
 }
 
+// Section 3.4: the operators may depend on the light, band by band as marks
+// do (darkest first, band min(floor(n I), n - 1)).
+TEST(CompositeCase, OperatorBandsChooseTheOperatorsByIntensity) {
+    CompositeParams p;
+    p.colour = kZ;
+    p.operatorBands = {{test::op(Op::AAlone), test::op(Op::AAlone)}, {test::op(Op::BAlone), test::op(Op::AAlone)}};
+    const CompositeCase c(p);
+    EXPECT_FALSE(c.constant());
+    const Channels prev{kX, kY};
+    EXPECT_EQ(c.apply(0.2, prev, kL, kD).y, kZ);  // dark: the case's colour
+    EXPECT_EQ(c.apply(0.8, prev, kL, kD).y, kX);  // light: X passes (B alone), then A alone
+    EXPECT_EQ(c.apply(1.0, prev, kL, kD).y, kX);  // I = 1 is in the top band
+    EXPECT_EQ(c.operator1(0.2), Op::AAlone);
+    EXPECT_EQ(c.operator1(0.7), Op::BAlone);
+}
+
+TEST(CompositeCase, OperatorBandsCountInTheSameEffect) {
+    CompositeParams photoreal;  // (B alone, A alone) in every band: Z is never read
+    photoreal.operator1 = test::op(Op::BAlone);
+    photoreal.operatorBands = {{test::op(Op::BAlone), test::op(Op::AAlone)}, {test::op(Op::BAlone), test::op(Op::AAlone)}};
+    CompositeParams single = photoreal;
+    single.operatorBands.clear();
+    single.colour = kZ;
+    EXPECT_TRUE(CompositeCase(photoreal).sameEffectAs(CompositeCase(single)));
+    CompositeParams other = photoreal;
+    other.operatorBands[1] = {test::op(Op::AAlone), test::op(Op::AAlone)};
+    EXPECT_FALSE(CompositeCase(photoreal).sameEffectAs(CompositeCase(other)));
+    EXPECT_FALSE(CompositeCase(other).sameEffectAs(CompositeCase(single)));
+}
+
 }  // namespace
 }  // namespace qmap

@@ -77,6 +77,13 @@ std::string compositeParams(const CompositeParams& c) {
         s += "]";
     }
     s += std::string(", operators ") + opName(toOp(c.operator1)) + ", " + opName(toOp(c.operator2));
+    if (!c.operatorBands.empty()) {
+        s += " {";
+        for (std::size_t k = 0; k < c.operatorBands.size(); ++k)
+            s += std::string(k ? ", <" : "<") + opName(toOp(c.operatorBands[k][0])) + ", " +
+                 opName(toOp(c.operatorBands[k][1])) + ">";
+        s += "}";
+    }
     if (c.restoreLight) s += ", restore_light";
     if (c.restoreDiffuse) s += ", restore_diffuse";
     return s + "}";

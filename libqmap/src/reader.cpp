@@ -223,6 +223,23 @@ std::string BlockReader::operators(Section section, double first, double second)
     CompositeParams& c = composite(section);
     c.operator1 = first;
     c.operator2 = second;
+    c.operatorBands.clear();
+    const std::string problem = checkValue(Keyword::Operator, first);
+    return problem.empty() ? checkValue(Keyword::Operator, second) : problem;
+}
+
+void BlockReader::clearOperatorBands(Section section) {
+    modified_ = true;
+    composite(section).operatorBands.clear();
+}
+
+std::string BlockReader::operatorBand(Section section, double first, double second) {
+    std::vector<std::array<double, 2>>& bands = composite(section).operatorBands;
+    bands.push_back({first, second});
+    if (bands.size() > kMaxMarks) {
+        return "operators { } may hold at most " + std::to_string(kMaxMarks) + " pairs (got " +
+               std::to_string(bands.size()) + ")";
+    }
     const std::string problem = checkValue(Keyword::Operator, first);
     return problem.empty() ? checkValue(Keyword::Operator, second) : problem;
 }

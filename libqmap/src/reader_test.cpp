@@ -175,5 +175,26 @@ TEST(BlockReader, BuildReportsEveryProblemInOneMessage) {
     }
 }
 
+TEST(BlockReader, OperatorBandsReplaceTheSinglePairAndAreChecked) {
+    BlockReader r;
+    EXPECT_EQ(r.operators(Section::In, 1, 1), "");
+    r.clearOperatorBands(Section::In);
+    EXPECT_EQ(r.operatorBand(Section::In, 1, 1), "");
+    EXPECT_EQ(r.operatorBand(Section::In, 2, 14), "operators must be a whole number in 0..13 (got 14)");
+    EXPECT_EQ(r.params().in.operatorBands.size(), 2u);
+    EXPECT_EQ(r.operators(Section::In, 2, 1), "");  // a single pair again replaces the bands
+    EXPECT_TRUE(r.params().in.operatorBands.empty());
+    r.clearOperatorBands(Section::Out);
+    r.operatorBand(Section::Out, 1, 1);
+    r.operatorBand(Section::Out, 2, 1);
+    const QMap q = r.build();
+    EXPECT_EQ(q.params().out.operatorBands.size(), 2u);
+    QMapParams bad;
+    bad.in.operatorBands = {{1, 1}, {0.5, 1}};
+    const std::vector<Problem> problems = validate(bad);
+    ASSERT_EQ(problems.size(), 1u);
+    EXPECT_EQ(problems[0].keyword, "in.operators[1]");
+}
+
 }  // namespace
 }  // namespace qmap

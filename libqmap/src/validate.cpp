@@ -145,6 +145,15 @@ public:
         }
         value(where, Keyword::Operator, c.operator1);
         value(where, Keyword::Operator, c.operator2);
+        if (c.operatorBands.size() > kMaxMarks) {
+            add(where + ".operators", "operators { } may hold at most " + std::to_string(kMaxMarks) +
+                                          " pairs (got " + std::to_string(c.operatorBands.size()) + ")");
+        }
+        for (std::size_t k = 0; k < c.operatorBands.size(); ++k) {
+            const std::string at = where + ".operators[" + std::to_string(k) + "]";
+            add(at, checkValue(Keyword::Operator, c.operatorBands[k][0]));
+            add(at, checkValue(Keyword::Operator, c.operatorBands[k][1]));
+        }
     }
 private:
     std::vector<Problem>& out_;

@@ -36,6 +36,7 @@ add_executable(qmap_render_test
   threads_test.cpp
   parse_errors_test.cpp
   qmap_inc_test.cpp
+  operator_bands_test.cpp
 )
 target_link_libraries(qmap_render_test PRIVATE qmap_tool_common GTest::gtest_main
                       OpenImageIO::OpenImageIO)

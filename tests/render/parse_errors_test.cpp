@@ -99,6 +99,8 @@ const ErrorCase kCases[] = {
      "slab_set { normal x } slab_set { normal y }", "mark", true},
     {"marks_length_after_slab_sets", "marks { \"0111\" } slab_set { normal z } gap 1",
      "marks { \"01\" } slab_set { normal z } gap 1", "mark", true},
+    {"operator_band_over_13", "in { operators { <1, 1>, <2, 14> } } gap 1",
+     "in { operators { <1, 1>, <2, 13> } } gap 1", "operators", false},
     {"marks_alphabet", "marks { \"01x11111\" } gap 1", "marks { \"01111111\" } gap 1", "mark",
      false},
     {"marks_alphabet_second", "marks { \"01111111\", \"0000000 \" } gap 1",

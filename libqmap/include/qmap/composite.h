@@ -46,10 +46,11 @@ public:
     // A constant case hands on the same (X', Y') whatever X_prev, Y_prev, L,
     // D and I are: a constant Z, O_1 Clear or A alone (X' = 0 or Z), O_2
     // Clear or A alone (Y' = 0 or X'). result() is that pipeline.
-    bool constant() const { return constant_; }
+    bool constant() const { return constant_ && bands_.empty(); }
     const Channels& result() const { return result_; }
 
     Channels apply(double I, const Channels& prev, const Colour& L, const Colour& D) const {
+        if (!bands_.empty()) return apply(bands_[bandOf(I)], I, prev, L, D);
         if (constant_) return result_;
         const Colour& X = restoreLight_ ? L : prev.x;
         const Colour& Y = restoreDiffuse_ ? D : prev.y;
@@ -61,18 +62,41 @@ public:
     // used, so the in/out test can be skipped (e.g. photorealism).
     bool sameEffectAs(const CompositeCase& other) const;
 
-    Op operator1() const { return o1_; }
-    Op operator2() const { return o2_; }
-    std::size_t bytes() const { return map_.size() * sizeof(ColourMapEntry); }
+    // The operators of the band of I (operator bands), or the only ones.
+    Op operator1(double I = 0.0) const { return bands_.empty() ? o1_ : bands_[bandOf(I)].o1; }
+    Op operator2(double I = 0.0) const { return bands_.empty() ? o2_ : bands_[bandOf(I)].o2; }
+    std::size_t bytes() const { return map_.size() * sizeof(ColourMapEntry) + bands_.size() * sizeof(Operators); }
     std::string toString() const;
 
 private:
+    // One band's operators, compiled.
+    struct Operators {
+        Op o1 = Op::AAlone, o2 = Op::AAlone;
+        bool constant = false, readsZ = true;
+        Channels result;  // when constant
+    };
+    Operators compile(Op o1, Op o2) const;
+    std::size_t bandOf(double I) const {
+        const std::size_t n = bands_.size();
+        const double x = I > 0.0 ? (I < 1.0 ? I : 1.0) : 0.0;  // NaN -> 0
+        const std::size_t k = static_cast<std::size_t>(static_cast<double>(n) * x);
+        return k < n ? k : n - 1;
+    }
+    Channels apply(const Operators& o, double I, const Channels& prev, const Colour& L, const Colour& D) const {
+        if (o.constant) return o.result;
+        const Colour& X = restoreLight_ ? L : prev.x;
+        const Colour& Y = restoreDiffuse_ ? D : prev.y;
+        const Colour x = composite(o.o1, o.readsZ ? colour(I) : Colour{}, X);
+        return Channels{x, composite(o.o2, x, Y)};
+    }
+
     Colour colour_{1.0, 1.0, 1.0, 1.0};
     std::vector<ColourMapEntry> map_;
     Op o1_ = Op::AAlone, o2_ = Op::AAlone;
     bool restoreLight_ = false, restoreDiffuse_ = false;
     bool constant_ = false, readsZ_ = true;
     Channels result_;
+    std::vector<Operators> bands_;  // operator bands, darkest first; empty: o1_, o2_ everywhere
 };
 
 }  // namespace qmap

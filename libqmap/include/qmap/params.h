@@ -7,6 +7,7 @@
 #include <qmap/transform.h>
 #include <qmap/vec.h>
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -65,6 +66,10 @@ struct CompositeParams {
     double operator2 = 1.0;                 // O_2: whole, 0..13
     bool restoreLight = false;              // f_1
     bool restoreDiffuse = false;            // f_2
+    // Operators per intensity band, darkest first (the band of I is
+    // min(floor(n I), n - 1), as for marks): {O_1, O_2} each, at most
+    // kMaxMarks pairs. Empty: operator1, operator2 at every intensity.
+    std::vector<std::array<double, 2>> operatorBands;
 };
 
 struct QMapParams {

@@ -34,6 +34,7 @@ enum class ItemKind {
     Vector,     // a 3-vector                    normal <0, 0, 1>
     Range,      // a 2-vector <lo, hi>           range <0.5, 1.5>
     Operators,  // two floats, comma-separated   operators 1, 1
+                // or per band, in braces         operators { <1, 1>, <2, 1> }
     ColourMap,  // a colour map over I           color_map { ... }
     Nested,     // a section in braces           squiggle { ... }
 };
@@ -59,7 +60,12 @@ public:
     void flag(Section section, std::string_view keyword, bool on);
     std::string vector(Section section, std::string_view keyword, const Vec3& value);
     std::string range(Section section, double lo, double hi);
+    // `operators O1, O2`, or `operators { <O1, O2>, ... }` (per intensity
+    // band, darkest first): clearOperatorBands, then each pair in order.
+    // Either form replaces the other.
     std::string operators(Section section, double first, double second);
+    void clearOperatorBands(Section section);
+    std::string operatorBand(Section section, double first, double second);
     // A POV-Ray style colour: straight rgb with filter and transmit; its
     // opacity is 1 - filter - transmit, and it replaces a colour map.
     std::string colour(Section section, const Rgb& rgb, double filter, double transmit);
