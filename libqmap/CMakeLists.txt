@@ -40,6 +40,7 @@ add_library(qmap STATIC
   src/composite.cpp
   src/validate.cpp
   src/qmap.cpp
+  src/lines.cpp
 )
 add_library(qmap::qmap ALIAS qmap)
 target_compile_features(qmap PUBLIC cxx_std_17)
@@ -108,6 +109,7 @@ if(QMAP_BUILD_TESTS)
     src/validate_test.cpp
     src/qmap_test.cpp
     src/filter_test.cpp
+    src/lines_test.cpp
   )
   target_link_libraries(qmap_tests PRIVATE qmap::qmap GTest::gtest_main Threads::Threads)
   target_include_directories(qmap_tests PRIVATE src)

@@ -287,6 +287,7 @@ void Stack::transform(const Transform& t) {
 }
 
 bool Stack::usesFootprint() const {
+    if (lines_) return true;  // lines size their stencil with the footprint
     for (const QMap& m : maps_)
         if (m.usesFootprint()) return true;
     return false;

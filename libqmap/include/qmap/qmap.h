@@ -21,6 +21,8 @@
 
 namespace qmap {
 
+class LineStyle;  // lines.h
+
 // ---------------------------------------------------------------------------
 // Parameters (what a scene writes). Defaults and ranges follow the contract,
 // shared/spec/qmap-block.md; validate() reports every value outside them.
@@ -285,13 +287,18 @@ public:
     QMap& operator[](std::size_t i) { return maps_[i]; }
 
     void transform(const Transform& t);  // every Q-map's frame
-    bool usesFootprint() const;          // any Q-map's does
+    bool usesFootprint() const;          // any Q-map's does, or there is a line style
+
+    // The finish's line style (lines.h), or null; shared and immutable.
+    void setLines(std::shared_ptr<const LineStyle> lines) { lines_ = std::move(lines); }
+    const LineStyle* lines() const { return lines_.get(); }
 
     ShadeResult shade(const ShadeInput& in) const;
 
     std::string toString() const;
 private:
     std::vector<QMap> maps_;
+    std::shared_ptr<const LineStyle> lines_;
 };
 
 }  // namespace qmap

@@ -1,0 +1,192 @@
+// Feature lines drawn by a ray tracer (issue 16): profile, inner (crease) and
+// boundary lines found with a stencil of rays around each shading ray
+// (Choudhury and Parker, "Ray tracing NPR-style feature lines", NPAR 2009).
+//
+// The renderer traces the centre ray as usual. For a surface whose finish has
+// a line style it then traces a ring of `samples` stencil rays parallel to
+// the centre ray, offset across it by each kind's stencil radius, and hands
+// libqmap what each ray hit. libqmap compares every stencil hit with the
+// centre, gives each kind of line a coverage in [0, 1] (anti-aliased at one
+// sample per pixel) and composites the line colours over the surface's light.
+//
+// Units. Widths are fractions of the image width (0.005 = 2 pixels at 400
+// pixels wide), so a scene draws the same lines at every resolution. The
+// renderer turns pixels into world units at the hit with the ray's cone
+// (its footprint), which also sizes lines seen through mirrors and glass.
+//
+// Everything here is a value type, const and re-entrant; nothing allocates
+// during evaluation.
+#pragma once
+
+#include <qmap/adaptation.h>
+#include <qmap/types.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace qmap {
+
+enum class LineKind : int { Profile = 0, Inner = 1, Boundary = 2 };
+constexpr int kLineKinds = 3;
+const char* lineKindName(LineKind k);  // "profile", "inner", "boundary"
+
+// One kind of line, as a scene writes it.
+struct LineKindParams {
+    bool enabled = true;
+    // Eq. 9 (as the marks' width): width * width_base^-k for the light's band
+    // k, so with width_base > 1 lines are heavier in shadow. width is a
+    // fraction of the image width, 0..kMaxLineWidth; 0 draws nothing.
+    Adaptive width{0.004, 1.0, 0.0};
+    Colour colour{0.0, 0.0, 0.0, 1.0};  // premultiplied; alpha = 1 - filter - transmit
+};
+
+struct LineStyleParams {
+    LineKindParams profile{true, {0.004, 1.0, 0.0}, {0.0, 0.0, 0.0, 1.0}};
+    LineKindParams inner{true, {0.002, 1.0, 0.0}, {0.0, 0.0, 0.0, 1.0}};
+    LineKindParams boundary{true, {0.002, 1.0, 0.0}, {0.0, 0.0, 0.0, 1.0}};
+    // Inner lines: where the shading normal turns by more than this (degrees,
+    // 0..180) between the centre and a stencil hit on the same object.
+    double creaseAngle = 60.0;
+    double samples = 8.0;  // stencil rays per ring: whole, kMinLineSamples..kMaxLineSamples
+
+    const LineKindParams& kind(LineKind k) const;
+    LineKindParams& kind(LineKind k);
+    std::string toString() const;
+};
+
+constexpr double kMaxLineWidth = 0.1;  // a tenth of the image width
+constexpr int kMinLineSamples = 4;
+constexpr int kMaxLineSamples = 64;
+
+// Validation, as the check* functions of qmap.h: "" when allowed, otherwise
+// one sentence naming the keyword and the allowed range, e.g.
+//   "profile width must be in 0..0.1 (got -1)".
+enum class LineKeyword { Width, WidthBase, WidthBands, Angle, Samples };
+std::string checkLineValue(LineKind kind, LineKeyword k, double v);  // kind ignored for Angle, Samples
+std::string checkLineColour(LineKind kind, const Colour& c);
+// Every problem of a whole style (keyword e.g. "inner.width").
+struct LineProblem {
+    std::string keyword, message;
+};
+std::vector<LineProblem> validate(const LineStyleParams& p);
+
+// What one ray (the centre or a stencil ray) hit. `object` is an identity
+// token chosen by the renderer: surfaces with the same token are one object
+// (POV-Ray uses the object's texture, so the parts of a CSG that share its
+// texture are one object and its seams are creases, not boundaries).
+struct LineHit {
+    bool hit = false;
+    const void* object = nullptr;
+    Vec3 point{0.0};   // world point
+    Vec3 normal{0.0};  // shading normal (unit, either orientation; smooth meshes interpolate)
+};
+
+// The classification of one stencil hit against the centre (NPAR 2009):
+//   * miss, or a surface much farther back (depth discontinuity) = profile:
+//     the line is drawn on the near side only;
+//   * the same object at continuous depth, with normals turning by more than
+//     the crease angle = inner;
+//   * another object at continuous depth = boundary;
+//   * a surface much nearer: nothing here (its own side draws the profile).
+// Depth is continuous when the two surfaces' tangent planes explain it: each
+// hit lies within kContinuity stencil radii of the other's tangent plane, or
+// the depth step is within kContinuity radii plus what the slopes allow.
+struct LineFlags {
+    bool profile = false, inner = false, boundary = false;
+};
+constexpr double kContinuity = 2.0;
+constexpr double kMaxSlope = 8.0;  // slopes steeper than this (about 83 degrees) count as 8
+LineFlags classify(const LineHit& centre, const LineHit& stencil, const Vec3& direction, double radius,
+                   double cosCrease);
+
+// The coverage of a line from the flagged fraction f of a ring
+// of radius r around the point: for a straight edge at distance delta the
+// fraction is acos(delta / r) / pi, so delta = r cos(pi min(f, 1/2)); the
+// line covers delta < r, anti-aliased over one pixel of size `pixel` (same
+// units as r). 0 when nothing is flagged, 1 when half the ring or more is.
+double lineCoverage(double flaggedFraction, double radius, double pixel);
+
+// A ring sample's offset across a ray: the unit vector at angle
+// 2 pi (j + 1/2) / K in a fixed frame perpendicular to `direction`
+// (deterministic, so any thread draws the same pixels).
+Vec3 ringOffset(const Vec3& direction, int j, int K);
+
+// The intensity the widths adapt to: qmap::intensity (max of r, g, b, clamped to 0..1).
+double lineIntensity(const Rgb& light);
+
+struct LineCoverage {
+    std::array<double, kLineKinds> coverage{};  // per LineKind, in [0, 1]
+};
+
+class LineStyle {
+public:
+    // Throws std::invalid_argument with every problem (one sentence each,
+    // separated by "; ") when validate() reports any.
+    explicit LineStyle(const LineStyleParams& params);
+
+    const LineStyleParams& params() const { return params_; }
+    int samples() const { return samples_; }
+    bool enabled(LineKind k) const;
+
+    // The stencil radius of a kind in pixels for the light's intensity I
+    // (Eq. 9), for an image `imageWidth` pixels wide: a profile is drawn on
+    // one side of its edge (radius = width), inner and boundary lines on both
+    // sides (radius = width / 2). 0 when the kind is off.
+    double radiusPixels(LineKind k, double I, double imageWidth) const;
+
+    // The line coverage of each kind: hits[kind][j] are ring j of a kind's
+    // stencil (samples() entries each, traced at radiusWorld[kind]); rings of
+    // kinds that are off are not read. pixelWorld is the pixel's footprint
+    // at the centre hit, for the anti-aliasing.
+    LineCoverage coverage(const LineHit& centre, const Vec3& direction, const LineHit* const hits[kLineKinds],
+                          const double radiusWorld[kLineKinds], double pixelWorld) const;
+
+    // The lines over the surface's light L (straight, opaque): boundary, then
+    // inner, then profile on top, each `colour` over what is below with
+    // alpha = coverage * colour.a.
+    Rgb composite(const Rgb& light, const LineCoverage& c) const;
+
+    std::string toString() const { return params_.toString(); }
+
+private:
+    LineStyleParams params_;
+    int samples_ = 8;
+    double cosCrease_ = 0.5;
+    AdaptiveTable width_[kLineKinds];
+};
+
+// The whole of one shading point, for renderers that can trace a ray on
+// demand: trace(origin, direction) returns a LineHit. `direction` is the
+// centre ray's unit direction and centreDepth the distance the centre ray
+// travelled to its hit. Rings of kinds with equal radii are traced once.
+// Stencil rays start 4 kMaxSlope radii before the centre hit (at most 0.99
+// centreDepth), so that surfaces the centre ray has already crossed (the
+// glass a refracted ray left) are not hit again.
+template <class Tracer>
+Rgb drawLines(const LineStyle& style, const LineHit& centre, const Vec3& direction, double centreDepth,
+              const Rgb& light, double pixelWorld, double imageWidth, Tracer&& trace) {
+    const double I = lineIntensity(light);
+    const int K = style.samples();
+    LineHit rings[kLineKinds][kMaxLineSamples];
+    const LineHit* hits[kLineKinds] = {nullptr, nullptr, nullptr};
+    double radius[kLineKinds] = {0.0, 0.0, 0.0};
+    bool any = false;
+    for (int k = 0; k < kLineKinds; ++k) {
+        radius[k] = style.radiusPixels(static_cast<LineKind>(k), I, imageWidth) * pixelWorld;
+        if (!(radius[k] > 0.0)) continue;
+        any = true;
+        for (int m = 0; m < k; ++m)
+            if (hits[m] != nullptr && radius[m] == radius[k]) hits[k] = hits[m];
+        if (hits[k] != nullptr) continue;
+        double back = 4.0 * kMaxSlope * radius[k];
+        if (back > 0.99 * centreDepth) back = 0.99 * centreDepth;
+        const Vec3 base = centre.point - direction * back;
+        for (int j = 0; j < K; ++j) rings[k][j] = trace(base + ringOffset(direction, j, K) * radius[k], direction);
+        hits[k] = rings[k];
+    }
+    if (!any) return light;
+    return style.composite(light, style.coverage(centre, direction, hits, radius, pixelWorld));
+}
+
+}  // namespace qmap

@@ -1,0 +1,236 @@
+// Feature lines (issue 16): the stencil classification of NPAR 2009, the
+// coverage of each kind of line, and their compositing.
+#include <qmap/lines.h>
+
+#include "format.h"
+
+#include <glm/geometric.hpp>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace qmap {
+
+namespace {
+
+constexpr double kLinePi = 3.14159265358979323846;
+
+bool lineWhole(double v) { return std::isfinite(v) && std::floor(v) == v; }
+
+std::string lineGot(double v) { return " (got " + detail::number(v) + ")"; }
+
+// The depth step a tangent plane with unit normal n allows per unit of
+// lateral offset across the ray: tan of its angle to the view, at most kMaxSlope.
+double lineSlope(const Vec3& n, const Vec3& d) {
+    const double c = std::fabs(glm::dot(n, d));
+    const double s = std::sqrt(std::fmax(0.0, 1.0 - c * c));
+    return (c * kMaxSlope > s) ? s / c : kMaxSlope;
+}
+
+Vec3 lineUnitToward(const Vec3& n, const Vec3& d) {  // unit, facing against d (toward the viewer)
+    const double l = glm::length(n);
+    if (!(l > 0.0)) return -d;
+    const Vec3 u = n / l;
+    return glm::dot(u, d) > 0.0 ? -u : u;
+}
+
+}  // namespace
+
+const char* lineKindName(LineKind k) {
+    switch (k) {
+    case LineKind::Profile: return "profile";
+    case LineKind::Inner: return "inner";
+    case LineKind::Boundary: return "boundary";
+    }
+    return "?";
+}
+
+const LineKindParams& LineStyleParams::kind(LineKind k) const {
+    return k == LineKind::Profile ? profile : (k == LineKind::Inner ? inner : boundary);
+}
+LineKindParams& LineStyleParams::kind(LineKind k) {
+    return k == LineKind::Profile ? profile : (k == LineKind::Inner ? inner : boundary);
+}
+
+std::string LineStyleParams::toString() const {
+    using detail::number;
+    std::string s = "LineStyle{";
+    for (int k = 0; k < kLineKinds; ++k) {
+        const LineKindParams& p = kind(static_cast<LineKind>(k));
+        s += std::string(k ? ", " : "") + lineKindName(static_cast<LineKind>(k)) + (p.enabled ? " on" : " off") +
+             " width " + number(p.width.value) + " base " + number(p.width.base) + " bands " +
+             number(p.width.bands) + " colour " + p.colour.toString();
+    }
+    return s + ", angle " + number(creaseAngle) + ", samples " + number(samples) + "}";
+}
+
+// ---- validation ----------------------------------------------------------------
+
+std::string checkLineValue(LineKind kind, LineKeyword k, double v) {
+    const std::string name = lineKindName(kind);
+    switch (k) {
+    case LineKeyword::Width:
+        if (std::isfinite(v) && v >= 0.0 && v <= kMaxLineWidth) return "";
+        return name + " width must be in 0.." + detail::number(kMaxLineWidth) + " (a fraction of the image width)" +
+               lineGot(v);
+    case LineKeyword::WidthBase:
+        if (std::isfinite(v) && v > 0.0) return "";
+        return name + " width_base must be > 0" + lineGot(v);
+    case LineKeyword::WidthBands:
+        if (lineWhole(v) && v >= 0.0) return "";
+        return name + " width_bands must be a whole number >= 0" + lineGot(v);
+    case LineKeyword::Angle:
+        if (std::isfinite(v) && v >= 0.0 && v <= 180.0) return "";
+        return "inner angle must be in 0..180 degrees" + lineGot(v);
+    case LineKeyword::Samples:
+        if (lineWhole(v) && v >= kMinLineSamples && v <= kMaxLineSamples) return "";
+        return "lines samples must be a whole number in " + std::to_string(kMinLineSamples) + ".." +
+               std::to_string(kMaxLineSamples) + lineGot(v);
+    }
+    return "?";
+}
+
+std::string checkLineColour(LineKind kind, const Colour& c) {
+    const bool finite = std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b) && std::isfinite(c.a);
+    if (finite && c.a >= 0.0 && c.a <= 1.0) return "";
+    return std::string(lineKindName(kind)) + " color opacity (1 - filter - transmit) must be in 0..1" + lineGot(c.a);
+}
+
+std::vector<LineProblem> validate(const LineStyleParams& p) {
+    std::vector<LineProblem> out;
+    auto add = [&out](const std::string& keyword, const std::string& message) {
+        if (!message.empty()) out.push_back(LineProblem{keyword, message});
+    };
+    for (int i = 0; i < kLineKinds; ++i) {
+        const LineKind k = static_cast<LineKind>(i);
+        const LineKindParams& kp = p.kind(k);
+        const std::string at = std::string(lineKindName(k)) + ".";
+        const std::string w = checkLineValue(k, LineKeyword::Width, kp.width.value);
+        const std::string b = checkLineValue(k, LineKeyword::WidthBase, kp.width.base);
+        const std::string n = checkLineValue(k, LineKeyword::WidthBands, kp.width.bands);
+        add(at + "width", w);
+        add(at + "width_base", b);
+        add(at + "width_bands", n);
+        add(at + "color", checkLineColour(k, kp.colour));
+        // Eq. 9's extreme is the top band: width * base^-(bands - 1).
+        if (w.empty() && b.empty() && n.empty() && kp.width.bands >= 2.0) {
+            const double top = kp.width.value * std::pow(kp.width.base, -(kp.width.bands - 1.0));
+            if (!(std::isfinite(top) && top <= kMaxLineWidth))
+                add(at + "width",
+                    std::string(lineKindName(k)) + " width * width_base^-(width_bands - 1) must be in 0.." +
+                        detail::number(kMaxLineWidth) + lineGot(top));
+        }
+    }
+    add("inner.angle", checkLineValue(LineKind::Inner, LineKeyword::Angle, p.creaseAngle));
+    add("samples", checkLineValue(LineKind::Profile, LineKeyword::Samples, p.samples));
+    return out;
+}
+
+// ---- classification and coverage ------------------------------------------------
+
+LineFlags classify(const LineHit& c, const LineHit& s, const Vec3& d, double r, double cosCrease) {
+    LineFlags f;
+    if (!c.hit) return f;
+    if (!s.hit) {
+        f.profile = true;  // against the background
+        return f;
+    }
+    const Vec3 nc = lineUnitToward(c.normal, d), ns = lineUnitToward(s.normal, d);
+    const Vec3 diff = s.point - c.point;
+    const double depth = glm::dot(diff, d);  // > 0: the stencil's surface is farther
+    const double lateral = glm::length(diff - depth * d);
+    const double tol = kContinuity * r;
+    const bool planes = std::fabs(glm::dot(diff, nc)) <= tol && std::fabs(glm::dot(diff, ns)) <= tol;
+    const double allowed = tol + std::fmax(lineSlope(nc, d), lineSlope(ns, d)) * lateral;
+    const bool continuous = planes || std::fabs(depth) <= allowed;
+    if (!continuous) {
+        f.profile = depth > 0.0;  // drawn on the near side only
+        return f;
+    }
+    if (s.object != c.object) {
+        f.boundary = true;
+        return f;
+    }
+    f.inner = glm::dot(nc, ns) < cosCrease;
+    return f;
+}
+
+double lineCoverage(double f, double r, double pixel) {
+    if (!(f > 0.0) || !(r > 0.0)) return 0.0;
+    const double delta = r * std::cos(kLinePi * std::fmin(f, 0.5));  // the edge's distance
+    const double p = pixel > 0.0 ? pixel : r;
+    const double c = (r - delta) / p + 0.5;
+    return c < 0.0 ? 0.0 : (c > 1.0 ? 1.0 : c);
+}
+
+Vec3 ringOffset(const Vec3& d, int j, int K) {
+    // A fixed frame across d: u from the axis least aligned with d.
+    const Vec3 a = std::fabs(d.x) <= std::fabs(d.y) && std::fabs(d.x) <= std::fabs(d.z)
+                       ? Vec3(1.0, 0.0, 0.0)
+                       : (std::fabs(d.y) <= std::fabs(d.z) ? Vec3(0.0, 1.0, 0.0) : Vec3(0.0, 0.0, 1.0));
+    const Vec3 u = glm::normalize(glm::cross(d, a));
+    const Vec3 v = glm::normalize(glm::cross(d, u));
+    const double phi = 2.0 * kLinePi * (static_cast<double>(j) + 0.5) / static_cast<double>(K);
+    return u * std::cos(phi) + v * std::sin(phi);
+}
+
+double lineIntensity(const Rgb& light) { return intensity(light); }
+
+// ---- LineStyle --------------------------------------------------------------------
+
+LineStyle::LineStyle(const LineStyleParams& params) : params_(params) {
+    const std::vector<LineProblem> problems = validate(params_);
+    if (!problems.empty()) {
+        std::string all;
+        for (const LineProblem& p : problems) all += (all.empty() ? "" : "; ") + p.message;
+        throw std::invalid_argument(all);
+    }
+    samples_ = static_cast<int>(params_.samples);
+    cosCrease_ = std::cos(params_.creaseAngle * kLinePi / 180.0);
+    for (int k = 0; k < kLineKinds; ++k)
+        width_[k] = AdaptiveTable(params_.kind(static_cast<LineKind>(k)).width, AdaptiveTable::Sign::Down);
+}
+
+bool LineStyle::enabled(LineKind k) const {
+    const LineKindParams& p = params_.kind(k);
+    return p.enabled && p.width.value > 0.0;
+}
+
+double LineStyle::radiusPixels(LineKind k, double I, double imageWidth) const {
+    if (!enabled(k)) return 0.0;
+    const double w = width_[static_cast<int>(k)].at(I) * imageWidth;  // Eq. 9, in pixels
+    return k == LineKind::Profile ? w : 0.5 * w;
+}
+
+LineCoverage LineStyle::coverage(const LineHit& centre, const Vec3& d, const LineHit* const hits[kLineKinds],
+                                 const double radiusWorld[kLineKinds], double pixelWorld) const {
+    LineCoverage out;
+    if (!centre.hit) return out;
+    for (int k = 0; k < kLineKinds; ++k) {
+        if (hits[k] == nullptr || !(radiusWorld[k] > 0.0) || !enabled(static_cast<LineKind>(k))) continue;
+        int flagged = 0;
+        for (int j = 0; j < samples_; ++j) {
+            const LineFlags f = classify(centre, hits[k][j], d, radiusWorld[k], cosCrease_);
+            flagged += (k == 0 ? f.profile : (k == 1 ? f.inner : f.boundary)) ? 1 : 0;
+        }
+        out.coverage[k] = lineCoverage(static_cast<double>(flagged) / samples_, radiusWorld[k], pixelWorld);
+    }
+    return out;
+}
+
+Rgb LineStyle::composite(const Rgb& light, const LineCoverage& c) const {
+    Rgb out = light;
+    const LineKind order[kLineKinds] = {LineKind::Boundary, LineKind::Inner, LineKind::Profile};
+    for (LineKind k : order) {
+        const double cov = c.coverage[static_cast<int>(k)];
+        if (!(cov > 0.0)) continue;
+        const Colour& col = params_.kind(k).colour;  // premultiplied
+        const double a = cov * col.a;
+        out.r = cov * col.r + (1.0 - a) * out.r;
+        out.g = cov * col.g + (1.0 - a) * out.g;
+        out.b = cov * col.b + (1.0 - a) * out.b;
+    }
+    return out;
+}
+
+}  // namespace qmap
