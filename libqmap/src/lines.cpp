@@ -155,11 +155,11 @@ LineFlags classify(const LineHit& c, const LineHit& s, const Vec3& d, double r, 
     return f;
 }
 
-double lineCoverage(double f, double r, double pixel) {
-    if (!(f > 0.0) || !(r > 0.0)) return 0.0;
-    const double delta = r * std::cos(kLinePi * std::fmin(f, 0.5));  // the edge's distance
-    const double p = pixel > 0.0 ? pixel : r;
-    const double c = (r - delta) / p + 0.5;
+double lineCoverage(double f, double R, double extent, double pixel) {
+    if (!(f > 0.0) || !(R > 0.0) || !(extent > 0.0)) return 0.0;
+    const double delta = R * std::cos(kLinePi * std::fmin(f, 0.5));  // the edge's distance
+    const double p = pixel > 0.0 ? pixel : extent;
+    const double c = (extent - delta) / p + 0.5;
     return c < 0.0 ? 0.0 : (c > 1.0 ? 1.0 : c);
 }
 
@@ -178,7 +178,7 @@ double lineIntensity(const Rgb& light) { return intensity(light); }
 
 // ---- LineStyle --------------------------------------------------------------------
 
-LineStyle::LineStyle(const LineStyleParams& params) : params_(params) {
+LineStyle::LineStyle(const LineStyleParams& params, double imageWidth) : params_(params), imageWidth_(imageWidth) {
     const std::vector<LineProblem> problems = validate(params_);
     if (!problems.empty()) {
         std::string all;
@@ -202,18 +202,19 @@ double LineStyle::radiusPixels(LineKind k, double I, double imageWidth) const {
     return k == LineKind::Profile ? w : 0.5 * w;
 }
 
-LineCoverage LineStyle::coverage(const LineHit& centre, const Vec3& d, const LineHit* const hits[kLineKinds],
-                                 const double radiusWorld[kLineKinds], double pixelWorld) const {
+LineCoverage LineStyle::coverage(const LineHit& centre, const Vec3& d, const LineHit* const ring[kLineKinds],
+                                 const double extent[kLineKinds], double pixelWorld) const {
     LineCoverage out;
     if (!centre.hit) return out;
     for (int k = 0; k < kLineKinds; ++k) {
-        if (hits[k] == nullptr || !(radiusWorld[k] > 0.0) || !enabled(static_cast<LineKind>(k))) continue;
+        const double R = extent[k];
+        if (ring[k] == nullptr || !(R > 0.0) || !enabled(static_cast<LineKind>(k))) continue;
         int flagged = 0;
         for (int j = 0; j < samples_; ++j) {
-            const LineFlags f = classify(centre, hits[k][j], d, radiusWorld[k], cosCrease_);
+            const LineFlags f = classify(centre, ring[k][j], d, R, cosCrease_);
             flagged += (k == 0 ? f.profile : (k == 1 ? f.inner : f.boundary)) ? 1 : 0;
         }
-        out.coverage[k] = lineCoverage(static_cast<double>(flagged) / samples_, radiusWorld[k], pixelWorld);
+        out.coverage[k] = lineCoverage(static_cast<double>(flagged) / samples_, R, R, pixelWorld);
     }
     return out;
 }

@@ -118,12 +118,12 @@ TEST(LinesClassify, SmoothNormalsMakeNoCrease) {
 // ---- coverage, ring, compositing ------------------------------------------------
 
 TEST(LinesCoverage, ZeroHalfAndMonotonic) {
-    EXPECT_EQ(lineCoverage(0.0, 2.0, 1.0), 0.0);
-    EXPECT_EQ(lineCoverage(0.5, 2.0, 1.0), 1.0);
-    EXPECT_EQ(lineCoverage(0.9, 2.0, 1.0), 1.0);
+    EXPECT_EQ(lineCoverage(0.0, 2.0, 2.0, 1.0), 0.0);
+    EXPECT_EQ(lineCoverage(0.5, 2.0, 2.0, 1.0), 1.0);
+    EXPECT_EQ(lineCoverage(0.9, 2.0, 2.0, 1.0), 1.0);
     double last = 0.0;
     for (int k = 1; k <= 4; ++k) {
-        const double c = lineCoverage(k / 8.0, 2.0, 1.0);
+        const double c = lineCoverage(k / 8.0, 2.0, 2.0, 1.0);
         EXPECT_GE(c, last);
         EXPECT_LE(c, 1.0);
         if (k == 1) {
@@ -132,7 +132,11 @@ TEST(LinesCoverage, ZeroHalfAndMonotonic) {
         last = c;
     }
     // Sub-pixel lines fade instead of vanishing.
-    EXPECT_NEAR(lineCoverage(0.5, 0.25, 1.0), 0.75, 1e-12);
+    EXPECT_NEAR(lineCoverage(0.5, 0.25, 0.25, 1.0), 0.75, 1e-12);
+    // A line narrower than the ring: the edge 1.5 away (f = 1/4 at R = 2
+    // gives delta = sqrt(2)) is outside a line reaching 1, inside one reaching 2.
+    EXPECT_EQ(lineCoverage(0.25, 2.0, 1.0, 0.5), 0.0);
+    EXPECT_EQ(lineCoverage(0.25, 2.0, 2.0, 0.5), 1.0);
 }
 
 TEST(LinesRing, UnitPerpendicularAndEvenlySpread) {
@@ -224,26 +228,40 @@ TEST(LinesDraw, SphereProfileIsABandInsideTheSilhouette) {
 }
 
 TEST(LinesDraw, CubeEdgesInnerAndNoLineOnFaces) {
-    // A cube seen along +z, rotated so that two faces meet at a vertical
-    // edge x = 0 at 45 degrees: faces z = 5 + |x| (for |x| < 1).
-    LineStyleParams p;
-    p.profile.enabled = p.boundary.enabled = false;
-    p.inner.width.value = 0.01;  // 4 px: radius 2 px = 0.01 world
-    const LineStyle style(p);
-    auto trace = [](const Vec3& o, const Vec3&) {
-        const double x = o.x;
-        if (std::fabs(x) >= 1.0) return LineHit{};
-        const Vec3 n = x < 0 ? glm::normalize(Vec3(1, 0, -1)) : glm::normalize(Vec3(-1, 0, -1));
-        return hitAt(A, Vec3(x, o.y, 5.0 + std::fabs(x)), n);
-    };
-    for (double x = -0.5; x <= 0.5; x += 0.001) {
-        const LineHit c = trace(Vec3(x, 0, 0), kView);
-        const Rgb out = drawLines(style, c, kView, c.point.z, Rgb{1, 1, 1}, 0.005, 400, trace);
-        if (std::fabs(x) > 0.01 + 0.005) {
-            EXPECT_EQ(out.r, 1.0) << x;
-        }
-        if (std::fabs(x) < 0.01 - 0.0025) {
-            EXPECT_LT(out.r, 0.5) << x;
+    // A cube seen along +z, rotated so that two faces meet at an edge through
+    // the origin at 45 degrees to the view: faces z = 5 + |u| (for |u| < 1),
+    // u the distance across the edge, whose direction on screen is turned by
+    // alpha. With the profile on too (a ring twice as wide), the inner line
+    // keeps its width, whatever the edge's direction against the ring.
+    for (bool withProfile : {false, true}) {
+        for (double alpha : {0.0, 0.2, 0.39, 0.6, 1.0, 1.3}) {
+            LineStyleParams p;
+            p.profile.enabled = withProfile;
+            p.profile.width.value = 0.01;  // 4 px = 0.02 world
+            p.boundary.enabled = false;
+            p.inner.width.value = 0.01;  // 4 px: 2 px = 0.01 world each side
+            const LineStyle style(p);
+            const Vec3 across(std::cos(alpha), std::sin(alpha), 0.0);
+            auto trace = [&across](const Vec3& o, const Vec3&) {
+                const double u = o.x * across.x + o.y * across.y;
+                if (std::fabs(u) >= 1.0) return LineHit{};
+                const Vec3 n = glm::normalize(across * (u < 0 ? 1.0 : -1.0) + Vec3(0, 0, -1));
+                return hitAt(A, Vec3(o.x, o.y, 5.0 + std::fabs(u)), n);
+            };
+            int drawn = 0;
+            for (double u = -0.5; u <= 0.5; u += 0.001) {
+                const LineHit c = trace(across * u, kView);
+                const Rgb out = drawLines(style, c, kView, c.point.z, Rgb{1, 1, 1}, 0.005, 400, trace);
+                if (std::fabs(u) > 0.01 + 0.005) {
+                    EXPECT_EQ(out.r, 1.0) << u << " " << withProfile << " " << alpha;
+                }
+                if (std::fabs(u) < 0.01 - 0.0025) {
+                    EXPECT_LT(out.r, 0.5) << u << " " << withProfile << " " << alpha;
+                }
+                drawn += out.r < 0.5 ? 1 : 0;
+            }
+            // The drawn line is 4 px = 0.02 wide (20 steps of 0.001), within a pixel.
+            EXPECT_NEAR(drawn, 20, 5) << withProfile << " " << alpha;
         }
     }
 }

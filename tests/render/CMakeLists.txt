@@ -84,3 +84,6 @@ set_tests_properties(SlowReservedWords.EverySampleSceneParsesAlike PROPERTIES
 )
 
 qmap_povray_home_tests()  # cmake/QMapPovrayHome.cmake
+
+# Feature lines (issue 16): lines_test.cpp measures the lines in the picture (scenes/lines.pov).
+target_sources(qmap_render_test PRIVATE lines_test.cpp)

@@ -100,12 +100,13 @@ constexpr double kMaxSlope = 8.0;  // slopes steeper than this (about 83 degrees
 LineFlags classify(const LineHit& centre, const LineHit& stencil, const Vec3& direction, double radius,
                    double cosCrease);
 
-// The coverage of a line from the flagged fraction f of a ring
-// of radius r around the point: for a straight edge at distance delta the
-// fraction is acos(delta / r) / pi, so delta = r cos(pi min(f, 1/2)); the
-// line covers delta < r, anti-aliased over one pixel of size `pixel` (same
-// units as r). 0 when nothing is flagged, 1 when half the ring or more is.
-double lineCoverage(double flaggedFraction, double radius, double pixel);
+// The coverage of a line from the flagged fraction f of a ring of radius R
+// around the point: for a straight edge at distance delta the fraction is
+// acos(delta / R) / pi, so delta = R cos(pi min(f, 1/2)). A line reaching
+// `extent` (<= R) from its edge covers delta < extent, anti-aliased over one
+// pixel of size `pixel` (same units). 0 when nothing is flagged; 1 when half
+// the ring or more is (and extent >= pixel / 2).
+double lineCoverage(double flaggedFraction, double ringRadius, double extent, double pixel);
 
 // A ring sample's offset across a ray: the unit vector at angle
 // 2 pi (j + 1/2) / K in a fixed frame perpendicular to `direction`
@@ -123,24 +124,28 @@ class LineStyle {
 public:
     // Throws std::invalid_argument with every problem (one sentence each,
     // separated by "; ") when validate() reports any.
-    explicit LineStyle(const LineStyleParams& params);
+    // imageWidth: the renderer's image width in pixels, kept for the
+    // renderer (drawLines takes it as an argument).
+    explicit LineStyle(const LineStyleParams& params, double imageWidth = 0.0);
 
     const LineStyleParams& params() const { return params_; }
+    double imageWidth() const { return imageWidth_; }
     int samples() const { return samples_; }
     bool enabled(LineKind k) const;
 
-    // The stencil radius of a kind in pixels for the light's intensity I
-    // (Eq. 9), for an image `imageWidth` pixels wide: a profile is drawn on
-    // one side of its edge (radius = width), inner and boundary lines on both
-    // sides (radius = width / 2). 0 when the kind is off.
+    // How far a kind's line reaches from its edge, in pixels, for the
+    // light's intensity I (Eq. 9) and an image `imageWidth` pixels wide: a
+    // profile is drawn on the near side of its edge (extent = width), inner
+    // and boundary lines on both sides (extent = width / 2). 0 when off.
     double radiusPixels(LineKind k, double I, double imageWidth) const;
 
-    // The line coverage of each kind: hits[kind][j] are ring j of a kind's
-    // stencil (samples() entries each, traced at radiusWorld[kind]); rings of
-    // kinds that are off are not read. pixelWorld is the pixel's footprint
-    // at the centre hit, for the anti-aliasing.
-    LineCoverage coverage(const LineHit& centre, const Vec3& direction, const LineHit* const hits[kLineKinds],
-                          const double radiusWorld[kLineKinds], double pixelWorld) const;
+    // The line coverage of each kind: ring[kind] holds samples() stencil
+    // hits traced at that kind's extent[kind] (world units; 0: off, and the
+    // ring is not read) around the centre. Kinds with equal extents may share
+    // one ring. pixelWorld is the pixel's footprint at the centre hit, for
+    // the anti-aliasing.
+    LineCoverage coverage(const LineHit& centre, const Vec3& direction, const LineHit* const ring[kLineKinds],
+                          const double extent[kLineKinds], double pixelWorld) const;
 
     // The lines over the surface's light L (straight, opaque): boundary, then
     // inner, then profile on top, each `colour` over what is below with
@@ -151,6 +156,7 @@ public:
 
 private:
     LineStyleParams params_;
+    double imageWidth_ = 0.0;
     int samples_ = 8;
     double cosCrease_ = 0.5;
     AdaptiveTable width_[kLineKinds];
@@ -159,34 +165,38 @@ private:
 // The whole of one shading point, for renderers that can trace a ray on
 // demand: trace(origin, direction) returns a LineHit. `direction` is the
 // centre ray's unit direction and centreDepth the distance the centre ray
-// travelled to its hit. Rings of kinds with equal radii are traced once.
-// Stencil rays start 4 kMaxSlope radii before the centre hit (at most 0.99
-// centreDepth), so that surfaces the centre ray has already crossed (the
-// glass a refracted ray left) are not hit again.
+// travelled to its hit. Each kind that is on gets a ring of samples() rays
+// at its own extent (kinds with equal extents share one), since one ring
+// wider than a line cannot place the line's edge: with 8 samples the drawn
+// width would jump with the edge's direction. The stencil rays start
+// 4 kMaxSlope ring radii before the centre hit (at most 0.99 centreDepth),
+// so that surfaces the centre ray has already crossed (the glass a refracted
+// ray left) are not hit again. imageWidth is the image's width in units of
+// the ray's footprint pixelWorld (pixels; more for the supersamples of +A).
 template <class Tracer>
 Rgb drawLines(const LineStyle& style, const LineHit& centre, const Vec3& direction, double centreDepth,
               const Rgb& light, double pixelWorld, double imageWidth, Tracer&& trace) {
     const double I = lineIntensity(light);
     const int K = style.samples();
     LineHit rings[kLineKinds][kMaxLineSamples];
-    const LineHit* hits[kLineKinds] = {nullptr, nullptr, nullptr};
-    double radius[kLineKinds] = {0.0, 0.0, 0.0};
+    const LineHit* ring[kLineKinds] = {nullptr, nullptr, nullptr};
+    double extent[kLineKinds] = {0.0, 0.0, 0.0};
     bool any = false;
     for (int k = 0; k < kLineKinds; ++k) {
-        radius[k] = style.radiusPixels(static_cast<LineKind>(k), I, imageWidth) * pixelWorld;
-        if (!(radius[k] > 0.0)) continue;
+        extent[k] = style.radiusPixels(static_cast<LineKind>(k), I, imageWidth) * pixelWorld;
+        if (!(extent[k] > 0.0)) continue;
         any = true;
         for (int m = 0; m < k; ++m)
-            if (hits[m] != nullptr && radius[m] == radius[k]) hits[k] = hits[m];
-        if (hits[k] != nullptr) continue;
-        double back = 4.0 * kMaxSlope * radius[k];
+            if (ring[m] != nullptr && extent[m] == extent[k]) ring[k] = ring[m];
+        if (ring[k] != nullptr) continue;
+        double back = 4.0 * kMaxSlope * extent[k];
         if (back > 0.99 * centreDepth) back = 0.99 * centreDepth;
         const Vec3 base = centre.point - direction * back;
-        for (int j = 0; j < K; ++j) rings[k][j] = trace(base + ringOffset(direction, j, K) * radius[k], direction);
-        hits[k] = rings[k];
+        for (int j = 0; j < K; ++j) rings[k][j] = trace(base + ringOffset(direction, j, K) * extent[k], direction);
+        ring[k] = rings[k];
     }
     if (!any) return light;
-    return style.composite(light, style.coverage(centre, direction, hits, radius, pixelWorld));
+    return style.composite(light, style.coverage(centre, direction, ring, extent, pixelWorld));
 }
 
 }  // namespace qmap

@@ -1,0 +1,468 @@
+// File: tests/render/lines_test.cpp
+// Feature lines (issue 16) measured in the picture. scenes/lines.pov draws flat
+// white objects on green with profile lines black, inner lines red and
+// boundary lines blue, so each pixel tells its kind by colour; the test
+// projects the scene's geometry itself (the camera's right vector follows the
+// aspect ratio) and checks where each kind of line is:
+//
+//  * SphereProfile, IsosurfaceProfile, BlobProfile: every line pixel lies
+//    within half the width plus 1 pixel of the band the profile should fill
+//    (drawn on the near side: from the projected circle inward by the width),
+//    the band's centre circle is covered to at least 98%, and a smooth round
+//    object has no inner or boundary line.
+//  * CsgCubeEdges: a cube made of two CSG halves, from <3, 4, -5>: along its
+//    6 projected profile edges there are profile pixels, along its 3 inner
+//    edges inner pixels (>= 90% of the samples of each kind), every line
+//    pixel lies near a projected visible edge (so the CSG seam draws nothing),
+//    and there is no boundary line (one object).
+//  * CylinderCrease: no inner line on the side (interpolated normals turn
+//    slowly); inner lines along the front of the top cap's rim, profile lines
+//    along its back and along the bottom rim.
+//  * CylinderOnBoxBoundary: a boundary line where the cylinder stands on the box.
+//  * RefractedLines: the cube behind a glass sphere keeps its lines inside the
+//    sphere's disc, moved by the refraction, and the glass alone draws none.
+//  * ResolutionPair: 320x240 against 1280x960 box-filtered to 320x240: the
+//    ink maps agree (the width follows the image).
+//  * AntialiasingKeepsTheWidth: +A0.05 +R3 draws as much ink in the same places
+//    as one sample per pixel (the supersamples' cones are 1/3 of a pixel).
+//  * ThreadsAndStock: +WT1 and +WT2 give the same pixels with lines; without
+//    lines the scene renders exactly as stock POV-Ray.
+//  * BadInputIsAParseError: a negative width, an angle outside 0..180, too few
+//    samples and an unknown kind are parse errors naming file, line and range.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "image_compare.h"
+#include "povray_runner.h"
+
+namespace qmap_test {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kWidth = 0.01;  // the scene's default line width (fraction of the image width)
+
+struct V3 {
+  double x = 0, y = 0, z = 0;
+};
+V3 operator-(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+V3 operator+(V3 a, V3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+V3 operator*(V3 a, double s) { return {a.x * s, a.y * s, a.z * s}; }
+double dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+V3 cross(V3 a, V3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+V3 unit(V3 a) { return a * (1.0 / std::sqrt(dot(a, a))); }
+
+// POV-Ray's perspective camera with location, look_at, angle (horizontal),
+// sky y, right = x * W / H, up = y. Pixel (i, j) covers [i, i+1) x [j, j+1).
+struct Camera {
+  V3 loc, dir, right, up;
+  double dirLen, rightLen;
+  int W, H;
+  Camera(V3 location, V3 look_at, double angle_deg, int w, int h) : loc(location), W(w), H(h) {
+    dir = unit(look_at - location);
+    right = unit(cross(V3{0, 1, 0}, dir));
+    up = unit(cross(dir, right));
+    rightLen = double(w) / h;
+    dirLen = 0.5 * rightLen / std::tan(angle_deg * kPi / 360.0);
+  }
+  void project(V3 p, double& x, double& y) const {
+    const V3 q = p - loc;
+    const double a = dot(q, dir), b = dot(q, right), c = dot(q, up);
+    x = ((b / a) * dirLen / rightLen + 0.5) * W;
+    y = (0.5 - (c / a) * dirLen) * H;
+  }
+};
+
+enum class Px { Background, Surface, Profile, Inner, Boundary, Partial };
+
+Px classify(const Image& img, int x, int y) {
+  const uint8_t* p = img.at(x, y);
+  const int r = p[0], g = p[1], b = p[2];
+  if (r == 0 && g == 255 && b == 0) return Px::Background;
+  if (std::min({r, g, b}) >= 200) return Px::Surface;
+  if (std::max({r, g, b}) < 128) return Px::Profile;
+  if (r >= 128 && g < 128 && b < 128) return Px::Inner;
+  if (b >= 128 && r < 128 && g < 128) return Px::Boundary;
+  return Px::Partial;
+}
+bool is_line(Px k) { return k == Px::Profile || k == Px::Inner || k == Px::Boundary; }
+bool is_ink(Px k) { return k != Px::Background && k != Px::Surface; }
+
+// Is there a pixel of kind k within `r` pixels (a square) of the point?
+bool near_kind(const Image& img, double x, double y, Px k, int r = 1) {
+  const int cx = int(std::floor(x)), cy = int(std::floor(y));
+  for (int j = cy - r; j <= cy + r; ++j)
+    for (int i = cx - r; i <= cx + r; ++i)
+      if (i >= 0 && j >= 0 && i < img.width && j < img.height && classify(img, i, j) == k) return true;
+  return false;
+}
+
+double seg_distance(double px, double py, double ax, double ay, double bx, double by) {
+  const double dx = bx - ax, dy = by - ay, l2 = dx * dx + dy * dy;
+  double t = l2 > 0 ? ((px - ax) * dx + (py - ay) * dy) / l2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  return std::hypot(px - (ax + t * dx), py - (ay + t * dy));
+}
+
+Image render_lines(const fs::path& dir, const std::string& tag, int scene, int w, int h,
+                   std::vector<std::string> declares = {}, int threads = 1,
+                   const fs::path* binary = nullptr, std::vector<std::string> options = {}) {
+  RenderOptions o;
+  o.width = w;
+  o.height = h;
+  o.threads = threads;
+  o.extra = {"Declare=Scene=" + std::to_string(scene)};
+  for (const auto& d : declares) o.extra.push_back("Declare=" + d);
+  for (const auto& x : options) o.extra.push_back(x);
+  const fs::path png = dir / (tag + ".png");
+  RunResult r = render(binary ? *binary : config().patched, config().scene_dir / "lines.pov", png, o);
+  EXPECT_TRUE(r.ok()) << tag << ": " << r.status() << "\n  " << r.command << "\n" << tail(r.out + r.err);
+  return read_image(png);
+}
+
+// ---- round objects: the profile against the projected circle ----------------
+
+void expect_round_profile(const std::string& name, int shape) {
+  const fs::path dir = fresh_dir("Lines", name);
+  constexpr int W = 320, H = 240;
+  const Image img = render_lines(dir, "round", 0, W, H, {"Shape=" + std::to_string(shape)});
+  ASSERT_TRUE(img.valid()) << img.error;
+  // A unit sphere 5 away on the axis: its silhouette is a circle of angular
+  // radius asin(1/5) around the image centre.
+  const Camera cam({0, 0, -5}, {0, 0, 0}, 40, W, H);
+  const double rho = std::tan(std::asin(0.2)) * cam.dirLen / cam.rightLen * W;
+  const double w = kWidth * W;  // 3.2 pixels
+  const double cx = W / 2.0, cy = H / 2.0;
+  long line = 0, outside = 0, other_kinds = 0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const Px k = classify(img, x, y);
+      if (!is_ink(k)) continue;
+      const double d = std::hypot(x + 0.5 - cx, y + 0.5 - cy);
+      // the band's centre circle is rho - w/2: within w/2 + 1 pixel of it
+      ++line;
+      if (std::fabs(d - (rho - 0.5 * w)) > 0.5 * w + 1.0) ++outside;
+      if (k == Px::Inner || k == Px::Boundary) ++other_kinds;
+    }
+  int samples = 720, covered = 0;
+  for (int i = 0; i < samples; ++i) {
+    const double a = 2 * kPi * (i + 0.5) / samples, r = rho - 0.5 * w;
+    const int x = int(std::floor(cx + r * std::cos(a))), y = int(std::floor(cy + r * std::sin(a)));
+    covered += classify(img, x, y) == Px::Profile;
+  }
+  EXPECT_GT(line, long(2 * kPi * rho * w * 0.8)) << "too few line pixels; in " << dir;
+  EXPECT_EQ(outside, 0) << "line pixels farther than w/2 + 1 px from the profile band (of " << line
+                        << "); in " << dir;
+  EXPECT_GE(covered, int(std::ceil(0.98 * samples))) << "profile coverage of the circle; in " << dir;
+  EXPECT_EQ(other_kinds, 0) << "inner or boundary pixels on a smooth round object; in " << dir;
+}
+
+TEST(Lines, SphereProfile) { expect_round_profile("SphereProfile", 0); }
+TEST(Lines, IsosurfaceProfile) { expect_round_profile("IsosurfaceProfile", 1); }
+TEST(Lines, BlobProfile) { expect_round_profile("BlobProfile", 2); }
+
+// ---- the CSG cube from <3, 4, -5> ---------------------------------------------
+
+struct Edge {
+  V3 a, b;
+  bool inner;
+  V3 face;  // the centre of a visible adjacent face
+};
+
+std::vector<Edge> visible_cube_edges(V3 eye) {
+  std::vector<Edge> out;
+  const V3 n[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  auto visible = [&](V3 f) { return dot(f, eye - f) > 0; };
+  for (int i = 0; i < 6; ++i)
+    for (int j = i + 1; j < 6; ++j) {
+      if (dot(n[i], n[j]) != 0) continue;  // opposite faces share no edge
+      const V3 c = n[i] + n[j];             // the edge's midpoint
+      const V3 along = cross(n[i], n[j]);
+      const bool vi = visible(n[i]), vj = visible(n[j]);
+      if (!vi && !vj) continue;
+      out.push_back(Edge{c - along, c + along, vi && vj, vi ? n[i] : n[j]});
+    }
+  return out;
+}
+
+TEST(Lines, CsgCubeEdges) {
+  const fs::path dir = fresh_dir("Lines", "CsgCubeEdges");
+  constexpr int W = 320, H = 240;
+  const Image img = render_lines(dir, "cube", 1, W, H);
+  ASSERT_TRUE(img.valid()) << img.error;
+  const V3 eye{3, 4, -5};
+  const Camera cam(eye, {0, 0, 0}, 40, W, H);
+  const std::vector<Edge> edges = visible_cube_edges(eye);
+  int profile_edges = 0, inner_edges = 0;
+  int samples[2] = {0, 0}, hits[2] = {0, 0};
+  for (const Edge& e : edges) {
+    (e.inner ? inner_edges : profile_edges)++;
+    int s = 0, h = 0;
+    for (int i = 0; i < 50; ++i) {
+      const double t = 0.15 + 0.7 * i / 49.0;
+      double x, y;
+      cam.project(e.a + (e.b - e.a) * t, x, y);
+      ++s;
+      h += near_kind(img, x, y, e.inner ? Px::Inner : Px::Profile);
+    }
+    samples[e.inner] += s;
+    hits[e.inner] += h;
+    EXPECT_GE(h, 40) << (e.inner ? "inner" : "profile") << " edge mostly missing; in " << dir;
+  }
+  ASSERT_EQ(profile_edges, 6);
+  ASSERT_EQ(inner_edges, 3);
+  EXPECT_GE(hits[0], 0.9 * samples[0]) << "profile edges; in " << dir;
+  EXPECT_GE(hits[1], 0.9 * samples[1]) << "inner edges; in " << dir;
+
+  // Every line pixel near a projected visible edge: nothing on the faces, nothing on the seam.
+  const double w = kWidth * W;
+  long line = 0, stray = 0, boundary = 0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const Px k = classify(img, x, y);
+      if (!is_line(k)) continue;
+      ++line;
+      boundary += k == Px::Boundary;
+      double best = 1e9;
+      for (const Edge& e : edges) {
+        double ax, ay, bx, by;
+        cam.project(e.a, ax, ay);
+        cam.project(e.b, bx, by);
+        best = std::min(best, seg_distance(x + 0.5, y + 0.5, ax, ay, bx, by));
+      }
+      if (best > w + 1.5) ++stray;
+    }
+  EXPECT_GT(line, 200);
+  EXPECT_LE(stray, line / 100) << "line pixels away from every edge (of " << line << "); in " << dir;
+  EXPECT_EQ(boundary, 0) << "a boundary inside one CSG object; in " << dir;
+}
+
+// ---- cylinders -------------------------------------------------------------------
+
+TEST(Lines, CylinderCrease) {
+  const fs::path dir = fresh_dir("Lines", "CylinderCrease");
+  constexpr int W = 320, H = 240;
+  const Image img = render_lines(dir, "cylinder", 2, W, H);
+  ASSERT_TRUE(img.valid()) << img.error;
+  const V3 eye{0, 3, -6};
+  const Camera cam(eye, {0, 0, 0}, 40, W, H);
+  // The side, away from its rims and its profile: white, no inner line.
+  long side = 0, side_white = 0, side_inner = 0;
+  for (int i = 0; i < 60; ++i)
+    for (int j = 0; j < 20; ++j) {
+      const double phi = -kPi / 2 + (i - 29.5) / 29.5 * 0.9;  // around the front (-z), off the profile
+      const V3 p{std::cos(phi), -0.75 + 1.5 * j / 19.0, std::sin(phi)};
+      double x, y;
+      cam.project(p, x, y);
+      const Px k = classify(img, int(x), int(y));
+      ++side;
+      side_white += k == Px::Surface;
+      side_inner += k == Px::Inner;
+    }
+  EXPECT_EQ(side_inner, 0) << "inner lines on the cylinder's side; in " << dir;
+  EXPECT_GE(side_white, side * 99 / 100) << "the side should be plain; in " << dir;
+  // The rims: top front = inner, top back = profile, bottom front = profile.
+  int n[3] = {0, 0, 0}, h[3] = {0, 0, 0};
+  for (int i = 0; i < 180; ++i) {
+    const double phi = 2 * kPi * (i + 0.5) / 180;
+    const V3 nside{std::cos(phi), 0, std::sin(phi)};
+    const V3 top{nside.x, 1, nside.z}, bottom{nside.x, -1, nside.z};
+    const double facing = dot(nside, unit(eye - top));
+    if (std::fabs(facing) < 0.15) continue;  // near the profile's turning points
+    double x, y;
+    if (facing > 0) {
+      cam.project(top, x, y);
+      ++n[0];
+      h[0] += near_kind(img, x, y, Px::Inner);
+      if (dot(nside, unit(eye - bottom)) > 0.15) {
+        cam.project(bottom, x, y);
+        ++n[2];
+        h[2] += near_kind(img, x, y, Px::Profile);
+      }
+    } else {
+      cam.project(top, x, y);
+      ++n[1];
+      h[1] += near_kind(img, x, y, Px::Profile);
+    }
+  }
+  EXPECT_GE(h[0], 0.9 * n[0]) << "inner line at the top cap's front rim (" << h[0] << " of " << n[0]
+                              << "); in " << dir;
+  EXPECT_GE(h[1], 0.9 * n[1]) << "profile at the top cap's back rim (" << h[1] << " of " << n[1]
+                              << "); in " << dir;
+  EXPECT_GE(h[2], 0.9 * n[2]) << "profile at the bottom rim (" << h[2] << " of " << n[2] << "); in "
+                              << dir;
+}
+
+TEST(Lines, CylinderOnBoxBoundary) {
+  const fs::path dir = fresh_dir("Lines", "CylinderOnBoxBoundary");
+  constexpr int W = 320, H = 240;
+  const Image img = render_lines(dir, "stand", 3, W, H);
+  ASSERT_TRUE(img.valid()) << img.error;
+  const V3 eye{0, 3, -6};
+  const Camera cam(eye, {0, 0.5, 0}, 40, W, H);
+  int n = 0, h = 0;
+  for (int i = 0; i < 180; ++i) {
+    const double phi = 2 * kPi * (i + 0.5) / 180;
+    const V3 p{0.8 * std::cos(phi), 0, 0.8 * std::sin(phi)};
+    if (dot(V3{std::cos(phi), 0, std::sin(phi)}, unit(eye - p)) < 0.15) continue;  // the front half
+    double x, y;
+    cam.project(p, x, y);
+    ++n;
+    h += near_kind(img, x, y, Px::Boundary);
+  }
+  EXPECT_GT(n, 60);
+  EXPECT_GE(h, 0.9 * n) << "boundary where the cylinder stands (" << h << " of " << n << "); in " << dir;
+  // No boundary line away from the contact: the box's own edges are profile or inner.
+  long boundary = 0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) boundary += classify(img, x, y) == Px::Boundary;
+  EXPECT_LE(boundary, long(2 * kPi * 0.8 * 60 * 3)) << "boundary pixels far too many; in " << dir;
+}
+
+// ---- refraction -------------------------------------------------------------------
+
+TEST(Lines, RefractedLines) {
+  const fs::path dir = fresh_dir("Lines", "RefractedLines");
+  constexpr int W = 320, H = 240;
+  const Image glass = render_lines(dir, "glass", 4, W, H);
+  const Image bare = render_lines(dir, "bare", 4, W, H, {"Glass=0"});
+  const Image plain = render_lines(dir, "glass_nolines", 4, W, H, {"Lines=0"});
+  ASSERT_TRUE(glass.valid() && bare.valid() && plain.valid());
+  const Camera cam({0, 0, -6}, {0, 0, 0}, 40, W, H);
+  // The glass sphere <0, 0, -1>, 1.2 is 5 away on the axis: a disc.
+  const double rho = std::tan(std::asin(1.2 / 5.0)) * cam.dirLen / cam.rightLen * W;
+  long in_glass = 0, moved = 0, plain_lines = 0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      if (std::hypot(x + 0.5 - W / 2.0, y + 0.5 - H / 2.0) > rho - 3) continue;
+      const bool g = is_line(classify(glass, x, y));
+      in_glass += g;
+      moved += g && !is_line(classify(bare, x, y));
+      plain_lines += is_line(classify(plain, x, y));
+    }
+  EXPECT_GT(in_glass, 150) << "the cube's lines are missing behind the glass; in " << dir;
+  EXPECT_GT(moved, in_glass / 4) << "the lines seen through the glass should be refracted; in " << dir;
+  EXPECT_EQ(plain_lines, 0) << "line-coloured pixels without lines; in " << dir;
+}
+
+// ---- resolution, threads, stock ---------------------------------------------------------
+
+// 255 - min(r, g, b) on object pixels (lines are dark in some channel), 0 on the background.
+std::vector<double> ink_map(const Image& img, int factor) {
+  const int w = img.width / factor, h = img.height / factor;
+  std::vector<double> m(size_t(w) * h, 0.0);
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const uint8_t* p = img.at(x, y);
+      const bool bg = p[0] == 0 && p[1] == 255 && p[2] == 0;
+      const double ink = bg ? 0.0 : 255.0 - std::min({p[0], p[1], p[2]});
+      m[size_t(y / factor) * w + x / factor] += ink / (factor * factor);
+    }
+  return m;
+}
+
+TEST(Lines, ResolutionPair) {
+  const fs::path dir = fresh_dir("Lines", "ResolutionPair");
+  const Image small = render_lines(dir, "small", 1, 320, 240);
+  const Image large = render_lines(dir, "large", 1, 1280, 960);
+  ASSERT_TRUE(small.valid() && large.valid());
+  const std::vector<double> a = ink_map(small, 1), b = ink_map(large, 4);
+  ASSERT_EQ(a.size(), b.size());
+  double inkA = 0, inkB = 0, both = 0, either = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    inkA += a[i];
+    inkB += b[i];
+    both += std::min(a[i], b[i]);
+    either += std::max(a[i], b[i]);
+  }
+  std::printf("ink 1280x960/320x240 = %.3f, weighted Jaccard = %.3f\n", inkB / inkA, both / either);
+  // The same amount of ink (the widths scale with the image) in the same places.
+  EXPECT_NEAR(inkB / inkA, 1.0, 0.15) << "total ink 1280x960 / 320x240; in " << dir;
+  EXPECT_GE(both / either, 0.75) << "ink overlap (weighted Jaccard); in " << dir;
+  // And a thin-line control: half the width gives clearly less ink.
+  const Image thin = render_lines(dir, "thin", 1, 320, 240, {"Width=0.005"});
+  const std::vector<double> t = ink_map(thin, 1);
+  double inkT = 0;
+  for (double v : t) inkT += v;
+  EXPECT_LT(inkT, 0.75 * inkA) << "halving the width should thin the lines; in " << dir;
+}
+
+// +A (method 1, 3x3 supersamples at the edges): the supersamples' ray cones
+// are a third of a pixel, and the lines keep their width (same ink as 1 spp).
+TEST(Lines, AntialiasingKeepsTheWidth) {
+  const fs::path dir = fresh_dir("Lines", "AntialiasingKeepsTheWidth");
+  const Image one = render_lines(dir, "spp1", 1, 320, 240);
+  const Image aa = render_lines(dir, "aa", 1, 320, 240, {}, 1, nullptr, {"+A0.05", "+AM1", "+R3"});
+  ASSERT_TRUE(one.valid() && aa.valid());
+  const std::vector<double> a = ink_map(one, 1), b = ink_map(aa, 1);
+  double inkA = 0, inkB = 0, both = 0, either = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    inkA += a[i];
+    inkB += b[i];
+    both += std::min(a[i], b[i]);
+    either += std::max(a[i], b[i]);
+  }
+  std::printf("ink +A / 1 spp = %.3f, weighted Jaccard = %.3f\n", inkB / inkA, both / either);
+  EXPECT_NEAR(inkB / inkA, 1.0, 0.15) << "total ink +A / 1 spp; in " << dir;
+  EXPECT_GE(both / either, 0.75) << "ink overlap (weighted Jaccard); in " << dir;
+}
+
+TEST(Lines, ThreadsAndStock) {
+  const fs::path dir = fresh_dir("Lines", "ThreadsAndStock");
+  const Image one = render_lines(dir, "wt1", 1, 320, 240, {}, 1);
+  const Image two = render_lines(dir, "wt2", 1, 320, 240, {}, 2);
+  const ImageDiff d = diff(one, two);
+  EXPECT_TRUE(d.identical()) << "+WT1 vs +WT2: " << d.summary() << "\n  in " << dir;
+  const Image plain = render_lines(dir, "nolines", 1, 320, 240, {"Lines=0"}, 1);
+  const Image stock = render_lines(dir, "stock", 1, 320, 240, {"Lines=0"}, 1, &config().stock);
+  const ImageDiff s = diff(plain, stock);
+  EXPECT_TRUE(s.identical()) << "without lines vs stock: " << s.summary() << "\n  in " << dir;
+  EXPECT_GT(diff(one, plain).differing_pixels, 500) << "the lines are not drawn; in " << dir;
+}
+
+// ---- parse errors -----------------------------------------------------------------------
+
+TEST(Lines, BadInputIsAParseError) {
+  const fs::path dir = fresh_dir("Lines", "BadInputIsAParseError");
+  struct Case {
+    const char* name;
+    const char* item;      // on line 4
+    const char* expected;  // in the message
+  };
+  const Case cases[] = {
+      {"negative_width", "profile { width -0.01 }", "profile width must be in 0..0.1"},
+      {"angle", "inner { angle 190 }", "inner angle must be in 0..180"},
+      {"angle_top", "angle -5", "inner angle must be in 0..180"},
+      {"samples", "samples 2", "lines samples must be a whole number in 4..64"},
+      {"width_base", "boundary { width_base 0 }", "boundary width_base must be > 0"},
+      {"unknown_kind", "outline { width 0.01 }", "profile, inner, boundary, angle, samples or }"},
+      {"unknown_item", "inner { radius 2 }", "on, off, width, width_base, width_bands, color, angle or }"},
+  };
+  for (const Case& c : cases) {
+    const fs::path scene = dir / (std::string(c.name) + ".pov");
+    write_text(scene, std::string("#version 3.7;\ncamera { location -3*z look_at 0 }\n") +
+                          "sphere { 0, 1 pigment { rgb 1 } finish { lines {\n" + c.item +
+                          " } } }\n");
+    RenderOptions o;
+    o.width = 32;
+    o.height = 24;
+    o.quiet = false;
+    const RunResult r = render(config().patched, scene, dir / (std::string(c.name) + ".png"), o);
+    const std::string text = r.out + r.err;
+    EXPECT_TRUE(r.exited && r.exit_code != 0) << c.name << ": " << r.status();
+    std::string flat;  // POV-Ray wraps long messages at 80 columns
+    for (char ch : text)
+      if (ch != '\n') flat += ch;
+    EXPECT_NE(flat.find(std::string(c.name) + ".pov' line 4:"), std::string::npos)
+        << c.name << ": file and line\n" << tail(text);
+    EXPECT_NE(flat.find(c.expected), std::string::npos) << c.name << ": message\n" << tail(text);
+  }
+}
+
+}  // namespace
+}  // namespace qmap_test

@@ -1,0 +1,75 @@
+// Feature lines (issue 16), measured by tests/render/lines_test.cpp.
+// Flat white objects (ambient 1, diffuse 0) on a green background; lines in
+// one colour per kind: profile black, inner red, boundary blue, so the test
+// tells the kinds apart by colour. Declares:
+//   Scene  0 round object (Shape 0 sphere, 1 isosurface, 2 blob), radius 1 at the origin
+//          1 a cube <-1,-1,-1>..<1,1,1> made of two CSG halves, seen from <3, 4, -5>
+//          2 a cylinder <0,-1,0>..<0,1,0>, radius 1, seen from <0, 3, -6>
+//          3 a cylinder (radius 0.8, y 0..1.5) standing on a box (y -1..0), two objects
+//          4 a cube behind a glass sphere (Glass 0: no sphere)
+//   Lines  1 lines on (0: the same scene without them)
+//   Width  the lines' width, a fraction of the image width [0.01]
+// The camera's right vector follows the image's aspect ratio, so the test can
+// project points exactly.
+#version 3.7;
+global_settings { assumed_gamma 1 }
+#ifndef (Scene) #declare Scene = 0; #end
+#ifndef (Shape) #declare Shape = 0; #end
+#ifndef (Lines) #declare Lines = 1; #end
+#ifndef (Width) #declare Width = 0.01; #end
+#ifndef (Glass) #declare Glass = 1; #end
+
+background { rgb <0, 1, 0> }
+
+#declare Ink = finish {
+  ambient 1 diffuse 0
+  #if (Lines)
+    lines {
+      profile  { width Width color rgb 0 }
+      inner    { width Width color rgb <1, 0, 0> angle 45 }
+      boundary { width Width color rgb <0, 0, 1> }
+    }
+  #end
+}
+#declare Paper = texture { pigment { rgb 1 } finish { Ink } }
+
+#switch (Scene)
+#case (0)
+  camera { location <0, 0, -5> look_at <0, 0, 0> angle 40 right x*image_width/image_height up y }
+  #switch (Shape)
+  #case (0) sphere { 0, 1 texture { Paper } } #break
+  #case (1)
+    isosurface { function { x*x + y*y + z*z - 1 } contained_by { box { -1.2, 1.2 } } max_gradient 2.5
+      accuracy 0.0001 texture { Paper } }
+  #break
+  #case (2)
+    // one component: field (1 - (r/R)^2)^2 = threshold 0.5 at r = R sqrt(1 - sqrt(0.5)) = 1
+    blob { threshold 0.5 sphere { 0, 1 / sqrt(1 - sqrt(0.5)), 1 } texture { Paper } }
+  #break
+  #end
+#break
+#case (1)
+  camera { location <3, 4, -5> look_at <0, 0, 0> angle 40 right x*image_width/image_height up y }
+  union {
+    box { <-1, -1, -1>, <0, 1, 1> }
+    box { <0, -1, -1>, <1, 1, 1> }
+    texture { Paper }
+  }
+#break
+#case (2)
+  camera { location <0, 3, -6> look_at <0, 0, 0> angle 40 right x*image_width/image_height up y }
+  cylinder { <0, -1, 0>, <0, 1, 0>, 1 texture { Paper } }
+#break
+#case (3)
+  camera { location <0, 3, -6> look_at <0, 0.5, 0> angle 40 right x*image_width/image_height up y }
+  box { <-2, -1, -2>, <2, 0, 2> texture { Paper } }
+  cylinder { <0, 0, 0>, <0, 1.5, 0>, 0.8 texture { Paper } }
+#break
+#case (4)
+  camera { location <0, 0, -6> look_at <0, 0, 0> angle 40 right x*image_width/image_height up y }
+  box { -0.6, 0.6 rotate <25, 35, 0> translate <0, 0, 2.5> texture { Paper } }
+  #if (Glass)
+    sphere { <0, 0, -1>, 1.2 pigment { rgbf <1, 1, 1, 1> } finish { ambient 0 diffuse 0 } interior { ior 1.15 } }
+  #end
+#break
+#end
