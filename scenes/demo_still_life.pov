@@ -25,7 +25,18 @@ background { color rgb 1 }
   out { color rgb <1, 0.99, 0.96>     operators QM_A_ALONE, QM_A_ALONE }
 }
 
-#declare Paper = finish { ambient 0.08 diffuse 0.85 qmap { Ink } }
+// Lines (docs/qmap-reference.md section 14): profiles heavier than creases,
+// as on the paper's crate, and where the objects stand on the table.
+// Declare=Lines=0 leaves them out (bench/lines.sh).
+#ifndef (Lines) #declare Lines = 1; #end
+#declare Paper = finish {
+  ambient 0.08 diffuse 0.85 qmap { Ink }
+  #if (Lines) lines {
+    profile  { width 0.0045 color rgb <0.08, 0.07, 0.06> }
+    inner    { width 0.003 color rgb <0.08, 0.07, 0.06> angle 50 }
+    boundary { width 0.003 color rgb <0.08, 0.07, 0.06> }
+  } #end
+}
 
 // table top
 box { <-3, -0.1, -2>, <3, 0, 2>
