@@ -219,6 +219,21 @@ LineCoverage LineStyle::coverage(const LineHit& centre, const Vec3& d, const Lin
     return out;
 }
 
+double LineStyle::mask(const ShadeInput& in) const {
+    if (!qmap_) return 1.0;
+    return qmap_->coverage(in, intensity(in.light));
+}
+
+LineStyle LineStyle::transformed(const Transform& t) const {
+    LineStyle out(*this);
+    if (qmap_) {
+        auto q = std::make_shared<QMap>(*qmap_);
+        q->transform(t);
+        out.qmap_ = std::move(q);
+    }
+    return out;
+}
+
 Rgb LineStyle::composite(const Rgb& light, const LineCoverage& c) const {
     Rgb out = light;
     const LineKind order[kLineKinds] = {LineKind::Boundary, LineKind::Inner, LineKind::Profile};

@@ -266,5 +266,69 @@ TEST(LinesDraw, CubeEdgesInnerAndNoLineOnFaces) {
     }
 }
 
+// ---- Q-mapped lines -----------------------------------------------------------
+
+QMap dashes() {  // in on half of every unit along y (object space), binary
+    QMapParams q;
+    q.slabSets = {SlabSetParams{}};
+    q.slabSets[0].normal = Vec3(0, 1, 0);
+    q.gap = Adaptive{1.0, 1.0, 0.0};
+    q.width = Adaptive{0.5, 1.0, 0.0};
+    q.widthAdjust = false;
+    q.marks = {"01"};
+    q.filter = false;
+    return QMap(q);
+}
+
+ShadeInput at(const Vec3& p) {
+    ShadeInput in;
+    in.position = p;
+    in.normal = Vec3(0, 0, -1);
+    in.light = Rgb{0.5, 0.5, 0.5};
+    in.diffuse = Rgb{1, 1, 1};
+    in.diffuseOpacity = 1.0;
+    return in;
+}
+
+TEST(LinesQMap, MaskFollowsTheQMapAndItsTransform) {
+    LineStyle plain{LineStyleParams{}};
+    EXPECT_EQ(plain.mask(at(Vec3(0, 0.3, 0))), 1.0);
+    LineStyle dashed{LineStyleParams{}};
+    dashed.setQMap(dashes());
+    int in = 0, out = 0;
+    for (int i = 0; i < 100; ++i) {
+        const double m = dashed.mask(at(Vec3(0.1, i / 100.0 + 0.005, 0.2)));
+        EXPECT_TRUE(m == 0.0 || m == 1.0);
+        (m > 0.5 ? in : out)++;
+    }
+    EXPECT_EQ(in, 50);
+    EXPECT_EQ(out, 50);
+    // Moved with the object by half a period: the dashes swap.
+    const LineStyle moved = dashed.transformed(Transform::translate(Vec3(0, 0.5, 0)));
+    for (int i = 0; i < 100; ++i) {
+        const Vec3 p(0.1, i / 100.0 + 0.005, 0.2);
+        EXPECT_EQ(moved.mask(at(p + Vec3(0, 0.5, 0))), dashed.mask(at(p))) << i;
+        EXPECT_NE(moved.mask(at(p)), dashed.mask(at(p))) << i;
+    }
+}
+
+TEST(LinesQMap, ZeroMaskTracesNothingAndDrawsNothing) {
+    LineStyle style{LineStyleParams{}};
+    int traced = 0;
+    auto trace = [&traced](const Vec3&, const Vec3&) {
+        ++traced;
+        return LineHit{};  // every stencil ray misses: a full profile
+    };
+    const LineHit c = hitAt(A, Vec3(0, 0, 5), Vec3(0, 0, -1));
+    const Rgb off = drawLines(style, c, kView, 5.0, Rgb{1, 1, 1}, 0.005, 400, trace, 0.0);
+    EXPECT_EQ(traced, 0);
+    EXPECT_EQ(off.r, 1.0);
+    const Rgb on = drawLines(style, c, kView, 5.0, Rgb{1, 1, 1}, 0.005, 400, trace, 1.0);
+    EXPECT_GT(traced, 0);
+    EXPECT_EQ(on.r, 0.0);
+    const Rgb half = drawLines(style, c, kView, 5.0, Rgb{1, 1, 1}, 0.005, 400, trace, 0.5);
+    EXPECT_NEAR(half.r, 0.5, 1e-12);
+}
+
 }  // namespace
 }  // namespace qmap

@@ -1,5 +1,6 @@
 // One Q-map: point -> M -> R -> N -> slabs -> marks (Eq. 1-14).
 #include <qmap/qmap.h>
+#include <qmap/lines.h>
 
 #include <qmap/composite.h>
 #include <qmap/fracture.h>
@@ -284,6 +285,7 @@ std::size_t QMap::tableBytes() const {
 
 void Stack::transform(const Transform& t) {
     for (QMap& m : maps_) m.transform(t);
+    if (lines_ && lines_->hasQMap()) lines_ = std::make_shared<const LineStyle>(lines_->transformed(t));
 }
 
 bool Stack::usesFootprint() const {

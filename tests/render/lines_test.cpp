@@ -21,6 +21,8 @@
 //  * CylinderOnBoxBoundary: a boundary line where the cylinder stands on the box.
 //  * RefractedLines: the cube behind a glass sphere keeps its lines inside the
 //    sphere's disc, moved by the refraction, and the glass alone draws none.
+//  * DashesMoveWithTheObject: a Q-map inside the line style dashes the profile;
+//    moving the sphere with its texture moves the dashes with it.
 //  * ResolutionPair: 320x240 against 1280x960 box-filtered to 320x240: the
 //    ink maps agree (the width follows the image).
 //  * AntialiasingKeepsTheWidth: +A0.05 +R3 draws as much ink in the same places
@@ -350,6 +352,36 @@ TEST(Lines, RefractedLines) {
   EXPECT_EQ(plain_lines, 0) << "line-coloured pixels without lines; in " << dir;
 }
 
+// ---- Q-mapped lines ---------------------------------------------------------------------
+
+// Dashes of a Q-map inside the line style stay on the object: moved up by 0.1
+// (6 pixels, a quarter of the dashes' period) with its texture, the sphere's
+// dashed profile is the first picture moved by 6 pixels, and not the same
+// picture (the dashes are not fixed to the screen).
+TEST(Lines, DashesMoveWithTheObject) {
+  const fs::path dir = fresh_dir("Lines", "DashesMoveWithTheObject");
+  constexpr int W = 320, H = 240, kShift = 6;  // 60 pixels per unit
+  const Image a = render_lines(dir, "at0", 5, W, H);
+  const Image b = render_lines(dir, "moved", 5, W, H, {"Shift=0.1"});
+  ASSERT_TRUE(a.valid() && b.valid());
+  long ink = 0, moved_same = 0, fixed_same = 0, surface = 0;
+  for (int y = kShift; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const bool ia = classify(a, x, y) == Px::Profile;
+      const bool ib = classify(b, x, y - kShift) == Px::Profile;  // image y grows downward
+      ink += ia;
+      moved_same += ia && ib;
+      fixed_same += ia && classify(b, x, y) == Px::Profile;
+      surface += classify(a, x, y) != Px::Background;
+    }
+  // A dashed profile: at most about half of a full one (2 pi 90 px * 3.2 px = 1800).
+  EXPECT_GT(ink, 300) << "no dashes; in " << dir;
+  EXPECT_LT(ink, 1200) << "the profile is not dashed; in " << dir;
+  EXPECT_GE(moved_same, ink * 85 / 100) << "dashes should move with the sphere; in " << dir;
+  EXPECT_LE(fixed_same, ink * 70 / 100) << "dashes look fixed to the screen; in " << dir;
+  EXPECT_GT(surface, 20000);
+}
+
 // ---- resolution, threads, stock ---------------------------------------------------------
 
 // 255 - min(r, g, b) on object pixels (lines are dark in some channel), 0 on the background.
@@ -440,7 +472,7 @@ TEST(Lines, BadInputIsAParseError) {
       {"angle_top", "angle -5", "inner angle must be in 0..180"},
       {"samples", "samples 2", "lines samples must be a whole number in 4..64"},
       {"width_base", "boundary { width_base 0 }", "boundary width_base must be > 0"},
-      {"unknown_kind", "outline { width 0.01 }", "profile, inner, boundary, angle, samples or }"},
+      {"unknown_kind", "outline { width 0.01 }", "profile, inner, boundary, angle, samples, qmap or }"},
       {"unknown_item", "inner { radius 2 }", "on, off, width, width_base, width_bands, color, angle or }"},
   };
   for (const Case& c : cases) {

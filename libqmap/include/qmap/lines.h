@@ -19,9 +19,11 @@
 #pragma once
 
 #include <qmap/adaptation.h>
+#include <qmap/qmap.h>
 #include <qmap/types.h>
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -152,10 +154,25 @@ public:
     // alpha = coverage * colour.a.
     Rgb composite(const Rgb& light, const LineCoverage& c) const;
 
-    std::string toString() const { return params_.toString(); }
+    // Q-mapped lines (the paper's "edges too can be Q-mapped"): with a Q-map
+    // the lines are drawn only where it is in, at the line's surface point
+    // with that point's light: every kind's coverage is multiplied by the
+    // Q-map's in-coverage there (mask()), so dashes and broken or
+    // light-dependent lines stay fixed to the object. The Q-map follows the
+    // object's transforms (transformed()).
+    void setQMap(const QMap& q) { qmap_ = std::make_shared<QMap>(q); }
+    bool hasQMap() const { return qmap_ != nullptr; }
+    const QMap* qmap() const { return qmap_.get(); }
+    // The Q-map's in-coverage at the point (1 without a Q-map), I from in.light.
+    double mask(const ShadeInput& in) const;
+    // A copy whose Q-map has t composed onto its frame (QMap::transform).
+    LineStyle transformed(const Transform& t) const;
+
+    std::string toString() const { return params_.toString() + (qmap_ ? " + qmap" : ""); }
 
 private:
     LineStyleParams params_;
+    std::shared_ptr<const QMap> qmap_;
     double imageWidth_ = 0.0;
     int samples_ = 8;
     double cosCrease_ = 0.5;
@@ -173,9 +190,13 @@ private:
 // so that surfaces the centre ray has already crossed (the glass a refracted
 // ray left) are not hit again. imageWidth is the image's width in units of
 // the ray's footprint pixelWorld (pixels; more for the supersamples of +A).
+//
+// mask (0..1) scales every kind's coverage: LineStyle::mask() for Q-mapped
+// lines, 1 otherwise; where it is 0 no stencil ray is traced.
 template <class Tracer>
 Rgb drawLines(const LineStyle& style, const LineHit& centre, const Vec3& direction, double centreDepth,
-              const Rgb& light, double pixelWorld, double imageWidth, Tracer&& trace) {
+              const Rgb& light, double pixelWorld, double imageWidth, Tracer&& trace, double mask = 1.0) {
+    if (!(mask > 0.0)) return light;
     const double I = lineIntensity(light);
     const int K = style.samples();
     LineHit rings[kLineKinds][kMaxLineSamples];
@@ -196,7 +217,10 @@ Rgb drawLines(const LineStyle& style, const LineHit& centre, const Vec3& directi
         ring[k] = rings[k];
     }
     if (!any) return light;
-    return style.composite(light, style.coverage(centre, direction, ring, extent, pixelWorld));
+    LineCoverage c = style.coverage(centre, direction, ring, extent, pixelWorld);
+    if (mask < 1.0)
+        for (double& v : c.coverage) v *= mask;
+    return style.composite(light, c);
 }
 
 }  // namespace qmap

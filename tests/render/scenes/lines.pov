@@ -7,6 +7,8 @@
 //          2 a cylinder <0,-1,0>..<0,1,0>, radius 1, seen from <0, 3, -6>
 //          3 a cylinder (radius 0.8, y 0..1.5) standing on a box (y -1..0), two objects
 //          4 a cube behind a glass sphere (Glass 0: no sphere)
+//          5 dashed (Q-mapped) profile of a sphere, orthographic camera, the
+//            sphere translated by <0, Shift, 0> with its texture
 //   Lines  1 lines on (0: the same scene without them)
 //   Width  the lines' width, a fraction of the image width [0.01]
 // The camera's right vector follows the image's aspect ratio, so the test can
@@ -18,6 +20,7 @@ global_settings { assumed_gamma 1 }
 #ifndef (Lines) #declare Lines = 1; #end
 #ifndef (Width) #declare Width = 0.01; #end
 #ifndef (Glass) #declare Glass = 1; #end
+#ifndef (Shift) #declare Shift = 0; #end
 
 background { rgb <0, 1, 0> }
 
@@ -71,5 +74,21 @@ background { rgb <0, 1, 0> }
   #if (Glass)
     sphere { <0, 0, -1>, 1.2 pigment { rgbf <1, 1, 1, 1> } finish { ambient 0 diffuse 0 } interior { ior 1.15 } }
   #end
+#break
+#case (5)
+  // 60 pixels per unit at 320x240: right 16/3, up 4
+  camera { orthographic location <0, 0, -5> look_at <0, 0, 0> right x*16/3 up y*4 }
+  sphere { 0, 1.5
+    pigment { rgb 1 }
+    finish {
+      ambient 1 diffuse 0
+      lines {
+        profile { width 0.01 color rgb 0 } inner off boundary off
+        // dashes 0.2 long every 0.4 along y, fixed to the sphere
+        qmap { slab_set { normal y } gap 0.4 width 0.2 width_adjust off marks { "01" } filter off }
+      }
+    }
+    translate <0, Shift, 0>
+  }
 #break
 #end
