@@ -176,6 +176,17 @@ Vec3 ringOffset(const Vec3& d, int j, int K) {
 
 double lineIntensity(const Rgb& light) { return intensity(light); }
 
+double lineRingCos(int K) { return std::cos(kLinePi / static_cast<double>(K)); }
+
+bool LineStyle::anyEdge(const LineHit& centre, const Vec3& d, const LineHit* ring, int count, double R) const {
+    if (!centre.hit || ring == nullptr) return false;
+    for (int j = 0; j < count; ++j) {
+        const LineFlags f = classify(centre, ring[j], d, R, cosCrease_);
+        if (f.profile || f.inner || f.boundary) return true;
+    }
+    return false;
+}
+
 // ---- LineStyle --------------------------------------------------------------------
 
 LineStyle::LineStyle(const LineStyleParams& params, double imageWidth) : params_(params), imageWidth_(imageWidth) {

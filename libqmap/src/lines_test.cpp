@@ -266,6 +266,32 @@ TEST(LinesDraw, CubeEdgesInnerAndNoLineOnFaces) {
     }
 }
 
+TEST(LinesDraw, NarrowerRingsOnlyNearAnEdge) {
+    // Profile and inner lines of different reach: on a face, far from any
+    // edge, only the first look (4 rays); near the crease, the look and two rings.
+    LineStyleParams p;
+    p.profile.width.value = 0.01;  // reach 0.02 world
+    p.inner.width.value = 0.01;    // reach 0.01 world
+    p.boundary.enabled = false;
+    const LineStyle style(p);
+    int traced = 0;
+    auto trace = [&traced](const Vec3& o, const Vec3&) {
+        ++traced;
+        const double x = o.x;
+        const Vec3 n = x < 0 ? glm::normalize(Vec3(1, 0, -1)) : glm::normalize(Vec3(-1, 0, -1));
+        return hitAt(A, Vec3(x, o.y, 5.0 + std::fabs(x)), n);
+    };
+    const LineHit far = trace(Vec3(-0.3, 0, 0), kView);
+    traced = 0;
+    drawLines(style, far, kView, far.point.z, Rgb{1, 1, 1}, 0.005, 400, trace);
+    EXPECT_EQ(traced, 4);
+    const LineHit near = trace(Vec3(-0.005, 0, 0), kView);
+    traced = 0;
+    const Rgb out = drawLines(style, near, kView, near.point.z, Rgb{1, 1, 1}, 0.005, 400, trace);
+    EXPECT_EQ(traced, 20);
+    EXPECT_LT(out.r, 0.5);
+}
+
 // ---- Q-mapped lines -----------------------------------------------------------
 
 QMap dashes() {  // in on half of every unit along y (object space), binary

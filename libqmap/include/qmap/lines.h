@@ -118,6 +118,9 @@ Vec3 ringOffset(const Vec3& direction, int j, int K);
 // The intensity the widths adapt to: qmap::intensity (max of r, g, b, clamped to 0..1).
 double lineIntensity(const Rgb& light);
 
+// cos(pi / K): see drawLines.
+double lineRingCos(int K);
+
 struct LineCoverage {
     std::array<double, kLineKinds> coverage{};  // per LineKind, in [0, 1]
 };
@@ -148,6 +151,10 @@ public:
     // the anti-aliasing.
     LineCoverage coverage(const LineHit& centre, const Vec3& direction, const LineHit* const ring[kLineKinds],
                           const double extent[kLineKinds], double pixelWorld) const;
+
+    // Whether any sample of a ring of radius R flags a line of any kind
+    // (enabled or not): drawLines then traces the narrower kinds' rings.
+    bool anyEdge(const LineHit& centre, const Vec3& direction, const LineHit* ring, int count, double R) const;
 
     // The lines over the surface's light L (straight, opaque): boundary, then
     // inner, then profile on top, each `colour` over what is below with
@@ -185,7 +192,9 @@ private:
 // travelled to its hit. Each kind that is on gets a ring of samples() rays
 // at its own extent (kinds with equal extents share one), since one ring
 // wider than a line cannot place the line's edge: with 8 samples the drawn
-// width would jump with the edge's direction. The stencil rays start
+// width would jump with the edge's direction. A first look with half the
+// samples (when samples() >= 8) decides whether there is any edge near; then
+// the widest ring is traced, and the narrower ones only where it sees an edge. The stencil rays start
 // 4 kMaxSlope ring radii before the centre hit (at most 0.99 centreDepth),
 // so that surfaces the centre ray has already crossed (the glass a refracted
 // ray left) are not hit again. imageWidth is the image's width in units of
@@ -202,21 +211,47 @@ Rgb drawLines(const LineStyle& style, const LineHit& centre, const Vec3& directi
     LineHit rings[kLineKinds][kMaxLineSamples];
     const LineHit* ring[kLineKinds] = {nullptr, nullptr, nullptr};
     double extent[kLineKinds] = {0.0, 0.0, 0.0};
-    bool any = false;
+    int widest = -1;
     for (int k = 0; k < kLineKinds; ++k) {
         extent[k] = style.radiusPixels(static_cast<LineKind>(k), I, imageWidth) * pixelWorld;
-        if (!(extent[k] > 0.0)) continue;
-        any = true;
-        for (int m = 0; m < k; ++m)
-            if (ring[m] != nullptr && extent[m] == extent[k]) ring[k] = ring[m];
-        if (ring[k] != nullptr) continue;
+        if (extent[k] > 0.0 && (widest < 0 || extent[k] > extent[widest])) widest = k;
+    }
+    if (widest < 0) return light;
+    auto traceRing = [&](int k) {
         double back = 4.0 * kMaxSlope * extent[k];
         if (back > 0.99 * centreDepth) back = 0.99 * centreDepth;
         const Vec3 base = centre.point - direction * back;
         for (int j = 0; j < K; ++j) rings[k][j] = trace(base + ringOffset(direction, j, K) * extent[k], direction);
         ring[k] = rings[k];
+    };
+    // A first look with half the samples, on a ring wide enough that any
+    // straight edge within the widest reach R crosses one of its samples
+    // (R / cos(pi / Kp)): where it sees no edge, there are no lines and
+    // nothing more is traced.
+    const int Kp = K / 2 >= 4 ? K / 2 : K;
+    if (Kp < K) {
+        const double Rp = extent[widest] / lineRingCos(Kp);
+        double back = 4.0 * kMaxSlope * Rp;
+        if (back > 0.99 * centreDepth) back = 0.99 * centreDepth;
+        const Vec3 base = centre.point - direction * back;
+        LineHit look[kMaxLineSamples];
+        for (int j = 0; j < Kp; ++j) look[j] = trace(base + ringOffset(direction, j, Kp) * Rp, direction);
+        if (!style.anyEdge(centre, direction, look, Kp, Rp)) return light;
     }
-    if (!any) return light;
+    traceRing(widest);
+    // A narrower kind's own ring is traced only when the widest ring sees an
+    // edge of any kind: an edge within a reach e < R cos(pi / K) of the
+    // centre crosses at least one sample of the ring of radius R.
+    const bool edgeNear = style.anyEdge(centre, direction, ring[widest], K, extent[widest]);
+    const double skipBelow = extent[widest] * lineRingCos(K);
+    for (int k = 0; k < kLineKinds; ++k) {
+        if (k == widest || !(extent[k] > 0.0)) continue;
+        for (int m = 0; m < kLineKinds; ++m)
+            if (ring[m] != nullptr && extent[m] == extent[k]) ring[k] = ring[m];
+        if (ring[k] != nullptr) continue;
+        if (!edgeNear && extent[k] < skipBelow) continue;  // no line of kind k here
+        traceRing(k);
+    }
     LineCoverage c = style.coverage(centre, direction, ring, extent, pixelWorld);
     if (mask < 1.0)
         for (double& v : c.coverage) v *= mask;
