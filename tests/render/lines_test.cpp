@@ -10,6 +10,8 @@
 //    (drawn on the near side: from the projected circle inward by the width),
 //    the band's centre circle is covered to at least 98%, and a smooth round
 //    object has no inner or boundary line.
+//  * SmoothMeshHasNoFalseCreases: a mesh2 sphere with normals draws no facet
+//    edge at a 10-degree crease angle; the same mesh without normals does.
 //  * CsgCubeEdges: a cube made of two CSG halves, from <3, 4, -5>: along its
 //    6 projected profile edges there are profile pixels, along its 3 inner
 //    edges inner pixels (>= 90% of the samples of each kind), every line
@@ -167,6 +169,26 @@ void expect_round_profile(const std::string& name, int shape) {
 TEST(Lines, SphereProfile) { expect_round_profile("SphereProfile", 0); }
 TEST(Lines, IsosurfaceProfile) { expect_round_profile("IsosurfaceProfile", 1); }
 TEST(Lines, BlobProfile) { expect_round_profile("BlobProfile", 2); }
+
+// A mesh2 sphere of 15-degree facets: with its normals (smooth) no facet edge
+// is drawn even at a crease angle of 10 degrees; without them (flat facets)
+// the facet edges are inner lines.
+TEST(Lines, SmoothMeshHasNoFalseCreases) {
+  const fs::path dir = fresh_dir("Lines", "SmoothMeshHasNoFalseCreases");
+  auto inner_pixels = [&](int shape, const std::string& tag) {
+    const Image img = render_lines(dir, tag, 0, 320, 240, {"Shape=" + std::to_string(shape), "Angle=10"});
+    long n = 0, ink = 0;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x) {
+        n += classify(img, x, y) == Px::Inner;
+        ink += is_ink(classify(img, x, y));
+      }
+    EXPECT_GT(ink, 800) << tag << ": no profile; in " << dir;
+    return n;
+  };
+  EXPECT_EQ(inner_pixels(3, "smooth"), 0) << "facet edges drawn on a smooth mesh; in " << dir;
+  EXPECT_GT(inner_pixels(4, "flat"), 1000) << "the flat mesh's facet edges are missing; in " << dir;
+}
 
 // ---- the CSG cube from <3, 4, -5> ---------------------------------------------
 

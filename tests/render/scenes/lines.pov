@@ -2,7 +2,8 @@
 // Flat white objects (ambient 1, diffuse 0) on a green background; lines in
 // one colour per kind: profile black, inner red, boundary blue, so the test
 // tells the kinds apart by colour. Declares:
-//   Scene  0 round object (Shape 0 sphere, 1 isosurface, 2 blob), radius 1 at the origin
+//   Scene  0 round object (Shape 0 sphere, 1 isosurface, 2 blob, 3 mesh2 with smooth
+//          normals, 4 the same mesh2 flat), radius 1 at the origin
 //          1 a cube <-1,-1,-1>..<1,1,1> made of two CSG halves, seen from <3, 4, -5>
 //          2 a cylinder <0,-1,0>..<0,1,0>, radius 1, seen from <0, 3, -6>
 //          3 a cylinder (radius 0.8, y 0..1.5) standing on a box (y -1..0), two objects
@@ -11,6 +12,7 @@
 //            sphere translated by <0, Shift, 0> with its texture
 //   Lines  1 lines on (0: the same scene without them)
 //   Width  the lines' width, a fraction of the image width [0.01]
+//   Angle  the inner lines' crease angle [45]
 // The camera's right vector follows the image's aspect ratio, so the test can
 // project points exactly.
 #version 3.7;
@@ -21,6 +23,7 @@ global_settings { assumed_gamma 1 }
 #ifndef (Width) #declare Width = 0.01; #end
 #ifndef (Glass) #declare Glass = 1; #end
 #ifndef (Shift) #declare Shift = 0; #end
+#ifndef (Angle) #declare Angle = 45; #end
 
 background { rgb <0, 1, 0> }
 
@@ -29,7 +32,7 @@ background { rgb <0, 1, 0> }
   #if (Lines)
     lines {
       profile  { width Width color rgb 0 }
-      inner    { width Width color rgb <1, 0, 0> angle 45 }
+      inner    { width Width color rgb <1, 0, 0> angle Angle }
       boundary { width Width color rgb <0, 0, 1> }
     }
   #end
@@ -44,6 +47,29 @@ background { rgb <0, 1, 0> }
   #case (1)
     isosurface { function { x*x + y*y + z*z - 1 } contained_by { box { -1.2, 1.2 } } max_gradient 2.5
       accuracy 0.0001 texture { Paper } }
+  #break
+  #case (3) #case (4)
+    // a UV sphere of 24 x 12 quads (facets 15 degrees apart), with its
+    // normals (Shape 3: smooth) or without (Shape 4: flat facets)
+    #declare NU = 24; #declare NV = 12;
+    mesh2 {
+      vertex_vectors { NU * (NV + 1),
+        #for (j, 0, NV) #for (i, 0, NU - 1)
+          <sin(pi * j / NV) * cos(2 * pi * i / NU), cos(pi * j / NV), sin(pi * j / NV) * sin(2 * pi * i / NU)>,
+        #end #end }
+      #if (Shape = 3)
+        normal_vectors { NU * (NV + 1),
+          #for (j, 0, NV) #for (i, 0, NU - 1)
+            <sin(pi * j / NV) * cos(2 * pi * i / NU), cos(pi * j / NV), sin(pi * j / NV) * sin(2 * pi * i / NU)>,
+          #end #end }
+      #end
+      face_indices { 2 * NU * NV,
+        #for (j, 0, NV - 1) #for (i, 0, NU - 1)
+          #local A = j * NU + i; #local B = j * NU + mod(i + 1, NU);
+          <A, B, A + NU>, <B, B + NU, A + NU>,
+        #end #end }
+      texture { Paper }
+    }
   #break
   #case (2)
     // one component: field (1 - (r/R)^2)^2 = threshold 0.5 at r = R sqrt(1 - sqrt(0.5)) = 1
