@@ -28,7 +28,17 @@ background { color rgb 1 }
       in  { color rgb 0  operators QM_A_ALONE, QM_A_ALONE }
       out { color rgb 1  operators QM_A_ALONE, QM_A_ALONE }
    }
-#declare Drawn = finish { ambient 0.08 diffuse 0.85 qmap { Pen } }
+// Lines (issue 16; docs/qmap-reference.md section 14): profiles heavier than
+// creases, as on the paper's crate; Declare=Lines=0 leaves them out.
+#ifndef (Lines) #declare Lines = 1; #end
+#declare Ink_Lines = finish {
+  #if (Lines) lines {
+    profile  { width 0.0045 }
+    inner    { width 0.003 angle 50 }
+    boundary { width 0.003 }
+  } #end
+}
+#declare Drawn = finish { Ink_Lines ambient 0.08 diffuse 0.85 qmap { Pen } }
 
 object { QMap_Obj_Table pigment { color rgb <0.75, 0.6, 0.45> } finish { Drawn } }
 object { QMap_Obj_Crate rotate <0, 30, 0> translate <1.3, 0, 0.4>
@@ -38,7 +48,7 @@ object { QMap_Obj_Ball translate <0.2, 0, -1>
 // the transparent bottle: the same pen on its glass, the view through it refracted
 object { QMap_Obj_Bottle translate <-1, 0, 0>
    pigment { color rgbf <0.85, 1, 0.9, 0.8> }
-   finish { ambient 0.05 diffuse 0.3 specular 0.8 roughness 0.005 qmap { Pen } }
+   finish { Ink_Lines ambient 0.05 diffuse 0.3 specular 0.8 roughness 0.005 qmap { Pen } }
    interior { ior 1.3 }
 }
 object { QMap_Obj_Wall translate <0, -2.2, 2> pigment { color rgb 0.95 } finish { Drawn } }
