@@ -43,6 +43,7 @@ add_library(qmap STATIC
   src/qmap.cpp
   src/reader.cpp
   src/stack.cpp
+  src/lines.cpp
 )
 add_library(qmap::qmap ALIAS qmap)
 target_compile_features(qmap PUBLIC cxx_std_17)
@@ -112,6 +113,7 @@ if(QMAP_BUILD_TESTS)
     src/qmap_test.cpp
     src/reader_test.cpp
     src/filter_test.cpp
+    src/lines_test.cpp
   )
   target_link_libraries(qmap_tests PRIVATE qmap::qmap GTest::gtest_main Threads::Threads)
   target_include_directories(qmap_tests PRIVATE src)

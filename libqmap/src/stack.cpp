@@ -2,13 +2,17 @@
 // blocks in order.
 #include <qmap/stack.h>
 
+#include <qmap/lines.h>
+
 namespace qmap {
 
 void Stack::transform(const Transform& t) {
     for (QMap& m : maps_) m.transform(t);
+    if (lines_ && lines_->hasQMap()) lines_ = std::make_shared<const LineStyle>(lines_->transformed(t));
 }
 
 bool Stack::usesFootprint() const {
+    if (lines_) return true;  // lines size their stencil with the footprint
     for (const QMap& m : maps_)
         if (m.usesFootprint()) return true;
     return false;

@@ -7,11 +7,14 @@
 #include <qmap/transform.h>
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace qmap {
+
+class LineStyle;  // lines.h
 
 // light/diffuse opacity come from the first Q-map. An empty stack returns L
 // with opacity 1. With a coverage P strictly between 0 and 1 (filter on), a
@@ -27,14 +30,19 @@ public:
     const QMap& operator[](std::size_t i) const { return maps_[i]; }
     QMap& operator[](std::size_t i) { return maps_[i]; }
 
-    void transform(const Transform& t);  // every Q-map's frame
-    bool usesFootprint() const;          // any Q-map's does
+    void transform(const Transform& t);  // every Q-map's frame, and the line style's Q-map
+    bool usesFootprint() const;          // any Q-map's does, or there is a line style
+
+    // The finish's line style (lines.h), or null; shared and immutable.
+    void setLines(std::shared_ptr<const LineStyle> lines) { lines_ = std::move(lines); }
+    const LineStyle* lines() const { return lines_.get(); }
 
     ShadeResult shade(const ShadeInput& in) const;
 
     std::string toString() const;
 private:
     std::vector<QMap> maps_;
+    std::shared_ptr<const LineStyle> lines_;
 };
 
 }  // namespace qmap

@@ -1,0 +1,263 @@
+// Feature lines drawn by a ray tracer (issue 16): profile, inner (crease) and
+// boundary lines found with a stencil of rays around each shading ray
+// (Choudhury and Parker, "Ray tracing NPR-style feature lines", NPAR 2009).
+//
+// The renderer traces the centre ray as usual. For a surface whose finish has
+// a line style it then traces a ring of `samples` stencil rays parallel to
+// the centre ray, offset across it by each kind's stencil radius, and hands
+// libqmap what each ray hit. libqmap compares every stencil hit with the
+// centre, gives each kind of line a coverage in [0, 1] (anti-aliased at one
+// sample per pixel) and composites the line colours over the surface's light.
+//
+// Units. Widths are fractions of the image width (0.005 = 2 pixels at 400
+// pixels wide), so a scene draws the same lines at every resolution. The
+// renderer turns pixels into world units at the hit with the ray's cone
+// (its footprint), which also sizes lines seen through mirrors and glass.
+//
+// Everything here is a value type, const and re-entrant; nothing allocates
+// during evaluation.
+#pragma once
+
+#include <qmap/adaptation.h>
+#include <qmap/qmap.h>
+#include <qmap/colour.h>
+#include <qmap/transform.h>
+#include <qmap/vec.h>
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace qmap {
+
+enum class LineKind : int { Profile = 0, Inner = 1, Boundary = 2 };
+constexpr int kLineKinds = 3;
+const char* lineKindName(LineKind k);  // "profile", "inner", "boundary"
+
+// One kind of line, as a scene writes it.
+struct LineKindParams {
+    bool enabled = true;
+    // Eq. 9 (as the marks' width): width * width_base^-k for the light's band
+    // k, so with width_base > 1 lines are heavier in shadow. width is a
+    // fraction of the image width, 0..kMaxLineWidth; 0 draws nothing.
+    Adaptive width{0.004, 1.0, 0.0};
+    Colour colour{0.0, 0.0, 0.0, 1.0};  // premultiplied; alpha = 1 - filter - transmit
+};
+
+struct LineStyleParams {
+    LineKindParams profile{true, {0.004, 1.0, 0.0}, {0.0, 0.0, 0.0, 1.0}};
+    LineKindParams inner{true, {0.002, 1.0, 0.0}, {0.0, 0.0, 0.0, 1.0}};
+    LineKindParams boundary{true, {0.002, 1.0, 0.0}, {0.0, 0.0, 0.0, 1.0}};
+    // Inner lines: where the shading normal turns by more than this (degrees,
+    // 0..180) between the centre and a stencil hit on the same object.
+    double creaseAngle = 60.0;
+    double samples = 8.0;  // stencil rays per ring: whole, kMinLineSamples..kMaxLineSamples
+
+    const LineKindParams& kind(LineKind k) const;
+    LineKindParams& kind(LineKind k);
+    std::string toString() const;
+};
+
+constexpr double kMaxLineWidth = 0.1;  // a tenth of the image width
+constexpr int kMinLineSamples = 4;
+constexpr int kMaxLineSamples = 64;
+
+// Validation, as the check* functions of qmap.h: "" when allowed, otherwise
+// one sentence naming the keyword and the allowed range, e.g.
+//   "profile width must be in 0..0.1 (got -1)".
+enum class LineKeyword { Width, WidthBase, WidthBands, Angle, Samples };
+std::string checkLineValue(LineKind kind, LineKeyword k, double v);  // kind ignored for Angle, Samples
+std::string checkLineColour(LineKind kind, const Colour& c);
+// Every problem of a whole style (keyword e.g. "inner.width").
+struct LineProblem {
+    std::string keyword, message;
+};
+std::vector<LineProblem> validate(const LineStyleParams& p);
+
+// What one ray (the centre or a stencil ray) hit. `object` is an identity
+// token chosen by the renderer: surfaces with the same token are one object
+// (POV-Ray uses the object's texture, so the parts of a CSG that share its
+// texture are one object and its seams are creases, not boundaries).
+struct LineHit {
+    bool hit = false;
+    const void* object = nullptr;
+    Vec3 point{0.0};   // world point
+    Vec3 normal{0.0};  // shading normal (unit, either orientation; smooth meshes interpolate)
+};
+
+// The classification of one stencil hit against the centre (NPAR 2009):
+//   * miss, or a surface much farther back (depth discontinuity) = profile:
+//     the line is drawn on the near side only;
+//   * the same object at continuous depth, with normals turning by more than
+//     the crease angle = inner;
+//   * another object at continuous depth = boundary;
+//   * a surface much nearer: nothing here (its own side draws the profile).
+// Depth is continuous when the two surfaces' tangent planes explain it: each
+// hit lies within kContinuity stencil radii of the other's tangent plane, or
+// the depth step is within kContinuity radii plus what the slopes allow.
+struct LineFlags {
+    bool profile = false, inner = false, boundary = false;
+};
+constexpr double kContinuity = 2.0;
+constexpr double kMaxSlope = 8.0;  // slopes steeper than this (about 83 degrees) count as 8
+LineFlags classify(const LineHit& centre, const LineHit& stencil, const Vec3& direction, double radius,
+                   double cosCrease);
+
+// The coverage of a line from the flagged fraction f of a ring of radius R
+// around the point: for a straight edge at distance delta the fraction is
+// acos(delta / R) / pi, so delta = R cos(pi min(f, 1/2)). A line reaching
+// `extent` (<= R) from its edge covers delta < extent, anti-aliased over one
+// pixel of size `pixel` (same units). 0 when nothing is flagged; 1 when half
+// the ring or more is (and extent >= pixel / 2).
+double lineCoverage(double flaggedFraction, double ringRadius, double extent, double pixel);
+
+// A ring sample's offset across a ray: the unit vector at angle
+// 2 pi (j + 1/2) / K in a fixed frame perpendicular to `direction`
+// (deterministic, so any thread draws the same pixels).
+Vec3 ringOffset(const Vec3& direction, int j, int K);
+
+// The intensity the widths adapt to: qmap::intensity (max of r, g, b, clamped to 0..1).
+double lineIntensity(const Rgb& light);
+
+// cos(pi / K): see drawLines.
+double lineRingCos(int K);
+
+struct LineCoverage {
+    std::array<double, kLineKinds> coverage{};  // per LineKind, in [0, 1]
+};
+
+class LineStyle {
+public:
+    // Throws std::invalid_argument with every problem (one sentence each,
+    // separated by "; ") when validate() reports any.
+    // imageWidth: the renderer's image width in pixels, kept for the
+    // renderer (drawLines takes it as an argument).
+    explicit LineStyle(const LineStyleParams& params, double imageWidth = 0.0);
+
+    const LineStyleParams& params() const { return params_; }
+    double imageWidth() const { return imageWidth_; }
+    int samples() const { return samples_; }
+    bool enabled(LineKind k) const;
+
+    // How far a kind's line reaches from its edge, in pixels, for the
+    // light's intensity I (Eq. 9) and an image `imageWidth` pixels wide: a
+    // profile is drawn on the near side of its edge (extent = width), inner
+    // and boundary lines on both sides (extent = width / 2). 0 when off.
+    double radiusPixels(LineKind k, double I, double imageWidth) const;
+
+    // The line coverage of each kind: ring[kind] holds samples() stencil
+    // hits traced at that kind's extent[kind] (world units; 0: off, and the
+    // ring is not read) around the centre. Kinds with equal extents may share
+    // one ring. pixelWorld is the pixel's footprint at the centre hit, for
+    // the anti-aliasing.
+    LineCoverage coverage(const LineHit& centre, const Vec3& direction, const LineHit* const ring[kLineKinds],
+                          const double extent[kLineKinds], double pixelWorld) const;
+
+    // Whether any sample of a ring of radius R flags a line of any kind
+    // (enabled or not): drawLines then traces the narrower kinds' rings.
+    bool anyEdge(const LineHit& centre, const Vec3& direction, const LineHit* ring, int count, double R) const;
+
+    // The lines over the surface's light L (straight, opaque): boundary, then
+    // inner, then profile on top, each `colour` over what is below with
+    // alpha = coverage * colour.a.
+    Rgb composite(const Rgb& light, const LineCoverage& c) const;
+
+    // Q-mapped lines (the paper's "edges too can be Q-mapped"): with a Q-map
+    // the lines are drawn only where it is in, at the line's surface point
+    // with that point's light: every kind's coverage is multiplied by the
+    // Q-map's in-coverage there (mask()), so dashes and broken or
+    // light-dependent lines stay fixed to the object. The Q-map follows the
+    // object's transforms (transformed()).
+    void setQMap(const QMap& q) { qmap_ = std::make_shared<QMap>(q); }
+    bool hasQMap() const { return qmap_ != nullptr; }
+    const QMap* qmap() const { return qmap_.get(); }
+    // The Q-map's in-coverage at the point (1 without a Q-map), I from in.light.
+    double mask(const ShadeInput& in) const;
+    // A copy whose Q-map has t composed onto its frame (QMap::transform).
+    LineStyle transformed(const Transform& t) const;
+
+    std::string toString() const { return params_.toString() + (qmap_ ? " + qmap" : ""); }
+
+private:
+    LineStyleParams params_;
+    std::shared_ptr<const QMap> qmap_;
+    double imageWidth_ = 0.0;
+    int samples_ = 8;
+    double cosCrease_ = 0.5;
+    AdaptiveTable width_[kLineKinds];
+};
+
+// The whole of one shading point, for renderers that can trace a ray on
+// demand: trace(origin, direction) returns a LineHit. `direction` is the
+// centre ray's unit direction and centreDepth the distance the centre ray
+// travelled to its hit. Each kind that is on gets a ring of samples() rays
+// at its own extent (kinds with equal extents share one), since one ring
+// wider than a line cannot place the line's edge: with 8 samples the drawn
+// width would jump with the edge's direction. A first look with half the
+// samples (when samples() >= 8) decides whether there is any edge near; then
+// the widest ring is traced, and the narrower ones only where it sees an edge. The stencil rays start
+// 4 kMaxSlope ring radii before the centre hit (at most 0.99 centreDepth),
+// so that surfaces the centre ray has already crossed (the glass a refracted
+// ray left) are not hit again. imageWidth is the image's width in units of
+// the ray's footprint pixelWorld (pixels; more for the supersamples of +A).
+//
+// mask (0..1) scales every kind's coverage: LineStyle::mask() for Q-mapped
+// lines, 1 otherwise; where it is 0 no stencil ray is traced.
+template <class Tracer>
+Rgb drawLines(const LineStyle& style, const LineHit& centre, const Vec3& direction, double centreDepth,
+              const Rgb& light, double pixelWorld, double imageWidth, Tracer&& trace, double mask = 1.0) {
+    if (!(mask > 0.0)) return light;
+    const double I = lineIntensity(light);
+    const int K = style.samples();
+    LineHit rings[kLineKinds][kMaxLineSamples];
+    const LineHit* ring[kLineKinds] = {nullptr, nullptr, nullptr};
+    double extent[kLineKinds] = {0.0, 0.0, 0.0};
+    int widest = -1;
+    for (int k = 0; k < kLineKinds; ++k) {
+        extent[k] = style.radiusPixels(static_cast<LineKind>(k), I, imageWidth) * pixelWorld;
+        if (extent[k] > 0.0 && (widest < 0 || extent[k] > extent[widest])) widest = k;
+    }
+    if (widest < 0) return light;
+    auto traceRing = [&](int k) {
+        double back = 4.0 * kMaxSlope * extent[k];
+        if (back > 0.99 * centreDepth) back = 0.99 * centreDepth;
+        const Vec3 base = centre.point - direction * back;
+        for (int j = 0; j < K; ++j) rings[k][j] = trace(base + ringOffset(direction, j, K) * extent[k], direction);
+        ring[k] = rings[k];
+    };
+    // A first look with half the samples, on a ring wide enough that any
+    // straight edge within the widest reach R crosses one of its samples
+    // (R / cos(pi / Kp)): where it sees no edge, there are no lines and
+    // nothing more is traced.
+    const int Kp = K / 2 >= 4 ? K / 2 : K;
+    if (Kp < K) {
+        const double Rp = extent[widest] / lineRingCos(Kp);
+        double back = 4.0 * kMaxSlope * Rp;
+        if (back > 0.99 * centreDepth) back = 0.99 * centreDepth;
+        const Vec3 base = centre.point - direction * back;
+        LineHit look[kMaxLineSamples];
+        for (int j = 0; j < Kp; ++j) look[j] = trace(base + ringOffset(direction, j, Kp) * Rp, direction);
+        if (!style.anyEdge(centre, direction, look, Kp, Rp)) return light;
+    }
+    traceRing(widest);
+    // A narrower kind's own ring is traced only when the widest ring sees an
+    // edge of any kind: an edge within a reach e < R cos(pi / K) of the
+    // centre crosses at least one sample of the ring of radius R.
+    const bool edgeNear = style.anyEdge(centre, direction, ring[widest], K, extent[widest]);
+    const double skipBelow = extent[widest] * lineRingCos(K);
+    for (int k = 0; k < kLineKinds; ++k) {
+        if (k == widest || !(extent[k] > 0.0)) continue;
+        for (int m = 0; m < kLineKinds; ++m)
+            if (ring[m] != nullptr && extent[m] == extent[k]) ring[k] = ring[m];
+        if (ring[k] != nullptr) continue;
+        if (!edgeNear && extent[k] < skipBelow) continue;  // no line of kind k here
+        traceRing(k);
+    }
+    LineCoverage c = style.coverage(centre, direction, ring, extent, pixelWorld);
+    if (mask < 1.0)
+        for (double& v : c.coverage) v *= mask;
+    return style.composite(light, c);
+}
+
+}  // namespace qmap
