@@ -1,12 +1,26 @@
-// Fig. 9 of Hall 1999: "Mark expressions effect the visual appearance of marks made."
-// Two slab sets (A: horizontal slabs, normal y; B: vertical slabs, normal x) combined by
-// the 8 mark expressions of the figure's table: nothing, A and B, just A, just B, A nor B,
-// A or B, A nor B or just A, ... Each tile is one 4-character mark expression (character r
-// is the status for r = In_A + 2 In_B), labelled with its string and its meaning.
-// The last row repeats the idea with intensity: the marks list is indexed by light
-// intensity, so one sphere shows four expressions from dark to light.
+// Fig. 9 of Hall 1999: "Mark expressions effect the visual appearance of marks made. They
+// can be selected on the basis of light intensity."
+// Two slab sets, A (horizontal slabs, normal y) and B (vertical slabs, normal x), and the
+// eight mark expressions of the figure's table. Character r of a string is the in/out
+// status for r = In_A + 2 In_B (docs/qmap-reference.md, section 5.6), so the characters
+// are, left to right: "in neither", "just A", "just B", "A and B". Every string of the
+// figure has b(A and B) = 0; the other eight of the 16 are their inverses. In = black ink.
 //
-// Render: povray-qmap +Ifig09_mark_expressions.pov +W800 +H600 +A0.3
+//   0000 nothing            1000 A nor B
+//   0100 just A             0010 just B
+//   1100 A nor B or just A  1010 A nor B or just B
+//   0110 just A or just B   1110 A nand B
+//
+// The strip at the bottom selects the expression by light intensity (darkest first,
+// H = {"1110", "1100", "1000", "0000"}): the ellipsoid, lit from the upper left, goes
+// from "A nand B" in its shadow to "nothing" at its highlight.
+//
+// Layout (used by the picture test tests/render/figures_test.cpp): orthographic camera
+// 8 x 6 units; tile I (0..7) is the square of half-size 0.8 centred at
+// <-3 + 2 mod(I, 4), 1.9 - 2.2 div(I, 4)>; slabs: scale 0.12, gap 1, width 0.45, the
+// slab planes through each tile's centre.
+//
+// Render: povray-qmap +Ifig09_mark_expressions.pov +W800 +H600
 #version 3.7;
 #include "qmap_styles.inc"
 
@@ -16,9 +30,10 @@ camera { orthographic location <0, 0, -10> look_at 0 right 8 * x up 6 * y }
 light_source { <-4, 6, -10> color rgb 1 }
 background { color rgb 1 }
 
-#declare Marks = array[8] { "0000", "0001", "0101", "0011", "1000", "0111", "1101", "1011" }
-#declare Labels = array[8] { "nothing", "A and B", "just A", "just B",
-                             "A nor B", "A or B", "nor / just A", "nor / just B" }
+#declare Marks  = array[8] { "0000", "1000", "0100", "0010", "1100", "1010", "0110", "1110" }
+#declare Labels = array[8] { "nothing", "A nor B", "just A", "just B",
+                             "A nor B or just A", "A nor B or just B",
+                             "just A or just B", "A nand B" }
 
 #macro Tile_Finish(Mark)
    finish {
@@ -35,19 +50,22 @@ background { color rgb 1 }
    }
 #end
 
-#declare I = 0;
-#while (I < 8)
-   #declare Col = mod(I, 4);
-   #declare Row = div(I, 4);
-   #declare Centre = <-3 + Col * 2, 1.9 - Row * 2.2, 0>;
+#for (I, 0, 7)
+   #declare Centre = <-3 + 2 * mod(I, 4), 1.9 - 2.2 * div(I, 4), 0>;
    box { <-0.8, -0.8, 0>, <0.8, 0.8, 0.1> pigment { color rgb 1 } Tile_Finish(Marks[I])
          translate Centre }
-   text { ttf "cyrvetic.ttf" concat(Marks[I], "  ", Labels[I]) 0.02, 0
-          scale 0.2 translate Centre + <-0.8, -1.05, 0> pigment { color rgb 0 } finish { ambient 1 diffuse 0 } }
-   #declare I = I + 1;
+   // a thin frame, so that the tiles drawn mostly white still read as tiles
+   box { <-0.83, -0.83, 0.05>, <0.83, 0.83, 0.2> translate Centre
+         pigment { color rgb 0.6 } finish { ambient 1 diffuse 0 } }
+   text { ttf "cyrvetic.ttf" Marks[I] 0.02, 0
+          scale 0.22 translate Centre + <-0.8, -1.04, 0>
+          pigment { color rgb 0 } finish { ambient 1 diffuse 0 } }
+   text { ttf "cyrvetic.ttf" Labels[I] 0.02, 0
+          scale 0.17 translate Centre + <-0.15, -1.04, 0>
+          pigment { color rgb 0.25 } finish { ambient 1 diffuse 0 } }
 #end
 
-// intensity-indexed mark expressions on a sphere (H = {"0111", "0101", "0001", "0000"})
+// mark expressions selected by intensity
 sphere { <0, -2.45, 0>, 0.5 scale <6, 1, 1>
    pigment { color rgb 0.9 }
    finish {
@@ -58,7 +76,7 @@ sphere { <0, -2.45, 0>, 0.5 scale <6, 1, 1>
          slab_set { normal x }
          width_adjust off
          gap 1  width 0.4
-         marks { "0111", "0101", "0001", "0000" }
+         marks { "1110", "1100", "1000", "0000" }
          in  { color rgb 0  operators QM_A_ALONE, QM_A_ALONE }
          out { color rgb 1  operators QM_A_ALONE, QM_A_ALONE }
       }

@@ -2,7 +2,10 @@
 // the way they adapt to light intensity."
 //  * the ball: cross-hatching that adapts by changing the grid gap only (gap_bands);
 //    ball and wall have ordinary textures underneath, and since the intensity I is that of
-//    the reflected light, adaptation runs continuously across the different colours;
+//    the reflected light, adaptation runs continuously across the different colours.
+//    The ball is coloured as section 3.4 describes: points in the texture get the
+//    reflected light L (operators B_ALONE, A_ALONE), points out of it the diffuse colour D
+//    of the surface (operators A_ALONE, B_ALONE); the wall and floor are ink on paper;
 //  * the figure (the mesh2 vase standing in for Venus): only the slab width adapts
 //    (width_bands), which gives subtle shading;
 //  * the snowman: the mark expression changes with intensity: in the darkest region every
@@ -10,8 +13,11 @@
 //    roles are reversed; the brightest region is always out. The hat is darker than the
 //    body, so it supports only three of these regions.
 //
-// Render: povray-qmap +Ifig10_binary_textures.pov +W720 +H480 +A0.3 \
-//             +L/usr/share/doc/povray/examples/camera/mesh_camera
+// Render: povray-qmap +Ifig10_binary_textures.pov +W720 +H480
+//
+// For the picture test (tests/render/figures_test.cpp), Declare=Fig10_Ball=N renders the
+// ball's Q-map with other colours but the same texture G: 1 photoreal (L everywhere),
+// 2 flat diffuse colour (D everywhere), 3 the in/out mask (in black, out white).
 #version 3.7;
 #include "qmap_styles.inc"
 #include "qmap_objects.inc"
@@ -38,9 +44,35 @@ background { color rgb 1 }
       in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
       out { color Paper  operators QM_A_ALONE, QM_A_ALONE }
    }
+// the ball: the same texture G; in = reflected light L, out = diffuse colour D
+#ifndef (Fig10_Ball) #declare Fig10_Ball = 0; #end
+#declare Ball_Q =
+   qmap {
+      Gap_Only
+      #switch (Fig10_Ball)
+      #case (0)  // the figure
+         in  { operators QM_B_ALONE, QM_A_ALONE }   // X' = L, Y' = X' = L
+         out { operators QM_A_ALONE, QM_B_ALONE }   // X' = Z, Y' = Y  = D
+      #break
+      #case (1)  // photoreal: L everywhere
+         in  { operators QM_B_ALONE, QM_A_ALONE }
+         out { operators QM_B_ALONE, QM_A_ALONE }
+      #break
+      #case (2)  // flat: D everywhere
+         in  { operators QM_A_ALONE, QM_B_ALONE }
+         out { operators QM_A_ALONE, QM_B_ALONE }
+      #break
+      #case (3)  // the mask: in black, out white
+         in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
+         out { color Paper  operators QM_A_ALONE, QM_A_ALONE }
+      #break
+      #else
+         #error concat("Fig10_Ball must be 0 (the figure), 1, 2 or 3, not ", str(Fig10_Ball, 0, 3), "\n")
+      #end
+   }
 object { QMap_Obj_Ball scale 2.4 translate <-2.5, 0, -0.5>
    pigment { checker color rgb <0.9, 0.2, 0.15> color rgb <1, 0.9, 0.3> scale 0.3 }
-   finish { ambient 0.1 diffuse 0.8 qmap { Gap_Only } } }
+   finish { ambient 0.1 diffuse 0.8 qmap { Ball_Q } } }
 object { QMap_Obj_Wall translate <0, 0, 2>
    pigment { brick color rgb 0.35 color rgb <0.85, 0.6, 0.45> brick_size <0.5, 0.25, 0.5> mortar 0.03 }
    finish { ambient 0.1 diffuse 0.8 qmap { Gap_Only } } }
@@ -64,7 +96,13 @@ plane { y, 0 pigment { color rgb 0.8 } finish { ambient 0.1 diffuse 0.8 qmap { G
          }
       }
    }
-#include "vase1.inc"
+// vase1.inc: POV-Ray's sample mesh; found through the library path, else where Debian's
+// povray-examples installs it (readable under the default povray.conf)
+#if (file_exists("vase1.inc"))
+   #include "vase1.inc"
+#else
+   #include "/usr/share/doc/povray/examples/camera/mesh_camera/vase1.inc"
+#end
 object { vase1 scale 0.85 translate <0, 0.82, 0> }
 
 // the snowman: mark expressions by intensity (darkest first)
