@@ -3,10 +3,9 @@
 // for Venus) starts photoreal (clock = 0) and ends as an ink drawing (clock = 1).
 //
 // Render the animation (24 frames, 320x320):
-//   povray-qmap fig01_style_animation.ini +L/usr/share/doc/povray/examples/camera/mesh_camera
+//   povray-qmap fig01_style_animation.ini
 // One still (the middle frame):
-//   povray-qmap +Ifig01_style_animation.pov +K0.5 +W320 +H320 \
-//       +L/usr/share/doc/povray/examples/camera/mesh_camera
+//   povray-qmap +Ifig01_style_animation.pov +K0.5 +W320 +H320
 //
 // How: a stack of two Q-maps on the vase.
 //  1. The drawing: ink and paper are laid over the lit colour L (A_OVER_B) with opacity
@@ -55,7 +54,11 @@ background { color rgb <0.55, 0.62, 0.7> }
       pigment { color rgb <0.85, 0.62, 0.45> }
       finish { ambient 0.1 diffuse 0.75 specular 0.4 roughness 0.02 qmap { Drawing } qmap { Reach } }
    }
-#include "vase1.inc"
+#if (file_exists("vase1.inc"))                 // POV-Ray's sample mesh: the library path,
+   #include "vase1.inc"
+#else                                          // else where Debian's povray-examples has it
+   #include "/usr/share/doc/povray/examples/camera/mesh_camera/vase1.inc"
+#end
 object { vase1 rotate <0, 20, 0> }
 
 // the stand: stays photoreal, for comparison

@@ -4,7 +4,7 @@
 // shaded. The shape cue is black hatching (the sci-vis style, QMap_Sci_Vis): the darker
 // the light, the denser the lines. The surface is an isosurface (a lumpy "molecule").
 //
-// Render: povray-qmap +Ifig02_scivis_isosurface.pov +W640 +H480 +A0.3
+// Render: povray-qmap +Ifig02_scivis_isosurface.pov +W640 +H480
 #version 3.7;
 #include "qmap_styles.inc"
 

@@ -3,7 +3,7 @@
 // the squiggle's wavelength and the Q-map's translation depend on clock), a snowman on an
 // island, flat toon bands (QMap_Toon) with black ink lines in the darkest band.
 //
-// Render a still:     povray-qmap +Ifig03_cartoon.pov +W640 +H400 +A0.3
+// Render a still:     povray-qmap +Ifig03_cartoon.pov +W640 +H400
 // Render the moving sea (24 frames):
 //   povray-qmap +Ifig03_cartoon.pov +W320 +H200 +KFI1 +KFF24 +KI0 +KF1
 #version 3.7;

@@ -11,7 +11,7 @@
 // spiral.df3 is found through the library path: it ships in POV-Ray's include directory
 // (/usr/share/povray-3.7/include, already on the default Library_Path of povray.ini); on
 // another system add +L<dir holding spiral.df3>.
-// Render: povray-qmap +Ifig05_voxel_slabs.pov +W480 +H480 +A0.3
+// Render: povray-qmap +Ifig05_voxel_slabs.pov +W480 +H480
 #version 3.7;
 #include "qmap_styles.inc"
 

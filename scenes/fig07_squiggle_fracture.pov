@@ -4,8 +4,7 @@
 // the table with blemishes from the multi-valued fracture (N, Eq. 7), and a fracture on
 // the wall behind the bottle (broken, rotated blocks of hatching with blank cracks).
 //
-// Render: povray-qmap +Ifig07_squiggle_fracture.pov +W640 +H480 +A0.3 \
-//             +L/usr/share/doc/povray/examples/camera/mesh_camera
+// Render: povray-qmap +Ifig07_squiggle_fracture.pov +W640 +H480
 #version 3.7;
 #include "qmap_styles.inc"
 #include "qmap_objects.inc"
@@ -36,7 +35,11 @@ background { color rgb 1 }
          }
       }
    }
-#include "vase1.inc"
+#if (file_exists("vase1.inc"))                 // POV-Ray's sample mesh: the library path,
+   #include "vase1.inc"
+#else                                          // else where Debian's povray-examples has it
+   #include "/usr/share/doc/povray/examples/camera/mesh_camera/vase1.inc"
+#end
 object { vase1 scale 0.8 translate <-1.1, 0.77, -0.2> }
 
 // the table: the wood style (lesser squiggle + fracture blemishes)

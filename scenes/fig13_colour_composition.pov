@@ -9,7 +9,10 @@
 //    black, broken up by squiggle and fracture; a second Q-map raises restore_light where
 //    in, so small "mirrors" show the reflected light (QMap_Fur).
 //
-// Render: povray-qmap +Ifig13_colour_composition.pov +W640 +H400 +A0.3
+// Render: povray-qmap +Ifig13_colour_composition.pov +W640 +H400
+//
+// For the picture test (tests/render/figures_test.cpp), Declare=Fig13_Tint=0 gives the
+// table the same finish without the tinting Q-map.
 #version 3.7;
 #include "qmap_styles.inc"
 #include "qmap_objects.inc"
@@ -52,7 +55,12 @@ object { QMap_Obj_Bottle translate <-2.2, 0, 0>
 // ---- the table top, with the green-tinged shadow -----------------------------------
 box { <-4, -0.2, -2>, <4, 0, 3>
    pigment { color rgb <0.9, 0.85, 0.75> }
-   QMap_Tinted_Shadow(rgb <0.1, 0.8, 0.2>, 0.04)
+   #ifndef (Fig13_Tint) #declare Fig13_Tint = 1; #end
+   #if (Fig13_Tint)
+      QMap_Tinted_Shadow(rgb <0.1, 0.8, 0.2>, 0.04)
+   #else
+      finish { ambient 0.12 diffuse 0.75 specular 0.35 roughness 0.02 }  // the macro's, no qmap
+   #end
 }
 plane { z, 3 pigment { color rgb <0.9, 0.88, 0.82> } finish { ambient 0.4 diffuse 0.5 } }
 

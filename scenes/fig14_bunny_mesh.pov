@@ -4,7 +4,7 @@
 // QMap_F_Cross_Hatch finish draws CSG, isosurfaces and this mesh alike.
 //
 // The build writes bunny.inc to build/scenes/meshes (scenes/CMakeLists.txt):
-//   build/bin/povray-qmap +Iscenes/fig14_bunny_mesh.pov +Lbuild/scenes/meshes +W640 +H480 +A0.3
+//   build/bin/povray-qmap +Iscenes/fig14_bunny_mesh.pov +Lbuild/scenes/meshes +W640 +H480
 // The edges were extracted for this camera (qmap-mesh --eye = the camera location).
 #version 3.7;
 #include "qmap_styles.inc"

@@ -6,8 +6,7 @@
 // the bottle with the reversed (pale) shadow, the falling bottle with tinged shadow, and
 // the cut-away figure. Figures are the mesh2 vase of POV-Ray's samples.
 //
-// Render: povray-qmap +Ifig14_gallery.pov +W800 +H450 +A0.3 \
-//             +L/usr/share/doc/povray/examples/camera/mesh_camera
+// Render: povray-qmap +Ifig14_gallery.pov +W800 +H450
 #version 3.7;
 #include "qmap_styles.inc"
 #include "qmap_objects.inc"
@@ -38,11 +37,19 @@ object { QMap_Obj_Bottle scale 0.8 rotate <0, 0, -65> translate <1.2, 0.42, -0.9
 
 // figures: marble and cut-away (vase1.inc reads its texture from wm_vase1_auv)
 #declare wm_vase1_auv = texture { pigment { color rgb <0.75, 0.72, 0.7> } finish { QMap_F_Marble } }
-#include "vase1.inc"
+#if (file_exists("vase1.inc"))                 // POV-Ray's sample mesh: the library path,
+   #include "vase1.inc"
+#else                                          // else where Debian's povray-examples has it
+   #include "/usr/share/doc/povray/examples/camera/mesh_camera/vase1.inc"
+#end
 object { vase1 scale 0.6 translate <1.4, 0.58, 0.9> }
 #undef vase1
 #declare wm_vase1_auv = texture { pigment { color rgb <0.9, 0.6, 0.4> } QMap_Cut_Away(0.35, 0.25) }
-#include "vase1.inc"
+#if (file_exists("vase1.inc"))                 // POV-Ray's sample mesh: the library path,
+   #include "vase1.inc"
+#else                                          // else where Debian's povray-examples has it
+   #include "/usr/share/doc/povray/examples/camera/mesh_camera/vase1.inc"
+#end
 object { vase1 scale 0.6 translate <-2.4, 0.58, -0.8> }
 
 // the fur hat, on a stand
