@@ -36,6 +36,7 @@ add_executable(qmap_render_test
   threads_test.cpp
   parse_errors_test.cpp
   qmap_inc_test.cpp
+  figures_test.cpp
 )
 target_link_libraries(qmap_render_test PRIVATE qmap_tool_common GTest::gtest_main
                       OpenImageIO::OpenImageIO)
@@ -46,6 +47,7 @@ target_compile_definitions(qmap_render_test PRIVATE
   QMAP_POV_EXAMPLES_DIR_DEFAULT="${QMAP_POV_EXAMPLES_DIR}"
   QMAP_RENDER_SCENE_DIR_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/scenes"
   QMAP_RENDER_WORK_DIR_DEFAULT="${CMAKE_CURRENT_BINARY_DIR}/work"
+  QMAP_FIGURE_SCENE_DIR_DEFAULT="${QMAP_TOP_DIR}/scenes"
 )
 if(TARGET povray-qmap)
   add_dependencies(qmap_render_test povray-qmap)  # build the binary before its tests

@@ -1,0 +1,337 @@
+// File: tests/render/figures_test.cpp
+// The paper's figure scenes (scenes/fig*.pov) as pictures: each test renders a figure
+// small, through the project's runner, and measures the property the figure exists to
+// show. Pixel values are read with File_Gamma=1.0 (linear light), so that a grey pixel of
+// a filtered mark is the fraction of the pixel that is inked. Scenes that need a second
+// picture for the measurement (the photoreal render, an object mask) provide it through a
+// Declare= switch that changes only the colours of one Q-map, never its texture G.
+//
+// Mutation checks (each done on a copy of the scenes, run with QMAP_FIGURE_SCENE_DIR
+// pointing at it; the test failed as noted):
+//  * Fig09: the strings put back to the old inverses ("0000", "0001", "0101", "0011",
+//    "1000", "0111", "1101", "1011"): Coverage fails on 7 tiles. "0100" and "0010"
+//    swapped (untrue labels, same coverage): Coverage passes, TruthTable fails on both
+//    tiles. Slab width 0.47 instead of 0.45: Coverage fails on 4 tiles (the tolerance
+//    catches a 2% change of c).
+//  * Fig10: the ball's in and out operators swapped (in = D, out = L): off by 220; in =
+//    black ink (the old ball): off by 187.
+//  * Fig11: the Pen without adaptation (no gap or width bands, one mark string): the
+//    crate no longer carries clearly more ink than the others.
+//  * Fig01: Fade held at 0 (no drawing at any clock): lines and spread do not grow.
+//  * Fig13: tint colour grey (rgb 0.4): mean (g - r) / (r + g + b) = -0.07; the tint laid
+//    in every band (marks "11111111"): 1847 of 11795 changed pixels in shadow.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <sstream>
+
+#include "image_compare.h"
+#include "povray_runner.h"
+
+namespace qmap_test {
+namespace {
+
+fs::path figure_scene(const std::string& stem) {
+  const char* v = std::getenv("QMAP_FIGURE_SCENE_DIR");
+  const fs::path dir = (v && *v) ? fs::path(v) : fs::path(QMAP_FIGURE_SCENE_DIR_DEFAULT);
+  return dir / (stem + ".pov");
+}
+
+Image render_figure(const std::string& stem, const fs::path& dir, const std::string& tag,
+                    int width, int height, const std::vector<std::string>& more = {}) {
+  RenderOptions o;
+  o.width = width;
+  o.height = height;
+  o.extra = {"File_Gamma=1.0"};
+  o.extra.insert(o.extra.end(), more.begin(), more.end());
+  const fs::path png = dir / (tag + ".png");
+  RunResult r = render(config().patched, figure_scene(stem), png, o);
+  EXPECT_TRUE(r.ok()) << tag << ": " << r.status() << "\n  " << r.command << "\n"
+                      << tail(r.out + r.err);
+  Image img = read_image(png);
+  EXPECT_TRUE(img.valid()) << png << ": " << img.error;
+  return img;
+}
+
+// Ink fraction of a grey ink-on-paper pixel (linear values): 0 paper, 1 ink.
+double ink(const Image& img, int x, int y) {
+  const uint8_t* p = img.at(x, y);
+  return 1.0 - (p[0] + p[1] + p[2]) / (3.0 * 255.0);
+}
+
+// ---- Fig. 9 --------------------------------------------------------------------------
+// The paper's eight mark expressions (character r for r = In_A + 2 In_B), in the scene's
+// tile order. Each has b(A and B) = 0.
+const std::array<const char*, 8> kFig9Marks = {"0000", "1000", "0100", "0010",
+                                               "1100", "1010", "0110", "1110"};
+// The scene's layout (its header): 800x600 here is 100 pixels per unit.
+constexpr int kFig9W = 800, kFig9H = 600;
+constexpr double kPx = 100.0;          // pixels per unit
+constexpr double kScale = 0.12;        // qmap scale: one gap in units
+constexpr double kC = 0.45;            // w / g of both sets (width_adjust: |n x m| = 1)
+constexpr double kWindow = 0.72;       // half-size of the measured window: 12 whole gaps
+double tile_cx(int i) { return -3.0 + 2.0 * (i % 4); }
+double tile_cy(int i) { return 1.9 - 2.2 * (i / 4); }
+
+// Expected coverage: sum over r of b_r prod over sets (c or 1 - c).
+double expected_coverage(const char* mark) {
+  double e = 0;
+  for (int r = 0; r < 4; ++r) {
+    if (mark[r] != '1') continue;
+    e += ((r & 1) ? kC : 1 - kC) * ((r & 2) ? kC : 1 - kC);
+  }
+  return e;
+}
+
+// Over a window of exactly 12 x 12 gaps, the mean of the box-filtered mark is its
+// continuous mean, and for two axis-aligned sets the filtered coverages multiply exactly
+// (the box is separable), so the tile mean equals the expected coverage up to the 8-bit
+// rounding of each pixel (bias at most 0.5/255 = 0.002). The tolerance 0.01 leaves room for
+// the filter's footprint (a box of the pixel's variance, not exactly one pixel) and
+// nothing for a wrong string: the closest two expectations differ by 0.2475 - 0.2025 = 0.045.
+TEST(figures, Fig09CoverageMatchesTruthTable) {
+  const fs::path dir = fresh_dir("figures", "Fig09CoverageMatchesTruthTable");
+  Image img = render_figure("fig09_mark_expressions", dir, "fig09", kFig9W, kFig9H);
+  ASSERT_TRUE(img.valid());
+  for (int i = 0; i < 8; ++i) {
+    const int x0 = int(std::lround((tile_cx(i) - kWindow + 4.0) * kPx));
+    const int y0 = int(std::lround((3.0 - (tile_cy(i) + kWindow)) * kPx));
+    const int n = int(std::lround(2 * kWindow * kPx));
+    double sum = 0;
+    for (int y = y0; y < y0 + n; ++y)
+      for (int x = x0; x < x0 + n; ++x) sum += ink(img, x, y);
+    const double mean = sum / (double(n) * n);
+    EXPECT_NEAR(mean, expected_coverage(kFig9Marks[i]), 0.01)
+        << "tile " << i << " (\"" << kFig9Marks[i] << "\"): ink fraction over pixels [" << x0
+        << ", " << x0 + n << ") x [" << y0 << ", " << y0 + n << ") of " << dir / "fig09.png";
+  }
+}
+
+// The truth table itself, which the means cannot tell apart ("just A" and "just B" have
+// the same coverage): each pixel whose centre lies clearly inside or clearly outside the
+// slabs of both sets (more than one pixel from a slab edge, on the contract's slab
+// geometry: planes through the tile centre, in where the distance to the nearest plane is
+// below w/2) belongs to one class r; its mean ink must be b_r (within 0.1: filtered edge
+// pixels are excluded by the margin, so the classes come out 0 or 1 to within rounding).
+TEST(figures, Fig09TruthTableOfEachTile) {
+  const fs::path dir = fresh_dir("figures", "Fig09TruthTableOfEachTile");
+  Image img = render_figure("fig09_mark_expressions", dir, "fig09", kFig9W, kFig9H);
+  ASSERT_TRUE(img.valid());
+  const double half = kC / 2;               // w/2 in gaps
+  const double margin = 1.0 / (kScale * kPx);  // one pixel, in gaps
+  for (int i = 0; i < 8; ++i) {
+    std::array<double, 4> sum{};
+    std::array<long, 4> count{};
+    for (int y = 0; y < kFig9H; ++y)
+      for (int x = 0; x < kFig9W; ++x) {
+        const double X = -4.0 + (x + 0.5) / kPx, Y = 3.0 - (y + 0.5) / kPx;
+        const double qx = (X - tile_cx(i)) / kScale, qy = (Y - tile_cy(i)) / kScale;
+        if (std::fabs(qx) > kWindow / kScale || std::fabs(qy) > kWindow / kScale) continue;
+        const double da = std::fabs(qy - std::round(qy));  // set A: normal y
+        const double db = std::fabs(qx - std::round(qx));  // set B: normal x
+        auto clear = [&](double d) { return d < half - margin || d > half + margin; };
+        if (!clear(da) || !clear(db)) continue;
+        const int r = (da < half ? 1 : 0) + (db < half ? 2 : 0);
+        sum[r] += ink(img, x, y);
+        ++count[r];
+      }
+    for (int r = 0; r < 4; ++r) {
+      ASSERT_GT(count[r], 100) << "tile " << i << " class " << r << ": too few clear pixels";
+      const double b = kFig9Marks[i][r] == '1' ? 1.0 : 0.0;
+      EXPECT_NEAR(sum[r] / count[r], b, 0.1)
+          << "tile " << i << " (\"" << kFig9Marks[i] << "\"), class r = " << r
+          << " (In_A = " << (r & 1) << ", In_B = " << (r >> 1) << ") of " << dir / "fig09.png";
+    }
+  }
+}
+
+// ---- Fig. 10 -------------------------------------------------------------------------
+// The ball: in-points show the reflected light L, out-points the diffuse colour D. With
+// the same texture G the scene also renders the ball photoreal (L), flat (D) and as the
+// in/out mask (in black, out white). With filtered marks a pixel is P X_in + (1 - P) X_out
+// (docs/qmap-reference.md 5.8), so the figure must equal P L + (1 - P) D pixel by pixel,
+// with P read from the mask; three 8-bit roundings allow 2 per channel.
+TEST(figures, Fig10BallInIsLightOutIsDiffuse) {
+  const fs::path dir = fresh_dir("figures", "Fig10BallInIsLightOutIsDiffuse");
+  constexpr int W = 360, H = 240;
+  const std::string s = "fig10_binary_textures";
+  Image fig = render_figure(s, dir, "figure", W, H, {"Declare=Fig10_Ball=0"});
+  Image light = render_figure(s, dir, "photoreal", W, H, {"Declare=Fig10_Ball=1"});
+  Image diffuse = render_figure(s, dir, "diffuse", W, H, {"Declare=Fig10_Ball=2"});
+  Image mask = render_figure(s, dir, "mask", W, H, {"Declare=Fig10_Ball=3"});
+  ASSERT_TRUE(fig.valid() && light.valid() && diffuse.valid() && mask.valid());
+  long ball = 0, in = 0, out = 0, bad = 0, l_differs_from_d = 0;
+  int worst = 0, wx = -1, wy = -1;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const uint8_t *f = fig.at(x, y), *l = light.at(x, y), *d = diffuse.at(x, y),
+                    *m = mask.at(x, y);
+      bool is_ball = false;  // the pixel changes with the ball's colouring
+      for (int c = 0; c < 3; ++c) is_ball |= l[c] != d[c] || l[c] != m[c];
+      if (!is_ball) {
+        for (int c = 0; c < 3; ++c) bad += f[c] != l[c];  // nothing else changes
+        continue;
+      }
+      ++ball;
+      const double p = ink(mask, x, y);
+      in += p > 0.6;  // the lines are thin: few pixels are wholly in
+      out += p < 0.01;
+      int dev = 0, ld = 0;
+      for (int c = 0; c < 3; ++c) {
+        dev = std::max(dev, int(std::lround(std::fabs(f[c] - (p * l[c] + (1 - p) * d[c])))));
+        ld = std::max(ld, std::abs(l[c] - d[c]));
+      }
+      l_differs_from_d += ld > 20;
+      if (dev > worst) { worst = dev; wx = x; wy = y; }
+    }
+  EXPECT_GT(ball, W * H / 15) << "the ball should cover a good part of the picture";
+  EXPECT_GT(in, ball / 20) << "too few in-pixels on the ball";
+  EXPECT_GT(out, ball / 20) << "too few out-pixels on the ball";
+  EXPECT_GT(l_differs_from_d, ball / 4) << "L and D should differ visibly on the ball";
+  EXPECT_EQ(bad, 0) << "pixels off the ball changed with the ball's colouring";
+  EXPECT_LE(worst, 2) << "the ball is not P L + (1 - P) D: off by " << worst << " at (" << wx
+                      << ", " << wy << ") of " << dir / "figure.png";
+}
+
+// ---- Fig. 11 -------------------------------------------------------------------------
+// Darker objects get more ink ("the density of black marks indicates both shade and
+// tone"). Object masks come from the flat-colour variant, tone from the photoreal variant
+// (the same scene without the drawing). Measured two ways:
+//  * the darkest object (by mean photoreal intensity; the dark crate) carries more ink
+//    than every other object, by at least 0.05;
+//  * over all object pixels binned by photoreal intensity (shade and tone together), the
+//    mean ink falls strictly from bin to bin.
+// The transparent bottle is left out (its intensity is that of what it refracts).
+TEST(figures, Fig11DarkerObjectsGetMoreInk) {
+  const fs::path dir = fresh_dir("figures", "Fig11DarkerObjectsGetMoreInk");
+  constexpr int W = 400, H = 300;
+  const std::string s = "fig11_still_life";
+  Image fig = render_figure(s, dir, "figure", W, H);
+  Image photo = render_figure(s, dir, "photoreal", W, H, {"Declare=Fig11_Variant=1"});
+  Image ids = render_figure(s, dir, "mask", W, H, {"Declare=Fig11_Variant=2"});
+  ASSERT_TRUE(fig.valid() && photo.valid() && ids.valid());
+  struct Obj { const char* name; int r, g, b; double ink = 0, tone = 0; long n = 0; };
+  std::vector<Obj> objs = {{"table", 255, 0, 0}, {"crate", 0, 255, 0},
+                           {"ball", 0, 0, 255}, {"wall", 255, 255, 255}};
+  constexpr int kBins = 4;  // photoreal intensity [0, .2), [.2, .4), [.4, .6), [.6, 1]
+  std::array<double, kBins> bin_ink{};
+  std::array<long, kBins> bin_n{};
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x)
+      for (auto& o : objs)
+        if (ids.is_rgb(x, y, o.r, o.g, o.b)) {
+          const double tone = photo.intensity(x, y) / 255.0;
+          o.ink += ink(fig, x, y);
+          o.tone += tone;
+          ++o.n;
+          const int k = std::min(kBins - 1, int(tone * 5));
+          bin_ink[k] += ink(fig, x, y);
+          ++bin_n[k];
+        }
+  std::ostringstream table;
+  for (auto& o : objs) {
+    ASSERT_GT(o.n, 500) << o.name << ": too few pixels in " << dir / "mask.png";
+    o.ink /= o.n;
+    o.tone /= o.n;
+    table << "  " << o.name << ": tone " << o.tone << ", ink " << o.ink << " (" << o.n
+          << " px)\n";
+  }
+  for (int k = 0; k < kBins; ++k) {
+    ASSERT_GT(bin_n[k], 200) << "tone bin " << k << " has too few pixels\n" << table.str();
+    bin_ink[k] /= bin_n[k];
+    table << "  tone bin " << k << ": ink " << bin_ink[k] << " (" << bin_n[k] << " px)\n";
+  }
+  std::sort(objs.begin(), objs.end(), [](const Obj& a, const Obj& b) { return a.tone < b.tone; });
+  for (size_t i = 1; i < objs.size(); ++i)
+    EXPECT_GT(objs.front().ink, objs[i].ink + 0.05)
+        << objs.front().name << " is the darkest object but has not clearly more ink than "
+        << objs[i].name << "\n" << table.str();
+  for (int k = 1; k < kBins; ++k)
+    EXPECT_GT(bin_ink[k - 1], bin_ink[k]) << "tone bin " << k - 1 << " (darker) has no more ink "
+                                          << "than bin " << k << "\n" << table.str();
+}
+
+// ---- Fig. 1 --------------------------------------------------------------------------
+// Ink grows with the clock: the drawing spreads over the vase from its waist while its ink
+// and paper fade in over the lit colour. Measured on three frames (clock 0, 0.4, 1):
+//  * the lines: the picture's high-frequency energy (sum of |discrete Laplacian| of the
+//    intensity), which the smooth photoreal frame has only at its edges, must grow by at
+//    least 20% from frame to frame;
+//  * the spread: the number of pixels that differ from the photoreal first frame (by more
+//    than 8 of 255) must grow.
+TEST(figures, Fig01InkGrowsWithTheClock) {
+  const fs::path dir = fresh_dir("figures", "Fig01InkGrowsWithTheClock");
+  constexpr int W = 160, H = 160;
+  const std::vector<double> clocks = {0.0, 0.4, 1.0};
+  std::vector<Image> frames;
+  for (double k : clocks) {
+    std::ostringstream tag, opt;
+    tag << "clock_" << k;
+    opt << "+K" << k;
+    frames.push_back(render_figure("fig01_style_animation", dir, tag.str(), W, H, {opt.str()}));
+    ASSERT_TRUE(frames.back().valid());
+  }
+  std::vector<double> lines(frames.size(), 0);
+  std::vector<long> changed(frames.size(), 0);
+  for (size_t f = 0; f < frames.size(); ++f) {
+    const Image& im = frames[f];
+    for (int y = 1; y < H - 1; ++y)
+      for (int x = 1; x < W - 1; ++x) {
+        lines[f] += std::abs(4 * im.intensity(x, y) - im.intensity(x - 1, y) -
+                             im.intensity(x + 1, y) - im.intensity(x, y - 1) -
+                             im.intensity(x, y + 1)) / 255.0;
+        int d = 0;
+        for (int c = 0; c < 3; ++c)
+          d = std::max(d, std::abs(im.at(x, y)[c] - frames[0].at(x, y)[c]));
+        changed[f] += d > 8;
+      }
+  }
+  EXPECT_EQ(changed[0], 0);
+  for (size_t f = 1; f < frames.size(); ++f) {
+    EXPECT_GT(lines[f], 1.2 * lines[f - 1])
+        << "clock " << clocks[f] << " has not more lines than clock " << clocks[f - 1] << " ("
+        << lines[f] << " vs " << lines[f - 1] << ") in " << dir;
+    EXPECT_GT(changed[f], changed[f - 1]) << "clock " << clocks[f]
+                                          << ": the drawing has not spread (" << changed[f]
+                                          << " vs " << changed[f - 1] << " changed pixels)";
+  }
+}
+
+// ---- Fig. 13 -------------------------------------------------------------------------
+// The bottle's shadow is tinged green. Against the same scene with the table's tinting
+// Q-map left out (Declare=Fig13_Tint=0, the same finish), the pixels that change must be
+// the table's shadows -- the tint is laid only in the bands with I < 0.6 (its marks end in
+// "00000000" twice), and the lit table is brighter than that -- and they must be green
+// (green above red, where the untinted table is warm: red above green).
+TEST(figures, Fig13ShadowIsTinted) {
+  const fs::path dir = fresh_dir("figures", "Fig13ShadowIsTinted");
+  constexpr int W = 240, H = 150;
+  const std::string s = "fig13_colour_composition";
+  Image fig = render_figure(s, dir, "figure", W, H);
+  Image plain = render_figure(s, dir, "untinted", W, H, {"Declare=Fig13_Tint=0"});
+  ASSERT_TRUE(fig.valid() && plain.valid());
+  long changed = 0, changed_in_shadow = 0;
+  double green_over_red = 0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const uint8_t *f = fig.at(x, y), *p = plain.at(x, y);
+      if (f[0] == p[0] && f[1] == p[1] && f[2] == p[2]) continue;
+      ++changed;
+      changed_in_shadow += plain.intensity(x, y) <= 0.6 * 255 + 2;
+      // green over red: the untinted table is warm (red > green); the tinted shadow green
+      green_over_red += (f[1] - f[0]) / (f[0] + f[1] + f[2] + 1.0);
+    }
+  ASSERT_GT(changed, W * H / 100) << "the tint changes hardly any pixel of " << dir;
+  EXPECT_GE(changed_in_shadow, changed * 99 / 100)
+      << "the tint should change the shadows only (" << changed_in_shadow << " of " << changed
+      << " changed pixels are darker than I = 0.6 without it)";
+  EXPECT_GT(green_over_red / changed, 0.05)
+      << "the changed pixels are not green: mean (g - r) / (r + g + b) = " << green_over_red / changed;
+}
+
+}  // namespace
+}  // namespace qmap_test
