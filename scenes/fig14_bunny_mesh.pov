@@ -8,6 +8,9 @@
 // The edges were extracted for this camera (qmap-mesh --eye = the camera location).
 #version 3.7;
 #include "qmap_styles.inc"
+#if (!file_exists("bunny.inc"))
+   #error "fig14_bunny_mesh.pov needs bunny.inc, which the build makes (qmap-mesh) in <build>/scenes/meshes: render with +L<build>/scenes/meshes\n"
+#end
 #include "bunny.inc"
 
 global_settings { assumed_gamma 1.0 }

@@ -16,5 +16,5 @@ out="$build/demo/still_life.png"
 # povray-qmap enforces povray.conf; the build's HOME permits the sources and the
 # build tree (cmake/QMapPovrayHome.cmake)
 HOME="$build/povray-home" "$build/bin/povray-qmap" +I"$root/scenes/demo_still_life.pov" +O"$out" \
-  +W"$width" +H"$height" +A0.3 -D -GA
+  +W"$width" +H"$height" -D -GA
 echo "demo: wrote $out"
