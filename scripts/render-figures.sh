@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# File: scripts/render-figures.sh
+# Renders the small pictures of docs/figures.md (docs/images/figures/*.png) from the
+# figure scenes in scenes/, with the built povray-qmap, at one sample per pixel (the
+# filtered marks need no antialiasing). Needs a finished build (the bunny's mesh2 is made
+# by the build, in <build>/scenes/meshes).
+# Usage: scripts/render-figures.sh [BUILD_DIR]      (default: build)
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=$(cd "${1:-${QMAP_BUILD_DIR:-$root/build}}" && pwd)
+pov="$build/bin/povray-qmap"
+out="$root/docs/images/figures"
+[ -x "$pov" ] || { echo "render-figures: no $pov (build first)" >&2; exit 1; }
+mkdir -p "$out"
+# POV-Ray's restricted I/O writes only below "." and /tmp: render in a scratch directory
+# with the build's HOME (its povray.conf permits the sources and the build tree).
+tmp=$(mktemp -d /tmp/render-figures.XXXXXX)
+trap 'rm -rf "$tmp"' EXIT
+
+# render SCENE_STEM OUTPUT_NAME WIDTH HEIGHT [povray options...]
+render() {
+  local stem=$1 name=$2 w=$3 h=$4
+  shift 4
+  if ! (cd "$tmp" && HOME="$build/povray-home" "$pov" +I"$root/scenes/$stem.pov" \
+          +O"$tmp/$name.png" +W"$w" +H"$h" -D -GA +WT2 "$@" >"$tmp/$name.log" 2>&1); then
+    echo "render-figures: $stem failed:" >&2
+    tail -n 8 "$tmp/$name.log" >&2
+    exit 1
+  fi
+  cp "$tmp/$name.png" "$out/$name.png"
+  echo "render-figures: $out/$name.png"
+}
+
+render fig01_style_animation fig01_clock0   160 160 +K0
+render fig01_style_animation fig01_clock05  160 160 +K0.5
+render fig01_style_animation fig01_clock1   160 160 +K1
+render fig02_scivis_isosurface fig02        320 240
+render fig03_cartoon fig03                  320 200
+render fig05_voxel_slabs fig05              240 240
+render fig07_squiggle_fracture fig07        320 240
+render fig09_mark_expressions fig09         600 450
+render fig10_binary_textures fig10          360 240
+render fig11_still_life fig11               400 300
+render fig13_colour_composition fig13       320 200
+render fig14_gallery fig14_gallery          400 225
+render fig14_bunny_mesh fig14_bunny         320 240 +L"$build/scenes/meshes"
+du -ch "$out"/*.png | tail -n 1
