@@ -20,6 +20,11 @@
 //  * Fig01: Fade held at 0 (no drawing at any clock): lines and spread do not grow.
 //  * Fig13: tint colour grey (rgb 0.4): mean (g - r) / (r + g + b) = -0.07; the tint laid
 //    in every band (marks "11111111"): 1847 of 11795 changed pixels in shadow.
+//  * Fig06: no squiggle in the middle panel: shift difference 0; no fracture in the right
+//    panel: no blank and no dense blocks.
+//  * Fig08: both spheres adjusted: the pole test fails (the two spheres' inks are equal);
+//    gap_base 2.5: the line counts go 3:1 and the lines break between bands; plate width
+//    0.32: the definition coverage fails.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -331,6 +336,141 @@ TEST(figures, Fig13ShadowIsTinted) {
       << " changed pixels are darker than I = 0.6 without it)";
   EXPECT_GT(green_over_red / changed, 0.05)
       << "the changed pixels are not green: mean (g - r) / (r + g + b) = " << green_over_red / changed;
+}
+
+// ---- Fig. 6 --------------------------------------------------------------------------
+// The transform stages, one panel each (the scene's header gives the layout; 720x240 is
+// 100 pixels per unit, a panel's measured window is its central 160 x 160 pixels):
+//  * M alone: straight lines at 45 degrees, so the picture is unchanged by a shift of
+//    (+10, -10) pixels along them (mean |difference| below 0.02);
+//  * M then R: the squiggle bends them (mean |difference| above 0.1), with about the same
+//    ink (0.35 +- 0.05: a squiggle moves marks, it does not add them);
+//  * M, R, N: the fracture leaves blank cracks (more than 3% of the 10 x 10 blocks hold no
+//    ink, where the squiggled panel has none) and overlaps (blocks above 0.6 ink, which the
+//    squiggled panel never reaches).
+TEST(figures, Fig06TransformStages) {
+  const fs::path dir = fresh_dir("figures", "Fig06TransformStages");
+  constexpr int W = 720, H = 240;
+  Image img = render_figure("fig06_transform_stages", dir, "fig06", W, H);
+  ASSERT_TRUE(img.valid());
+  struct Stats { double shift_diff = 0, coverage = 0; int blank = 0, dense = 0, blocks = 0; };
+  std::array<Stats, 3> st;
+  for (int i = 0; i < 3; ++i) {
+    const int cx = int(std::lround((-2.4 + 2.4 * i + 3.6) * 100)), cy = int(std::lround((1.2 - 0.1) * 100));
+    const int x0 = cx - 80, y0 = cy - 80;
+    long n = 0;
+    for (int y = y0; y < y0 + 160; ++y)
+      for (int x = x0; x < x0 + 160; ++x) {
+        st[i].coverage += ink(img, x, y);
+        st[i].shift_diff += std::fabs(ink(img, x, y) - ink(img, x + 10, y - 10));
+        ++n;
+      }
+    st[i].coverage /= n;
+    st[i].shift_diff /= n;
+    for (int by = y0; by < y0 + 160; by += 10)
+      for (int bx = x0; bx < x0 + 160; bx += 10) {
+        double sum = 0;
+        for (int y = by; y < by + 10; ++y)
+          for (int x = bx; x < bx + 10; ++x) sum += ink(img, x, y);
+        st[i].blank += sum < 0.5;  // less than half a pixel of ink in 100
+        st[i].dense += sum > 60;
+        ++st[i].blocks;
+      }
+  }
+  std::ostringstream t;
+  for (int i = 0; i < 3; ++i)
+    t << "  panel " << i << ": coverage " << st[i].coverage << ", shift difference "
+      << st[i].shift_diff << ", blank blocks " << st[i].blank << ", dense blocks " << st[i].dense
+      << " of " << st[i].blocks << "\n";
+  EXPECT_LT(st[0].shift_diff, 0.02) << "the affine panel's lines are not straight\n" << t.str();
+  EXPECT_NEAR(st[0].coverage, 0.35, 0.03) << t.str();
+  EXPECT_GT(st[1].shift_diff, 0.1) << "the squiggle does not bend the lines\n" << t.str();
+  EXPECT_NEAR(st[1].coverage, 0.35, 0.05) << t.str();
+  EXPECT_EQ(st[1].blank, 0) << t.str();
+  EXPECT_EQ(st[1].dense, 0) << t.str();
+  EXPECT_GT(st[2].blank, st[2].blocks * 3 / 100) << "no blank cracks\n" << t.str();
+  EXPECT_GT(st[2].dense, 0) << "no overlaps\n" << t.str();
+}
+
+// ---- Fig. 8 --------------------------------------------------------------------------
+// Slab sets (900x300: 100 pixels per unit; the scene's header gives the layout):
+//  * definition: over 20 whole gaps the plate's ink is w0 / g0 = 0.3 (+- 0.01);
+//  * adaptation: down the middle column of each of the four intensity bands the number of
+//    lines halves from band to band (ratio 1.6 to 2.5), and every line of a brighter band
+//    continues into the darker band beside it (whole-number base: no line breaks);
+//  * adjustment: with the sphere's normal n known on each pixel (orthographic view), Eq. 10
+//    scales the slab width by |n x m|: where |n x m| < 0.5 (about the set's pole) the
+//    adjusted sphere has less than 0.6 times the unadjusted sphere's ink, where it is
+//    above 0.9 at least 0.8 times.
+TEST(figures, Fig08SlabSets) {
+  const fs::path dir = fresh_dir("figures", "Fig08SlabSets");
+  constexpr int W = 900, H = 300;
+  Image img = render_figure("fig08_slab_sets", dir, "fig08", W, H);
+  ASSERT_TRUE(img.valid());
+  auto px = [](double X) { return int(std::lround((X + 4.5) * 100)); };
+  auto py = [](double Y) { return int(std::lround((1.5 - Y) * 100)); };
+  // definition
+  double sum = 0;
+  long n = 0;
+  for (int y = py(1.1); y < py(-0.9); ++y)
+    for (int x = px(-4.0); x < px(-2.0); ++x) { sum += ink(img, x, y); ++n; }
+  EXPECT_NEAR(sum / n, 0.3, 0.01) << "definition panel of " << dir / "fig08.png";
+  // adaptation
+  std::array<std::vector<bool>, 4> column;
+  std::array<int, 4> lines{};
+  for (int k = 0; k < 4; ++k) {
+    const int x = px(-1.2 + 0.6 * k + 0.3);
+    bool prev = false;
+    for (int y = py(1.1); y < py(-0.9); ++y) {
+      const bool on = ink(img, x, y) > 0.5;
+      column[k].push_back(on);
+      lines[k] += on && !prev;
+      prev = on;
+    }
+  }
+  for (int k = 0; k + 1 < 4; ++k) {
+    const double ratio = double(lines[k]) / std::max(1, lines[k + 1]);
+    EXPECT_GE(ratio, 1.6) << "band " << k << ": " << lines[k] << " lines, band " << k + 1 << ": "
+                          << lines[k + 1];
+    EXPECT_LE(ratio, 2.5) << "band " << k << ": " << lines[k] << " lines, band " << k + 1 << ": "
+                          << lines[k + 1];
+    long bright_ink = 0, continued = 0;
+    for (size_t r = 0; r < column[k].size(); ++r) {
+      bright_ink += column[k + 1][r];
+      continued += column[k + 1][r] && column[k][r];
+    }
+    EXPECT_GE(continued, bright_ink * 95 / 100) << "lines of band " << k + 1
+                                                << " break at band " << k;
+  }
+  // adjustment: m = (0, 1, -1) / sqrt 2
+  const double m[3] = {0, std::sqrt(0.5), -std::sqrt(0.5)};
+  std::array<double, 2> pole_adj{}, pole_off{}, side_adj{}, side_off{};
+  const double r = 0.6, cx = 3.0, cy_adj = 0.75, cy_off = -0.65;
+  for (int y = 0; y < H; ++y)
+    for (int x = px(cx - r); x <= px(cx + r); ++x) {
+      const double X = -4.5 + (x + 0.5) / 100, Y = 1.5 - (y + 0.5) / 100;
+      for (int s = 0; s < 2; ++s) {
+        const double dx = (X - cx) / r, dy = (Y - (s == 0 ? cy_adj : cy_off)) / r;
+        const double rr = dx * dx + dy * dy;
+        if (rr > 0.9 * 0.9) continue;  // keep off the silhouette
+        const double nz = -std::sqrt(1 - rr);
+        const double c[3] = {dy * m[2] - nz * m[1], nz * m[0] - dx * m[2], dx * m[1] - dy * m[0]};
+        const double sin_nm = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+        auto& pole = s == 0 ? pole_adj : pole_off;
+        auto& side = s == 0 ? side_adj : side_off;
+        if (sin_nm < 0.5) { pole[0] += ink(img, x, y); pole[1] += 1; }
+        if (sin_nm > 0.9) { side[0] += ink(img, x, y); side[1] += 1; }
+      }
+    }
+  ASSERT_GT(pole_adj[1], 300);
+  ASSERT_GT(side_adj[1], 300);
+  const double pa = pole_adj[0] / pole_adj[1], po = pole_off[0] / pole_off[1];
+  const double sa = side_adj[0] / side_adj[1], so = side_off[0] / side_off[1];
+  std::ostringstream t;
+  t << "ink where |n x m| < 0.5: adjusted " << pa << ", off " << po
+    << "; where > 0.9: adjusted " << sa << ", off " << so;
+  EXPECT_LT(pa, 0.6 * po) << t.str();
+  EXPECT_GT(sa, 0.8 * so) << t.str();
 }
 
 }  // namespace
