@@ -98,6 +98,7 @@ double expected_coverage(const char* mark) {
 // rounding of each pixel (bias at most 0.5/255 = 0.002). The tolerance 0.01 leaves room for
 // the filter's footprint (a box of the pixel's variance, not exactly one pixel) and
 // nothing for a wrong string: the closest two expectations differ by 0.2475 - 0.2025 = 0.045.
+// (Measured at 1f86773: every tile within 0.0006 of its expectation.)
 TEST(figures, Fig09CoverageMatchesTruthTable) {
   const fs::path dir = fresh_dir("figures", "Fig09CoverageMatchesTruthTable");
   Image img = render_figure("fig09_mark_expressions", dir, "fig09", kFig9W, kFig9H);
