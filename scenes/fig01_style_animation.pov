@@ -2,7 +2,7 @@
 // and into the drawn lines." A vase (the mesh2 vase1 of POV-Ray's sample scenes stands in
 // for Venus) starts photoreal (clock = 0) and ends as an ink drawing (clock = 1).
 //
-// Render the animation (24 frames, 320x320):
+// Render the animation (24 frames, 320x320), from scenes/ (elsewhere add +I<this file>):
 //   povray-qmap fig01_style_animation.ini
 // One still (the middle frame):
 //   povray-qmap +Ifig01_style_animation.pov +K0.5 +W320 +H320
