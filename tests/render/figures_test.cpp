@@ -31,7 +31,6 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
-#include <map>
 #include <sstream>
 
 #include "image_compare.h"
