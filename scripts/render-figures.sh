@@ -37,7 +37,7 @@ render fig01_style_animation fig01_clock1   160 160 +K1
 render fig02_scivis_isosurface fig02        320 240
 render fig03_cartoon fig03                  320 200
 render fig05_voxel_slabs fig05              240 240
-render fig06_transform_stages fig06         480 160
+render fig06_transform_stages fig06         600 200
 render fig07_squiggle_fracture fig07        320 240
 render fig08_slab_sets fig08                600 200
 render fig09_mark_expressions fig09         600 450
