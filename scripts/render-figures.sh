@@ -9,8 +9,11 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=$(cd "${1:-${QMAP_BUILD_DIR:-$root/build}}" && pwd)
 pov="$build/bin/povray-qmap"
+compare="$build/bin/qmap-compare"
 out="$root/docs/images/figures"
-[ -x "$pov" ] || { echo "render-figures: no $pov (build first)" >&2; exit 1; }
+for b in "$pov" "$compare"; do
+  [ -x "$b" ] || { echo "render-figures: no $b (build first)" >&2; exit 1; }
+done
 mkdir -p "$out"
 # POV-Ray's restricted I/O writes only below "." and /tmp: render in a scratch directory
 # with the build's HOME (its povray.conf permits the sources and the build tree).
@@ -27,8 +30,13 @@ render() {
     tail -n 8 "$tmp/$name.log" >&2
     exit 1
   fi
-  cp "$tmp/$name.png" "$out/$name.png"
-  echo "render-figures: $out/$name.png"
+  # POV-Ray writes the render date into every PNG: keep a picture whose pixels are unchanged
+  if [ -f "$out/$name.png" ] && "$compare" "$out/$name.png" "$tmp/$name.png" >/dev/null 2>&1; then
+    echo "render-figures: $out/$name.png (unchanged)"
+  else
+    cp "$tmp/$name.png" "$out/$name.png"
+    echo "render-figures: $out/$name.png"
+  fi
 }
 
 render fig01_style_animation fig01_clock0   160 160 +K0
