@@ -211,6 +211,31 @@ std::size_t Fracture::sharedTables() {
 }
 
 namespace {
+// The images of z found so far (Eq. 7), for lookup() and sphereSearch():
+// each candidate box's m^-1 writes z's image c + m^-1 (z - c) into the next
+// free slot; only the ones inside their box keep it, and only those (usually
+// one) pay for carrying the normal (done()). At most 8 candidates.
+struct Images {
+    Vec3* images;
+    int found = 0;
+    const Mat3* kept[8];
+
+    void test(const Vec3& z, double halfH, const Mat3& mInv, const Vec3& centre) {
+        const Vec3 l = mInv * (z - centre);
+        const bool inside = (l.x >= -halfH) & (l.x < halfH) & (l.y >= -halfH) & (l.y < halfH) &
+                            (l.z >= -halfH) & (l.z < halfH);
+        images[found] = centre + l;  // c + m^-1 (z - c)
+        kept[found] = &mInv;
+        found += inside;
+    }
+    int done(const Vec3& n, Vec3* normals) const {
+        if (normals) {
+            for (int k = 0; k < found; ++k) normals[k] = *kept[k] * n;
+        }
+        return found;
+    }
+};
+
 inline int lowestBit(unsigned v) {
 #if defined(__GNUC__)
     return __builtin_ctz(v);
@@ -254,16 +279,8 @@ int Fracture::lookup(const Vec3& z, const Vec3& n, Vec3* images, Vec3* normals) 
     }
     unsigned bits = candidates_[cellIndex * static_cast<std::size_t>(S * S * S) + subIndex];
     // The exact test, as sphereSearch() makes it, on the candidates alone.
-    int found = 0;
-    const Mat3* kept[8];
-    auto test = [&](const Mat3& mInv, const Vec3& centreC) {
-        const Vec3 l = mInv * (z - centreC);
-        const bool inside = (l.x >= -halfH_) & (l.x < halfH_) & (l.y >= -halfH_) & (l.y < halfH_) &
-                            (l.z >= -halfH_) & (l.z < halfH_);
-        images[found] = centreC + l;  // c + m^-1 (z - c)
-        kept[found] = &mInv;
-        found += inside;
-    };
+    Images found{images};
+    auto test = [&](const Mat3& mInv, const Vec3& centreC) { found.test(z, halfH_, mInv, centreC); };
     if (bits & 1u) test(inverse_[cellIndex], Vec3(centre[0][0], centre[1][0], centre[2][0]));  // z's own box
     bits &= ~1u;
     if (bits != 0) {  // neighbours too (45% of the points at 15 degrees, S = 8)
@@ -279,10 +296,7 @@ int Fracture::lookup(const Vec3& z, const Vec3& n, Vec3* images, Vec3* normals) 
                  Vec3(centre[0][i], centre[1][j], centre[2][l3]));
         } while (bits != 0);
     }
-    if (normals) {
-        for (int k = 0; k < found; ++k) normals[k] = *kept[k] * n;
-    }
-    return found;
+    return found.done(n, normals);
 }
 
 int Fracture::sphereSearch(const Vec3& z, const Vec3& n, Vec3* images, Vec3* normals) const {
@@ -318,26 +332,15 @@ int Fracture::sphereSearch(const Vec3& z, const Vec3& n, Vec3* images, Vec3* nor
         near[candidates] = c;
         candidates += d2 <= reach2_;
     }
-    // Only those pay for the 3x3 multiply. Every candidate writes its image
-    // into the next free slot; only the ones inside their box keep it, and
-    // only those (usually one) pay for carrying the normal.
-    int found = 0;
-    const Mat3* kept[8];
+    // Only those pay for the 3x3 multiply (Images: only the ones inside their
+    // box keep their image).
+    Images found{images};
     for (int k = 0; k < candidates; ++k) {
         const int c = near[k], i = c & 1, j = (c >> 1) & 1, l3 = c >> 2;
-        const Mat3& mInv = inverse_[(index[0][i] * N + index[1][j]) * N + index[2][l3]];
-        const Vec3 centreC(centre[0][i], centre[1][j], centre[2][l3]);
-        const Vec3 l = mInv * (z - centreC);
-        const bool inside = (l.x >= -halfH_) & (l.x < halfH_) & (l.y >= -halfH_) & (l.y < halfH_) &
-                            (l.z >= -halfH_) & (l.z < halfH_);
-        images[found] = centreC + l;  // c + m^-1 (z - c)
-        kept[found] = &mInv;
-        found += inside;
+        found.test(z, halfH_, inverse_[(index[0][i] * N + index[1][j]) * N + index[2][l3]],
+                   Vec3(centre[0][i], centre[1][j], centre[2][l3]));
     }
-    if (normals) {
-        for (int k = 0; k < found; ++k) normals[k] = *kept[k] * n;
-    }
-    return found;
+    return found.done(n, normals);
 }
 
 std::string Fracture::toString() const {

@@ -342,19 +342,7 @@ TEST(ValidateHardening, MarkAndColourMapTablesAreBounded) {
 }
 
 TEST(ValidateHardening, LargestTablesStayBelowTheDocumentedBound) {
-    QMapParams p;  // every table at its limit
-    p.squiggle.amplitude = Adaptive{0.1, 1.01, 4096.0};
-    p.squiggle.wavelength = Adaptive{1.0, 1.01, 4096.0};
-    p.squiggle.amplitudeNoise = NoiseBoxParams{0.5, 1.5, 64.0, 4.0, 1.0};
-    p.squiggle.wavelengthNoise = NoiseBoxParams{0.5, 1.5, 64.0, 3.0, 2.0};  // not shareable: two lattices
-    p.fracture = FractureParams{15.0, 4.0, 64.0, 3.0};
-    p.gap = Adaptive{1.0, 1.001, 4096.0};
-    p.width = Adaptive{0.1, 1.001, 4096.0};
-    p.marks.assign(kMaxMarks, "01111111");
-    for (std::size_t i = 0; i < kMaxColourMapEntries; ++i) {
-        p.in.colourMap.push_back(ColourMapEntry{i / 256.0, Rgb{}, 1.0});
-        p.out.colourMap.push_back(ColourMapEntry{i / 256.0, Rgb{}, 1.0});
-    }
+    const QMapParams p = test::largestModel();  // every table at its limit
     ASSERT_TRUE(validate(p).empty()) << validate(p).front().message;
     const QMap q(p);
     EXPECT_LT(q.tableBytes(), std::size_t{24} << 20);

@@ -25,6 +25,7 @@ set_tests_properties(hardening.asan_ubsan_unit PROPERTIES LABELS "unit;hardening
 
 add_executable(qmap_memory qmap_memory.cpp)
 target_link_libraries(qmap_memory PRIVATE qmap::qmap)
+target_include_directories(qmap_memory PRIVATE ${PROJECT_SOURCE_DIR}/libqmap/src)
 add_test(NAME hardening.qmap_memory COMMAND qmap_memory)
 set_tests_properties(hardening.qmap_memory PROPERTIES LABELS "unit;hardening")
 

@@ -1,7 +1,7 @@
 // Memory per Q-map, against the paper's storage figure: "each [Q-map] requires
 // space for 41 + |H| numbers" (P. Hall 1999, sec. 5; 29 for M, R, N and their
 // adaptation, 6 + |H| for G, 16 for K). Prints a table and checks the bounds
-// documented in libqmap/include/qmap/qmap.h (tables of one Q-map < 24 MB).
+// documented in libqmap/include/qmap/validate.h (tables of one Q-map < 24 MB).
 //
 // Measured per Q-map: sizeof(QMap) (the value a finish holds: parameters,
 // cached frame, shared_ptr), the heap its parameters own (vectors, strings),
@@ -9,6 +9,8 @@
 // allocated is also measured with mallinfo2 over 10,000 distinct Q-maps.
 #include <qmap/qmap.h>
 #include <qmap/stack.h>
+
+#include "test_models.h"  // libqmap/src: the Q-maps the tests share
 
 #include <malloc.h>
 
@@ -46,22 +48,7 @@ QMapParams full() {  // every stage, the paper's Fig. 7 kind of Q-map
     return p;
 }
 
-QMapParams largest() {  // every table at its limit
-    QMapParams p;
-    p.squiggle.amplitude = Adaptive{0.1, 1.01, 4096.0};
-    p.squiggle.wavelength = Adaptive{1.0, 1.01, 4096.0};
-    p.squiggle.amplitudeNoise = NoiseBoxParams{0.5, 1.5, 64.0, 4.0, 1.0};
-    p.squiggle.wavelengthNoise = NoiseBoxParams{0.5, 1.5, 64.0, 3.0, 2.0};
-    p.fracture = FractureParams{15.0, 4.0, 64.0, 3.0};
-    p.gap = Adaptive{1.0, 1.001, 4096.0};
-    p.width = Adaptive{0.1, 1.001, 4096.0};
-    p.marks.assign(kMaxMarks, "01111111");
-    for (std::size_t i = 0; i < kMaxColourMapEntries; ++i) {
-        p.in.colourMap.push_back(ColourMapEntry{i / 256.0, Rgb{}, 1.0});
-        p.out.colourMap.push_back(ColourMapEntry{i / 256.0, Rgb{}, 1.0});
-    }
-    return p;
-}
+QMapParams largest() { return qmap::test::largestModel(); }  // every table at its limit
 
 void row(const char* name, const QMapParams& p) {
     const QMap q(p);

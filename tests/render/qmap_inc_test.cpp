@@ -130,6 +130,20 @@ struct MacroMisuse {
   const char* parameter;  // the #error message must name it
 };
 
+// Renders dir/misuse.pov, which must stop with a parse error (the macro's
+// #error) whose message names the bad parameter.
+void expect_misuse_error(const fs::path& dir, const MacroMisuse& c) {
+  RunResult r = render(config().patched, dir / "misuse.pov", dir / "o.png", tiny());
+  const std::string messages = r.out + r.err;
+  ASSERT_TRUE(r.exited) << r.status();
+  EXPECT_NE(r.exit_code, 0) << c.call << " was accepted";
+  const size_t at = messages.find("Parse Error:");
+  ASSERT_NE(at, std::string::npos) << c.call << ": no parse error\n" << tail(messages, 8);
+  const std::string error = messages.substr(at, messages.find("Fatal", at) - at);
+  EXPECT_TRUE(std::regex_search(error, std::regex(std::string("\\b") + c.parameter + "\\b")))
+      << c.call << ": the error does not name " << c.parameter << ": " << error;
+}
+
 TEST(QMapInc, MacrosRejectBadArguments) {
   const MacroMisuse cases[] = {
       {"cross_hatch_density_zero", "QMap_Cross_Hatch_Block(0, rgb 0)", "Density"},
@@ -148,15 +162,7 @@ TEST(QMapInc, MacrosRejectBadArguments) {
     s << kSceneHead << "#include \"qmap.inc\"\n"
       << "sphere { 0, 1 pigment { color rgb 1 } finish { " << c.call << " } }\n";
     write_text(dir / "misuse.pov", s.str());
-    RunResult r = render(config().patched, dir / "misuse.pov", dir / "o.png", tiny());
-    const std::string messages = r.out + r.err;
-    ASSERT_TRUE(r.exited) << r.status();
-    EXPECT_NE(r.exit_code, 0) << c.call << " was accepted";
-    const size_t at = messages.find("Parse Error:");
-    ASSERT_NE(at, std::string::npos) << c.call << ": no parse error\n" << tail(messages, 8);
-    const std::string error = messages.substr(at, messages.find("Fatal", at) - at);
-    EXPECT_TRUE(std::regex_search(error, std::regex(std::string("\\b") + c.parameter + "\\b")))
-        << c.call << ": the error does not name " << c.parameter << ": " << error;
+    expect_misuse_error(dir, c);
   }
 }
 
@@ -288,15 +294,7 @@ TEST(QMapImageInc, MacrosRejectBadArguments) {
     s << "#version 3.7;\n#include \"qmap_image.inc\"\n#declare F = finish { diffuse 1 }\n"
       << c.call << "\n";
     write_text(dir / "misuse.pov", s.str());
-    RunResult r = render(config().patched, dir / "misuse.pov", dir / "o.png", tiny());
-    const std::string messages = r.out + r.err;
-    ASSERT_TRUE(r.exited) << r.status();
-    EXPECT_NE(r.exit_code, 0) << c.call << " was accepted";
-    const size_t at = messages.find("Parse Error:");
-    ASSERT_NE(at, std::string::npos) << c.call << ": no parse error\n" << tail(messages, 8);
-    const std::string error = messages.substr(at, messages.find("Fatal", at) - at);
-    EXPECT_TRUE(std::regex_search(error, std::regex(std::string("\\b") + c.parameter + "\\b")))
-        << c.call << ": the error does not name " << c.parameter << ": " << error;
+    expect_misuse_error(dir, c);
   }
 }
 
