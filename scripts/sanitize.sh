@@ -11,7 +11,8 @@
 #                  parser corpus with that binary
 #   --tsan-render  povray-qmap under TSan rendering tests/render/scenes/threads_stack.pov
 #                  (every stage, a stack, a cut-away) with +WT2; fails on a race
-#                  report whose stack passes through libqmap or the qmap hook
+#                  report whose stack passes through libqmap or the qmap hook, not on
+#                  POV-Ray's own races or TSan's exit 66 (scripts/tsan-verdict.sh)
 #   --all          all four
 # Usage: scripts/sanitize.sh [--asan] [--tsan] [--asan-render] [--tsan-render] [--all]
 # Environment: QMAP_BUILD_DIR [build] (the main build: its patched POV-Ray tree
@@ -27,7 +28,7 @@ for a in "$@"; do
   case "$a" in
     --asan|--tsan|--asan-render|--tsan-render) want+=("${a#--}") ;;
     --all) want=(asan tsan asan-render tsan-render) ;;
-    -h|--help) sed -n '2,22p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,19p' "$0"; exit 0 ;;
     *) echo "sanitize.sh: unknown option $a (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -129,15 +130,14 @@ for w in "${want[@]}"; do
       mkdir -p "$d/run"
       rep=$d/run/tsan
       rm -f "$rep".*
+      rm -f "$d/run/threads_stack.png"
+      rc=0
       (cd "$d/run" && HOME="$build/povray-home" TSAN_OPTIONS="log_path=$rep second_deadlock_stack=1 history_size=4" \
         "$d/bin/povray-qmap" +I"$root/tests/render/scenes/threads_stack.pov" +O"$d/run/threads_stack.png" \
-        +W320 +H240 +WT2 -D -V +L"$root/include_files" > "$d/run/render.log" 2>&1) || {
-          tail -n 20 "$d/run/render.log" >&2; status=1; }
-      races=$(cat "$rep".* 2>/dev/null | grep -c 'WARNING: ThreadSanitizer' || true)
-      ours=$(cat "$rep".* 2>/dev/null | awk '/WARNING: ThreadSanitizer/{r=1; q=0} r && /qmap::|QMap|\/libqmap\//{q=1}
-                                            /^SUMMARY/{if(r&&q)n++; r=0} END{print n+0}')
-      log "TSan: $races race reports in all (POV-Ray's own), $ours with a libqmap frame (qmap::, QMap) (reports: $rep.*)"
-      [ "$ours" -eq 0 ] || status=1 ;;
+        +W320 +H240 +WT2 -D -V +L"$root/include_files" > "$d/run/render.log" 2>&1) || rc=$?
+      # judged by the races attributed to libqmap: POV-Ray's own make it exit 66 (TSan's code)
+      "$root/scripts/tsan-verdict.sh" "$rep" "$rc" "$d/run/threads_stack.png" ||
+        { tail -n 20 "$d/run/render.log" >&2; status=1; } ;;
   esac
 done
 log "done in $(( $(date +%s) - t0 )) s: $([ $status -eq 0 ] && echo clean || echo FAILURES)"

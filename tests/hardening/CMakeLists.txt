@@ -4,6 +4,7 @@
 #   hardening.asan_ubsan_unit   libqmap + its unit tests + the fuzz corpus replay, built
 #                               with -fsanitize=address,undefined in a sub-build
 #                               (labels unit;hardening: CI runs it; ~2 min cold, ccache warm ~30 s)
+#   hardening.tsan_verdict      sanitize.sh --tsan-render's verdict on synthetic reports (unit)
 #   hardening.qmap_memory       bytes per Q-map against the paper's 41 + |H| numbers (unit)
 #   hardening.many_qmaps        a 10,000-Q-map scene parses and renders (render)
 #   hardening.io_restrictions   povray.conf I/O restrictions: povray-qmap == stock (render)
@@ -22,6 +23,12 @@ add_test(NAME hardening.asan_ubsan_unit
     -DROOT=${QMAP_HARDENING_ROOT}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/sanitize_test.cmake)
 set_tests_properties(hardening.asan_ubsan_unit PROPERTIES LABELS "unit;hardening" TIMEOUT 1200)
+
+# scripts/sanitize.sh --tsan-render's verdict, on synthetic TSan reports (unit)
+add_test(NAME hardening.tsan_verdict
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tsan_verdict_test.sh ${QMAP_HARDENING_ROOT}/scripts/tsan-verdict.sh
+          ${CMAKE_CURRENT_BINARY_DIR}/tsan_verdict)
+set_tests_properties(hardening.tsan_verdict PROPERTIES LABELS "unit;hardening")
 
 add_executable(qmap_memory qmap_memory.cpp)
 target_link_libraries(qmap_memory PRIVATE qmap::qmap)
