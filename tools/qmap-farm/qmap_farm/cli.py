@@ -21,12 +21,18 @@ machine without a Slurm installation, and for the tests. See tools/qmap-farm/REA
 
 import argparse
 import os
+import sys
 from collections.abc import Sequence
 
 from .common import PROG, die
 from .local_cluster import cmd_local_cluster
 from .media import make_sheet, make_video
 from .render import cmd_render
+
+try:
+    from ._version import VERSION          # written by the build (tools/qmap-farm/CMakeLists.txt)
+except ImportError:
+    VERSION = "unknown (run from the source tree)"
 
 
 def split_pov_args(argv: Sequence[str]) -> tuple[list[str], list[str]]:
@@ -40,6 +46,7 @@ def split_pov_args(argv: Sequence[str]) -> tuple[list[str], list[str]]:
 
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog=PROG, description=(__doc__ or "").split("\n\n")[0])
+    ap.add_argument("--version", action="version", version=f"{PROG} (povray-qmap) {VERSION}")
     sub = ap.add_subparsers(dest="command", required=True)
 
     r = sub.add_parser("render", help="render an animation on Slurm (options after -- go to POV-Ray)")
@@ -86,13 +93,36 @@ def build_parser() -> argparse.ArgumentParser:
     return ap
 
 
+def check_output(path: str) -> None:
+    """The folder an output file goes to exists and is writable (before any work)."""
+    folder = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(folder):
+        die(f"{path}: no such folder {folder}")
+    if not os.access(folder, os.W_OK):
+        die(f"{path}: cannot write in {folder}")
+
+
 def main(argv: Sequence[str]) -> int:
+    """The command line; a file the system refuses is a one-line error, never a traceback."""
+    try:
+        return run_command(argv)
+    except OSError as e:
+        where = f"{e.filename}: " if e.filename else ""
+        die(f"{where}{e.strerror or e}")
+    except KeyboardInterrupt:
+        print(f"{PROG}: interrupted", file=sys.stderr)
+        return 130
+
+
+def run_command(argv: Sequence[str]) -> int:
     argv, pov_args = split_pov_args(argv)
     args = build_parser().parse_args(argv)
     if args.command == "render":
         return cmd_render(args, pov_args)
     if pov_args:
         die("options after -- are for render only")
+    if args.command in ("contact-sheet", "video"):
+        check_output(args.output)
     if args.command == "contact-sheet":
         return make_sheet(args.dir, args.output, args.columns)
     if args.command == "video":

@@ -37,6 +37,38 @@ class CommandLine(FarmTestCase):
         for command in ("render", "contact-sheet", "video", "local-cluster"):
             self.assertIn(command, p.stdout)
 
+    def test_version(self) -> None:
+        p = farm("--version")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertRegex(p.stdout, r"^qmap-farm \(povray-qmap\) \S+")
+
+    def test_no_traceback_on_bad_paths(self) -> None:
+        """Every subcommand, with a missing and with a bad path: one line, exit 2."""
+        with tempfile.TemporaryDirectory() as d:
+            frames = os.path.join(d, "frames")
+            os.mkdir(frames)
+            a_file = os.path.join(d, "file.txt")
+            with open(a_file, "w") as f:
+                f.write("not a folder\n")
+            cases = [
+                ("render", "/missing/scene.pov", "--frames", "1-2"),
+                ("render", d, "--frames", "1-2"),
+                ("render", a_file, "--ini", "/missing/anim.ini"),
+                ("contact-sheet", "/missing/dir"),
+                ("contact-sheet", a_file),
+                ("contact-sheet", frames, "-o", "/missing/dir/sheet.png"),
+                ("video", "/missing/dir"),
+                ("video", a_file),
+                ("video", frames, "-o", "/missing/dir/clip.mp4"),
+                ("local-cluster", "start", "--state", os.path.join(a_file, "state")),
+            ]
+            for args in cases:
+                with self.subTest(args=args):
+                    p = farm(*args)
+                    self.assertNotIn("Traceback", p.stderr)
+                    self.assertEqual(p.returncode, 2, p.stderr)
+                    self.assertRegex(p.stderr, r"^qmap-farm: error: [^\n]+\n$")
+
     def test_contact_sheet_of_a_missing_folder(self) -> None:
         with tempfile.TemporaryDirectory() as d:
             missing = os.path.join(d, "missing", "dir")
