@@ -9,6 +9,8 @@ add_library(qmap_tool_common STATIC
   testdata.cpp)
 target_include_directories(qmap_tool_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_options(qmap_tool_common PRIVATE ${QMAP_TOOLS_WARNINGS})
+# --version of every tool (usage_exit): the project's version
+target_compile_definitions(qmap_tool_common PRIVATE QMAP_PROJECT_VERSION="${PROJECT_VERSION}")
 
 if(QMAP_BUILD_TESTS AND TARGET GTest::gtest_main)
   add_executable(qmap_tool_common_tests

@@ -69,6 +69,10 @@ ArgsStatus ArgParser::parse(const std::vector<std::string>& args) const {
       s.ok = true;
       s.help = true;
       return s;
+    } else if (a == "--version") {
+      s.ok = true;
+      s.version = true;
+      return s;
     } else if (a == "--" && double_dash_) {
       options_ended = true;
     } else if (const Option* o = find(a)) {
@@ -97,14 +101,24 @@ ArgParser::Accept store(std::string& target) {
   };
 }
 
+#ifndef QMAP_PROJECT_VERSION
+#define QMAP_PROJECT_VERSION "unknown"
+#endif
+
+const char* project_version() { return QMAP_PROJECT_VERSION; }
+
 std::optional<int> usage_exit(const char* program, bool ok, const std::string& error, bool help,
-                              const char* usage) {
+                              const char* usage, bool version) {
   if (!ok) {
-    std::cerr << program << ": " << error << "\n" << usage;
+    std::cerr << program << ": " << error << "\nTry '" << program << " --help'.\n";
     return kExitUsage;
   }
   if (help) {
     std::cout << usage;
+    return 0;
+  }
+  if (version) {
+    std::cout << program << " (povray-qmap) " << project_version() << "\n";
     return 0;
   }
   return std::nullopt;

@@ -1,8 +1,8 @@
 // Command lines of the qmap tools: one small parser, so that qmap-compare, qmap-mesh and
 // qmap-video read their arguments (and word their errors) the same way.
 //
-// Arguments are taken in order. `-h` or `--help` stops the parse at once (whatever follows
-// is not looked at); an error stops it at the argument that caused it. An argument that
+// Arguments are taken in order. `-h`, `--help` or `--version` stops the parse at once
+// (whatever follows is not looked at); an error stops it at the argument that caused it. An argument that
 // starts with '-' and is longer than one character is an option; "-" alone is a positional
 // argument. Each option is spelled out in full, its value is the next argument (never
 // `--opt=value`), and an option given twice takes its last value. Messages name the option
@@ -24,6 +24,7 @@ std::vector<std::string> arguments(int argc, char** argv);
 struct ArgsStatus {
   bool ok = false;    // every argument was accepted (or --help was given)
   bool help = false;  // -h or --help was given
+  bool version = false;  // --version was given
   std::string error;  // why not ok: one line, without the program's name
 };
 
@@ -76,6 +77,7 @@ ArgParser::Accept store(std::string& target);
 template <class Options>
 struct Parsed {
   bool ok = false;
+  bool version = false;  // --version was given
   std::string error;
   Options options;  // Options has a `bool help`
 
@@ -85,7 +87,8 @@ struct Parsed {
     ok = status.ok;
     error = status.error;
     options.help = status.help;
-    return ok && !status.help;
+    version = status.version;
+    return ok && !status.help && !status.version;
   }
   // Fails with `message`: `return r.fail("no input file");`
   Parsed& fail(std::string message) {
@@ -95,16 +98,21 @@ struct Parsed {
   }
 };
 
-// What main() does first with a Parsed<Options>: a bad command line prints
-// "PROGRAM: ERROR" and the usage text to stderr and gives kExitUsage; --help prints the usage
-// to stdout and gives 0. Otherwise (the run goes on) it gives nothing.
+// What main() does first with a Parsed<Options>: a bad command line prints two lines to
+// stderr, GNU style, "PROGRAM: ERROR" and "Try 'PROGRAM --help'.", and gives kExitUsage;
+// --help prints the usage to stdout and gives 0; --version prints
+// "PROGRAM (povray-qmap) VERSION" (the project's version, from CMake) and gives 0.
+// Otherwise (the run goes on) it gives nothing.
 constexpr int kExitUsage = 2;
 std::optional<int> usage_exit(const char* program, bool ok, const std::string& error, bool help,
-                              const char* usage);
+                              const char* usage, bool version = false);
 template <class Options>
 std::optional<int> usage_exit(const char* program, const Parsed<Options>& parsed,
                               const char* usage) {
-  return usage_exit(program, parsed.ok, parsed.error, parsed.options.help, usage);
+  return usage_exit(program, parsed.ok, parsed.error, parsed.options.help, usage,
+                    parsed.version);
 }
+// The project's version, e.g. "0.1.0".
+const char* project_version();
 
 }  // namespace qmap::tool

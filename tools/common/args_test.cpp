@@ -146,12 +146,12 @@ struct Captured {
   std::optional<int> status;
   std::string out, err;
 };
-Captured usage_exit_of(bool ok, const std::string& error, bool help) {
+Captured usage_exit_of(bool ok, const std::string& error, bool help, bool version = false) {
   std::ostringstream out, err;
   std::streambuf* const old_out = std::cout.rdbuf(out.rdbuf());
   std::streambuf* const old_err = std::cerr.rdbuf(err.rdbuf());
   Captured c;
-  c.status = usage_exit("qmap-x", ok, error, help, "usage: qmap-x FILE\n");
+  c.status = usage_exit("qmap-x", ok, error, help, "usage: qmap-x FILE\n", version);
   std::cout.rdbuf(old_out);
   std::cerr.rdbuf(old_err);
   c.out = out.str();
@@ -159,12 +159,33 @@ Captured usage_exit_of(bool ok, const std::string& error, bool help) {
   return c;
 }
 
-TEST(UsageExit, BadCommandLineGivesTheErrorAndUsageOnStderrAndStatus2) {
+TEST(UsageExit, BadCommandLineGivesOneLineAndTryHelpOnStderrAndStatus2) {
   const Captured c = usage_exit_of(false, "no input", false);
   EXPECT_EQ(c.status, std::optional<int>(kExitUsage));
   EXPECT_EQ(kExitUsage, 2);
-  EXPECT_EQ(c.err, "qmap-x: no input\nusage: qmap-x FILE\n");
+  EXPECT_EQ(c.err, "qmap-x: no input\nTry 'qmap-x --help'.\n");
   EXPECT_EQ(c.out, "");
+}
+
+TEST(UsageExit, VersionGivesTheProjectVersionOnStdoutAndStatus0) {
+  const Captured c = usage_exit_of(true, "", false, true);
+  EXPECT_EQ(c.status, std::optional<int>(0));
+  EXPECT_EQ(c.out, std::string("qmap-x (povray-qmap) ") + project_version() + "\n");
+  EXPECT_NE(std::string(project_version()), "unknown");  // CMake's PROJECT_VERSION
+  EXPECT_EQ(c.err, "");
+}
+
+TEST(ArgParser, VersionStopsTheParse) {
+  bool flag = false;
+  ArgParser p;
+  p.flag({"--on"}, flag);
+  const ArgsStatus s = p.parse({"--version", "--bogus"});
+  EXPECT_TRUE(s.ok);
+  EXPECT_TRUE(s.version);
+  EXPECT_FALSE(s.help);
+  Parsed<Opts> parsed;
+  EXPECT_FALSE(parsed.take(s));
+  EXPECT_TRUE(parsed.version);
 }
 
 TEST(UsageExit, HelpGivesTheUsageOnStdoutAndStatus0) {

@@ -184,17 +184,29 @@ std::string find_povray() {
   const std::string dir = self_directory();
   const std::string p = dir + "/povray-qmap";
   if (!dir.empty() && ::access(p.c_str(), X_OK) == 0) return p;
-  fail("povray-qmap not found next to qmap-video (" + p + "); build it or set $QMAP_POVRAY");
+  const std::string on_path = find_on_path("povray-qmap");
+  if (!on_path.empty()) return on_path;
+  fail("povray-qmap not found next to qmap-video (" + p + ") nor on $PATH; install it or set "
+       "$QMAP_POVRAY to its path");
 }
 
 fs::path find_include_dir() {
   std::vector<fs::path> dirs;
-  if (const char* env = std::getenv("QMAP_INCLUDE_DIR"); env && *env) dirs.push_back(env);
-  else if (*QMAP_VIDEO_INCLUDE_DIR) dirs.push_back(QMAP_VIDEO_INCLUDE_DIR);
-  for (const fs::path& d : dirs)
-    if (fs::is_regular_file(d / "qmap_styles.inc")) return fs::absolute(d);
-  fail("qmap_styles.inc not found (looked in " + (dirs.empty() ? std::string("nothing") :
-       dirs[0].string()) + "); set $QMAP_INCLUDE_DIR to the project's include_files");
+  if (const char* env = std::getenv("QMAP_INCLUDE_DIR"); env && *env) {
+    dirs.push_back(env);
+  } else {
+    // an installed tree: <prefix>/bin/qmap-video, <prefix>/share/povray-qmap/include
+    if (const std::string self = self_directory(); !self.empty())
+      dirs.push_back(fs::path(self) / ".." / "share" / "povray-qmap" / "include");
+    if (*QMAP_VIDEO_INCLUDE_DIR) dirs.push_back(QMAP_VIDEO_INCLUDE_DIR);  // the checkout's
+  }
+  std::string looked;
+  for (const fs::path& d : dirs) {
+    if (fs::is_regular_file(d / "qmap_styles.inc")) return fs::weakly_canonical(fs::absolute(d));
+    looked += (looked.empty() ? "" : ", ") + d.lexically_normal().string();
+  }
+  fail("qmap_styles.inc not found (looked in " + (looked.empty() ? std::string("nothing") :
+       looked) + "); set $QMAP_INCLUDE_DIR to the directory of the project's include files");
 }
 
 std::string ffmpeg_or_fail(const std::string& why) {
@@ -420,7 +432,7 @@ int main(int argc, char** argv) {
     return run(args.options);
   } catch (const Failure& f) {
     std::cerr << "qmap-video: " << f.message << "\n";
-    if (f.status == kExitUsage) std::cerr << "(qmap-video --help for the usage)\n";
+    if (f.status == kExitUsage) std::cerr << "Try 'qmap-video --help'.\n";
     return f.status;
   } catch (const std::exception& e) {
     std::cerr << "qmap-video: " << e.what() << "\n";

@@ -128,8 +128,10 @@ const char* video_usage() {
          "  --threads N    povray-qmap render threads [POV-Ray's default]\n"
          "  --keep-temp    keep the converted inputs and scene files (OUTDIR/.qmap-video-*)\n"
          "  --quiet        no progress lines\n"
-         "povray-qmap is taken from $QMAP_POVRAY, else from the directory of qmap-video;\n"
-         "qmap_styles.inc from $QMAP_INCLUDE_DIR, else from the project's include_files.\n";
+         "  --version      the project's version\n"
+         "povray-qmap is taken from $QMAP_POVRAY, else from the directory of qmap-video, else\n"
+         "from $PATH; qmap_styles.inc from $QMAP_INCLUDE_DIR, else from\n"
+         "../share/povray-qmap/include beside qmap-video, else from the project's include_files.\n";
 }
 
 }  // namespace qvid

@@ -278,7 +278,9 @@ TEST(QMapVideo, UnknownStyleIsRejected) {
   EXPECT_NE(r.output.find("QMap_F_Cross_Hatch"), std::string::npos) << r.output;  // the list
   const ToolRun u = run_video({(d / "a.png").string(), "-o", (d / "out").string()});
   EXPECT_EQ(u.status, 2) << u.output;
-  EXPECT_NE(u.output.find("usage:"), std::string::npos) << u.output;
+  EXPECT_NE(u.output.find("qmap-video: no style given (--style QMap_F_<Name>)\nTry 'qmap-video --help'.\n"),
+            std::string::npos) << u.output;  // GNU style: one line, not the whole usage
+  EXPECT_EQ(u.output.find("usage:"), std::string::npos) << u.output;
 }
 
 TEST(QMapVideo, ExistingOutputNeedsForce) {
