@@ -30,6 +30,7 @@ endif()
 include(cmake/QMapPovrayHome.cmake)  # HOME and povray.conf for the project's POV-Ray runs
 
 add_subdirectory(tools)
+include(cmake/QMapInstall.cmake)   # cmake --install: everything, relocatable
 add_subdirectory(scenes)   # meshes generated for the scenes by qmap-mesh
 
 if(QMAP_BUILD_TESTS)

@@ -9,3 +9,4 @@ endif()
 # Sanitizer builds, memory bounds, many Q-maps, I/O restrictions (POV-Ray parts check
 # QMAP_BUILD_POVRAY themselves).
 add_subdirectory(hardening)
+add_subdirectory(install)  # cmake --install, relocated; the Debian package

@@ -25,6 +25,12 @@ add_custom_command(
   DEPENDS ${_farm_sources}
   COMMENT "qmap-farm and qmap_farm/ -> ${QMAP_TOOLS_BIN_DIR}")
 add_custom_target(qmap-farm ALL DEPENDS ${_farm_copies})
+# qmap_farm/_version.py: the project version for `qmap-farm --version` (absent in the source
+# tree, where it says "unknown"); installed by cmake/QMapInstall.cmake
+set(QMAP_FARM_VERSION_FILE ${QMAP_TOOLS_BIN_DIR}/qmap_farm/_version.py CACHE INTERNAL
+    "qmap_farm/_version.py, written at configure time")
+file(CONFIGURE OUTPUT ${QMAP_FARM_VERSION_FILE}
+     CONTENT "VERSION = \"${PROJECT_VERSION}\"  # written by tools/qmap-farm/CMakeLists.txt\n")
 set(QMAP_FARM_EXECUTABLE ${QMAP_TOOLS_BIN_DIR}/qmap-farm CACHE INTERNAL
     "qmap-farm, copied beside povray-qmap (used by tests/farm)")
 

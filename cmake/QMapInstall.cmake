@@ -1,0 +1,60 @@
+# cmake/QMapInstall.cmake: what `cmake --install build --prefix P` puts under P, by component.
+#   povray  bin/povray-qmap, share/povray-qmap/include/*.inc, man1/povray-qmap.1.gz
+#   tools   bin/qmap-compare, qmap-mesh, qmap-video (their own rules), bin/qmap-farm and its
+#           package share/povray-qmap/python/qmap_farm/, their man pages
+#   docs    share/doc/povray-qmap/: README.md, docs/ (reference, styles, images),
+#           tools/README.md, tools/qmap-farm/README.md, examples/demo_still_life.pov
+#   qmap    libqmap: headers, libqmap.a, CMake package, qmap.pc (libqmap/CMakeLists.txt)
+# The tree is relocatable: povray-qmap finds its include files in ../share/povray-qmap/include
+# from its own directory (pov_patch/unix-qmap-relocatable-library-path.patch), qmap-video
+# finds povray-qmap beside itself or on PATH and the include files the same way, qmap-farm
+# finds its package in ../share/povray-qmap/python. Include after add_subdirectory(tools).
+include(GNUInstallDirs)
+set(QMAP_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/povray-qmap)
+set(QMAP_INSTALL_DOCDIR ${CMAKE_INSTALL_DATADIR}/doc/povray-qmap)
+
+if(QMAP_BUILD_POVRAY)
+  install(PROGRAMS ${QMAP_POVRAY_EXECUTABLE} DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT povray)
+endif()
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include_files/ DESTINATION ${QMAP_INSTALL_DATADIR}/include
+        COMPONENT povray FILES_MATCHING PATTERN "*.inc")
+
+# Man pages: docs/man/*.1 with the project version, gzipped (-n: reproducible), as Debian wants.
+set(QMAP_MAN_PAGES povray-qmap qmap-compare qmap-mesh qmap-video qmap-farm)
+set(_man_out "")
+foreach(_page IN LISTS QMAP_MAN_PAGES)
+  set(_src ${PROJECT_SOURCE_DIR}/docs/man/${_page}.1)
+  set(_roff ${CMAKE_BINARY_DIR}/man/${_page}.1)
+  configure_file(${_src} ${_roff} @ONLY)
+  add_custom_command(OUTPUT ${_roff}.gz
+    COMMAND gzip -9nkf ${_roff}
+    DEPENDS ${_src} ${_roff}
+    COMMENT "gzip ${_page}.1" VERBATIM)
+  list(APPEND _man_out ${_roff}.gz)
+  if(_page STREQUAL "povray-qmap")
+    set(_component povray)
+  else()
+    set(_component tools)
+  endif()
+  install(FILES ${_roff}.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT ${_component})
+endforeach()
+add_custom_target(qmap-man ALL DEPENDS ${_man_out})
+
+# qmap-farm: the entry point in bin/, its package where Debian keeps private modules
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/qmap-farm/qmap-farm
+        DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT tools)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/tools/qmap-farm/qmap_farm
+        DESTINATION ${QMAP_INSTALL_DATADIR}/python COMPONENT tools
+        FILES_MATCHING PATTERN "*.py" PATTERN "task.sh" PATTERN "__pycache__" EXCLUDE)
+install(FILES ${QMAP_FARM_VERSION_FILE} DESTINATION ${QMAP_INSTALL_DATADIR}/python/qmap_farm
+        COMPONENT tools)
+
+install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${QMAP_INSTALL_DOCDIR} COMPONENT docs)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${QMAP_INSTALL_DOCDIR}/docs
+        COMPONENT docs PATTERN man EXCLUDE)
+install(FILES ${PROJECT_SOURCE_DIR}/tools/README.md DESTINATION ${QMAP_INSTALL_DOCDIR}/tools
+        COMPONENT docs)
+install(FILES ${PROJECT_SOURCE_DIR}/tools/qmap-farm/README.md
+        DESTINATION ${QMAP_INSTALL_DOCDIR}/tools/qmap-farm COMPONENT docs)
+install(FILES ${PROJECT_SOURCE_DIR}/scenes/demo_still_life.pov
+        DESTINATION ${QMAP_INSTALL_DOCDIR}/examples COMPONENT docs)
