@@ -31,6 +31,7 @@ include(cmake/QMapPovrayHome.cmake)  # HOME and povray.conf for the project's PO
 
 add_subdirectory(tools)
 include(cmake/QMapInstall.cmake)   # cmake --install: everything, relocatable
+include(cmake/QMapPackage.cmake)   # cpack -G DEB: the povray-qmap Debian package
 add_subdirectory(scenes)   # meshes generated for the scenes by qmap-mesh
 
 if(QMAP_BUILD_TESTS)
