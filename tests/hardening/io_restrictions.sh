@@ -4,7 +4,9 @@
 # Debian's /etc/povray/3.7/povray.conf is "restricted": read in the include
 # directory, the examples, /etc/povray, $HOME and /tmp; write only in /tmp and
 # the working directory (not its subdirectories). Each scene below must get the
-# verdict the file asks for, and a refused write must not create its file.
+# verdict the file asks for, and a refused write must not create its file. A refusal names
+# the file, why, and the two remedies (pov_patch/unix-io-refusal-message.patch), and the
+# directory of the +I scene is readable and writable (not its subdirectories).
 #
 # Stock POV-Ray 3.7.0.10 enforces none of it (five bugs in its Unix front end,
 # fixed in pov_patch/unix-io-restrictions.patch); its verdicts are printed
@@ -111,6 +113,23 @@ verdict() {  # binary scene -> allowed | refused | refused-but-written
   fi
 }
 
+# A refusal names the file and why, and gives both remedies (a permitted place, +O for the
+# image; a line for the user povray.conf); never "Unknown error code".
+refusal() {  # scene log
+  local log=$2 why=""
+  grep -q "^povray-qmap: \(writing\|reading\) '[^']*' is not permitted.*: .* is not among the paths where the I/O restrictions of [^ ]*povray.conf permit" "$log" ||
+    why="no 'writing|reading FILE is not permitted: DIR is not among the paths ... of povray.conf'"
+  grep -q "^povray-qmap: remedy 1: \(write it where writing is permitted: .*+O/tmp/NAME.png\|copy the file where reading is permitted: \)" "$log" ||
+    why="$why; no remedy 1 (a permitted place, +O)"
+  grep -q "^    read\(+write\)\?\* = \"/" "$log" && grep -q "section of $HOME/.povray/3.7/povray.conf" "$log" ||
+    why="$why; no remedy 2 (a line for $HOME/.povray/3.7/povray.conf)"
+  grep -q "Unknown error code" "$log" && why="$why; 'Unknown error code'"
+  if [ -n "$why" ]; then
+    echo "io_restrictions: $1: refused without the friendly message:${why#;} (log: $work/$log)" >&2
+    status=1
+  fi
+}
+
 status=0
 check() {  # scene expected
   local a b; a=$(verdict "$stock" "$1"); b=$(verdict "$patched" "$1")
@@ -118,9 +137,8 @@ check() {  # scene expected
   if [ "$b" != "$2" ]; then
     echo "io_restrictions: $1: povray-qmap says $b, povray.conf asks for $2 (log: $work/$1.$(basename "$patched").log)" >&2
     status=1
-  elif [ "$2" = refused ] && ! grep -q "is not permitted" "$1.$(basename "$patched").log"; then
-    echo "io_restrictions: $1: refused without POV-Ray's 'is not permitted' message" >&2
-    status=1
+  elif [ "$2" = refused ]; then
+    refusal "$1" "$1.$(basename "$patched").log"
   fi
   # stock has no qmap.inc on its library path
   if [ "$2" = allowed ] && [ "$a" != allowed ] && [ "$1" != qmap_include ]; then
@@ -136,6 +154,30 @@ done
 for s in write_cwd write_tmp read_home read_qmap_inc qmap_include std_include text_font; do
   check $s allowed
 done
+
+# The directory of the +I scene is readable and writable (not its subdirectories), as "." is:
+# a scene outside every permitted path, rendered from the working directory, reads its
+# neighbour and writes its image (default name, beside it) and a file beside it.
+scenedir=$outside/${tag}_scene
+mkdir -p "$scenedir/sub"
+trap 'cp "$cwd"/*.log "$work"/ 2>/dev/null; rm -rf "$target" "$secret" "$image" "$tmpdir" "$scenedir" ${made:+"$made"}' EXIT
+echo '"NEIGHBOUR"' > "$scenedir/neighbour.txt"
+printf '#version 3.7;\nglobal_settings { assumed_gamma 1 }\n#fopen F "%s/neighbour.txt" read #read (F, S) #fclose F\n#fopen G "%s/beside.txt" write #write (G, "x\\n") #fclose G\ncamera { location -3*z look_at 0 }\nsphere { 0, 1 pigment { rgb 1 } }\n' "$scenedir" "$scenedir" > "$scenedir/beside.pov"
+printf '#version 3.7;\nglobal_settings { assumed_gamma 1 }\n#fopen G "%s/sub/below.txt" write #write (G, "x\\n") #fclose G\ncamera { location -3*z look_at 0 }\nsphere { 0, 1 pigment { rgb 1 } }\n' "$scenedir" > "$scenedir/below.pov"
+timeout 120 "$patched" +I"$scenedir/beside.pov" -D -V +W8 +H8 > scene_dir.log 2>&1; rc=$?
+printf '%-16s %-10s %-10s %s\n' scene_dir - "$([ $rc -eq 0 ] && [ -f "$scenedir/beside.png" ] && [ -f "$scenedir/beside.txt" ] && echo allowed || echo refused)" allowed
+if [ $rc -ne 0 ] || [ ! -f "$scenedir/beside.png" ] || [ ! -f "$scenedir/beside.txt" ]; then
+  echo "io_restrictions: the scene's own directory $scenedir is not readable and writable (exit $rc, log: $work/scene_dir.log)" >&2
+  status=1
+fi
+timeout 120 "$patched" +I"$scenedir/below.pov" -D -V +W8 +H8 +O"$cwd/below.png" > scene_dir_sub.log 2>&1; rc=$?
+printf '%-16s %-10s %-10s %s\n' scene_dir_sub - "$([ -e "$scenedir/sub/below.txt" ] && echo allowed || echo refused)" refused
+if [ -e "$scenedir/sub/below.txt" ]; then
+  echo "io_restrictions: a subdirectory of the scene's directory is writable" >&2
+  status=1
+else
+  refusal scene_dir_sub scene_dir_sub.log
+fi
 
 # A user povray.conf cannot relax the system's: "none" is ignored, with a message.
 printf '[File I/O Security]\nnone\n[Permitted Paths]\nread+write* = /\n' > "$HOME/.povray/3.7/povray.conf"
