@@ -10,3 +10,4 @@ endif()
 # QMAP_BUILD_POVRAY themselves).
 add_subdirectory(hardening)
 add_subdirectory(install)  # cmake --install, relocated; the Debian package
+add_subdirectory(editors)  # editor support generated from the keyword list
