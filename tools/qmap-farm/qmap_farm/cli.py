@@ -44,10 +44,19 @@ def split_pov_args(argv: Sequence[str]) -> tuple[list[str], list[str]]:
     return argv, []
 
 
+class Parser(argparse.ArgumentParser):
+    """argparse with GNU-style usage errors: "PROG: error: PROBLEM" and "Try 'PROG --help'.",
+    not the usage text."""
+
+    def error(self, message: str):  # type: ignore[override]
+        print(f"{self.prog}: error: {message}\nTry '{self.prog} --help'.", file=sys.stderr)
+        sys.exit(2)
+
+
 def build_parser() -> argparse.ArgumentParser:
-    ap = argparse.ArgumentParser(prog=PROG, description=(__doc__ or "").split("\n\n")[0])
+    ap = Parser(prog=PROG, description=(__doc__ or "").split("\n\n")[0])
     ap.add_argument("--version", action="version", version=f"{PROG} (povray-qmap) {VERSION}")
-    sub = ap.add_subparsers(dest="command", required=True)
+    sub = ap.add_subparsers(dest="command", required=True, parser_class=Parser)
 
     r = sub.add_parser("render", help="render an animation on Slurm (options after -- go to POV-Ray)")
     r.add_argument("scene", help="the .pov file")

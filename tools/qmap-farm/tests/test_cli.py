@@ -121,6 +121,17 @@ class CommandLine(FarmTestCase):
         self.assertIn("invalid choice: 'bogus'", p.stderr)
         self.assertEqual(farm("render", "a.pov", "--chunk", "x").returncode, 2)
 
+    def test_usage_errors_are_gnu_style(self) -> None:
+        """Two lines, the problem and "Try '... --help'.", not the usage text."""
+        self.assertOneLineError(farm("render"), 2, "qmap-farm render: error: the following "
+                                "arguments are required: scene\nTry 'qmap-farm render --help'.")
+        self.assertOneLineError(farm(), 2, "qmap-farm: error: the following arguments are "
+                                "required: command\nTry 'qmap-farm --help'.")
+        p = farm("video", "--fps", "x", "d")
+        self.assertEqual(p.returncode, 2)
+        self.assertNotIn("usage:", p.stderr)
+        self.assertTrue(p.stderr.endswith("Try 'qmap-farm video --help'.\n"), p.stderr)
+
     def test_runs_through_a_symlink(self) -> None:
         with tempfile.TemporaryDirectory() as d:
             link = os.path.join(d, "qmap-farm")
