@@ -9,3 +9,5 @@ endif()
 # Sanitizer builds, memory bounds, many Q-maps, I/O restrictions (POV-Ray parts check
 # QMAP_BUILD_POVRAY themselves).
 add_subdirectory(hardening)
+add_subdirectory(install)  # cmake --install, relocated; the Debian package
+add_subdirectory(editors)  # editor support generated from the keyword list
