@@ -473,5 +473,51 @@ TEST(figures, Fig08SlabSets) {
   EXPECT_GT(sa, 0.8 * so) << t.str();
 }
 
+
+// ---- Fig. 14, the crate ----------------------------------------------------------------
+// "Profile" and "inner" edges drawn differently: in the test variant the profile is pure red
+// and the inner lines pure blue on a white model. Both kinds are drawn, and the profile is
+// the heavier line: each line pixel's local thickness is the shorter of its horizontal and
+// vertical runs of that colour, and the profile's median is at least 1.8 times the inner
+// lines' (widths 0.007 and 0.0025 of the image width). Mutation-checked: with the two
+// widths swapped the ratio is below 1 and the test fails.
+TEST(figures, Fig14CrateProfileHeavierThanInner) {
+  const fs::path dir = fresh_dir("figures", "Fig14CrateProfileHeavierThanInner");
+  constexpr int W = 400, H = 300;
+  Image img = render_figure("fig14_crate", dir, "crate", W, H, {"Declare=Fig14_Crate_Test=1"});
+  ASSERT_TRUE(img.valid());
+  // 0 none, 1 red (profile), 2 blue (inner): the dominant channel well above the others.
+  auto kind = [&](int x, int y) {
+    const uint8_t* p = img.at(x, y);
+    if (p[0] > 200 && p[1] < 110 && p[2] < 110) return 1;
+    if (p[2] > 200 && p[0] < 110 && p[1] < 110) return 2;
+    return 0;
+  };
+  std::vector<int> k(static_cast<size_t>(W) * H);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) k[static_cast<size_t>(y) * W + x] = kind(x, y);
+  auto at = [&](int x, int y) { return (x < 0 || y < 0 || x >= W || y >= H) ? 0 : k[static_cast<size_t>(y) * W + x]; };
+  std::vector<int> thickness[3];
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const int c = at(x, y);
+      if (c == 0) continue;
+      int h = 1, v = 1;
+      for (int d = 1; at(x - d, y) == c; ++d) ++h;
+      for (int d = 1; at(x + d, y) == c; ++d) ++h;
+      for (int d = 1; at(x, y - d) == c; ++d) ++v;
+      for (int d = 1; at(x, y + d) == c; ++d) ++v;
+      thickness[c].push_back(std::min(h, v));
+    }
+  ASSERT_GT(thickness[1].size(), 300u) << "no profile drawn";
+  ASSERT_GT(thickness[2].size(), 150u) << "no inner lines drawn";
+  auto median = [](std::vector<int> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return static_cast<double>(v[v.size() / 2]);
+  };
+  const double profile = median(thickness[1]), inner = median(thickness[2]);
+  EXPECT_GE(profile, 1.8 * inner) << "profile " << profile << " px, inner " << inner << " px";
+}
+
 }  // namespace
 }  // namespace qmap_test
