@@ -28,4 +28,23 @@ add_custom_command(
   DEPENDS qmap-mesh ${_off}
   COMMENT "qmap-mesh: bunny00.off -> bunny.inc (mesh2 + profile edges)"
   VERBATIM)
-add_custom_target(scene-meshes ALL DEPENDS ${_inc})
+# The head of Fig. 14's face in a red hat (CGAL's head.off, CC0), with flat facets
+# (--crease 0: a normal per face), so that its feature lines' crease angle decides which
+# facet edges are drawn (fig14_face_mesh.pov).
+set(_head_off ${QMAP_SCENE_MESH_DIR}/head.off)
+set(_head_inc ${QMAP_SCENE_MESH_DIR}/head.inc)
+add_custom_command(
+  OUTPUT ${_head_off}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${QMAP_SCENE_MESH_DIR}
+  COMMAND tar -xzf ${QMAP_CGAL_DATA} -C ${QMAP_SCENE_MESH_DIR} --strip-components=2
+          data/meshes/head.off
+  DEPENDS ${QMAP_CGAL_DATA}
+  COMMENT "Extracting head.off from CGAL's sample data"
+  VERBATIM)
+add_custom_command(
+  OUTPUT ${_head_inc}
+  COMMAND qmap-mesh ${_head_off} -o ${_head_inc} --name Head_Mesh --crease 0
+  DEPENDS qmap-mesh ${_head_off}
+  COMMENT "qmap-mesh: head.off -> head.inc (mesh2, flat facets)"
+  VERBATIM)
+add_custom_target(scene-meshes ALL DEPENDS ${_inc} ${_head_inc})

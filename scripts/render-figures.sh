@@ -54,5 +54,6 @@ render fig11_still_life fig11               400 300
 render fig13_colour_composition fig13       320 200
 render fig14_gallery fig14_gallery          400 225
 render fig14_crate fig14_crate              320 240
+render fig14_face_mesh fig14_face           320 320 +L"$build/scenes/meshes"
 render fig14_bunny_mesh fig14_bunny         320 240 +L"$build/scenes/meshes"
 du -ch "$out"/*.png | tail -n 1

@@ -519,5 +519,40 @@ TEST(figures, Fig14CrateProfileHeavierThanInner) {
   EXPECT_GE(profile, 1.8 * inner) << "profile " << profile << " px, inner " << inner << " px";
 }
 
+
+// ---- Fig. 14, the face -------------------------------------------------------------------
+// "Shallow" inner edges filtered out: the head is a mesh2 with flat facets, and its inner
+// lines are drawn only where two facets meet at more than the crease angle. Lines alone
+// (Face_Test), as dark pixels: at 5 degrees nearly every facet edge is drawn, at 28 only the
+// features (eyes, nose, lips, ears): fewer than half as many, yet clearly more than the
+// profile alone (180 degrees: no inner line). Mutation-checked: with the crease angle
+// ignored (every facet edge a crease) 5 and 28 degrees draw the same and the test fails.
+TEST(figures, Fig14FaceFiltersShallowEdges) {
+#ifndef QMAP_SCENE_MESH_DIR_DEFAULT
+#define QMAP_SCENE_MESH_DIR_DEFAULT ""
+#endif
+  const fs::path meshes = QMAP_SCENE_MESH_DIR_DEFAULT;
+  if (meshes.empty()) GTEST_SKIP() << "head.inc is made by the superbuild (scenes/CMakeLists.txt)";
+  const fs::path dir = fresh_dir("figures", "Fig14FaceFiltersShallowEdges");
+  auto dark = [&](int crease) {
+    RenderOptions o;
+    o.width = o.height = 300;
+    o.library_paths = {meshes};
+    o.extra = {"File_Gamma=1.0", "Declare=Face_Test=1", "Declare=Face_Crease=" + std::to_string(crease)};
+    const fs::path png = dir / ("face_" + std::to_string(crease) + ".png");
+    const RunResult r = render(config().patched, figure_scene("fig14_face_mesh"), png, o);
+    EXPECT_TRUE(r.ok()) << r.status() << "\n" << tail(r.out + r.err);
+    const Image img = read_image(png);
+    long n = 0;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x) n += img.intensity(x, y) < 128;
+    return n;
+  };
+  const long all = dark(5), features = dark(28), profile = dark(180);
+  EXPECT_GT(profile, 300) << "no profile";
+  EXPECT_LT(features, all / 2) << "28 degrees: " << features << " line pixels, 5 degrees: " << all;
+  EXPECT_GT(features, profile + 300) << "28 degrees draws no features: " << features << " against " << profile;
+}
+
 }  // namespace
 }  // namespace qmap_test

@@ -85,8 +85,8 @@ set_tests_properties(scenes.styles_list PROPERTIES LABELS render)
 file(GLOB _figs ${QMAP_TOP_DIR}/scenes/fig*.pov)
 foreach(_fig IN LISTS _figs ITEMS ${QMAP_TOP_DIR}/scenes/gallery/contact_sheet.pov)
   get_filename_component(_stem ${_fig} NAME_WE)
-  if(_stem STREQUAL "fig14_bunny_mesh" AND NOT QMAP_SCENE_MESH_DIR)
-    continue()  # its bunny.inc is made by the superbuild's qmap-mesh step
+  if(_stem MATCHES "_mesh$" AND NOT QMAP_SCENE_MESH_DIR)
+    continue()  # its mesh (bunny.inc, head.inc) is made by the superbuild's qmap-mesh step
   endif()
   get_filename_component(_dir ${_fig} DIRECTORY)
   if(_stem STREQUAL "contact_sheet")
