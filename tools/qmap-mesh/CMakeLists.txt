@@ -7,7 +7,8 @@ add_library(qmap_mesh_core STATIC
   pov_writer.cpp
   mesh_args.cpp
   mesh_convert.cpp
-  atomic_file.cpp)
+  atomic_file.cpp
+  volume.cpp)
 target_include_directories(qmap_mesh_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(qmap_mesh_core PUBLIC qmap_tool_common)
 target_compile_options(qmap_mesh_core PRIVATE ${QMAP_TOOLS_WARNINGS})
@@ -27,7 +28,7 @@ if(QMAP_BUILD_TESTS)
   add_library(qmap_mesh_testmeshes STATIC test_meshes.cpp)
   target_link_libraries(qmap_mesh_testmeshes PUBLIC qmap_mesh_core)
 
-  add_executable(qmap_mesh_tests mesh_test.cpp)
+  add_executable(qmap_mesh_tests mesh_test.cpp volume_test.cpp)
   target_link_libraries(qmap_mesh_tests PRIVATE qmap_mesh_testmeshes GTest::gtest_main)
   target_compile_options(qmap_mesh_tests PRIVATE ${QMAP_TOOLS_WARNINGS})
   gtest_discover_tests(qmap_mesh_tests TEST_PREFIX "tools.qmap-mesh." PROPERTIES LABELS unit)

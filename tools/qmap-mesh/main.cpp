@@ -1,18 +1,54 @@
 // qmap-mesh: OFF/OBJ/PLY/STL -> POV-Ray mesh2 with crease normals, and
 // optionally the profile and inner edges seen from an eye point.
 #include <iostream>
+#include <sstream>
 #include <string>
 
 #include "atomic_file.h"
 #include "mesh_args.h"
 #include "mesh_convert.h"
 #include "mesh_io.h"
+#include "pov_writer.h"
+#include "volume.h"
+
+namespace {
+
+// qmap-mesh --volume: an .inr volume -> its cuberille (see volume.h).
+int volume_main(const qmesh::MeshOptions& o) {
+  using namespace qmesh;
+  const VolumeResult in = read_inr_file(o.input);
+  if (!in.ok) {
+    std::cerr << "qmap-mesh: " << in.error << "\n";
+    return 1;
+  }
+  const VoxelMesh m = cuberille(in.volume, o.iso, o.voxel_size);
+  if (m.solid == 0) {
+    std::cerr << "qmap-mesh: " << o.input << ": no voxel is at or above --iso "
+              << pov_number(o.iso) << "\n";
+    return 1;
+  }
+  std::ostringstream os;
+  write_voxel_include(os, o.name, m, in.volume, o.iso, o.voxel_size, o.input);
+  std::string error;
+  if (!write_file_atomically(o.output, os.str(), error)) {
+    std::cerr << "qmap-mesh: " << error << "\n";
+    return 1;
+  }
+  std::cout << "qmap-mesh: " << o.input << " -> " << o.output << ": " << o.name << ", "
+            << in.volume.nx << "x" << in.volume.ny << "x" << in.volume.nz << " voxels, "
+            << m.solid << " at or above iso " << pov_number(o.iso) << ", "
+            << m.mesh.points.size() << " vertices, " << m.mesh.tris.size() << " triangles\n";
+  return 0;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace qmesh;
   const ParseResult args = parse_mesh_args(qmap::tool::arguments(argc, argv));
   if (const auto status = qmap::tool::usage_exit("qmap-mesh", args, mesh_usage())) return *status;
   const MeshOptions& o = args.options;
+  if (o.volume) return volume_main(o);
 
   ReadResult in = read_mesh_file(o.input);
   if (!in.ok) {

@@ -46,30 +46,52 @@ const char* mesh_usage() {
          "  --crease DEG  split normals across edges sharper than DEG (default 30)\n"
          "  --edges       also declare IDENT_Profile_Edges and IDENT_Inner_Edges\n"
          "  --eye X,Y,Z   eye point for --edges, in the mesh's coordinates\n"
-         "  --radius R    edge cylinder radius (default 0.002 x bounding-box diagonal)\n";
+         "  --radius R    edge cylinder radius (default 0.002 x bounding-box diagonal)\n"
+         "   or: qmap-mesh --volume INPUT.inr --iso V -o OUTPUT.inc --name IDENT [--voxel-size]\n"
+         "  --volume FILE INRIA .inr voxel volume: the boundary faces of its voxels >= V\n"
+         "  --iso V       the iso value (voxels at or above it are solid)\n"
+         "  --voxel-size  scale voxel i from [i, i+1) by the file's VX, VY, VZ\n";
 }
 
 ParseResult parse_mesh_args(const std::vector<std::string>& args) {
   bool have_radius = false;  // --radius given
+  bool have_crease = false;  // --crease given
   ParseResult r;
   MeshOptions& o = r.options;
   ArgParser p;
   p.option({"-o", "--output"}, "a file name", store(o.output));
   p.option({"--name"}, "an identifier", store(o.name));
-  p.option({"--crease"}, "an angle in degrees between 0 and 180", [&o](Value v) {
-    return parse_double(v, o.crease_deg) && o.crease_deg >= 0 && o.crease_deg <= 180;
+  p.option({"--crease"}, "an angle in degrees between 0 and 180", [&](Value v) {
+    return have_crease =
+               parse_double(v, o.crease_deg) && o.crease_deg >= 0 && o.crease_deg <= 180;
   });
   p.flag({"--edges"}, o.edges);
   p.option({"--eye"}, "X,Y,Z (three numbers)",
            [&o](Value v) { return o.have_eye = parse_vec3(v, o.eye); });
   p.option({"--radius"}, "a positive number",
            [&](Value v) { return have_radius = parse_double(v, o.radius) && o.radius > 0; });
+  std::string volume;
+  p.option({"--volume"}, "an .inr file name", store(volume));
+  p.option({"--iso"}, "a number", [&o](Value v) { return o.have_iso = parse_double(v, o.iso); });
+  p.flag({"--voxel-size"}, o.voxel_size);
   p.positional([&o](Value a) {
     if (!o.input.empty()) return "more than one input file (" + o.input + ", " + a + ")";
     o.input = a;
     return std::string();
   });
   if (!r.take(p.parse(args))) return r;
+  if (!volume.empty()) {
+    if (!o.input.empty())
+      return r.fail("--volume " + volume + " and the mesh " + o.input + ": give one input");
+    o.input = volume;
+    o.volume = true;
+    if (!o.have_iso) return r.fail("--volume needs --iso V");
+    if (o.edges || o.have_eye || have_radius || have_crease)
+      return r.fail("--crease, --edges, --eye and --radius are for meshes, not --volume");
+  } else {
+    if (o.have_iso) return r.fail("--iso is only used with --volume");
+    if (o.voxel_size) return r.fail("--voxel-size is only used with --volume");
+  }
   if (o.input.empty()) return r.fail("no input file");
   if (o.output.empty()) return r.fail("no output file (-o OUTPUT.inc)");
   if (o.name.empty()) return r.fail("no --name IDENT");

@@ -22,6 +22,11 @@ struct MeshOptions {
   bool have_eye = false;
   Vec3 eye;
   double radius = 0;  // 0: kDefaultRadiusFraction * bounding-box diagonal
+  // --volume: an INRIA .inr voxel volume instead of a mesh (input holds its name)
+  bool volume = false;
+  bool have_iso = false;
+  double iso = 0;
+  bool voxel_size = false;  // --voxel-size: scale voxel i to [i, i+1) * VX (VY, VZ)
   bool help = false;
 };
 

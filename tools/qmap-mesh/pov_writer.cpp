@@ -58,6 +58,13 @@ void write_mesh2(std::ostream& os, const std::string& ident, const TriMesh& m,
   os << "}\n";
 }
 
+void write_flat_mesh2(std::ostream& os, const std::string& ident, const TriMesh& m) {
+  os << "#declare " << ident << " = mesh2 {\n";
+  write_list(os, "vertex_vectors", m.points, vec);
+  write_list(os, "face_indices", m.tris, ivec);
+  os << "}\n";
+}
+
 void write_edge_object(std::ostream& os, const std::string& name, const TriMesh& m,
                        const std::vector<Segment>& segments, double radius) {
   const std::string r = pov_number(radius);

@@ -24,6 +24,9 @@ std::string pov_number(double v);
 void write_mesh2(std::ostream& os, const std::string& ident, const TriMesh& m,
                  const SplitNormals& normals, bool closed);
 
+// #declare IDENT = mesh2 { vertex_vectors face_indices }: flat faces, no normals.
+void write_flat_mesh2(std::ostream& os, const std::string& ident, const TriMesh& m);
+
 // #declare NAME = union { cylinder per segment, sphere per end point }, plus
 // #declare NAME_Count = number of segments. With no segments the union holds
 // two zero-radius spheres at the origin, which POV-Ray 3.7 parses without a
