@@ -28,4 +28,23 @@ add_custom_command(
   DEPENDS qmap-mesh ${_off}
   COMMENT "qmap-mesh: bunny00.off -> bunny.inc (mesh2 + profile edges)"
   VERBATIM)
-add_custom_target(scene-meshes ALL DEPENDS ${_inc})
+
+# The skull CT (64^3 float voxels, CC0), voxel by voxel for fig05_voxel_slabs.pov: the boundary
+# faces of the voxels at or above 2.9 (the iso value CGAL's file is named after).
+set(_inr ${QMAP_SCENE_MESH_DIR}/skull_2.9.inr)
+set(_vox ${QMAP_SCENE_MESH_DIR}/skull_voxels.inc)
+add_custom_command(
+  OUTPUT ${_inr}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${QMAP_SCENE_MESH_DIR}
+  COMMAND tar -xzf ${QMAP_CGAL_DATA} -C ${QMAP_SCENE_MESH_DIR} --strip-components=2
+          data/images/skull_2.9.inr
+  DEPENDS ${QMAP_CGAL_DATA}
+  COMMENT "Extracting skull_2.9.inr from CGAL's sample data"
+  VERBATIM)
+add_custom_command(
+  OUTPUT ${_vox}
+  COMMAND qmap-mesh --volume ${_inr} --iso 2.9 -o ${_vox} --name Skull_Voxels
+  DEPENDS qmap-mesh ${_inr}
+  COMMENT "qmap-mesh: skull_2.9.inr -> skull_voxels.inc (cuberille, iso 2.9)"
+  VERBATIM)
+add_custom_target(scene-meshes ALL DEPENDS ${_inc} ${_vox})

@@ -49,9 +49,13 @@ target_compile_definitions(qmap_render_test PRIVATE
   QMAP_RENDER_SCENE_DIR_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/scenes"
   QMAP_RENDER_WORK_DIR_DEFAULT="${CMAKE_CURRENT_BINARY_DIR}/work"
   QMAP_FIGURE_SCENE_DIR_DEFAULT="${QMAP_TOP_DIR}/scenes"
+  QMAP_SCENE_MESH_DIR_DEFAULT="${QMAP_SCENE_MESH_DIR}"
 )
 if(TARGET povray-qmap)
   add_dependencies(qmap_render_test povray-qmap)  # build the binary before its tests
+endif()
+if(TARGET scene-meshes)
+  add_dependencies(qmap_render_test scene-meshes)  # Fig. 5 reads the skull and its voxels
 endif()
 
 include(GoogleTest)

@@ -25,12 +25,20 @@
 //  * Fig08: both spheres adjusted: the pole test fails (the two spheres' inks are equal);
 //    gap_base 2.5: the line counts go 3:1 and the lines break between bands; plate width
 //    0.32: the definition coverage fails.
+//  * Fig05: width 2 instead of 3 in the first Q-map: every axis fails (all the slab pixels
+//    of the voxels beside the middle one come out pale, e.g. 684 of 684 along x); the black
+//    Q-map's `in` made a pass-through (no black middle): every axis fails (its pixels come out
+//    in the slab colour); the half-voxel move along the face normal dropped (translate
+//    0.5 + Slab_Offset only): every axis fails (the faces on a voxel plane take the colour
+//    of the plane's other side: no black, part of the slab pale).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
 #include <sstream>
 
 #include "image_compare.h"
@@ -471,6 +479,99 @@ TEST(figures, Fig08SlabSets) {
     << "; where > 0.9: adjusted " << sa << ", off " << so;
   EXPECT_LT(pa, 0.6 * po) << t.str();
   EXPECT_GT(sa, 0.8 * so) << t.str();
+}
+
+
+// ---- Fig. 5 --------------------------------------------------------------------------
+// The skull's voxels with slabs of each axis, checked voxel by voxel against an analytic
+// re-projection: the test reads skull_2.9.inr itself, and for each pixel of an orthographic
+// view along +axis (Declare=Fig05_Axis, 4 pixels per voxel) marches the voxel column under the
+// pixel centre to the first voxel at or above 2.9. That voxel's index i along the axis says
+// what the pixel must show: black when (i - 8) mod 16 = 0 (the slab's middle voxel), the lit
+// bone colour when it is 1 or 15 (the two other voxels of the three-voxel slab), the pale veil
+// otherwise. Constants as in scenes/fig05_voxel_slabs.pov and scenes/CMakeLists.txt.
+namespace fig05 {
+constexpr int kN = 64, kVoxelPx = 4, kGap = 16, kOffset = 8;
+constexpr float kIso = 2.9f;
+
+fs::path mesh_dir() {
+  const char* v = std::getenv("QMAP_SCENE_MESH_DIR");
+  return (v && *v) ? fs::path(v) : fs::path(QMAP_SCENE_MESH_DIR_DEFAULT);
+}
+
+// skull_2.9.inr: 64^3 little-endian floats after a 256-byte header (checked, not parsed).
+std::vector<float> read_skull(std::string& error) {
+  const fs::path f = mesh_dir() / "skull_2.9.inr";
+  std::ifstream in(f, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string h = bytes.substr(0, 256);
+  if (bytes.size() != 256 + 4u * kN * kN * kN || h.find("XDIM=64\nYDIM=64\nZDIM=64\n") ==
+          std::string::npos || h.find("TYPE=float\nPIXSIZE=32 bits\nCPU=decm\n") == std::string::npos ||
+      h.compare(252, 4, "##}\n") != 0) {
+    error = f.string() + ": not the 64^3 little-endian float skull (build the scene-meshes target)";
+    return {};
+  }
+  std::vector<float> v(size_t(kN) * kN * kN);
+  std::memcpy(v.data(), bytes.data() + 256, v.size() * 4);
+  return v;
+}
+}  // namespace fig05
+
+TEST(figures, Fig05SlabsAreThreeVoxelsWithABlackMiddle) {
+  using namespace fig05;
+  std::string error;
+  const std::vector<float> vol = read_skull(error);
+  ASSERT_TRUE(error.empty()) << error;
+  auto solid = [&](const int c[3]) { return vol[(size_t(c[2]) * kN + c[1]) * kN + c[0]] >= kIso; };
+  const fs::path dir = fresh_dir("figures", "Fig05SlabsAreThreeVoxelsWithABlackMiddle");
+  for (int axis = 0; axis < 3; ++axis) {
+    const int across = (axis + 1) % 3, up = (axis + 2) % 3;  // the scene's Across and Up
+    RenderOptions o;
+    o.width = o.height = kN * kVoxelPx;
+    o.library_paths = {mesh_dir()};
+    o.extra = {"File_Gamma=1.0", "Declare=Fig05_Axis=" + std::to_string(axis + 1)};
+    const std::string tag = "axis" + std::to_string(axis + 1);
+    const fs::path png = dir / (tag + ".png");
+    const RunResult r = render(config().patched, figure_scene("fig05_voxel_slabs"), png, o);
+    ASSERT_TRUE(r.ok()) << tag << ": " << r.status() << "\n  " << r.command << "\n"
+                        << tail(r.out + r.err);
+    const Image img = read_image(png);
+    ASSERT_TRUE(img.valid()) << png << ": " << img.error;
+    // expected class 0 black, 1 slab (lit), 2 pale; counts [expected][seen], seen 3: other
+    long count[3][4] = {};
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x) {
+        // only the two middle pixels of each voxel across and up: far from voxel edges
+        if (x % kVoxelPx == 0 || x % kVoxelPx == kVoxelPx - 1 || y % kVoxelPx == 0 || y % kVoxelPx == kVoxelPx - 1) continue;
+        int c[3];
+        c[across] = x / kVoxelPx;
+        c[up] = kN - 1 - y / kVoxelPx;  // image rows go down, the Up axis goes up
+        int i = 0;
+        for (c[axis] = 0; c[axis] < kN && !solid(c); ++c[axis]) {}
+        if (c[axis] == kN) continue;  // background
+        i = c[axis];
+        const int e = ((i - kOffset) % kGap + kGap) % kGap;
+        const int expected = e == 0 ? 0 : (e == 1 || e == kGap - 1) ? 1 : 2;
+        const uint8_t* p = img.at(x, y);
+        const int R = p[0], G = p[1], B = p[2];
+        int seen = 3;
+        if (R + G + B < 10) seen = 0;
+        else if (R > 20 && B < 0.5 * R && G < 0.8 * R) seen = 1;
+        else if (R > 140 && B > 0.62 * R) seen = 2;
+        ++count[expected][seen];
+      }
+    std::ostringstream t;
+    for (int e = 0; e < 3; ++e) {
+      t << "\n  expected " << (e == 0 ? "black" : e == 1 ? "slab" : "pale") << ":";
+      for (int s = 0; s < 4; ++s) t << " " << count[e][s];
+    }
+    const std::string msg = tag + " of " + png.string() + " (seen black, slab, pale, other):" + t.str();
+    for (int e = 0; e < 3; ++e) {
+      const long total = count[e][0] + count[e][1] + count[e][2] + count[e][3];
+      EXPECT_GT(total, 100) << msg;
+      EXPECT_EQ(count[e][e], total) << msg;
+    }
+  }
 }
 
 }  // namespace
