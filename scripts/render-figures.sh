@@ -3,7 +3,7 @@
 # Renders the small pictures of docs/figures.md (docs/images/figures/*.png) from the
 # figure scenes in scenes/, with the built povray-qmap, at one sample per pixel (the
 # filtered marks need no antialiasing). Needs a finished build (the bunny's mesh2 is made
-# by the build, in <build>/scenes/meshes).
+# by the build, in <build>/scenes/meshes, like the skull's voxels for Fig. 5).
 # Usage: scripts/render-figures.sh [BUILD_DIR]      (default: build)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -44,7 +44,7 @@ render fig01_style_animation fig01_clock05  160 160 +K0.5
 render fig01_style_animation fig01_clock1   160 160 +K1
 render fig02_scivis_isosurface fig02        320 240
 render fig03_cartoon fig03                  320 200
-render fig05_voxel_slabs fig05              240 240
+render fig05_voxel_slabs fig05              320 240 +L"$build/scenes/meshes"
 render fig06_transform_stages fig06         600 200
 render fig07_squiggle_fracture fig07        320 240
 render fig08_slab_sets fig08                600 200
