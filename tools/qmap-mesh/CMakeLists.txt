@@ -39,9 +39,10 @@ if(QMAP_BUILD_TESTS)
   find_program(QMAP_STOCK_POVRAY povray PATHS /usr/bin NO_DEFAULT_PATH)
   set(_cases off_cube obj_quads ply_ico stl_tetra inverted open_square crease_flags
              bad_garbage bad_empty bad_index bad_truncated bad_missing bad_extension
-             bad_usage keep_existing_on_failure overwrite_existing bad_output_dir)
+             bad_usage keep_existing_on_failure overwrite_existing bad_output_dir
+             volume_box volume_bad_header volume_empty volume_usage volume_overwrite)
   if(QMAP_STOCK_POVRAY)
-    list(APPEND _cases povray_cube povray_ico povray_empty_edges)
+    list(APPEND _cases povray_cube povray_ico povray_empty_edges povray_volume)
   endif()
   qmap_add_cli_tests(PREFIX tools.qmap-mesh.cli PROGRAM qmap-mesh
     TESTDATA qmap-mesh-testdata SCRIPT mesh_cli_test.cmake

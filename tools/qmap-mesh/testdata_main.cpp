@@ -31,6 +31,16 @@ bool write_meshes(const std::string& d) {
        "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
        "0 0 0\n1 0\n");
   text("cube.txt", "not a mesh format\n");
+  // INRIA volumes for --volume: a 2x1x1 box of little-endian floats 1 and 3, and a bad TYPE
+  auto inr = [&](const std::string& name, const std::string& fields, const std::string& data) {
+    std::string h = "#INRIMAGE-4#{\n" + fields;
+    h.append(256 - (h.size() + 4) % 256, '\n');
+    ok = qmap::tool::write_file(d + name, h + "##}\n" + data, error) && ok;
+  };
+  const std::string floats("\x00\x00\x80\x3f\x00\x00\x40\x40", 8);  // 1.0f, 3.0f
+  const std::string box = "XDIM=2\nYDIM=1\nZDIM=1\nVDIM=1\nPIXSIZE=32 bits\nCPU=decm\n";
+  inr("box.inr", box + "TYPE=float\n", floats);
+  inr("badtype.inr", box + "TYPE=complex\n", floats);
   if (!ok) std::cerr << "qmap-mesh-testdata: cannot write into " << d << "\n";
   return ok;
 }
