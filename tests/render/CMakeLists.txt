@@ -54,6 +54,9 @@ target_compile_definitions(qmap_render_test PRIVATE
 if(TARGET povray-qmap)
   add_dependencies(qmap_render_test povray-qmap)  # build the binary before its tests
 endif()
+if(TARGET scene-meshes)
+  add_dependencies(qmap_render_test scene-meshes)  # Fig. 5 reads the skull and its voxels
+endif()
 
 include(GoogleTest)
 # Discovery only lists the tests (--gtest_list_tests); it needs no POV-Ray.

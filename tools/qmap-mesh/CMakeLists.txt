@@ -7,7 +7,8 @@ add_library(qmap_mesh_core STATIC
   pov_writer.cpp
   mesh_args.cpp
   mesh_convert.cpp
-  atomic_file.cpp)
+  atomic_file.cpp
+  volume.cpp)
 target_include_directories(qmap_mesh_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(qmap_mesh_core PUBLIC qmap_tool_common)
 target_compile_options(qmap_mesh_core PRIVATE ${QMAP_TOOLS_WARNINGS})
@@ -27,7 +28,7 @@ if(QMAP_BUILD_TESTS)
   add_library(qmap_mesh_testmeshes STATIC test_meshes.cpp)
   target_link_libraries(qmap_mesh_testmeshes PUBLIC qmap_mesh_core)
 
-  add_executable(qmap_mesh_tests mesh_test.cpp)
+  add_executable(qmap_mesh_tests mesh_test.cpp volume_test.cpp)
   target_link_libraries(qmap_mesh_tests PRIVATE qmap_mesh_testmeshes GTest::gtest_main)
   target_compile_options(qmap_mesh_tests PRIVATE ${QMAP_TOOLS_WARNINGS})
   gtest_discover_tests(qmap_mesh_tests TEST_PREFIX "tools.qmap-mesh." PROPERTIES LABELS unit)
@@ -38,9 +39,10 @@ if(QMAP_BUILD_TESTS)
   find_program(QMAP_STOCK_POVRAY povray PATHS /usr/bin NO_DEFAULT_PATH)
   set(_cases off_cube obj_quads ply_ico stl_tetra inverted open_square crease_flags
              bad_garbage bad_empty bad_index bad_truncated bad_missing bad_extension
-             bad_usage keep_existing_on_failure overwrite_existing bad_output_dir)
+             bad_usage keep_existing_on_failure overwrite_existing bad_output_dir
+             volume_box volume_bad_header volume_empty volume_usage volume_overwrite)
   if(QMAP_STOCK_POVRAY)
-    list(APPEND _cases povray_cube povray_ico povray_empty_edges)
+    list(APPEND _cases povray_cube povray_ico povray_empty_edges povray_volume)
   endif()
   qmap_add_cli_tests(PREFIX tools.qmap-mesh.cli PROGRAM qmap-mesh
     TESTDATA qmap-mesh-testdata SCRIPT mesh_cli_test.cmake
