@@ -13,7 +13,12 @@ light_source { <-3, 5, -4> color rgb 1.0 }
 light_source { <4, 2, -5> color rgb 0.35 shadowless }
 background { color rgb <0.9, 0.92, 1> }
 
-#declare Bench_Finish = finish { ambient 0.08 diffuse 0.8 phong 0.3 phong_size 40 Bench_QMaps() }
+// Declare=Lines=1 adds feature lines (bench/lines.sh); off by default.
+#ifndef (Lines) #declare Lines = 0; #end
+#declare Bench_Finish = finish {
+  ambient 0.08 diffuse 0.8 phong 0.3 phong_size 40 Bench_QMaps()
+  #if (Lines) lines { profile { width 0.0045 } inner { width 0.003 angle 50 } boundary { width 0.003 } } #end
+}
 
 object { Bunny
   pigment { color rgb <0.85, 0.8, 0.7> }

@@ -26,6 +26,7 @@
 
 #include <array>
 #include <memory>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -188,6 +189,18 @@ private:
     AdaptiveTable width_[kLineKinds];
 };
 
+namespace detail {
+// Room for n LineHits that are constructed only when written: zeroing whole
+// rings of kMaxLineSamples hits at every shading point would cost more than
+// the classification (LineHit has default member initialisers).
+template <int N>
+struct LineHitStore {
+    alignas(LineHit) unsigned char bytes[N * sizeof(LineHit)];
+    LineHit* data() { return std::launder(reinterpret_cast<LineHit*>(bytes)); }
+    void set(int i, const LineHit& h) { new (bytes + i * sizeof(LineHit)) LineHit(h); }
+};
+}  // namespace detail
+
 // The whole of one shading point, for renderers that can trace a ray on
 // demand: trace(origin, direction) returns a LineHit. `direction` is the
 // centre ray's unit direction and centreDepth the distance the centre ray
@@ -210,7 +223,7 @@ Rgb drawLines(const LineStyle& style, const LineHit& centre, const Vec3& directi
     if (!(mask > 0.0)) return light;
     const double I = lineIntensity(light);
     const int K = style.samples();
-    LineHit rings[kLineKinds][kMaxLineSamples];
+    detail::LineHitStore<kMaxLineSamples> rings[kLineKinds];  // written before they are read
     const LineHit* ring[kLineKinds] = {nullptr, nullptr, nullptr};
     double extent[kLineKinds] = {0.0, 0.0, 0.0};
     int widest = -1;
@@ -223,8 +236,8 @@ Rgb drawLines(const LineStyle& style, const LineHit& centre, const Vec3& directi
         double back = 4.0 * kMaxSlope * extent[k];
         if (back > 0.99 * centreDepth) back = 0.99 * centreDepth;
         const Vec3 base = centre.point - direction * back;
-        for (int j = 0; j < K; ++j) rings[k][j] = trace(base + ringOffset(direction, j, K) * extent[k], direction);
-        ring[k] = rings[k];
+        for (int j = 0; j < K; ++j) rings[k].set(j, trace(base + ringOffset(direction, j, K) * extent[k], direction));
+        ring[k] = rings[k].data();
     };
     // A first look with half the samples, on a ring wide enough that any
     // straight edge within the widest reach R crosses one of its samples
@@ -236,9 +249,9 @@ Rgb drawLines(const LineStyle& style, const LineHit& centre, const Vec3& directi
         double back = 4.0 * kMaxSlope * Rp;
         if (back > 0.99 * centreDepth) back = 0.99 * centreDepth;
         const Vec3 base = centre.point - direction * back;
-        LineHit look[kMaxLineSamples];
-        for (int j = 0; j < Kp; ++j) look[j] = trace(base + ringOffset(direction, j, Kp) * Rp, direction);
-        if (!style.anyEdge(centre, direction, look, Kp, Rp)) return light;
+        detail::LineHitStore<kMaxLineSamples> look;
+        for (int j = 0; j < Kp; ++j) look.set(j, trace(base + ringOffset(direction, j, Kp) * Rp, direction));
+        if (!style.anyEdge(centre, direction, look.data(), Kp, Rp)) return light;
     }
     traceRing(widest);
     // A narrower kind's own ring is traced only when the widest ring sees an
