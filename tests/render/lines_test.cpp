@@ -17,6 +17,9 @@
 //    edges inner pixels (>= 90% of the samples of each kind), every line
 //    pixel lies near a projected visible edge (so the CSG seam draws nothing),
 //    and there is no boundary line (one object).
+//  * CubeAgreesWithQmapMeshEdges: the same cube through qmap-mesh --edges (edge
+//    cylinders from the same eye): >= 90% of our profile and inner pixels lie
+//    on its profile and inner edges respectively.
 //  * CylinderCrease: no inner line on the side (interpolated normals turn
 //    slowly); inner lines along the front of the top cap's rim, profile lines
 //    along its back and along the bottom rim.
@@ -264,6 +267,54 @@ TEST(Lines, CsgCubeEdges) {
   EXPECT_GT(line, 200);
   EXPECT_LE(stray, line / 100) << "line pixels away from every edge (of " << line << "); in " << dir;
   EXPECT_EQ(boundary, 0) << "a boundary inside one CSG object; in " << dir;
+}
+
+// The same cube as a mesh through qmap-mesh --edges (its profile edges seen
+// from the eye, and its creases, as cylinders): our line pixels lie on its
+// edges, kind by kind, for at least 90% of them.
+TEST(Lines, CubeAgreesWithQmapMeshEdges) {
+  const fs::path dir = fresh_dir("Lines", "CubeAgreesWithQmapMeshEdges");
+  const fs::path mesh_tool = config().patched.parent_path() / "qmap-mesh";
+  if (!fs::exists(mesh_tool)) GTEST_SKIP() << "no " << mesh_tool;
+  write_text(dir / "cube.off",
+             "OFF\n8 12 0\n-1 -1 -1\n1 -1 -1\n1 1 -1\n-1 1 -1\n-1 -1 1\n1 -1 1\n1 1 1\n-1 1 1\n"
+             "3 0 2 1\n3 0 3 2\n3 4 5 6\n3 4 6 7\n3 0 1 5\n3 0 5 4\n3 3 7 6\n3 3 6 2\n"
+             "3 0 4 7\n3 0 7 3\n3 1 2 6\n3 1 6 5\n");
+  const RunResult m = run_process({mesh_tool.string(), (dir / "cube.off").string(), "-o",
+                                   (dir / "cube.inc").string(), "--name", "Cube", "--crease", "30",
+                                   "--edges", "--eye", "3,4,-5", "--radius", "0.02"},
+                                  dir, dir, 60);
+  ASSERT_TRUE(m.ok()) << m.status() << "\n" << m.out << m.err;
+  write_text(dir / "mesh.pov",
+             "#version 3.7;\nglobal_settings { assumed_gamma 1 }\n#include \"cube.inc\"\n"
+             "background { rgb <0, 1, 0> }\n"
+             "camera { location <3, 4, -5> look_at <0, 0, 0> angle 40 right x*image_width/image_height up y }\n"
+             "object { Cube pigment { rgb 1 } finish { ambient 1 diffuse 0 } }\n"
+             "object { Cube_Profile_Edges pigment { rgb 0 } finish { ambient 1 diffuse 0 } }\n"
+             "object { Cube_Inner_Edges pigment { rgb <1, 0, 0> } finish { ambient 1 diffuse 0 } }\n");
+  RenderOptions o;
+  o.width = 320;
+  o.height = 240;
+  o.cwd = dir;
+  o.library_paths = {dir};
+  const RunResult r = render(config().patched, dir / "mesh.pov", dir / "mesh.png", o);
+  ASSERT_TRUE(r.ok()) << r.status() << "\n" << tail(r.out + r.err);
+  const Image mesh = read_image(dir / "mesh.png");
+  const Image ours = render_lines(dir, "ours", 1, 320, 240);
+  ASSERT_TRUE(mesh.valid() && ours.valid());
+  long lines = 0, agree = 0, mesh_edge = 0;
+  for (int y = 0; y < ours.height; ++y)
+    for (int x = 0; x < ours.width; ++x) {
+      mesh_edge += is_line(classify(mesh, x, y));
+      const Px k = classify(ours, x, y);
+      if (k != Px::Profile && k != Px::Inner) continue;
+      ++lines;
+      agree += near_kind(mesh, x + 0.5, y + 0.5, k, 4);  // within the line's width (3.2 px)
+    }
+  EXPECT_GT(mesh_edge, 300) << "qmap-mesh's edges are missing; in " << dir;
+  EXPECT_GT(lines, 300);
+  EXPECT_GE(agree, lines * 9 / 10) << agree << " of " << lines << " line pixels on qmap-mesh's edges; in "
+                                   << dir;
 }
 
 // ---- cylinders -------------------------------------------------------------------
