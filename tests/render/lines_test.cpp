@@ -10,6 +10,7 @@
 //    (drawn on the near side: from the projected circle inward by the width),
 //    the band's centre circle is covered to at least 98%, and a smooth round
 //    object has no inner or boundary line.
+//  * StencilSeesWhatTheRaySees: a no_image shell around the sphere changes nothing.
 //  * SmoothMeshHasNoFalseCreases: a mesh2 sphere with normals draws no facet
 //    edge at a 10-degree crease angle; the same mesh without normals does.
 //  * CsgCubeEdges: a cube made of two CSG halves, from <3, 4, -5>: along its
@@ -172,6 +173,16 @@ void expect_round_profile(const std::string& name, int shape) {
 TEST(Lines, SphereProfile) { expect_round_profile("SphereProfile", 0); }
 TEST(Lines, IsosurfaceProfile) { expect_round_profile("IsosurfaceProfile", 1); }
 TEST(Lines, BlobProfile) { expect_round_profile("BlobProfile", 2); }
+
+// A no_image sphere just around the sphere: the camera rays pass through it,
+// and so must the stencil rays (no boundary lines against it, the same picture).
+TEST(Lines, StencilSeesWhatTheRaySees) {
+  const fs::path dir = fresh_dir("Lines", "StencilSeesWhatTheRaySees");
+  const Image plain = render_lines(dir, "plain", 0, 320, 240);
+  const Image shell = render_lines(dir, "shell", 0, 320, 240, {"Shell=1"});
+  const ImageDiff d = diff(plain, shell);
+  EXPECT_TRUE(d.identical()) << "a no_image object changes the lines: " << d.summary() << "\n  in " << dir;
+}
 
 // A mesh2 sphere of 15-degree facets: with its normals (smooth) no facet edge
 // is drawn even at a crease angle of 10 degrees; without them (flat facets)

@@ -13,6 +13,8 @@
 //   Lines  1 lines on (0: the same scene without them)
 //   Width  the lines' width, a fraction of the image width [0.01]
 //   Angle  the inner lines' crease angle [45]
+//   Shell  1: scene 0 also has a no_image sphere just around the object, which
+//          neither the camera nor the stencil rays may see
 // The camera's right vector follows the image's aspect ratio, so the test can
 // project points exactly.
 #version 3.7;
@@ -24,6 +26,7 @@ global_settings { assumed_gamma 1 }
 #ifndef (Glass) #declare Glass = 1; #end
 #ifndef (Shift) #declare Shift = 0; #end
 #ifndef (Angle) #declare Angle = 45; #end
+#ifndef (Shell) #declare Shell = 0; #end
 
 background { rgb <0, 1, 0> }
 
@@ -42,6 +45,7 @@ background { rgb <0, 1, 0> }
 #switch (Scene)
 #case (0)
   camera { location <0, 0, -5> look_at <0, 0, 0> angle 40 right x*image_width/image_height up y }
+  #if (Shell) sphere { 0, 1.02 pigment { rgb <1, 0, 1> } no_image } #end
   #switch (Shape)
   #case (0) sphere { 0, 1 texture { Paper } } #break
   #case (1)
