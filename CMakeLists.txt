@@ -30,6 +30,8 @@ endif()
 include(cmake/QMapPovrayHome.cmake)  # HOME and povray.conf for the project's POV-Ray runs
 
 add_subdirectory(tools)
+include(cmake/QMapInstall.cmake)   # cmake --install: everything, relocatable
+include(cmake/QMapPackage.cmake)   # cpack -G DEB: the povray-qmap Debian package
 add_subdirectory(scenes)   # meshes generated for the scenes by qmap-mesh
 
 if(QMAP_BUILD_TESTS)

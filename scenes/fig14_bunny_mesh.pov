@@ -4,10 +4,13 @@
 // QMap_F_Cross_Hatch finish draws CSG, isosurfaces and this mesh alike.
 //
 // The build writes bunny.inc to build/scenes/meshes (scenes/CMakeLists.txt):
-//   build/bin/povray-qmap +Iscenes/fig14_bunny_mesh.pov +Lbuild/scenes/meshes +W640 +H480 +A0.3
+//   build/bin/povray-qmap +Iscenes/fig14_bunny_mesh.pov +Lbuild/scenes/meshes +W640 +H480
 // The edges were extracted for this camera (qmap-mesh --eye = the camera location).
 #version 3.7;
 #include "qmap_styles.inc"
+#if (!file_exists("bunny.inc"))
+   #error "fig14_bunny_mesh.pov needs bunny.inc, which the build makes (qmap-mesh) in <build>/scenes/meshes: render with +L<build>/scenes/meshes\n"
+#end
 #include "bunny.inc"
 
 global_settings { assumed_gamma 1.0 }
