@@ -216,6 +216,7 @@ namespace {
 // free slot; only the ones inside their box keep it, and only those (usually
 // one) pay for carrying the normal (done()). At most 8 candidates.
 struct Images {
+    explicit Images(Vec3* out) : images(out) {}  // kept[] is written before it is read
     Vec3* images;
     int found = 0;
     const Mat3* kept[8];
@@ -279,7 +280,7 @@ int Fracture::lookup(const Vec3& z, const Vec3& n, Vec3* images, Vec3* normals) 
     }
     unsigned bits = candidates_[cellIndex * static_cast<std::size_t>(S * S * S) + subIndex];
     // The exact test, as sphereSearch() makes it, on the candidates alone.
-    Images found{images};
+    Images found(images);
     auto test = [&](const Mat3& mInv, const Vec3& centreC) { found.test(z, halfH_, mInv, centreC); };
     if (bits & 1u) test(inverse_[cellIndex], Vec3(centre[0][0], centre[1][0], centre[2][0]));  // z's own box
     bits &= ~1u;
@@ -334,7 +335,7 @@ int Fracture::sphereSearch(const Vec3& z, const Vec3& n, Vec3* images, Vec3* nor
     }
     // Only those pay for the 3x3 multiply (Images: only the ones inside their
     // box keep their image).
-    Images found{images};
+    Images found(images);
     for (int k = 0; k < candidates; ++k) {
         const int c = near[k], i = c & 1, j = (c >> 1) & 1, l3 = c >> 2;
         found.test(z, halfH_, inverse_[(index[0][i] * N + index[1][j]) * N + index[2][l3]],

@@ -87,8 +87,8 @@ struct QMapParams {
 
     std::vector<std::string> marks{"01111111"};  // H, darkest first; 2^S chars of 0/1
 
-    CompositeParams in{Colour{0.0, 0.0, 0.0, 1.0}, {}, 1.0, 1.0, false, false};
-    CompositeParams out{Colour{1.0, 1.0, 1.0, 1.0}, {}, 1.0, 1.0, false, false};
+    CompositeParams in{Colour{0.0, 0.0, 0.0, 1.0}, {}, 1.0, 1.0, false, false, {}};
+    CompositeParams out{Colour{1.0, 1.0, 1.0, 1.0}, {}, 1.0, 1.0, false, false, {}};
 
     // Anti-aliased marks: when the renderer gives a pixel footprint
     // (ShadeInput::footprint > 0), each slab set's pulse train is box-filtered
