@@ -26,7 +26,8 @@
 //    show the object's pigment; the ink-on-paper styles ignore it except through the
 //    intensity I that adapts the marks (darker pigments get more ink).
 //    Every style is described, with its parameters, in docs/styles.md, and shown in
-//    scenes/gallery/contact_sheet.pov.
+//    scenes/gallery/contact_sheet.pov. Line styles QMap_Lines*(...) expand to a `lines { }`
+//    block for a finish: finish { QMap_F_Cross_Hatch QMap_Lines_Ink() }.
 
 #ifndef(QMap_Styles_Inc_Temp)
 #declare QMap_Styles_Inc_Temp = version;
@@ -690,6 +691,76 @@
    }
 #end
 #declare QMap_F_Charcoal = QMap_Charcoal(rgb 0.72, 0.06)
+
+// ============================================================================================
+// Line styles: feature lines drawn by the ray tracer (docs/qmap-reference.md section 14),
+// for any object. Each macro expands to a `lines { }` block, to be written inside a finish,
+// alone or after a style:
+//
+//     sphere { 0, 1 pigment { rgb 1 } finish { QMap_F_Cross_Hatch QMap_Lines_Ink() } }
+//     box { -1, 1 finish { diffuse 0.8 QMap_Lines(0.006, 0.002, rgb <0.3, 0.1, 0>) } }
+//
+// Widths are fractions of the image width (0.004 is 1.6 pixels at 400 wide), so a drawing
+// keeps its lines at every resolution.
+// ============================================================================================
+#macro QMap_Styles_Check_Line_Width(Macro_Name, Param_Name, Value)
+   #if (Value < 0 | Value > 0.1)
+      #error concat(Macro_Name, ": ", Param_Name, " must be in 0..0.1 (a fraction of the image width), got ",
+                    str(Value, 0, -1), "\n")
+   #end
+#end
+
+// Profile, inner and boundary lines in one ink.
+// Usage: QMap_Lines(Profile_Width, Inner_Width, Ink)
+//    Profile_Width  the silhouette's width, 0..0.1 of the image width
+//    Inner_Width    the width of creases and of boundaries between objects, 0..0.1
+//    Ink            the lines' colour
+#macro QMap_Lines(Profile_Width, Inner_Width, Ink)
+   QMap_Styles_Check_Line_Width("QMap_Lines", "Profile_Width", Profile_Width)
+   QMap_Styles_Check_Line_Width("QMap_Lines", "Inner_Width", Inner_Width)
+   lines {
+      profile  { width Profile_Width color Ink }
+      inner    { width Inner_Width color Ink }
+      boundary { width Inner_Width color Ink }
+   }
+#end
+
+// Black ink, the profile twice as heavy as the creases, as on the paper's crate.
+// Usage: QMap_Lines_Ink()
+#macro QMap_Lines_Ink() QMap_Lines(0.004, 0.002, rgb 0) #end
+
+// A bold outline and light creases, for small objects or a poster look.
+// Usage: QMap_Lines_Heavy()
+#macro QMap_Lines_Heavy() QMap_Lines(0.009, 0.0025, rgb 0) #end
+
+// Lines that thicken in shadow, as illustrators draw them (Eq. 9 for lines: the width is
+// Width * 1.7^-k over three bands of the light, so the darkest third draws Width).
+// Usage: QMap_Lines_Shadow(Width, Ink)
+//    Width   the profile's width in the darkest band, 0..0.1 (creases: half of it)
+//    Ink     the lines' colour
+#macro QMap_Lines_Shadow(Width, Ink)
+   QMap_Styles_Check_Line_Width("QMap_Lines_Shadow", "Width", Width)
+   lines {
+      profile  { width Width width_base 1.7 width_bands 3 color Ink }
+      inner    { width Width / 2 width_base 1.7 width_bands 3 color Ink }
+      boundary { width Width / 2 width_base 1.7 width_bands 3 color Ink }
+   }
+#end
+
+// Dashed lines ("edges too can be Q-mapped"): the lines are drawn where a Q-map of slabs
+// across y is in, so the dashes stay on the object as it moves.
+// Usage: QMap_Lines_Dashed(Dash, Ink)
+//    Dash    the dash period in object units, > 0 (dashes fill half of it)
+//    Ink     the lines' colour
+#macro QMap_Lines_Dashed(Dash, Ink)
+   QMap_Styles_Check_Scale("QMap_Lines_Dashed", Dash)
+   lines {
+      profile { width 0.005 color Ink }
+      inner   { width 0.003 color Ink }
+      boundary off
+      qmap { slab_set { normal y } gap Dash width Dash / 2 width_adjust off marks { "01" } filter off }
+   }
+#end
 
 // --------------------------------------------------------------------------------------------
 // The list of every style, for galleries and loops: QMap_Styles_Count finishes in

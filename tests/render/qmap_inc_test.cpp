@@ -298,5 +298,71 @@ TEST(QMapImageInc, MacrosRejectBadArguments) {
   }
 }
 
+
+// qmap_styles.inc's line styles draw the lines they promise, on a white sphere lit from the
+// upper left, over a white background (pixels darker than 100 of 255, or red ones):
+// QMap_Lines_Ink draws a profile; QMap_Lines_Heavy draws at least 1.8 times as much ink;
+// QMap_Lines_Shadow draws more in the shadowed lower right than in the lit upper left;
+// QMap_Lines_Dashed draws red dashes, fewer pixels than the same lines undashed.
+// Mutation-checked: without Lines_Shadow's width_base (208 against 208) or Lines_Dashed's
+// qmap (192 against 192) the test fails.
+TEST(QMapStylesInc, LineStylesDrawTheirLines) {
+  const fs::path dir = fresh_dir("QMapStylesInc", "LineStylesDrawTheirLines");
+  struct Count { long ink = 0, lit = 0, shadow = 0, red = 0; };
+  auto draw = [&](const std::string& name, const std::string& lines) {
+    std::ostringstream s;
+    s << "#version 3.7;\n#include \"qmap_styles.inc\"\n"
+      << "global_settings { assumed_gamma 1.0 }\n"
+      << "camera { location <0, 0, -4> look_at 0 angle 40 }\n"
+      << "light_source { <-6, 6, -4> color rgb 1 }\nbackground { color rgb 1 }\n"
+      << "sphere { 0, 1 pigment { color rgb 1 } finish { ambient 0.45 diffuse 0.55 " << lines << " } }\n";
+    write_text(dir / (name + ".pov"), s.str());
+    RenderOptions o;
+    o.width = o.height = 160;
+    const RunResult r = render(config().patched, dir / (name + ".pov"), dir / (name + ".png"), o);
+    EXPECT_TRUE(r.ok()) << name << ": " << r.status() << "\n" << tail(r.out + r.err);
+    const Image img = read_image(dir / (name + ".png"));
+    Count c;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x) {
+        const uint8_t* p = img.at(x, y);
+        const bool red = p[0] > 100 && p[1] < 60 && p[2] < 60;
+        if (img.intensity(x, y) < 100 || red) {
+          ++c.ink;
+          (x + y < img.width ? c.lit : c.shadow) += 1;
+          c.red += red;
+        }
+      }
+    return c;
+  };
+  const Count ink = draw("ink", "QMap_Lines_Ink()"), heavy = draw("heavy", "QMap_Lines_Heavy()");
+  const Count shadow = draw("shadow", "QMap_Lines_Shadow(0.008, rgb 0)");
+  const Count dashed = draw("dashed", "QMap_Lines_Dashed(0.15, rgb <0.6, 0, 0>)");
+  const Count solid = draw("solid", "lines { profile { width 0.005 color rgb <0.6, 0, 0> } boundary off }");
+  EXPECT_GT(ink.ink, 150) << "QMap_Lines_Ink drew no profile";
+  EXPECT_GE(heavy.ink, 1.8 * ink.ink) << heavy.ink << " against " << ink.ink;
+  EXPECT_GE(shadow.shadow, 1.5 * shadow.lit) << "shadow " << shadow.shadow << ", lit " << shadow.lit;
+  EXPECT_GT(dashed.red, 50) << "no dashes";
+  EXPECT_LT(dashed.red, 0.8 * solid.red) << dashed.red << " dashed against " << solid.red << " solid";
+}
+
+TEST(QMapStylesInc, LineStylesRejectBadWidths) {
+  const MacroMisuse cases[] = {
+      {"lines_profile_negative", "QMap_Lines(-0.01, 0.002, rgb 0)", "Profile_Width"},
+      {"lines_inner_over", "QMap_Lines(0.004, 0.2, rgb 0)", "Inner_Width"},
+      {"lines_shadow_over", "QMap_Lines_Shadow(0.5, rgb 0)", "Width"},
+      {"lines_dashed_zero", "QMap_Lines_Dashed(0, rgb 0)", "Scale"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    const fs::path dir = fresh_dir("QMapStylesInc", std::string("misuse_") + c.name);
+    std::ostringstream s;
+    s << kSceneHead << "#include \"qmap_styles.inc\"\n"
+      << "sphere { 0, 1 pigment { color rgb 1 } finish { " << c.call << " } }\n";
+    write_text(dir / "misuse.pov", s.str());
+    expect_misuse_error(dir, c);
+  }
+}
+
 }  // namespace
 }  // namespace qmap_test
