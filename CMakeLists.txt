@@ -2,12 +2,7 @@
 cmake_minimum_required(VERSION 3.18)
 project(povray_qmap VERSION 0.1.0 LANGUAGES CXX)
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
-endif()
+include(libqmap/cmake/QMapProjectDefaults.cmake)  # C++17, Release unless chosen
 
 option(QMAP_BUILD_POVRAY "Build the patched povray-qmap binary" ON)
 option(QMAP_BUILD_TESTS "Build the unit and render tests" ON)

@@ -9,12 +9,7 @@ if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
 endif()
 
 if(QMAP_TOP_LEVEL)
-  set(CMAKE_CXX_STANDARD 17)
-  set(CMAKE_CXX_STANDARD_REQUIRED ON)
-  set(CMAKE_CXX_EXTENSIONS OFF)
-  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
-  endif()
+  include(cmake/QMapProjectDefaults.cmake)  # C++17, Release unless chosen
   option(QMAP_BUILD_TESTS "Build the unit tests" ON)
   option(QMAP_BUILD_BENCH "Build the Google Benchmark programs" ON)
   if(QMAP_BUILD_TESTS)
