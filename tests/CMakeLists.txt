@@ -4,6 +4,7 @@ if(QMAP_BUILD_POVRAY)
   add_subdirectory(scenes)   # the style library and the figure scenes
   add_subdirectory(farm)     # animations through a local Slurm cluster
   add_subdirectory(bench)    # bench/aa.sh in its smoke mode
+  add_subdirectory(docs)     # the docs' first scenes render as written
 endif()
 
 # Sanitizer builds, memory bounds, many Q-maps, I/O restrictions (POV-Ray parts check

@@ -1,0 +1,6 @@
+# The docs' first scenes render as written (tests/docs/first_scenes_test.sh).
+add_test(NAME docs.first_scenes
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/first_scenes_test.sh ${QMAP_POVRAY_EXECUTABLE}
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work)
+set_tests_properties(docs.first_scenes PROPERTIES LABELS render TIMEOUT 120)
+qmap_povray_home_tests()  # cmake/QMapPovrayHome.cmake: the build's HOME and povray.conf
