@@ -228,5 +228,35 @@ INSTANTIATE_TEST_SUITE_P(Contract, ParseErrors, ::testing::ValuesIn(kCases),
                            return std::string(i.param.name);
                          });
 
+
+// A povray-qmap keyword used as a name is a parse error that says so: where a name is
+// expected (#declare, #local, a macro parameter), the message names the word as a keyword of
+// povray-qmap and the capital-letter remedy; the same names capitalised are fine.
+TEST(ReservedWords, AKeywordUsedAsANameSaysSo) {
+  struct Use { const char* name; const char* bad; const char* good; const char* word; };
+  const Use uses[] = {
+      {"declare_gap", "#declare gap = 1;", "#declare Gap = 1;", "gap"},
+      {"local_marks", "#local marks = 2;", "#local Marks = 2;", "marks"},
+      {"macro_parameter_in", "#macro M(in) #end", "#macro M(In) #end", "in"},
+      {"declare_lines", "#declare lines = 3;", "#declare Lines = 3;", "lines"},
+  };
+  for (const Use& u : uses) {
+    SCOPED_TRACE(u.name);
+    const fs::path dir = fresh_dir("ReservedWords", u.name);
+    const std::string tail_text = "\nsphere { 0, 1 pigment { color rgb 1 } }\n";
+    write_text(dir / "bad.pov", std::string("#version 3.7;\n") + u.bad + tail_text);
+    write_text(dir / "good.pov", std::string("#version 3.7;\n") + u.good + tail_text);
+    RunResult good = render(config().patched, dir / "good.pov", dir / "good.png", tiny());
+    EXPECT_TRUE(good.ok()) << u.good << ": " << good.status() << "\n" << tail(good.out + good.err, 8);
+    RunResult bad = render(config().patched, dir / "bad.pov", dir / "bad.png", tiny());
+    ASSERT_TRUE(bad.exited) << bad.status();
+    EXPECT_NE(bad.exit_code, 0) << u.bad << " was accepted";
+    const std::string messages = std::regex_replace(bad.out + bad.err, std::regex(R"(\s+)"), " ");
+    EXPECT_NE(messages.find(std::string("'") + u.word + "' is a keyword of povray-qmap"), std::string::npos)
+        << u.bad << ": no hint\n" << tail(bad.out + bad.err, 8);
+    EXPECT_NE(messages.find("capital letter"), std::string::npos) << u.bad;
+  }
+}
+
 }  // namespace
 }  // namespace qmap_test
