@@ -131,7 +131,7 @@ struct MacroMisuse {
 };
 
 // Renders dir/misuse.pov, which must stop with a parse error (the macro's
-// #error) whose message names the bad parameter.
+// #error) whose message names the bad parameter and the scene's line that called the macro.
 void expect_misuse_error(const fs::path& dir, const MacroMisuse& c) {
   RunResult r = render(config().patched, dir / "misuse.pov", dir / "o.png", tiny());
   const std::string messages = r.out + r.err;
@@ -142,6 +142,17 @@ void expect_misuse_error(const fs::path& dir, const MacroMisuse& c) {
   const std::string error = messages.substr(at, messages.find("Fatal", at) - at);
   EXPECT_TRUE(std::regex_search(error, std::regex(std::string("\\b") + c.parameter + "\\b")))
       << c.call << ": the error does not name " << c.parameter << ": " << error;
+  // ... and the scene's own line that called the macro (the #error is in the include file).
+  std::istringstream scene(read_text(dir / "misuse.pov"));
+  std::string line;
+  int number = 0, call_line = 0;
+  while (std::getline(scene, line) && !call_line)
+    if (++number, line.find(c.call) != std::string::npos) call_line = number;
+  // POV-Ray wraps its messages at 80 columns, also inside a word: compare without whitespace.
+  const std::string flat = std::regex_replace(error, std::regex(R"(\s+)"), "");
+  const std::string site = "misuse.pov'line" + std::to_string(call_line) + ")";
+  EXPECT_NE(flat.find(site), std::string::npos) << c.call << ": the error does not name the caller's line "
+                                                << call_line << ": " << flat;
 }
 
 TEST(QMapInc, MacrosRejectBadArguments) {
