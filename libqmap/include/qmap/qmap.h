@@ -109,7 +109,7 @@ private:
     // footprint it gives the extent along m_s, for every Q-map.
     detail::FoldedSlabs folded_;
     void cacheFrame();
-    std::shared_ptr<const detail::Tables> tables_;  // precomputed, immutable (src/tables.h)
+    std::shared_ptr<const detail::Tables> tables_;  // precomputed, immutable, shared by copies
 };
 
 // Intensity used by every adaptation: I = clamp(max(r, g, b), 0, 1).
