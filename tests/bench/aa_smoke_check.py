@@ -88,7 +88,10 @@ def main():
                 check(c == "-", "%s: cell %d is %r, expected -" % (where, col + 1, c))
         if not ref and "1 spp (-A), filter off" == method:
             check(cells[2] == "1.00", "%s: 1 spp must trace 1.00 rays per pixel, got %s" % (where, cells[2]))
-            check(cells[5] == "**1.00**", "%s: the baseline's time ratio must be 1.00" % where)
+            # its own time ratio is 1.00, or "-" when it took 0.000 s (no ratio to give)
+            want_ratio = "-" if base_zero else "**1.00**"
+            check(cells[5] == want_ratio, "%s: the baseline's time ratio must be %s, got %s"
+                  % (where, want_ratio.strip("*"), cells[5]))
 
     csv_path = os.path.join(a.out, "aa-smoke.csv")
     with open(csv_path, newline="") as fh:
