@@ -1,4 +1,4 @@
-// Feature lines (issue 16): the stencil classification of NPAR 2009, the
+// Feature lines (docs/qmap-reference.md, section 14): the stencil classification of NPAR 2009, the
 // coverage of each kind of line, and their compositing.
 #include <qmap/lines.h>
 
@@ -96,10 +96,10 @@ std::string checkLineColour(LineKind kind, const Colour& c) {
     return std::string(lineKindName(kind)) + " color opacity (1 - filter - transmit) must be in 0..1" + lineGot(c.a);
 }
 
-std::vector<LineProblem> validate(const LineStyleParams& p) {
-    std::vector<LineProblem> out;
+std::vector<Problem> validate(const LineStyleParams& p) {
+    std::vector<Problem> out;
     auto add = [&out](const std::string& keyword, const std::string& message) {
-        if (!message.empty()) out.push_back(LineProblem{keyword, message});
+        if (!message.empty()) out.push_back(Problem{keyword, message});
     };
     for (int i = 0; i < kLineKinds; ++i) {
         const LineKind k = static_cast<LineKind>(i);
@@ -174,8 +174,6 @@ Vec3 ringOffset(const Vec3& d, int j, int K) {
     return u * std::cos(phi) + v * std::sin(phi);
 }
 
-double lineIntensity(const Rgb& light) { return intensity(light); }
-
 double lineRingCos(int K) { return std::cos(kLinePi / static_cast<double>(K)); }
 
 bool LineStyle::anyEdge(const LineHit& centre, const Vec3& d, const LineHit* ring, int count, double R) const {
@@ -190,12 +188,8 @@ bool LineStyle::anyEdge(const LineHit& centre, const Vec3& d, const LineHit* rin
 // ---- LineStyle --------------------------------------------------------------------
 
 LineStyle::LineStyle(const LineStyleParams& params, double imageWidth) : params_(params), imageWidth_(imageWidth) {
-    const std::vector<LineProblem> problems = validate(params_);
-    if (!problems.empty()) {
-        std::string all;
-        for (const LineProblem& p : problems) all += (all.empty() ? "" : "; ") + p.message;
-        throw std::invalid_argument(all);
-    }
+    const std::vector<Problem> problems = validate(params_);
+    if (!problems.empty()) throw std::invalid_argument(sentences(problems));
     samples_ = static_cast<int>(params_.samples);
     cosCrease_ = std::cos(params_.creaseAngle * kLinePi / 180.0);
     for (int k = 0; k < kLineKinds; ++k)

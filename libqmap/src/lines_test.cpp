@@ -1,4 +1,4 @@
-// Feature lines (issue 16): validation, the stencil classification, coverage,
+// Feature lines (docs/qmap-reference.md, section 14): validation, the stencil classification, coverage,
 // compositing, and whole stencils traced through analytic scenes.
 #include <qmap/lines.h>
 

@@ -1,5 +1,6 @@
-// Feature lines drawn by a ray tracer (issue 16): profile, inner (crease) and
-// boundary lines found with a stencil of rays around each shading ray
+// Feature lines drawn by a ray tracer (docs/qmap-reference.md, section 14):
+// profile, inner (crease) and boundary lines found with a stencil of rays
+// around each shading ray
 // (Choudhury and Parker, "Ray tracing NPR-style feature lines", NPAR 2009).
 //
 // The renderer traces the centre ray as usual. For a surface whose finish has
@@ -19,9 +20,10 @@
 #pragma once
 
 #include <qmap/adaptation.h>
-#include <qmap/qmap.h>
 #include <qmap/colour.h>
+#include <qmap/qmap.h>
 #include <qmap/transform.h>
+#include <qmap/validate.h>
 #include <qmap/vec.h>
 
 #include <array>
@@ -64,17 +66,15 @@ constexpr double kMaxLineWidth = 0.1;  // a tenth of the image width
 constexpr int kMinLineSamples = 4;
 constexpr int kMaxLineSamples = 64;
 
-// Validation, as the check* functions of qmap.h: "" when allowed, otherwise
+// Validation, as the check* functions of validate.h: "" when allowed, otherwise
 // one sentence naming the keyword and the allowed range, e.g.
 //   "profile width must be in 0..0.1 (got -1)".
 enum class LineKeyword { Width, WidthBase, WidthBands, Angle, Samples };
 std::string checkLineValue(LineKind kind, LineKeyword k, double v);  // kind ignored for Angle, Samples
 std::string checkLineColour(LineKind kind, const Colour& c);
-// Every problem of a whole style (keyword e.g. "inner.width").
-struct LineProblem {
-    std::string keyword, message;
-};
-std::vector<LineProblem> validate(const LineStyleParams& p);
+// Every problem of a whole style (keyword e.g. "inner.width"), as validate()
+// of a Q-map reports them (validate.h).
+std::vector<Problem> validate(const LineStyleParams& p);
 
 // What one ray (the centre or a stencil ray) hit. `object` is an identity
 // token chosen by the renderer: surfaces with the same token are one object
@@ -117,9 +117,6 @@ double lineCoverage(double flaggedFraction, double ringRadius, double extent, do
 // 2 pi (j + 1/2) / K in a fixed frame perpendicular to `direction`
 // (deterministic, so any thread draws the same pixels).
 Vec3 ringOffset(const Vec3& direction, int j, int K);
-
-// The intensity the widths adapt to: qmap::intensity (max of r, g, b, clamped to 0..1).
-double lineIntensity(const Rgb& light);
 
 // cos(pi / K): see drawLines.
 double lineRingCos(int K);
@@ -221,7 +218,7 @@ template <class Tracer>
 Rgb drawLines(const LineStyle& style, const LineHit& centre, const Vec3& direction, double centreDepth,
               const Rgb& light, double pixelWorld, double imageWidth, Tracer&& trace, double mask = 1.0) {
     if (!(mask > 0.0)) return light;
-    const double I = lineIntensity(light);
+    const double I = intensity(light);  // what the widths adapt to (Eq. 9)
     const int K = style.samples();
     detail::LineHitStore<kMaxLineSamples> rings[kLineKinds];  // written before they are read
     const LineHit* ring[kLineKinds] = {nullptr, nullptr, nullptr};
