@@ -89,6 +89,15 @@ Colour CompositeCase::colour(double I) const {
     return premultiply(rgb, a.alpha + t * (b.alpha - a.alpha));
 }
 
+Channels CompositeCase::applyBand(double I, const Channels& prev, const Colour& L, const Colour& D) const {
+    const Operators& o = bands_[bandOf(I)];
+    if (o.constant) return o.result;
+    const Colour& X = restoreLight_ ? L : prev.x;
+    const Colour& Y = restoreDiffuse_ ? D : prev.y;
+    const Colour x = composite(o.o1, o.readsZ ? colour(I) : Colour{}, X);
+    return Channels{x, composite(o.o2, x, Y)};
+}
+
 bool CompositeCase::sameEffectAs(const CompositeCase& other) const {
     if (restoreLight_ != other.restoreLight_ || restoreDiffuse_ != other.restoreDiffuse_) return false;
     // The operators of every band alike (bands of both cases, or one case's against the other's only pair).

@@ -23,6 +23,9 @@ const QMapParams& checked(const QMapParams& p) {
 
 QMap::QMap(const QMapParams& params)
     : params_(checked(params)), tables_(std::make_shared<const detail::Tables>(params_)) {
+    in_ = &tables_->in;
+    out_ = &tables_->out;
+    caseIndependent_ = tables_->caseIndependent;
     cacheFrame();
 }
 
@@ -193,46 +196,12 @@ double QMap::coverage(const ShadeInput& in, double I) const {
     return coverageImages(*this, t, b, in, allIn, folded_);
 }
 
-bool QMap::usesFootprint() const { return params_.filter && !tables_->caseIndependent; }
+bool QMap::usesFootprint() const { return params_.filter && !caseIndependent_; }
 
 std::size_t QMap::tableBytes() const {
     const detail::Tables& t = *tables_;
     return sizeof(Tables) + t.squiggle.bytes() + t.fracture.bytes() + t.slabs.bytes() + t.marks.bytes() +
            t.in.bytes() + t.out.bytes();
 }
-
-namespace {
-Colour mix(const Colour& in, const Colour& out, double P) {  // P in + (1 - P) out
-    return Colour{out.r + P * (in.r - out.r), out.g + P * (in.g - out.g), out.b + P * (in.b - out.b),
-                  out.a + P * (in.a - out.a)};
-}
-
-}  // namespace
-
-// One Q-map's compositing block (Fig. 12) for its coverage P: the in case,
-// the out case, or, with P strictly between 0 and 1 (filter on), the two
-// weighted by P.
-Channels QMap::composite(double P, double I, const Channels& p, const Colour& L, const Colour& D) const {
-    const detail::Tables& t = *tables_;
-    if (P >= 1.0) return t.in.apply(I, p, L, D);  // X' = O1(Z, X), Y' = O2(X', Y)
-    if (P <= 0.0) return t.out.apply(I, p, L, D);
-    const Channels pin = t.in.apply(I, p, L, D), pout = t.out.apply(I, p, L, D);
-    return Channels{mix(pin.x, pout.x, P), mix(pin.y, pout.y, P)};
-}
-
-bool QMap::caseIndependent() const { return tables_->caseIndependent; }
-
-// A case is constant (CompositeCase::constant) when Y' is its own whatever
-// L, D and the previous block are; with P strictly between 0 and 1 both
-// cases must be, and Y' is their mix.
-bool QMap::constantResult(double P, Colour* y) const {
-    const detail::Tables& t = *tables_;
-    const bool in1 = P >= 1.0, out1 = P <= 0.0;
-    if (in1 && t.in.constant()) return *y = t.in.result().y, true;
-    if (out1 && t.out.constant()) return *y = t.out.result().y, true;
-    if (!in1 && !out1 && t.in.constant() && t.out.constant()) return *y = mix(t.in.result().y, t.out.result().y, P), true;
-    return false;
-}
-
 
 }  // namespace qmap

@@ -18,6 +18,11 @@ constexpr int kOperatorCount = 14;
 Colour composite(Op op, const Colour& A, const Colour& B);  // O(A, B), Eq. 3
 const char* opName(Op op);  // "QM_A_OVER_B", ...
 
+// P A + (1 - P) B: a case's colour weighted by the coverage P (filter on).
+inline Colour mix(const Colour& A, const Colour& B, double P) {
+    return Colour{B.r + P * (A.r - B.r), B.g + P * (A.g - B.g), B.b + P * (A.b - B.b), B.a + P * (A.a - B.a)};
+}
+
 // The two channels a compositing block hands to the next (Fig. 12): X', the
 // light channel, and Y', the result channel (the last Y' is the point's colour).
 struct Channels {
@@ -50,7 +55,7 @@ public:
     const Channels& result() const { return result_; }
 
     Channels apply(double I, const Channels& prev, const Colour& L, const Colour& D) const {
-        if (!bands_.empty()) return apply(bands_[bandOf(I)], I, prev, L, D);
+        if (!bands_.empty()) return applyBand(I, prev, L, D);  // out of line: keeps this inlinable
         if (constant_) return result_;
         const Colour& X = restoreLight_ ? L : prev.x;
         const Colour& Y = restoreDiffuse_ ? D : prev.y;
@@ -82,13 +87,8 @@ private:
         const std::size_t k = static_cast<std::size_t>(static_cast<double>(n) * x);
         return k < n ? k : n - 1;
     }
-    Channels apply(const Operators& o, double I, const Channels& prev, const Colour& L, const Colour& D) const {
-        if (o.constant) return o.result;
-        const Colour& X = restoreLight_ ? L : prev.x;
-        const Colour& Y = restoreDiffuse_ ? D : prev.y;
-        const Colour x = composite(o.o1, o.readsZ ? colour(I) : Colour{}, X);
-        return Channels{x, composite(o.o2, x, Y)};
-    }
+    // apply() with the operators of I's band (operator bands).
+    Channels applyBand(double I, const Channels& prev, const Colour& L, const Colour& D) const;
 
     Colour colour_{1.0, 1.0, 1.0, 1.0};
     std::vector<ColourMapEntry> map_;

@@ -89,13 +89,24 @@ public:
     // Fig. 12: this Q-map's compositing block for its coverage P (in when
     // P >= 1, out when P <= 0, else P in + (1 - P) out): X' = O_1(Z, X),
     // Y' = O_2(X', Y) from the previous block's (X, Y), L and D.
-    Channels composite(double P, double I, const Channels& previous, const Colour& L, const Colour& D) const;
+    Channels composite(double P, double I, const Channels& previous, const Colour& L, const Colour& D) const {
+        if (P >= 1.0) return in_->apply(I, previous, L, D);  // X' = O1(Z, X), Y' = O2(X', Y)
+        if (P <= 0.0) return out_->apply(I, previous, L, D);
+        const Channels pin = in_->apply(I, previous, L, D), pout = out_->apply(I, previous, L, D);
+        return Channels{mix(pin.x, pout.x, P), mix(pin.y, pout.y, P)};
+    }
     // True when the in and out cases composite alike, whatever the coverage
     // (e.g. photorealism): coverage() need not be computed.
-    bool caseIndependent() const;
+    bool caseIndependent() const { return caseIndependent_; }
     // When the block for coverage P reads neither L, D nor the previous
     // block, its Y' (a constant case, or the mix of two): writes it to *y.
-    bool constantResult(double P, Colour* y) const;
+    bool constantResult(double P, Colour* y) const {
+        const bool in1 = P >= 1.0, out1 = P <= 0.0;
+        if (in1 && in_->constant()) return *y = in_->result().y, true;
+        if (out1 && out_->constant()) return *y = out_->result().y, true;
+        if (!in1 && !out1 && in_->constant() && out_->constant()) return *y = mix(in_->result().y, out_->result().y, P), true;
+        return false;
+    }
 
     // Memory held by the shared tables, in bytes (for reports).
     std::size_t tableBytes() const;
@@ -110,6 +121,11 @@ private:
     detail::FoldedSlabs folded_;
     void cacheFrame();
     std::shared_ptr<const detail::Tables> tables_;  // precomputed, immutable, shared by copies
+    // The in and out cases (K) inside tables_, and whether they composite
+    // alike, read on every shading point (inline, so a Stack needs no call).
+    const CompositeCase* in_ = nullptr;
+    const CompositeCase* out_ = nullptr;
+    bool caseIndependent_ = false;
 };
 
 // Intensity used by every adaptation: I = clamp(max(r, g, b), 0, 1).
