@@ -32,7 +32,10 @@ add_custom_command(
   OUTPUT "${QMAP_POVRAY_EXECUTABLE}"
   COMMAND "${CMAKE_COMMAND}" --install "${CMAKE_BINARY_DIR}"
           --component qmap --prefix "${QMAP_POVRAY_STAGE}"
+  # the library path compiled in: the include files, then the meshes made for the
+  # scenes (scenes/CMakeLists.txt: QMAP_SCENE_MESH_DIR), so mesh scenes need no +L
   COMMAND "${QMAP_POVRAY_SCRIPT}" "${CMAKE_BINARY_DIR}" "${QMAP_POVRAY_STAGE}"
+          "${CMAKE_BINARY_DIR}/scenes/meshes"
   # the script leaves an unchanged binary alone; mark the step done
   COMMAND "${CMAKE_COMMAND}" -E touch "${QMAP_POVRAY_EXECUTABLE}"
   DEPENDS qmap

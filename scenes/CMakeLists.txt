@@ -1,6 +1,8 @@
 # Meshes for the scenes, converted at build time by qmap-mesh from CGAL's CC0
-# sample meshes (Debian package libcgal-demo). Scenes that use them are
-# rendered with +L${QMAP_SCENE_MESH_DIR} (build/scenes/meshes).
+# sample meshes (Debian package libcgal-demo), into build/scenes/meshes. That folder
+# is on povray-qmap's compiled-in library path (cmake/povray.cmake passes it to
+# scripts/build-povray.sh), and the meshes are installed beside the include files
+# (share/povray-qmap/include), so a mesh scene renders with +Ifile alone.
 set(QMAP_CGAL_DATA /usr/share/doc/libcgal-dev/data.tar.gz CACHE FILEPATH
     "CGAL's sample data (Debian package libcgal-demo)")
 set(QMAP_SCENE_MESH_DIR ${CMAKE_CURRENT_BINARY_DIR}/meshes CACHE INTERNAL
@@ -47,9 +49,13 @@ qmap_scene_mesh("mesh2 + profile edges" data/meshes/bunny00.off bunny.inc
 # a normal per face), so that its feature lines' crease angle decides which facet edges are
 # drawn (fig14_face_mesh.pov).
 qmap_scene_mesh("mesh2, flat facets" data/meshes/head.off head.inc --name Head_Mesh --crease 0)
+# Nefertiti's face (CGAL's nefertiti.off, 299 vertices), smooth, for the marble bust of
+# fig14_venus_mesh.pov.
+qmap_scene_mesh("mesh2, smooth" data/meshes/nefertiti.off nefertiti.inc --name Nefertiti --crease 60)
 # The skull CT (64^3 float voxels), voxel by voxel for fig05_voxel_slabs.pov: the boundary
 # faces of the voxels at or above 2.9 (the iso value CGAL's file is named after).
 qmap_scene_mesh("cuberille, iso 2.9" data/images/skull_2.9.inr skull_voxels.inc
                 --volume --iso 2.9 --name Skull_Voxels)
 get_property(_meshes GLOBAL PROPERTY QMAP_SCENE_MESHES)
 add_custom_target(scene-meshes ALL DEPENDS ${_meshes})
+install(FILES ${_meshes} DESTINATION ${QMAP_INSTALL_DATADIR}/include COMPONENT povray)

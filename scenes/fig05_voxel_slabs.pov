@@ -6,7 +6,8 @@
 // package libcgal-demo), drawn voxel by voxel: the build turns the voxels at or above 2.9
 // into their boundary faces (a cuberille) with
 //   qmap-mesh --volume skull_2.9.inr --iso 2.9 -o skull_voxels.inc --name Skull_Voxels
-// into build/scenes/meshes (scenes/CMakeLists.txt). Units: one POV-Ray unit is one voxel;
+// into build/scenes/meshes (scenes/CMakeLists.txt), a folder on povray-qmap's library path
+// (an installed povray-qmap has it beside qmap.inc). Units: one POV-Ray unit is one voxel;
 // voxel (i, j, k) is the box [i, i+1) x [j, j+1) x [k, k+1).
 //
 // The voxels carry two Q-maps, both with slab sets of normals x, y and z, a slab every
@@ -30,9 +31,12 @@
 // the slab set of normal x, y or z and look along +that axis with an orthographic camera,
 // 4 pixels per voxel (render 256 x 256). 0 (default) is the figure.
 //
-// Render: povray-qmap +Ifig05_voxel_slabs.pov +L<build>/scenes/meshes +W320 +H240
+// Render (from any folder): povray-qmap +Ifig05_voxel_slabs.pov +W320 +H240
 #version 3.7;
 #include "qmap.inc"
+#if (!file_exists("skull_voxels.inc"))
+   #error "fig05_voxel_slabs.pov: no skull_voxels.inc on the library path; the build makes it (cmake --build <build>), or add +L<its folder>\n"
+#end
 #include "skull_voxels.inc"
 
 #ifndef (Fig05_Axis) #declare Fig05_Axis = 0; #end

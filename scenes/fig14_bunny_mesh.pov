@@ -3,13 +3,15 @@
 // ink. Q-mapping does not care how the object is represented: the same
 // QMap_F_Cross_Hatch finish draws CSG, isosurfaces and this mesh alike.
 //
-// The build writes bunny.inc to build/scenes/meshes (scenes/CMakeLists.txt):
-//   build/bin/povray-qmap +Iscenes/fig14_bunny_mesh.pov +Lbuild/scenes/meshes +W640 +H480
+// The build writes bunny.inc to build/scenes/meshes (scenes/CMakeLists.txt), a folder on
+// povray-qmap's library path (an installed povray-qmap has it beside qmap.inc), so from any
+// folder:
+//   povray-qmap +Ifig14_bunny_mesh.pov +W640 +H480
 // The edges were extracted for this camera (qmap-mesh --eye = the camera location).
 #version 3.7;
 #include "qmap_styles.inc"
 #if (!file_exists("bunny.inc"))
-   #error "fig14_bunny_mesh.pov needs bunny.inc, which the build makes (qmap-mesh) in <build>/scenes/meshes: render with +L<build>/scenes/meshes\n"
+   #error "fig14_bunny_mesh.pov: no bunny.inc on the library path; the build makes it (cmake --build <build>), or add +L<its folder>\n"
 #end
 #include "bunny.inc"
 

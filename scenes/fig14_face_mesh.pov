@@ -5,15 +5,17 @@
 // drawn and the gently curving cheeks and forehead are not. The hat is CSG, drawn in red
 // ink with the same kind of lines.
 //
-// The build writes head.inc to build/scenes/meshes (scenes/CMakeLists.txt):
-//   build/bin/povray-qmap +Iscenes/fig14_face_mesh.pov +Lbuild/scenes/meshes +W400 +H400
+// The build writes head.inc to build/scenes/meshes (scenes/CMakeLists.txt), a folder on
+// povray-qmap's library path (an installed povray-qmap has it beside qmap.inc), so from any
+// folder:
+//   povray-qmap +Ifig14_face_mesh.pov +W400 +H400
 //
 // Declare=Face_Crease=DEGREES sets the crease angle [28]; Declare=Face_Test=1 draws the
 // lines alone, black on a white head with no hat (tests/render/figures_test.cpp).
 #version 3.7;
 #include "qmap_styles.inc"
 #if (!file_exists("head.inc"))
-   #error "fig14_face_mesh.pov needs head.inc, which the build makes (qmap-mesh) in <build>/scenes/meshes: render with +L<build>/scenes/meshes\n"
+   #error "fig14_face_mesh.pov: no head.inc on the library path; the build makes it (cmake --build <build>), or add +L<its folder>\n"
 #end
 #include "head.inc"
 

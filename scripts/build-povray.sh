@@ -3,10 +3,13 @@
 # Builds povray-qmap: Debian's povray 3.7.0.10 source with the patch series
 # pov_patch/series applied, linked with libqmap.
 #
-# Usage: scripts/build-povray.sh BUILD_DIR QMAP_PREFIX
+# Usage: scripts/build-povray.sh BUILD_DIR QMAP_PREFIX [LIBRARY_DIR...]
 #   BUILD_DIR    work directory; gets povray-<version>/ (the source tree, built
 #                in place) and bin/povray-qmap (the result)
 #   QMAP_PREFIX  an installed libqmap (QMAP_PREFIX/lib*/pkgconfig/qmap.pc)
+#   LIBRARY_DIR  more directories for the compiled-in library path, after the
+#                include files (the superbuild gives <build>/scenes/meshes, the
+#                meshes it makes for the scenes); absolute, without ':'
 #
 # Environment (optional):
 #   POVRAY_JOBS  parallel make jobs [$(nproc)]
@@ -25,8 +28,8 @@
 #   * make (with ccache) relinks when QMAP_PREFIX/lib/libqmap.a changes.
 set -euo pipefail
 
-if [ $# -ne 2 ]; then
-  echo "usage: $0 BUILD_DIR QMAP_PREFIX" >&2
+if [ $# -lt 2 ]; then
+  echo "usage: $0 BUILD_DIR QMAP_PREFIX [LIBRARY_DIR...]" >&2
   exit 2
 fi
 
@@ -36,6 +39,16 @@ build=$(cd "$1" && pwd)
 prefix=$(cd "$2" && pwd)
 patches="$root/pov_patch"
 include_dir="$root/include_files"
+# the compiled-in library path: the include files, then any LIBRARY_DIR
+# (pov_patch/unix-qmap-library-path-list.patch: ':'-separated)
+library_path=$include_dir
+for d in "${@:3}"; do
+  case $d in
+    *:*) echo "build-povray: error: a library directory cannot contain ':': $d" >&2; exit 2 ;;
+    /*) library_path="$library_path:$d" ;;
+    *) echo "build-povray: error: a library directory must be absolute: $d" >&2; exit 2 ;;
+  esac
+done
 jobs=${POVRAY_JOBS:-$(nproc)}
 start=$(date +%s)
 
@@ -165,7 +178,7 @@ configure_args=(
   --build=x86_64-linux-gnu --prefix=/usr --sysconfdir=/etc --localstatedir=/var
   --disable-silent-rules --disable-maintainer-mode --disable-optimiz --disable-strip
   --with-boost-thread=boost_thread
-  --with-qmap="$prefix" --with-qmap-library-path="$include_dir"
+  --with-qmap="$prefix" --with-qmap-library-path="$library_path"
   "COMPILED_BY=povray-qmap (Debian povray 3.7.0.10 + Q-mapping)"
   "CC=$cc" "CXX=$cxx"
   "CPPFLAGS=-Wdate-time -D_FORTIFY_SOURCE=2"

@@ -2,8 +2,8 @@
 # File: scripts/render-figures.sh
 # Renders the small pictures of docs/figures.md (docs/images/figures/*.png) from the
 # figure scenes in scenes/, with the built povray-qmap, at one sample per pixel (the
-# filtered marks need no antialiasing). Needs a finished build (the bunny's mesh2 is made
-# by the build, in <build>/scenes/meshes, like the skull's voxels for Fig. 5).
+# filtered marks need no antialiasing). Needs a finished build (the meshes of the mesh scenes
+# are made by the build, in <build>/scenes/meshes, which is on povray-qmap's library path).
 # Usage: scripts/render-figures.sh [BUILD_DIR]      (default: build)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -44,7 +44,7 @@ render fig01_style_animation fig01_clock05  160 160 +K0.5
 render fig01_style_animation fig01_clock1   160 160 +K1
 render fig02_scivis_isosurface fig02        320 240
 render fig03_cartoon fig03                  320 200
-render fig05_voxel_slabs fig05              320 240 +L"$build/scenes/meshes"
+render fig05_voxel_slabs fig05              320 240
 render fig06_transform_stages fig06         600 200
 render fig07_squiggle_fracture fig07        320 240
 render fig08_slab_sets fig08                600 200
@@ -54,6 +54,6 @@ render fig11_still_life fig11               400 300
 render fig13_colour_composition fig13       320 200
 render fig14_gallery fig14_gallery          400 225
 render fig14_crate fig14_crate              320 240
-render fig14_face_mesh fig14_face           320 320 +L"$build/scenes/meshes"
-render fig14_bunny_mesh fig14_bunny         320 240 +L"$build/scenes/meshes"
+render fig14_face_mesh fig14_face           320 320
+render fig14_bunny_mesh fig14_bunny         320 240
 du -ch "$out"/*.png | tail -n 1
