@@ -83,3 +83,7 @@ qmap_povray_home_tests()  # cmake/QMapPovrayHome.cmake
 
 # Feature lines (issue 16): lines_test.cpp measures the lines in the picture (scenes/lines.pov).
 target_sources(qmap_render_test PRIVATE lines_test.cpp)
+
+# Figures in motion (issue 17): Fig. 3's face, Fig. 14's falling bottle and marble Venus, and
+# the mesh scenes rendered from any folder with +I alone (figures_motion_test.cpp).
+target_sources(qmap_render_test PRIVATE figures_motion_test.cpp)
