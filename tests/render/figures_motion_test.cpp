@@ -370,6 +370,92 @@ TEST(figures, Fig14VenusInkAndPaperSwap) {
   EXPECT_LT(f[1].ink, f[1].paper - 0.15) << "light region: ink not darker than paper\n" << t.str();
 }
 
+// ---- Fig. 14, the falling bottle -----------------------------------------------------------
+// The highlight marks stay on the tumbling bottle (scenes/fig14_falling_bottle.pov, through
+// the camera that follows it: Bottle_Follow=1). Three frames, clock 0.30, 0.34 and 0.38 (the
+// bottle turns by 11 degrees and falls 0.2 to 0.3 units from one to the next); for the two
+// pairs of consecutive frames each bottle pixel of the later frame is paired with the point
+// of the earlier frame that shows the same point of the glass (as for Fig. 3). The highlight
+// Q-map's marks depend on the intensity band, and the highlight moves over the glass as it
+// turns, so only pairs whose two points are in the same highlight band (I from the photoreal
+// variant, 0.005 away from a band edge) are compared: there the marks must be the same, the
+// mask ink (Bottle_Test=1) correlating above 0.5; with the Q-maps in world space
+// (Bottle_World=1) below 0.2.
+// Measured at 160x120: 583 and 531 pairs, mean mark ink 0.40 and 0.38, correlation attached
+// 0.963 and 0.970, world-space control 0.059 and 0.037.
+// Mutation-checked: the highlight Q-map attached in world space in a copy of the scene
+// (Bottle_World forced to 1, or its inverse transform written unconditionally) gives 0.059
+// and 0.037 and the test fails on both pairs.
+TEST(figures, Fig14FallingBottleHighlightsStayOnTheGlass) {
+  const fs::path dir = fresh_dir("figures", "Fig14FallingBottleHighlightsStayOnTheGlass");
+  constexpr int W = 160, H = 120;
+  const std::string s = "fig14_falling_bottle";
+  const CoordinateCode code{{-0.5, -0.1, -0.5}, {0.5, 2.3, 0.5}};
+  const std::array<std::string, 3> clocks = {"0.30", "0.34", "0.38"};
+  std::array<Coordinates, 3> coords;
+  std::array<Image, 3> mask, world, photo;
+  for (int i = 0; i < 3; ++i) {
+    const std::vector<std::string> base = {"+K" + clocks[i], "Declare=Bottle_Follow=1"};
+    auto with = [&](std::vector<std::string> more) {
+      more.insert(more.begin(), base.begin(), base.end());
+      return more;
+    };
+    coords[i] = render_coordinates(s, dir, "k" + clocks[i] + "_coordinates", W, H,
+                                   with({"Declare=Bottle_Test=3"}));
+    mask[i] = render_figure(s, dir, "k" + clocks[i] + "_mask", W, H, with({"Declare=Bottle_Test=1"}));
+    world[i] = render_figure(s, dir, "k" + clocks[i] + "_mask_world", W, H,
+                             with({"Declare=Bottle_Test=1", "Declare=Bottle_World=1"}));
+    photo[i] = render_figure(s, dir, "k" + clocks[i] + "_photoreal", W, H, with({"Declare=Bottle_Test=2"}));
+    ASSERT_TRUE(coords[i].valid() && mask[i].valid() && world[i].valid() && photo[i].valid());
+  }
+  // the highlight band of a pixel: 3 or 4 (I >= 0.6), -1 elsewhere or near a band edge
+  auto band = [&](const Image& p, int x, int y) {
+    const double I = p.intensity(x, y) / 255.0;
+    const int k = std::min(4, int(5 * I));
+    return (k >= 3 && std::fabs(5 * I - std::round(5 * I)) > 0.025) ? k : -1;
+  };
+  auto ink = [](const Image& m, int x, int y) { return 1.0 - m.at(x, y)[0] / 255.0; };
+  const double pixel = 2 * 6.6 * std::tan(13 * M_PI / 180) / W;  // object units per pixel
+  for (int i = 0; i + 1 < 3; ++i) {
+    const int j = i + 1;
+    const std::vector<Pair> all = follow_points(
+        coords[i], coords[j], code, pixel, [&](int x, int y) { return band(photo[i], x, y) >= 0; },
+        [&](int x, int y) { return band(photo[j], x, y) >= 0; });
+    std::vector<double> a, b, wa, wb;
+    for (const Pair& p : all) {
+      const int ax = std::clamp(int(p.ax), 0, W - 1), ay = std::clamp(int(p.ay), 0, H - 1);
+      if (band(photo[i], ax, ay) != band(photo[j], p.bx, p.by)) continue;
+      a.push_back(bilinear(mask[i], p.ax, p.ay, ink));
+      b.push_back(ink(mask[j], p.bx, p.by));
+      wa.push_back(bilinear(world[i], p.ax, p.ay, ink));
+      wb.push_back(ink(world[j], p.bx, p.by));
+    }
+    double mean_ink = 0;
+    for (double v : b) mean_ink += v;
+    mean_ink /= std::max<size_t>(1, b.size());
+    const double attached = correlation(a, b), swimming = correlation(wa, wb);
+    std::ostringstream t;
+    t << "clock " << clocks[i] << " -> " << clocks[j] << ": " << b.size()
+      << " followed highlight pixels in the same band, mean mark ink " << mean_ink
+      << "; ink correlation attached " << attached << ", world-space control " << swimming
+      << " (" << dir << ")";
+    std::cout << "[ Fig14 bottle ] " << t.str() << std::endl;
+    ASSERT_GT(b.size(), 200u) << t.str();
+    EXPECT_GT(mean_ink, 0.1) << "no highlight marks: " << t.str();
+    EXPECT_LT(mean_ink, 0.9) << "no glass between the highlight marks: " << t.str();
+    EXPECT_GT(attached, 0.5) << "the highlight marks swim over the glass: " << t.str();
+    EXPECT_LT(swimming, 0.2) << "the world-space control follows the bottle: " << t.str();
+  }
+}
+
+// ---- mesh scenes from any folder ------------------------------------------------------------
+// The meshes that the build makes for the scenes (scenes/CMakeLists.txt) are on povray-qmap's
+// compiled-in library path (pov_patch/unix-qmap-library-path-list.patch), so each mesh scene
+// renders with +I alone: from an unrelated working folder, with a HOME of its own (Debian's
+// system povray.conf alone, restricted I/O: the mesh folder must be readable too), with no
+// +L. Mutation-checked: a povray-qmap without the mesh folder on its path (built before
+// that patch, run through QMAP_POVRAY) fails at the first scene, with the scene's #error
+// ("fig05_voxel_slabs.pov: no skull_voxels.inc on the library path; ...").
 TEST(figures, MeshScenesRenderFromAnyFolderWithoutL) {
   const fs::path dir = fresh_dir("figures", "MeshScenesRenderFromAnyFolderWithoutL");
   const fs::path home = dir / "home", cwd = dir / "elsewhere";
