@@ -44,6 +44,9 @@ render fig01_style_animation fig01_clock05  160 160 +K0.5
 render fig01_style_animation fig01_clock1   160 160 +K1
 render fig02_scivis_isosurface fig02        320 240
 render fig03_cartoon fig03                  320 200
+render fig03_face fig03_face_clock0         160 120 +K0
+render fig03_face fig03_face                320 240 +K0.5
+render fig03_face fig03_face_clock1         160 120 +K1
 render fig05_voxel_slabs fig05              320 240
 render fig06_transform_stages fig06         600 200
 render fig07_squiggle_fracture fig07        320 240
@@ -56,4 +59,9 @@ render fig14_gallery fig14_gallery          400 225
 render fig14_crate fig14_crate              320 240
 render fig14_face_mesh fig14_face           320 320
 render fig14_bunny_mesh fig14_bunny         320 240
+render fig14_falling_bottle fig14_bottle_clock02 200 150 +K0.2
+render fig14_falling_bottle fig14_bottle_clock05 200 150 +K0.5
+render fig14_falling_bottle fig14_bottle_clock08 200 150 +K0.8
+render fig14_falling_bottle fig14_bottle_close 240 180 +K0.35 Declare=Bottle_Follow=1
+render fig14_venus_mesh fig14_venus         240 300
 du -ch "$out"/*.png | tail -n 1
