@@ -6,9 +6,9 @@
 //    light (stubble is there in the light too): frame to frame the strokes are the same
 //    strokes on the same skin.
 //  * The hair is a cap of ginger hair drawn in brown lines whose squiggle amplitude adapts to
-//    the intensity with base and bands (amplitude 0.4, amplitude_base 0.1, amplitude_bands 3:
-//    0.4 in the darkest third, 0.04 in the middle one, 0.004 in the lightest): wavy where the
-//    hair is in shadow, straight where it catches the light.
+//    the intensity with base and bands (amplitude 0.6 of a gap, amplitude_base 0.1,
+//    amplitude_bands 3: 0.6 in the darkest third of I, 0.06 in the middle one, 0.006 in the
+//    lightest): wavy where the hair is in shadow, straight where it catches the light.
 // The head turns about its vertical axis with the clock (-35 degrees at clock 0, +35 at 1);
 // camera, lights, neck and shoulders stay put.
 //
