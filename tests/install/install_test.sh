@@ -6,6 +6,8 @@
 #   * the moved povray-qmap renders a scene that #includes "qmap.inc" and a file that exists
 #     only in the installed include directory (so the checkout's include_files, the build
 #     tree's fallback, cannot have served it), and the picture is hatched: ink and paper;
+#   * it renders a scene that #includes a mesh the build made for the scenes (nefertiti.inc),
+#     installed beside the include files;
 #   * every tool answers --version with the project version;
 #   * qmap-video finds povray-qmap beside itself and the styles in ../share, renders a frame;
 #     QMAP_POVRAY overrides it (a bad one is named in the error); a lone copy finds
@@ -24,6 +26,8 @@ p=$work/first
 for f in bin/povray-qmap bin/qmap-compare bin/qmap-mesh bin/qmap-video bin/qmap-farm \
          share/povray-qmap/include/qmap.inc share/povray-qmap/include/qmap_styles.inc \
          share/povray-qmap/include/qmap_objects.inc share/povray-qmap/include/qmap_image.inc \
+         share/povray-qmap/include/bunny.inc share/povray-qmap/include/head.inc \
+         share/povray-qmap/include/nefertiti.inc share/povray-qmap/include/skull_voxels.inc \
          share/povray-qmap/python/qmap_farm/cli.py share/povray-qmap/python/qmap_farm/task.sh \
          share/povray-qmap/python/qmap_farm/_version.py \
          share/man/man1/povray-qmap.1.gz share/man/man1/qmap-compare.1.gz \
@@ -74,6 +78,18 @@ stats=$(python3 "$(dirname "$0")/ppm_stats.py" hatched.ppm) || fail "hatched.ppm
 echo "install_test: hatched.ppm: $stats"
 python3 -c "import sys; ink, paper, grey, marked = map(float, sys.argv[2::2]); sys.exit(0 if ink > 0.05 and paper > 0.05 and grey > 0.2 else 1)" $stats ||
   fail "hatched.ppm is not hatched ($stats)"
+
+# the scenes' meshes, installed beside the include files, are on the same library path
+cat > mesh.pov <<'POV'
+#version 3.7;
+#include "nefertiti.inc"
+camera { location <0, 0, 8> look_at 0 angle 45 }
+light_source { <3, 4, 8> color rgb 1 }
+background { color rgb 0 }
+object { Nefertiti pigment { color rgb 1 } }
+POV
+"$p/bin/povray-qmap" +Imesh.pov +Omesh.ppm +FP +W48 +H48 -D -V > mesh.log 2>&1 ||
+  { tail -n 15 mesh.log >&2; fail "the moved povray-qmap did not find nefertiti.inc in share/povray-qmap/include"; }
 
 for t in qmap-compare qmap-mesh qmap-video qmap-farm; do
   out=$("$p/bin/$t" --version 2>&1) || fail "$t --version failed: $out"
