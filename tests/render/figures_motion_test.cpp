@@ -53,6 +53,10 @@ Image render_figure(const std::string& stem, const fs::path& dir, const std::str
   return img;
 }
 
+// The mesh scenes need the meshes that the superbuild makes (scenes/CMakeLists.txt); this
+// directory configured on its own has none.
+bool have_scene_meshes() { return !std::string(QMAP_SCENE_MESH_DIR_DEFAULT).empty(); }
+
 // ---- following surface points between two frames ------------------------------------------
 // A coordinate render (16-bit PNG, read as floats): r, g, b = (X - lo) / (hi - lo) per axis;
 // black is no object.
@@ -329,6 +333,7 @@ TEST(figures, Fig03HairStraightensWithTheLight) {
 // 1.004, paper 0.686 and fails the light region; the two bands' pairs exchanged fails both
 // (dark ink 0.200, paper 0.999).
 TEST(figures, Fig14VenusInkAndPaperSwap) {
+  if (!have_scene_meshes()) GTEST_SKIP() << "no scene meshes (nefertiti.inc) in this configuration";
   const fs::path dir = fresh_dir("figures", "Fig14VenusInkAndPaperSwap");
   constexpr int W = 128, H = 160;
   const std::string s = "fig14_venus_mesh";
@@ -457,6 +462,7 @@ TEST(figures, Fig14FallingBottleHighlightsStayOnTheGlass) {
 // that patch, run through QMAP_POVRAY) fails at the first scene, with the scene's #error
 // ("fig05_voxel_slabs.pov: no skull_voxels.inc on the library path; ...").
 TEST(figures, MeshScenesRenderFromAnyFolderWithoutL) {
+  if (!have_scene_meshes()) GTEST_SKIP() << "no scene meshes in this configuration";
   const fs::path dir = fresh_dir("figures", "MeshScenesRenderFromAnyFolderWithoutL");
   const fs::path home = dir / "home", cwd = dir / "elsewhere";
   fs::create_directories(home);
