@@ -1,5 +1,7 @@
 # cmake/QMapInstall.cmake: what `cmake --install build --prefix P` puts under P, by component.
-#   povray  bin/povray-qmap, share/povray-qmap/include/*.inc, man1/povray-qmap.1.gz
+#   povray  bin/povray-qmap, share/povray-qmap/include/*.inc, man1/povray-qmap.1.gz,
+#           its system povray.conf in <etc>/povray-qmap/3.7/ (<etc>: /etc for the prefix
+#           /usr or <root>/usr, else <prefix>/etc; pov_patch/unix-qmap-system-conf.patch)
 #   tools   bin/qmap-compare, qmap-mesh, qmap-video (their own rules), bin/qmap-farm and its
 #           package share/povray-qmap/python/qmap_farm/, their man pages
 #   docs    share/doc/povray-qmap/: README.md, docs/ (reference, styles, images),
@@ -16,6 +18,38 @@ set(QMAP_INSTALL_DOCDIR ${CMAKE_INSTALL_DATADIR}/doc/povray-qmap)
 if(QMAP_BUILD_POVRAY)
   install(PROGRAMS ${QMAP_POVRAY_EXECUTABLE} DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT povray)
 endif()
+# Stripped as Debian's dh_strip does, when asked (cmake --install --strip, cpack with
+# CPACK_STRIP_FILES): install(PROGRAMS) files are not stripped by CMake, and CMake's own
+# strip of the tools keeps the .comment section.
+foreach(_bin IN ITEMS povray-qmap qmap-compare qmap-mesh qmap-video)
+  if(_bin STREQUAL "povray-qmap")
+    if(NOT QMAP_BUILD_POVRAY)
+      continue()
+    endif()
+    set(_component povray)
+  else()
+    set(_component tools)
+  endif()
+  install(CODE "if(CMAKE_INSTALL_DO_STRIP)
+  execute_process(COMMAND \"${CMAKE_STRIP}\" --strip-unneeded --remove-section=.comment
+                          --remove-section=.note
+                          \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}/${_bin}\"
+                  RESULT_VARIABLE _rc)
+  if(NOT _rc EQUAL 0)
+    message(FATAL_ERROR \"strip ${_bin} failed\")
+  endif()
+endif()" COMPONENT ${_component})
+endforeach()
+# povray-qmap's own system povray.conf, where the installed binary looks for it: /etc for
+# the prefix /usr (and <root>/etc for <root>/usr, as CPack stages it), else <prefix>/etc.
+install(CODE "set(_qmap_prefix \"\${CMAKE_INSTALL_PREFIX}\")
+if(_qmap_prefix MATCHES \"^(.*)/usr/?\$\")
+  set(_qmap_etc \"\${CMAKE_MATCH_1}/etc\")
+else()
+  set(_qmap_etc \"\${_qmap_prefix}/etc\")
+endif()
+file(INSTALL DESTINATION \"\${_qmap_etc}/povray-qmap/3.7\" TYPE FILE
+     FILES \"${PROJECT_SOURCE_DIR}/packaging/povray.conf\")" COMPONENT povray)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include_files/ DESTINATION ${QMAP_INSTALL_DATADIR}/include
         COMPONENT povray FILES_MATCHING PATTERN "*.inc")
 

@@ -5,7 +5,7 @@
 # /usr/bin/povray-qmap (beside the stock /usr/bin/povray, which it leaves alone), the
 # include files on its default library path (/usr/share/povray-qmap/include), the tools,
 # man pages and docs. libqmap (component qmap) is not in it. It depends on Debian's povray
-# for POV-Ray's own include files and /etc/povray/3.7/povray.conf; dpkg-shlibdeps adds the
+# for POV-Ray's own include files and povray.ini; its own povray.conf is a conffile; dpkg-shlibdeps adds the
 # shared libraries. tests/install/package_test.sh builds and checks it (ctest install.deb).
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME povray-qmap)
@@ -38,6 +38,9 @@ set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "openimageio-tools, ffmpeg")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "slurm-wlm")
 set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "https://povray-qmap.invalid/")
 set(CPACK_STRIP_FILES ON)
+# the conffile /etc/povray-qmap/3.7/povray.conf (pov_patch/unix-qmap-system-conf.patch)
+set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA ${PROJECT_SOURCE_DIR}/packaging/conffiles)
+set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
 # Debian's /usr/share/doc/PACKAGE/copyright and changelog.Debian.gz (docs component)
 configure_file(${PROJECT_SOURCE_DIR}/packaging/changelog.Debian.in
                ${CMAKE_BINARY_DIR}/packaging/changelog.Debian @ONLY)

@@ -6,6 +6,8 @@
 #   * the moved povray-qmap renders a scene that #includes "qmap.inc" and a file that exists
 #     only in the installed include directory (so the checkout's include_files, the build
 #     tree's fallback, cannot have served it), and the picture is hatched: ink and paper;
+#   * the moved povray-qmap reads the tree's own povray.conf (PREFIX/etc/povray-qmap/3.7): a
+#     refused write names it as the file in force;
 #   * every tool answers --version with the project version;
 #   * qmap-video finds povray-qmap beside itself and the styles in ../share, renders a frame;
 #     QMAP_POVRAY overrides it (a bad one is named in the error); a lone copy finds
@@ -32,7 +34,7 @@ for f in bin/povray-qmap bin/qmap-compare bin/qmap-mesh bin/qmap-video bin/qmap-
          share/doc/povray-qmap/docs/styles.md share/doc/povray-qmap/tools/README.md \
          share/doc/povray-qmap/tools/qmap-farm/README.md \
          share/doc/povray-qmap/examples/demo_still_life.pov \
-         include/qmap/qmap.h lib/libqmap.a lib/pkgconfig/qmap.pc; do
+         include/qmap/qmap.h lib/libqmap.a lib/pkgconfig/qmap.pc etc/povray-qmap/3.7/povray.conf; do
   [ -e "$p/$f" ] || fail "cmake --install did not install $f"
 done
 [ ! -e "$p/bin/qmap_farm" ] || fail "bin/qmap_farm: the package belongs in share/povray-qmap/python"
@@ -74,6 +76,11 @@ stats=$(python3 "$(dirname "$0")/ppm_stats.py" hatched.ppm) || fail "hatched.ppm
 echo "install_test: hatched.ppm: $stats"
 python3 -c "import sys; ink, paper, grey, marked = map(float, sys.argv[2::2]); sys.exit(0 if ink > 0.05 and paper > 0.05 and grey > 0.2 else 1)" $stats ||
   fail "hatched.ppm is not hatched ($stats)"
+# the moved tree's own povray.conf is the one in force (not Debian's /etc/povray/3.7)
+out=$("$p/bin/povray-qmap" +Ihatched.pov +O/proc/refused.ppm +FP +W8 +H8 -D -V 2>&1) &&
+  fail "a write to /proc/refused.ppm was permitted"
+grep -q "I/O restrictions of $p/etc/povray-qmap/3.7/povray.conf permit writing" <<<"$out" ||
+  fail "the moved povray-qmap does not read $p/etc/povray-qmap/3.7/povray.conf: $out"
 
 for t in qmap-compare qmap-mesh qmap-video qmap-farm; do
   out=$("$p/bin/$t" --version 2>&1) || fail "$t --version failed: $out"
