@@ -42,6 +42,7 @@ PKGS=(
   faketime
   slurm-wlm munge
   clang python3 time
+  lintian   # ctest install.lintian; 121 packages, ~40 s (measured 2026-12-17)
 )
 stamp=/var/lib/povray-qmap-setup.stamp
 want=$(printf '%s\n' "${PKGS[@]}" | sha1sum | cut -c1-12)

@@ -1,64 +1,98 @@
 #!/usr/bin/env bash
 # File: tests/install/package_test.sh
-# The Debian package, from the built tree: `cpack -G DEB` over the install rules
+# The Debian packages, from the built tree: `cpack -G DEB` over the install rules
 # (cmake/QMapPackage.cmake), then
-#   * dpkg-deb -I / -c: package povray-qmap, depends on povray; /usr/bin/povray-qmap, the
-#     include files on its default library path, the man pages, copyright and changelog;
-#     nothing of the stock povray's (/usr/bin/povray, /usr/share/povray-3.7, /etc/povray)
-#     and no libqmap development files;
-#   * dpkg -x into a scratch root; from an unrelated folder, with Debian's povray.conf in
-#     force, the extracted binary renders the demo (scenes/demo_still_life.pov), and the
-#     picture has ink and paper;
-#   * lintian, when it is installed, reports no error (its output is printed).
+#   * dpkg-deb -I / -c for each of povray-qmap, povray-qmap-tools and libqmap-dev: its
+#     dependencies, its files (povray-qmap: /usr/bin/povray-qmap, the include files on its
+#     default library path, the conffile /etc/povray-qmap/3.7/povray.conf, povray-qmap(1);
+#     the tools package: the four tools and their man pages; libqmap-dev: headers, libqmap.a,
+#     CMake package, qmap.pc), each with copyright and changelog.Debian.gz, no file in two
+#     packages and nothing of the stock povray's (/usr/bin/povray, /usr/share/povray-3.7,
+#     /etc/povray);
+#   * dpkg -x of all three into a scratch root; from an unrelated folder the extracted binary
+#     renders the demo (scenes/demo_still_life.pov) and the picture has ink and paper; it
+#     reads the root's own povray.conf (a refused write names it as the file in force); the
+#     extracted tools answer --version.
+# lintian runs in lintian_test.sh (ctest install.lintian), dpkg -i in dpkg_test.sh.
 # Usage: package_test.sh BUILD_DIR WORK_DIR SOURCE_DIR
 set -uo pipefail
 build=$1 work=$2 src=$3
 fail() { echo "package_test: $*" >&2; exit 1; }
+here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$work"; mkdir -p "$work"; work=$(cd "$work" && pwd -P)
 (cd "$work" && cpack -G DEB --config "$build/CPackConfig.cmake" -B "$work/pkg") > "$work/cpack.log" 2>&1 ||
   { tail -n 30 "$work/cpack.log" >&2; fail "cpack -G DEB failed"; }
-deb=$(ls "$work"/pkg/povray-qmap_3.7.0.10-*_*.deb 2>/dev/null | head -n 1)
-[ -n "$deb" ] || { ls -l "$work/pkg" >&2; fail "no povray-qmap_3.7.0.10-*.deb made"; }
-echo "package_test: $(basename "$deb"), $(du -h "$deb" | cut -f1)"
-
-info=$(dpkg-deb -I "$deb") || fail "dpkg-deb -I failed"
-grep -q '^ Package: povray-qmap$' <<<"$info" || fail "not package povray-qmap: $info"
-grep -Eq '^ Depends:.*\bpovray \(' <<<"$info" || fail "does not depend on povray: $info"
-dpkg-deb -c "$deb" | awk '{print $6}' | sed 's,^\./,/,' > "$work/files.txt"
-for f in /usr/bin/povray-qmap /usr/bin/qmap-compare /usr/bin/qmap-mesh /usr/bin/qmap-video \
-         /usr/bin/qmap-farm /usr/share/povray-qmap/include/qmap.inc \
-         /usr/share/povray-qmap/include/qmap_styles.inc /usr/share/povray-qmap/python/qmap_farm/cli.py \
-         /usr/share/man/man1/povray-qmap.1.gz /usr/share/man/man1/qmap-video.1.gz \
-         /usr/share/man/man1/qmap-farm.1.gz /usr/share/man/man1/qmap-compare.1.gz \
-         /usr/share/man/man1/qmap-mesh.1.gz \
-         /usr/share/doc/povray-qmap/copyright /usr/share/doc/povray-qmap/changelog.Debian.gz; do
-  grep -qx "$f" "$work/files.txt" || fail "the package lacks $f"
+deb() { ls "$work"/pkg/"$1"_3.7.0.10-*_amd64.deb 2>/dev/null | head -n 1; }
+main=$(deb povray-qmap) tools=$(deb povray-qmap-tools) dev=$(deb libqmap-dev)
+for d in "$main" "$tools" "$dev"; do
+  [ -n "$d" ] || { ls -l "$work/pkg" >&2; fail "cpack did not make the three packages"; }
+  echo "package_test: $(basename "$d"), $(du -h "$d" | cut -f1)"
 done
-if grep -E '^(/usr/bin/povray|/usr/share/povray-3\.7/.*|/etc/povray/.*|/usr/include/.*|/usr/lib/.*\.a)$' \
-     "$work/files.txt"; then
-  fail "the package holds files of the stock povray or of libqmap's development files (above)"
+version=$(dpkg-deb -f "$main" Version)
+
+field() { dpkg-deb -f "$1" "$2"; }
+grep -Eq '(^|, )povray \(>= 1:3\.7\.0\.10\)' <<<"$(field "$main" Depends)" ||
+  fail "povray-qmap does not depend on povray: $(field "$main" Depends)"
+grep -q 'libpng16-16' <<<"$(field "$main" Depends)" ||
+  fail "povray-qmap's Depends lack its shared libraries (dpkg-shlibdeps): $(field "$main" Depends)"
+grep -Fq "povray-qmap (= $version)" <<<"$(field "$tools" Depends)" ||
+  fail "povray-qmap-tools does not depend on povray-qmap (= $version): $(field "$tools" Depends)"
+grep -q 'python3' <<<"$(field "$tools" Depends)" || fail "povray-qmap-tools does not depend on python3"
+grep -q 'libglm-dev' <<<"$(field "$dev" Depends)" || fail "libqmap-dev does not depend on libglm-dev"
+[ "$(field "$main" Section)" = graphics ] && [ "$(field "$dev" Section)" = libdevel ] ||
+  fail "sections: povray-qmap $(field "$main" Section), libqmap-dev $(field "$dev" Section)"
+conffiles=$(dpkg-deb --ctrl-tarfile "$main" | tar -xO ./conffiles) || fail "povray-qmap has no conffiles"
+[ "$conffiles" = /etc/povray-qmap/3.7/povray.conf ] || fail "povray-qmap's conffiles: '$conffiles'"
+
+files() { dpkg-deb -c "$1" | awk '$1 !~ /^d/ {print $6}' | sed 's,^\./,/,'; }
+files "$main" > "$work/main.txt"; files "$tools" > "$work/tools.txt"; files "$dev" > "$work/dev.txt"
+has() {  # has LIST FILE...
+  local list=$1; shift
+  for f in "$@"; do grep -qx "$f" "$work/$list.txt" || fail "the $list package lacks $f"; done
+}
+has main /usr/bin/povray-qmap /usr/share/povray-qmap/include/qmap.inc \
+  /usr/share/povray-qmap/include/qmap_styles.inc /usr/share/povray-qmap/include/qmap_objects.inc \
+  /usr/share/povray-qmap/include/qmap_image.inc /etc/povray-qmap/3.7/povray.conf \
+  /usr/share/man/man1/povray-qmap.1.gz /usr/share/doc/povray-qmap/examples/demo_still_life.pov \
+  /usr/share/doc/povray-qmap/docs/qmap-reference.md \
+  /usr/share/doc/povray-qmap/copyright /usr/share/doc/povray-qmap/changelog.Debian.gz
+has tools /usr/bin/qmap-compare /usr/bin/qmap-mesh /usr/bin/qmap-video /usr/bin/qmap-farm \
+  /usr/share/povray-qmap/python/qmap_farm/cli.py /usr/share/povray-qmap/python/qmap_farm/task.sh \
+  /usr/share/man/man1/qmap-compare.1.gz /usr/share/man/man1/qmap-mesh.1.gz \
+  /usr/share/man/man1/qmap-video.1.gz /usr/share/man/man1/qmap-farm.1.gz \
+  /usr/share/doc/povray-qmap-tools/copyright /usr/share/doc/povray-qmap-tools/changelog.Debian.gz
+has dev /usr/include/qmap/qmap.h /usr/lib/libqmap.a /usr/lib/pkgconfig/qmap.pc \
+  /usr/lib/cmake/qmap/qmapConfig.cmake /usr/lib/cmake/qmap/qmapTargets.cmake \
+  /usr/share/doc/libqmap-dev/copyright /usr/share/doc/libqmap-dev/changelog.Debian.gz
+grep -E '^/usr/(bin|share/man)/' "$work/main.txt" | grep -v povray-qmap &&
+  fail "povray-qmap holds a tool or its man page (above)"
+grep -E '^/usr/(include|lib)/' "$work/main.txt" "$work/tools.txt" &&
+  fail "libqmap's development files are outside libqmap-dev (above)"
+dups=$(sort "$work/main.txt" "$work/tools.txt" "$work/dev.txt" | uniq -d)
+[ -z "$dups" ] || fail "files in two packages: $dups"
+if cat "$work"/{main,tools,dev}.txt |
+   grep -E '^(/usr/bin/povray|/usr/share/povray-3\.7/.*|/etc/povray/.*|/usr/share/doc/povray/.*)$'; then
+  fail "the packages hold files of the stock povray (above)"
 fi
 
 root=$work/root
-dpkg -x "$deb" "$root" || fail "dpkg -x failed"
+for d in "$main" "$tools" "$dev"; do dpkg -x "$d" "$root" || fail "dpkg -x $(basename "$d") failed"; done
 export HOME=$work/home PATH=/usr/bin:/bin
 mkdir -p "$HOME" "$work/elsewhere"
 cd "$work/elsewhere" || exit 1
 cp "$src/scenes/demo_still_life.pov" .
 "$root/usr/bin/povray-qmap" +Idemo_still_life.pov +Odemo.ppm +FP +W160 +H120 -D -V > demo.log 2>&1 ||
   { tail -n 15 demo.log >&2; fail "the extracted povray-qmap did not render the demo"; }
-stats=$(python3 "$(dirname "$0")/ppm_stats.py" demo.ppm) || fail "demo.ppm: unreadable"
+stats=$(python3 "$here/ppm_stats.py" demo.ppm) || fail "demo.ppm: unreadable"
 echo "package_test: demo.ppm: $stats"
 python3 -c "import sys; ink, paper, grey, marked = map(float, sys.argv[2::2]); sys.exit(0 if marked > 0.04 and paper > 0.3 else 1)" $stats ||
   fail "demo.ppm is not hatched ($stats)"
-# the same binary from the copy in /usr/share/doc (the example the package ships)
-[ -f "$root/usr/share/doc/povray-qmap/examples/demo_still_life.pov" ] || fail "no example scene"
-
-if command -v lintian > /dev/null; then
-  lintian --fail-on error "$deb" > "$work/lintian.txt" 2>&1; lrc=$?
-  cat "$work/lintian.txt"
-  [ $lrc -eq 0 ] || fail "lintian reports errors (above)"
-else
-  echo "package_test: lintian is not installed; not run"
-fi
+# its povray.conf is the root's etc/povray-qmap/3.7/povray.conf, not Debian's
+out=$("$root/usr/bin/povray-qmap" +Idemo_still_life.pov +O/proc/refused.ppm +FP +W8 +H8 -D -V 2>&1) &&
+  fail "a write to /proc/refused.ppm was permitted"
+grep -q "I/O restrictions of $root/etc/povray-qmap/3.7/povray.conf permit writing" <<<"$out" ||
+  fail "the extracted povray-qmap does not read $root/etc/povray-qmap/3.7/povray.conf: $out"
+for t in qmap-compare qmap-mesh qmap-video qmap-farm; do
+  "$root/usr/bin/$t" --version > /dev/null 2>&1 || fail "the extracted $t --version failed"
+done
 echo "package_test: ok"
