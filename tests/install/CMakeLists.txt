@@ -5,6 +5,10 @@
 #                         dpkg -x into a scratch root, the demo rendered with the extracted
 #                         binary, which reads the root's own povray.conf (render)
 #   install.lintian       lintian on the three packages: no E: line; skipped without lintian
+#   install.dpkg          as root: dpkg -i, the demo rendered by /usr/bin/povray-qmap from an
+#                         unrelated folder, the stock povray untouched and rendering, dpkg -r
+#                         and --purge leave nothing; skipped when not root or when povray-qmap
+#                         is on the machine already (render, root)
 if(QMAP_BUILD_POVRAY)
   add_test(NAME install.relocatable
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR}
@@ -15,7 +19,12 @@ if(QMAP_BUILD_POVRAY)
   add_test(NAME install.lintian
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lintian_test.sh ${CMAKE_BINARY_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/lintian)
-  set_tests_properties(install.relocatable install.deb install.lintian PROPERTIES
+  add_test(NAME install.dpkg
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dpkg_test.sh ${CMAKE_BINARY_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/dpkg ${PROJECT_SOURCE_DIR})
+  set_tests_properties(install.relocatable install.deb install.lintian install.dpkg PROPERTIES
     LABELS "render;install" TIMEOUT 600 REQUIRED_FILES ${QMAP_POVRAY_EXECUTABLE})
-  set_tests_properties(install.lintian PROPERTIES SKIP_RETURN_CODE 77)
+  set_tests_properties(install.lintian install.dpkg PROPERTIES SKIP_RETURN_CODE 77)
+  # install.dpkg changes the machine (/usr/bin/povray-qmap for a moment): one at a time
+  set_tests_properties(install.dpkg PROPERTIES LABELS "render;install;root" RESOURCE_LOCK dpkg)
 endif()
