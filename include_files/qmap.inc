@@ -94,7 +94,7 @@
 #macro QMap_Cross_Hatch_Block(Density, Ink)
    #if (Density <= 0 | Density > 1)
       #error concat("QMap_Cross_Hatch_Block: Density must be in (0, 1], got ",
-                    str(Density, 0, -1), "\n")
+                    QMap_Str(Density), "\n")
    #end
    qmap {
       gap 1  gap_base 2  gap_bands 4
@@ -112,7 +112,7 @@
    #warning concat("QMap_Hatch is deprecated: use QMap_Cross_Hatch_Block, ",
                    "the same cross-hatching qmap block\n")
    #if (Density <= 0 | Density > 1)
-      #error concat("QMap_Hatch: Density must be in (0, 1], got ", str(Density, 0, -1), "\n")
+      #error concat("QMap_Hatch: Density must be in (0, 1], got ", QMap_Str(Density), "\n")
    #end
    QMap_Cross_Hatch_Block(Density, Ink)
 #end
@@ -131,13 +131,15 @@
 //    T         blend factor in [0, 1]: 0 is A, 1 is B
 #macro QMap_Blend(A_Gap, A_Width, A_Ink, B_Gap, B_Width, B_Ink, T)
    #if (T < 0 | T > 1)
-      #error concat("QMap_Blend: T must be in [0, 1], got ", str(T, 0, -1), "\n")
+      #error concat("QMap_Blend: T must be in [0, 1], got ", QMap_Str(T), "\n")
    #end
    #if (A_Gap <= 0 | B_Gap <= 0)
-      #error "QMap_Blend: A_Gap and B_Gap must be greater than 0\n"
+      #error concat("QMap_Blend: A_Gap and B_Gap must be greater than 0, got ", QMap_Str(A_Gap),
+                    " and ", QMap_Str(B_Gap), "\n")
    #end
    #if (A_Width < 0 | B_Width < 0)
-      #error "QMap_Blend: A_Width and B_Width must not be negative\n"
+      #error concat("QMap_Blend: A_Width and B_Width must not be negative, got ",
+                    QMap_Str(A_Width), " and ", QMap_Str(B_Width), "\n")
    #end
    #local QMap_Blend_Ink_A = color A_Ink;
    #local QMap_Blend_Ink_B = color B_Ink;

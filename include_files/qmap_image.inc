@@ -51,6 +51,22 @@
    #debug "including qmap_image.inc\n"
 #end
 
+// A number as a scene writes it, for messages: the shortest fixed-point string that reads
+// back as the same value (QMap_Str(-0.01) is "-0.01", QMap_Str(200) is "200", where
+// QMap_Str(V) gives "-0.010000" and "200.000000"): the fewest decimals, 0 to 40, for which
+// val(str(V, 0, P)) is exactly V (compared with < and >: POV-Ray's = and != allow 1e-10).
+// qmap.inc and qmap_styles.inc use it too (qmap.inc includes this file).
+// Usage: QMap_Str(V), a string.
+#macro QMap_Str(V)
+   #local QMap_Str_P = 0;
+   #local QMap_Str_S = str(V, 0, 0);
+   #while (QMap_Str_P < 40 & (val(QMap_Str_S) < V | val(QMap_Str_S) > V))
+      #local QMap_Str_P = QMap_Str_P + 1;
+      #local QMap_Str_S = str(V, 0, QMap_Str_P);
+   #end
+   QMap_Str_S
+#end
+
 // The image_map pigment of File, the type chosen by the file's extension (png, jpg/jpeg,
 // tif/tiff, tga, ppm, pgm, gif, exr, hdr, iff, bmp), read with gamma 1.0: the stored values.
 // Usage: QMap_Image_Pigment(File)
@@ -102,15 +118,15 @@
 //                apart in the darkest band)
 #macro QMap_Image_Frame(File, Finish, Frame, Time_Scale, Mark_Scale)
    #if (Frame < 0)
-      #error concat("QMap_Image_Frame: Frame must be >= 0, got ", str(Frame, 0, -1), "\n")
+      #error concat("QMap_Image_Frame: Frame must be >= 0, got ", QMap_Str(Frame), "\n")
    #end
    #if (Time_Scale < 0)
       #error concat("QMap_Image_Frame: Time_Scale must be >= 0, got ",
-                    str(Time_Scale, 0, -1), "\n")
+                    QMap_Str(Time_Scale), "\n")
    #end
    #if (Mark_Scale <= 0)
       #error concat("QMap_Image_Frame: Mark_Scale must be > 0, got ",
-                    str(Mark_Scale, 0, -1), "\n")
+                    QMap_Str(Mark_Scale), "\n")
    #end
    #local QMap_Image_P = QMap_Image_Pigment(File)
    #local QMap_Image_Res = max_extent(QMap_Image_P);   // the image's size in its pixels

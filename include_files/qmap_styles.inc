@@ -44,14 +44,14 @@
 // --------------------------------------------------------------------------------------------
 #macro QMap_Styles_Check_Scale(Macro_Name, Scale)
    #if (Scale <= 0)
-      #error concat(Macro_Name, ": Scale must be > 0, got ", str(Scale, 0, -1), "\n")
+      #error concat(Macro_Name, ": Scale must be > 0, got ", QMap_Str(Scale), "\n")
    #end
 #end
 
 #macro QMap_Styles_Check_Unit(Macro_Name, Param_Name, Value)
    #if (Value <= 0 | Value > 1)
       #error concat(Macro_Name, ": ", Param_Name, " must be in (0, 1], got ",
-                    str(Value, 0, -1), "\n")
+                    QMap_Str(Value), "\n")
    #end
 #end
 
@@ -276,7 +276,7 @@
 //    Scale     line spacing, world units, > 0
 #macro QMap_Scribble(Amplitude, Ink, Scale)
    #if (Amplitude < 0)
-      #error concat("QMap_Scribble: Amplitude must be >= 0, got ", str(Amplitude, 0, -1), "\n")
+      #error concat("QMap_Scribble: Amplitude must be >= 0, got ", QMap_Str(Amplitude), "\n")
    #end
    QMap_Styles_Check_Scale("QMap_Scribble", Scale)
    finish {
@@ -306,7 +306,7 @@
 //    Scale     mark spacing, world units, > 0
 #macro QMap_Stipple(Ink, Angle, Scale)
    #if (Angle < 0 | Angle > 180)
-      #error concat("QMap_Stipple: Angle must be in 0..180, got ", str(Angle, 0, -1), "\n")
+      #error concat("QMap_Stipple: Angle must be in 0..180, got ", QMap_Str(Angle), "\n")
    #end
    QMap_Styles_Check_Scale("QMap_Stipple", Scale)
    finish {
@@ -706,7 +706,7 @@
 #macro QMap_Styles_Check_Line_Width(Macro_Name, Param_Name, Value)
    #if (Value < 0 | Value > 0.1)
       #error concat(Macro_Name, ": ", Param_Name, " must be in 0..0.1 (a fraction of the image width), got ",
-                    str(Value, 0, -1), "\n")
+                    QMap_Str(Value), "\n")
    #end
 #end
 

@@ -128,6 +128,7 @@ struct MacroMisuse {
   const char* name;
   const char* call;
   const char* parameter;  // the #error message must name it
+  const char* got;        // ... and say "got <the values as written>" ("" if it has none)
 };
 
 // Renders dir/misuse.pov, which must stop with a parse error (the macro's
@@ -142,6 +143,14 @@ void expect_misuse_error(const fs::path& dir, const MacroMisuse& c) {
   const std::string error = messages.substr(at, messages.find("Fatal", at) - at);
   EXPECT_TRUE(std::regex_search(error, std::regex(std::string("\\b") + c.parameter + "\\b")))
       << c.call << ": the error does not name " << c.parameter << ": " << error;
+  // The values as the scene wrote them (QMap_Str): "got -0.01", not "got -0.010000".
+  if (*c.got) {
+    const std::string flat_error = std::regex_replace(error, std::regex(R"(\s+)"), "");
+    const std::string want = std::regex_replace(std::string("got ") + c.got, std::regex(R"(\s+)"), "");
+    const std::string quoted = std::regex_replace(want, std::regex(R"([.+*?^$()\[\]{}|\\-])"), "\\$&");
+    EXPECT_TRUE(std::regex_search(flat_error, std::regex(quoted + "(?![0-9.e])")))
+        << c.call << ": the error does not say '" << "got " << c.got << "': " << error;
+  }
   // ... and the scene's own line that called the macro (the #error is in the include file).
   std::istringstream scene(read_text(dir / "misuse.pov"));
   std::string line;
@@ -157,14 +166,15 @@ void expect_misuse_error(const fs::path& dir, const MacroMisuse& c) {
 
 TEST(QMapInc, MacrosRejectBadArguments) {
   const MacroMisuse cases[] = {
-      {"cross_hatch_density_zero", "QMap_Cross_Hatch_Block(0, rgb 0)", "Density"},
-      {"cross_hatch_density_over", "QMap_Cross_Hatch_Block(1.5, rgb 0)", "Density"},
-      {"hatch_density_zero", "QMap_Hatch(0, rgb 0)", "Density"},
-      {"hatch_density_over", "QMap_Hatch(1.5, rgb 0)", "Density"},
-      {"blend_t_negative", "QMap_Blend(1, 0.1, rgb 0, 2, 0.2, rgb 1, -0.1)", "T"},
-      {"blend_t_over", "QMap_Blend(1, 0.1, rgb 0, 2, 0.2, rgb 1, 1.01)", "T"},
-      {"blend_gap_zero", "QMap_Blend(0, 0.1, rgb 0, 2, 0.2, rgb 1, 0.5)", "A_Gap"},
-      {"blend_width_negative", "QMap_Blend(1, 0.1, rgb 0, 2, -0.2, rgb 1, 0.5)", "B_Width"},
+      {"cross_hatch_density_zero", "QMap_Cross_Hatch_Block(0, rgb 0)", "Density", "0"},
+      {"cross_hatch_density_over", "QMap_Cross_Hatch_Block(1.5, rgb 0)", "Density", "1.5"},
+      {"cross_hatch_density_2e2", "QMap_Cross_Hatch_Block(2e2, rgb 0)", "Density", "200"},
+      {"hatch_density_zero", "QMap_Hatch(0, rgb 0)", "Density", "0"},
+      {"hatch_density_over", "QMap_Hatch(1.5, rgb 0)", "Density", "1.5"},
+      {"blend_t_negative", "QMap_Blend(1, 0.1, rgb 0, 2, 0.2, rgb 1, -0.1)", "T", "-0.1"},
+      {"blend_t_over", "QMap_Blend(1, 0.1, rgb 0, 2, 0.2, rgb 1, 1.01)", "T", "1.01"},
+      {"blend_gap_zero", "QMap_Blend(0, 0.1, rgb 0, 2, 0.2, rgb 1, 0.5)", "A_Gap", "0 and 2"},
+      {"blend_width_negative", "QMap_Blend(1, 0.1, rgb 0, 2, -0.2, rgb 1, 0.5)", "B_Width", "0.1 and -0.2"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.name);
@@ -292,11 +302,11 @@ TEST(QMapImageInc, QMapIncStillProvidesQMapImage) {
 
 TEST(QMapImageInc, MacrosRejectBadArguments) {
   const MacroMisuse cases[] = {
-      {"frame_negative", "QMap_Image_Frame(\"a.png\", F, -1, 0, 100)", "Frame"},
-      {"time_scale_negative", "QMap_Image_Frame(\"a.png\", F, 0, -0.5, 100)", "Time_Scale"},
-      {"mark_scale_zero", "QMap_Image_Frame(\"a.png\", F, 0, 0, 0)", "Mark_Scale"},
-      {"no_extension", "QMap_Image(\"photo\", F)", "File"},
-      {"unknown_type", "QMap_Image(\"photo.xyz\", F)", "File"},
+      {"frame_negative", "QMap_Image_Frame(\"a.png\", F, -1, 0, 100)", "Frame", "-1"},
+      {"time_scale_negative", "QMap_Image_Frame(\"a.png\", F, 0, -0.5, 100)", "Time_Scale", "-0.5"},
+      {"mark_scale_zero", "QMap_Image_Frame(\"a.png\", F, 0, 0, 0)", "Mark_Scale", "0"},
+      {"no_extension", "QMap_Image(\"photo\", F)", "File", ""},
+      {"unknown_type", "QMap_Image(\"photo.xyz\", F)", "File", ""},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.name);
@@ -359,10 +369,10 @@ TEST(QMapStylesInc, LineStylesDrawTheirLines) {
 
 TEST(QMapStylesInc, LineStylesRejectBadWidths) {
   const MacroMisuse cases[] = {
-      {"lines_profile_negative", "QMap_Lines(-0.01, 0.002, rgb 0)", "Profile_Width"},
-      {"lines_inner_over", "QMap_Lines(0.004, 0.2, rgb 0)", "Inner_Width"},
-      {"lines_shadow_over", "QMap_Lines_Shadow(0.5, rgb 0)", "Width"},
-      {"lines_dashed_zero", "QMap_Lines_Dashed(0, rgb 0)", "Scale"},
+      {"lines_profile_negative", "QMap_Lines(-0.01, 0.002, rgb 0)", "Profile_Width", "-0.01"},
+      {"lines_inner_over", "QMap_Lines(0.004, 0.2, rgb 0)", "Inner_Width", "0.2"},
+      {"lines_shadow_over", "QMap_Lines_Shadow(0.5, rgb 0)", "Width", "0.5"},
+      {"lines_dashed_zero", "QMap_Lines_Dashed(0, rgb 0)", "Scale", "0"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.name);
