@@ -5,10 +5,15 @@
 #                         dpkg -x into a scratch root, the demo rendered with the extracted
 #                         binary, which reads the root's own povray.conf (render)
 #   install.lintian       lintian on the three packages: no E: line; skipped without lintian
+#   install.man_options   the tools' man pages name every option of their --help, and no other
 #   install.dpkg          as root: dpkg -i, the demo rendered by /usr/bin/povray-qmap from an
 #                         unrelated folder, the stock povray untouched and rendering, dpkg -r
 #                         and --purge leave nothing; skipped when not root or when povray-qmap
 #                         is on the machine already (render, root)
+add_test(NAME install.man_options
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/man_options_test.sh $<TARGET_FILE_DIR:qmap-compare>
+          ${PROJECT_SOURCE_DIR}/docs/man)
+set_tests_properties(install.man_options PROPERTIES LABELS install)
 if(QMAP_BUILD_POVRAY)
   add_test(NAME install.relocatable
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR}
