@@ -13,6 +13,13 @@ endif()
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set(QMAP_TOOLS_WARNINGS -Wall -Wextra -Wpedantic)
 endif()
+# Debian's hardening (dpkg-buildflags; debian/rules builds povray with hardening=+all), as the
+# packaged tools need it (lintian: hardening-no-fortify-functions, hardening-no-bindnow):
+# fortified libc calls in optimised builds, and a read-only GOT resolved at load time.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang" AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  add_compile_definitions($<$<NOT:$<CONFIG:Debug>>:_FORTIFY_SOURCE=2>)
+  add_link_options(LINKER:-z,relro LINKER:-z,now)
+endif()
 # The tools land in build/bin, next to povray-qmap (cmake/povray.cmake).
 if(CMAKE_RUNTIME_OUTPUT_DIRECTORY)
   set(QMAP_TOOLS_BIN_DIR ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
