@@ -7,7 +7,8 @@
 #   * from an unrelated folder, with a HOME that has no povray.conf, `povray-qmap` found on
 #     PATH is /usr/bin/povray-qmap and renders the demo, hatched (ink and paper); it reads
 #     the package's povray.conf (a refused write names it); qmap-video on PATH renders a
-#     frame with it; the man pages are found;
+#     frame with it; the man pages are found; a libqmap program builds with find_package(qmap)
+#     (no hint) and runs;
 #   * the stock povray is untouched: the checksums of every file of the packages povray and
 #     povray-includes (/usr/bin/povray, /etc/povray/3.7/povray.conf, ...) are the same
 #     before and after, dpkg --verify finds nothing, and /usr/bin/povray still renders;
@@ -104,6 +105,13 @@ if command -v man > /dev/null; then
     [ "$(man -w "$m" 2>/dev/null)" = "/usr/share/man/man1/$m.1.gz" ] || fail "man -w $m: $(man -w "$m" 2>&1)"
   done
 fi
+
+# libqmap-dev: find_package(qmap) finds /usr/lib/cmake/qmap with no hint, and the program runs
+cmake -S "$src/libqmap/tests/consumer" -B consumer -DCMAKE_BUILD_TYPE=Release > consumer.log 2>&1 &&
+  cmake --build consumer >> consumer.log 2>&1 ||
+  { tail -n 20 consumer.log >&2; fail "a libqmap consumer does not build with the installed libqmap-dev"; }
+grep -q '/usr/lib/cmake/qmap' consumer/CMakeCache.txt || fail "find_package(qmap) did not use /usr/lib/cmake/qmap"
+consumer/qmap_consumer > consumer.out 2>&1 || fail "the libqmap consumer failed: $(cat consumer.out)"
 
 # the stock povray: its files unchanged, and it still renders (with its own conf)
 stock_sums > "$work/stock.after"

@@ -12,7 +12,8 @@
 #   * dpkg -x of all three into a scratch root; from an unrelated folder the extracted binary
 #     renders the demo (scenes/demo_still_life.pov) and the picture has ink and paper; it
 #     reads the root's own povray.conf (a refused write names it as the file in force); the
-#     extracted tools answer --version.
+#     extracted tools answer --version; a libqmap program builds with libqmap-dev's qmap.pc
+#     (pkg-config) and runs.
 # lintian runs in lintian_test.sh (ctest install.lintian), dpkg -i in dpkg_test.sh.
 # Usage: package_test.sh BUILD_DIR WORK_DIR SOURCE_DIR
 set -uo pipefail
@@ -95,4 +96,11 @@ grep -q "I/O restrictions of $root/etc/povray-qmap/3.7/povray.conf permit writin
 for t in qmap-compare qmap-mesh qmap-video qmap-farm; do
   "$root/usr/bin/$t" --version > /dev/null 2>&1 || fail "the extracted $t --version failed"
 done
+# libqmap-dev: a program built with `pkg-config qmap` from the extracted root runs
+export PKG_CONFIG_PATH=$root/usr/lib/pkgconfig
+flags=$(pkg-config --cflags --libs qmap) || fail "pkg-config qmap failed with libqmap-dev's qmap.pc"
+grep -q -- "-I$root/usr/" <<<"$flags" || fail "qmap.pc does not point into the root: $flags"
+g++ -std=c++17 "$src/libqmap/tests/consumer/main.cpp" -o consumer $flags > consumer.log 2>&1 ||
+  { tail -n 20 consumer.log >&2; fail "a libqmap consumer does not build against libqmap-dev"; }
+./consumer > consumer.out 2>&1 || fail "the libqmap consumer failed: $(cat consumer.out)"
 echo "package_test: ok"
