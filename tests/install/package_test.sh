@@ -11,7 +11,8 @@
 #     /etc/povray);
 #   * dpkg -x of all three into a scratch root; from an unrelated folder the extracted binary
 #     renders the demo (scenes/demo_still_life.pov) and the picture has ink and paper; it
-#     reads the root's own povray.conf (a refused write names it as the file in force); the
+#     reads the root's own povray.conf (a refused write names it as the file in force) and
+#     refuses writes into its directory, as into /etc/povray/3.7; the
 #     extracted tools answer --version; a libqmap program builds with libqmap-dev's qmap.pc
 #     (pkg-config) and runs.
 # lintian runs in lintian_test.sh (ctest install.lintian), dpkg -i in dpkg_test.sh.
@@ -93,6 +94,12 @@ out=$("$root/usr/bin/povray-qmap" +Idemo_still_life.pov +O/proc/refused.ppm +FP 
   fail "a write to /proc/refused.ppm was permitted"
 grep -q "I/O restrictions of $root/etc/povray-qmap/3.7/povray.conf permit writing" <<<"$out" ||
   fail "the extracted povray-qmap does not read $root/etc/povray-qmap/3.7/povray.conf: $out"
+# ... and a scene may not write beside it, though it is below /tmp (read+write*)
+out=$("$root/usr/bin/povray-qmap" +Idemo_still_life.pov +O"$root/etc/povray-qmap/3.7/x.ppm" +FP +W8 +H8 -D -V 2>&1) &&
+  fail "a write into $root/etc/povray-qmap/3.7 was permitted"
+grep -q "configuration directories (/etc/povray/3.7, $root/etc/povray-qmap/3.7," <<<"$out" ||
+  fail "a write into $root/etc/povray-qmap/3.7 is not refused as one into a configuration directory: $out"
+[ ! -e "$root/etc/povray-qmap/3.7/x.ppm" ] || fail "the refused write left $root/etc/povray-qmap/3.7/x.ppm"
 for t in qmap-compare qmap-mesh qmap-video qmap-farm; do
   "$root/usr/bin/$t" --version > /dev/null 2>&1 || fail "the extracted $t --version failed"
 done
