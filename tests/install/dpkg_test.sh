@@ -29,7 +29,8 @@ dpkg() { PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin comma
 
 [ "$(id -u)" -eq 0 ] || skip "not root (dpkg -i needs root; CI runs as root)"
 command -v dpkg > /dev/null || skip "no dpkg"
-exec 9> /run/lock/povray-qmap-dpkg-test.lock && flock -w 300 9 || fail "another dpkg_test holds the lock"
+exec 9> /tmp/povray-qmap-dpkg-test.lock || fail "cannot open /tmp/povray-qmap-dpkg-test.lock"
+flock -w 300 9 || fail "another dpkg_test has held /tmp/povray-qmap-dpkg-test.lock for 300 s"
 for p in "${packages[@]}"; do
   status=$(dpkg-query -W -f='${db:Status-Abbrev} ${Version}' "$p" 2>/dev/null) || continue
   case $status in
