@@ -3,6 +3,7 @@
 #include <qmap/qmap.h>
 
 #include "footprint.h"
+#include "screen.h"
 #include "slab_fold.h"
 #include "tables.h"
 
@@ -153,6 +154,89 @@ double coverageImages(const QMap& m, const Tables& t, const Band& b, const Shade
 }
 }  // namespace
 
+namespace {
+using detail::Band;
+using detail::Tables;
+// Screen-stable marks (qmap/screen.h): each set's octave from its
+// footprint extent f_s = W |H_s| (detail::Footprint, G_s of the fold: R's
+// and N's own derivatives are left out, as for the filter), and its extent
+// for the filter (0 with filter off: point tests).
+void screenSets(const QMapParams& p, const detail::FoldedSlabs& folded, int count, const ShadeInput& in,
+                ScreenOctave* octave, double* f) {
+    const double W = in.footprint;
+    const bool footprint = W > 0.0 && std::isfinite(W);
+    const double target = p.screenGap * p.imageWidth;  // T, pixels
+    for (int s = 0; s < count; ++s) {
+        f[s] = 0.0;
+        octave[s] = ScreenOctave{};
+    }
+    if (!footprint) return;  // octave 0, no fade: the object-space marks
+    const detail::Footprint fp(in);
+    for (int s = 0; s < count; ++s) {
+        const double extent = fp.extent(folded.gradientX[s], folded.gradientY[s], folded.gradientZ[s]);
+        octave[s] = screenOctave(extent, p.gap.value, target);
+        f[s] = p.filter ? extent : 0.0;
+    }
+}
+
+// G with screen-stable marks (Eq. 1, 4, 5, 7, 10-14): M, R and N as on the
+// general path, then each image's sets in their octaves, combined by the
+// mark's polynomial (the sets independent, as filter on does; with filter
+// off every c_s is 0 or 1 and the polynomial is the mark itself).
+double screenCoverage(const QMap& m, const Tables& t, const Band& b, const ShadeInput& in, bool allIn,
+                      const detail::FoldedSlabs& folded) {
+    const QMapParams& p = m.params();
+    Vec3 ny(0.0);
+    bool adjust = t.widthAdjust && !allIn;
+    if (adjust) {
+        ny = m.normalToQMapSpace(in.normal);                 // Eq. 4
+        adjust = ny.x != 0.0 || ny.y != 0.0 || ny.z != 0.0;  // no normal: no Eq. 10
+    }
+    double change[SlabSets::kMaxSets];
+    const double* widthChange;  // Eq. 10 through R
+    const Vec3 z = squiggled(t, b, m.toQMapSpace(in.position), ny, adjust, change, widthChange);  // Eq. 1, 5
+    Vec3 images[QMap::kMaxImages], normals[QMap::kMaxImages];
+    const int count = t.fracture(z, ny, images, adjust ? normals : nullptr);  // Eq. 7
+    if (count == 0) return 0.0;
+    if (allIn) return 1.0;
+    const int sets = t.slabs.count();
+    ScreenOctave octave[SlabSets::kMaxSets];
+    double f[SlabSets::kMaxSets];
+    screenSets(p, folded, sets, in, octave, f);
+    const SlabSets::Adapted& a = b.slabs;
+    double missed = 1.0;  // any image in: 1 - prod_i (1 - P_i)
+    for (int i = 0; i < count && missed > 0.0; ++i) {
+        const Vec3& x = images[i];
+        const Vec3& n = normals[i];
+        double c[SlabSets::kMaxSets] = {};  // unused sets: 0, so the polynomial drops them
+        for (int s = 0; s < sets; ++s) {
+            const SlabSet& set = t.slabs[s];
+            const Vec3& ms = set.normal;
+            double w = a.w[s];
+            if (adjust) {
+                const double cosine = n.x * ms.x + n.y * ms.y + n.z * ms.z;               // n . m
+                double sine = std::sqrt(detail::positive(1.0 - cosine * cosine));         // |n x m|
+                if (widthChange) sine = detail::positive(sine + widthChange[s]);          // through R
+                w = a.w[s] * sine;                                                        // Eq. 10
+            }
+            const double d = (x.x * ms.x + x.y * ms.y + x.z * ms.z) - set.originDotNormal;  // Eq. 13
+            c[s] = detail::screenSlab(d, a.g[s], w, octave[s], f[s]);  // Eq. 11, 12 in the octave
+        }
+        double P = Marks::evaluate(b.markPolynomial, c);  // Eq. 14
+        P = P > 0.0 ? (P < 1.0 ? P : 1.0) : 0.0;
+        missed *= 1.0 - P;
+    }
+    return 1.0 - missed;
+}
+}  // namespace
+
+bool QMap::screenOctaves(const ShadeInput& in, ScreenOctave* perSet) const {
+    if (!(params_.screenGap > 0.0)) return false;
+    double f[SlabSets::kMaxSets];
+    screenSets(params_, folded_, tables_->slabs.count(), in, perSet, f);
+    return true;
+}
+
 bool QMap::widthChange(const Vec3& y, const Vec3& n, double I, double* change) const {
     const detail::Tables& t = *tables_;
     Band scratch;
@@ -186,6 +270,7 @@ double QMap::coverage(const ShadeInput& in, double I) const {
     if (mask == 0) return 0.0;                        // nothing is ever in
     const bool allIn = mask == t.marks.allIn();
     if (allIn && t.fracture.identity()) return 1.0;  // one image, and every r is in
+    if (params_.screenGap > 0.0) return screenCoverage(*this, t, b, in, allIn, folded_);  // screen-stable marks
     const double W = in.footprint;
     const bool filtered = params_.filter && W > 0.0 && std::isfinite(W);
     double P;  // plain: one image, the sets folded into object space
@@ -196,7 +281,7 @@ double QMap::coverage(const ShadeInput& in, double I) const {
     return coverageImages(*this, t, b, in, allIn, folded_);
 }
 
-bool QMap::usesFootprint() const { return params_.filter && !caseIndependent_; }
+bool QMap::usesFootprint() const { return (params_.filter || params_.screenGap > 0.0) && !caseIndependent_; }
 
 std::size_t QMap::tableBytes() const {
     const detail::Tables& t = *tables_;

@@ -29,6 +29,7 @@ const Entry kItems[] = {
     {Section::Block, "width_bands", N, Keyword::WidthBands},
     {Section::Block, "light_opacity", N, Keyword::LightOpacity},
     {Section::Block, "diffuse_opacity", N, Keyword::DiffuseOpacity},
+    {Section::Block, "screen_gap", N, Keyword::ScreenGap},
     {Section::Block, "width_adjust", ItemKind::Flag},
     {Section::Block, "filter", ItemKind::Flag},
     {Section::Block, "squiggle", ItemKind::Nested, Keyword::Gap, Section::Squiggle},
@@ -166,6 +167,7 @@ std::string BlockReader::number(Section section, std::string_view keyword, doubl
     case Section::Block:
         if (k == Keyword::LightOpacity) params_.lightOpacity = value;
         else if (k == Keyword::DiffuseOpacity) params_.diffuseOpacity = value;
+        else if (k == Keyword::ScreenGap) params_.screenGap = value;
         else part(isGap(k) ? params_.gap : params_.width, k) = value;
         break;
     case Section::SlabSet: override(slabSet(), k) = value; break;
@@ -302,6 +304,14 @@ std::string BlockReader::close(Section section) {
 }
 
 void BlockReader::transform(const Transform& t) { moved_ = moved_.followedBy(t); }
+
+std::string BlockReader::imageWidth(double pixels) {
+    if (!(pixels == params_.imageWidth)) {
+        params_.imageWidth = pixels;
+        if (params_.screenGap > 0.0) modified_ = true;  // a new scale for the inherited screen_gap
+    }
+    return checkValue(Keyword::ImageWidth, pixels);
+}
 
 QMap BlockReader::build() const {
     if (base_ && !modified_) {  // only moved: keep the base's shared tables

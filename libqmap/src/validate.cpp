@@ -21,7 +21,7 @@ Rule ruleOf(Keyword k) {
     switch (k) {
     case Keyword::Gap: case Keyword::GapBase: case Keyword::WidthBase: case Keyword::AmplitudeBase:
     case Keyword::Wavelength: case Keyword::WavelengthBase: case Keyword::NoisePeriod:
-    case Keyword::FracturePeriod:
+    case Keyword::FracturePeriod: case Keyword::ImageWidth:
         return Rule::Positive;
     case Keyword::Width: case Keyword::Amplitude: return Rule::NonNegative;
     case Keyword::GapBands: case Keyword::WidthBands: case Keyword::AmplitudeBands:
@@ -30,6 +30,7 @@ Rule ruleOf(Keyword k) {
     case Keyword::NoiseSamples: case Keyword::FractureSamples: return Rule::Samples;
     case Keyword::FractureAngle: return Rule::Angle;
     case Keyword::LightOpacity: case Keyword::DiffuseOpacity: case Keyword::ColourMapValue:
+    case Keyword::ScreenGap:
         return Rule::Unit;
     case Keyword::Operator: return Rule::Operator;
     case Keyword::NoiseRange: case Keyword::Seed: return Rule::Finite;
@@ -186,6 +187,8 @@ const char* keywordName(Keyword k) {
     case Keyword::LightOpacity: return "light_opacity";
     case Keyword::DiffuseOpacity: return "diffuse_opacity";
     case Keyword::ColourMapValue: return "color_map";
+    case Keyword::ScreenGap: return "screen_gap";
+    case Keyword::ImageWidth: return "image_width";
     }
     return "?";
 }
@@ -348,6 +351,9 @@ std::vector<Problem> validate(const QMapParams& p) {
     c.composite("out", p.out);
     c.value("", Keyword::LightOpacity, p.lightOpacity);
     if (p.diffuseOpacity) c.value("", Keyword::DiffuseOpacity, *p.diffuseOpacity);
+    // Screen-stable marks
+    c.value("", Keyword::ScreenGap, p.screenGap);
+    if (p.screenGap > 0.0) c.value("", Keyword::ImageWidth, p.imageWidth);
     return problems;
 }
 

@@ -96,6 +96,18 @@ struct QMapParams {
     // QMap::coverage). Off, or with no footprint: binary marks.
     bool filter = true;
 
+    // Screen-stable marks (`screen_gap`, docs/qmap-reference.md section 5.9):
+    // with screenGap > 0 each slab set's gap and width are scaled by 2^o,
+    // the octave o chosen from the pixel footprint so that the block's gap
+    // stays near screenGap image widths on screen, and the next finer
+    // octave's in-between planes fade in with the footprint (see
+    // detail::ScreenOctave). 0: off, the object-space marks. Needs the
+    // footprint (QMap::usesFootprint), with filter on or off.
+    double screenGap = 0.0;   // 0..1 (a fraction of the image width)
+    // The image's width in pixels, which screenGap is a fraction of; the
+    // renderer's parser sets it (a footprint is one pixel across). > 0.
+    double imageWidth = 160.0;
+
     // Read from the first Q-map of a stack only (see Stack).
     double lightOpacity = 1.0;                  // 0..1
     std::optional<double> diffuseOpacity;       // 0..1; absent: the pigment's own

@@ -15,6 +15,7 @@
 #include <qmap/composite.h>
 #include <qmap/detail/folded_slabs.h>
 #include <qmap/params.h>
+#include <qmap/screen.h>
 #include <qmap/transform.h>
 #include <qmap/validate.h>
 #include <qmap/vec.h>
@@ -82,9 +83,15 @@ public:
     // images of the fracture combine as 1 - prod_i (1 - P_i). With filter
     // off, or footprint <= 0, it is exactly inside(): 0 or 1.
     double coverage(const ShadeInput& in, double I) const;
-    // True when this Q-map's result can depend on a footprint (filter on, and
-    // its in and out cases differ): the renderer need only trace ray cones then.
+    // True when this Q-map's result can depend on a footprint (filter on, or
+    // screen_gap > 0, and its in and out cases differ): the renderer need
+    // only trace ray cones then.
     bool usesFootprint() const;
+    // Screen-stable marks (screen_gap > 0, qmap/screen.h): each slab set's
+    // octave at a shading point, from its footprint. False (nothing
+    // written) when the option is off; with no footprint every set is in
+    // octave 0 without fade.
+    bool screenOctaves(const ShadeInput& in, ScreenOctave* perSet) const;
 
     // Fig. 12: this Q-map's compositing block for its coverage P (in when
     // P >= 1, out when P <= 0, else P in + (1 - P) out): X' = O_1(Z, X),

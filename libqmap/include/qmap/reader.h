@@ -86,6 +86,11 @@ public:
     // A transform item of the block, in order (M's inverse, Eq. 1, 4).
     void transform(const Transform& t);
 
+    // The renderer's image width in pixels, which screen_gap is a fraction
+    // of (QMapParams::imageWidth); a parser gives it once the block's items
+    // are read. "" or the problem (> 0).
+    std::string imageWidth(double pixels);
+
     // The closing brace. A block that sets its slab sets but writes no marks
     // keeps the default cross-hatch for its number of sets
     // (keepDefaultMarks). A block that only moves its base keeps the base's

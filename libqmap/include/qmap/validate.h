@@ -39,6 +39,7 @@ enum class Keyword {
     NoiseSamples, NoisePeriod, NoiseRange,  // NoiseRange: checks lo <= hi via checkRange
     FractureAngle, FracturePeriod, FractureSamples,
     Seed, Operator, LightOpacity, DiffuseOpacity, ColourMapValue,
+    ScreenGap, ImageWidth,  // screen_gap (0..1) and the image width it is relative to (> 0)
 };
 const char* keywordName(Keyword k);  // the scene keyword, e.g. "gap_base"
 std::string checkValue(Keyword k, double v);

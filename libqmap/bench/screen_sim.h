@@ -1,0 +1,127 @@
+// A pinhole camera beside a hatched wall, evaluated through libqmap
+// alone: the surface-point measures of screen-stable marks (screen_gap), for
+// bench/screen.sh (qmap_screen) and the unit tests (screen_test.cpp).
+//
+// The scene is bench/screen/scenes/screen_wall.pov: a hatched wall receding
+// from the camera (WallCamera), 60 degrees across. Each pixel's footprint is the ray cone of
+// pov_patch/trace-ray-cones.patch (perspective camera): the RMS over the right
+// and lower neighbours of the angle between the rays, times the distance.
+#pragma once
+
+#include <qmap/qmap.h>
+
+#include <cmath>
+#include <vector>
+
+namespace qmap::sim {
+
+// The camera looks along z, yawed right so that the vanishing point of z
+// lies on column W/6; the wall x = 1 fills the image right of it, from 0.8
+// units away at the right edge to the far distance at the vanishing point
+// (about 27 units 16 columns right of it at 640 pixels across). The hatch's
+// lines on the wall are vertical on screen (planes z = k g): the row
+// spectrum gives their spacing, and one image column is one depth.
+struct WallCamera {
+    int width = 64, height = 48;
+    double z = 0.0;  // the camera at <0, 0, z>
+    Vec3 direction, right, up;
+
+    WallCamera(int w, int h, double cameraZ) : width(w), height(h), z(cameraZ) {
+        const double aspect = static_cast<double>(w) / h;
+        const double tanHalfH = std::tan(30.0 * M_PI / 180.0);
+        const double yaw = std::atan(2.0 * tanHalfH / 3.0);  // z's vanishing point on column W/6
+        direction = Vec3(std::sin(yaw), 0.0, std::cos(yaw)) * (aspect / (2.0 * tanHalfH));
+        right = Vec3(std::cos(yaw), 0.0, -std::sin(yaw)) * aspect;
+        up = Vec3(0.0, 1.0, 0.0);
+    }
+    Vec3 origin() const { return Vec3(0.0, 0.0, z); }
+    // The ray through pixel (x, y) (0, 0 top left), as CreateCameraRay makes it.
+    Vec3 ray(double x, double y) const {
+        const double x0 = (x + 0.5) / width - 0.5, y0 = 0.5 - (y + 0.5) / height;
+        return direction + right * x0 + up * y0;
+    }
+    // The cone spread for a ray d of CreateCameraRay's scale (SetRayCone's closed form).
+    double spread(const Vec3& d) const {
+        const Vec3 r[2] = {right / static_cast<double>(width), up / static_cast<double>(height)};
+        const double dd = d.x * d.x + d.y * d.y + d.z * d.z;
+        double s2 = 0.0;
+        for (const Vec3& v : r) {
+            const double rd = v.x * d.x + v.y * d.y + v.z * d.z;
+            s2 += (v.x * v.x + v.y * v.y + v.z * v.z - rd * rd / dd) / dd;
+        }
+        return std::sqrt(s2 / 2.0);
+    }
+    // The shading input for the wall point p seen from this camera.
+    ShadeInput at(const Vec3& p) const {
+        ShadeInput in;
+        in.position = p;
+        in.normal = Vec3(-1.0, 0.0, 0.0);
+        in.light = Rgb{1.0, 1.0, 1.0};
+        in.diffuse = Rgb{1.0, 1.0, 1.0};
+        in.diffuseOpacity = 1.0;
+        const Vec3 v = p - origin();
+        const double along = v.x * direction.x + v.y * direction.y + v.z * direction.z;
+        const double dd = direction.x * direction.x + direction.y * direction.y + direction.z * direction.z;
+        const Vec3 d = v * (dd / along);  // the ray at CreateCameraRay's scale
+        in.direction = d;
+        in.footprint = spread(d) * std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+        return in;
+    }
+    // The wall point under pixel (x, y); false where the ray misses the wall.
+    bool wall(double x, double y, Vec3* p) const {
+        const Vec3 d = ray(x, y);
+        if (!(d.x > 0.0)) return false;
+        *p = origin() + d * (1.0 / d.x);
+        return true;
+    }
+    double vanishingColumn() const { return width / 6.0; }
+};
+
+// The share of ink that changes between frames at fixed surface points, for
+// a dolly of the camera along z: the points are the wall points of frame
+// t's pixel centres (from `firstColumn` columns right of the vanishing point), ink is
+// coverage >= 0.5 (I = 1 for every point: the tone of the Q-map's first band).
+struct Swimming {
+    long ink = 0;         // points that are ink in frame t or t + 1
+    long changed = 0;     // of those, the points whose ink changed
+    long fadingChanged = 0;  // ... where some set's octave is fading in frame t or t + 1
+    long fading = 0;      // ink points in a fading octave
+    double share() const { return ink ? static_cast<double>(changed - fadingChanged) / ink : 0.0; }
+    double shareAll() const { return ink ? static_cast<double>(changed) / ink : 0.0; }
+};
+
+inline bool anyFading(const QMap& m, const ShadeInput& in) {
+    ScreenOctave o[3];
+    if (!m.screenOctaves(in, o)) return false;
+    const int sets = m.params().slabSets.empty() ? 3 : static_cast<int>(m.params().slabSets.size());
+    for (int s = 0; s < sets; ++s)
+        if (o[s].fading()) return true;
+    return false;
+}
+
+inline Swimming swimming(const QMap& m, int width, int height, int frames, double step, double firstColumn) {
+    Swimming r;
+    for (int t = 0; t + 1 < frames; ++t) {
+        const WallCamera a(width, height, step * t), b(width, height, step * (t + 1));
+        for (int y = 0; y < height; ++y) {
+            for (int x = 0; x < width; ++x) {
+                Vec3 p;
+                if (x + 0.5 - a.vanishingColumn() < firstColumn) continue;
+                if (!a.wall(x, y, &p) || !(p.z > b.z + 0.5)) continue;  // still well in front of the next frame's camera
+                const ShadeInput ia = a.at(p), ib = b.at(p);
+                const bool inkA = m.coverage(ia, 1.0) >= 0.5, inkB = m.coverage(ib, 1.0) >= 0.5;
+                if (!inkA && !inkB) continue;
+                const bool fade = anyFading(m, ia) || anyFading(m, ib);
+                ++r.ink;
+                r.fading += fade;
+                if (inkA != inkB) {
+                    ++r.changed;
+                    r.fadingChanged += fade;
+                }
+            }
+        }
+    }
+    return r;
+}
+
+}  // namespace qmap::sim
