@@ -143,6 +143,10 @@ if(QMAP_BUILD_BENCH)
   target_link_libraries(qmap_points PRIVATE qmap::qmap)
   target_compile_options(qmap_points PRIVATE ${QMAP_WARNINGS})
   target_include_directories(qmap_points PRIVATE src)
+  # Screen-stable marks: the dolly's surface-point measure (bench/screen.sh).
+  add_executable(qmap_screen bench/qmap_screen.cpp)
+  target_link_libraries(qmap_screen PRIVATE qmap::qmap)
+  target_compile_options(qmap_screen PRIVATE ${QMAP_WARNINGS})
   # Hashes of results over random Q-maps and inputs, to diff before/after.
   add_executable(qmap_hashes bench/qmap_hashes.cpp)
   target_link_libraries(qmap_hashes PRIVATE qmap::qmap)

@@ -84,18 +84,25 @@ struct WallCamera {
 struct Swimming {
     long ink = 0;         // points that are ink in frame t or t + 1
     long changed = 0;     // of those, the points whose ink changed
-    long fadingChanged = 0;  // ... where some set's octave is fading in frame t or t + 1
-    long fading = 0;      // ink points in a fading octave
+    long fadingChanged = 0;  // ... where some set's octave fades between frame t and t + 1
+    long fading = 0;      // ink points whose octave fades between the frames
     double share() const { return ink ? static_cast<double>(changed - fadingChanged) / ink : 0.0; }
     double shareAll() const { return ink ? static_cast<double>(changed) / ink : 0.0; }
 };
 
-inline bool anyFading(const QMap& m, const ShadeInput& in) {
-    ScreenOctave o[3];
-    if (!m.screenOctaves(in, o)) return false;
+// Whether some set's octave is fading at the point between two frames: its
+// lambda (octave + phase) passes through a fade window [o + kScreenFadeStart,
+// o + kScreenFadeEnd] on the way from frame t's footprint to frame t + 1's
+// (a frame's step can cross a whole window).
+inline bool fadingBetween(const QMap& m, const ShadeInput& a, const ShadeInput& b) {
+    ScreenOctave oa[3], ob[3];
+    if (!m.screenOctaves(a, oa) || !m.screenOctaves(b, ob)) return false;
     const int sets = m.params().slabSets.empty() ? 3 : static_cast<int>(m.params().slabSets.size());
-    for (int s = 0; s < sets; ++s)
-        if (o[s].fading()) return true;
+    for (int s = 0; s < sets; ++s) {
+        const double la = oa[s].octave + oa[s].phase, lb = ob[s].octave + ob[s].phase;
+        const double lo = std::fmin(la, lb), hi = std::fmax(la, lb);
+        if (std::floor(hi - kScreenFadeStart) >= std::ceil(lo - kScreenFadeEnd)) return true;
+    }
     return false;
 }
 
@@ -111,7 +118,7 @@ inline Swimming swimming(const QMap& m, int width, int height, int frames, doubl
                 const ShadeInput ia = a.at(p), ib = b.at(p);
                 const bool inkA = m.coverage(ia, 1.0) >= 0.5, inkB = m.coverage(ib, 1.0) >= 0.5;
                 if (!inkA && !inkB) continue;
-                const bool fade = anyFading(m, ia) || anyFading(m, ib);
+                const bool fade = fadingBetween(m, ia, ib);
                 ++r.ink;
                 r.fading += fade;
                 if (inkA != inkB) {

@@ -300,8 +300,8 @@ TEST(ScreenMarks, ResolutionDoesNotChangeTheOctaves) {
 }
 
 TEST(ScreenMarks, NoSwimmingInADolly) {
-    // 16 frames toward the plane: a surface point's ink changes only where an
-    // octave is fading.
+    // 16 frames toward the wall: a surface point's ink changes only where an
+    // octave fades between the frames (sim::fadingBetween).
     const int W = 160, H = 120;
     QMapParams p = wall(0.04, W);
     p.slabSets.push_back(SlabSetParams{});  // and the y-normal set: a cross-hatch

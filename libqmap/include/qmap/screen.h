@@ -29,8 +29,8 @@ struct ScreenOctave {
     bool fading() const { return fade > 0.0 && fade < 1.0; }
 };
 
-constexpr double kScreenFadeStart = 0.25;  // phi up to here: the in-between planes are full lines
-constexpr double kScreenFadeEnd = 0.75;    // phi from here: they are not drawn
+constexpr double kScreenFadeStart = 0.375; // phi up to here: the in-between planes are full lines
+constexpr double kScreenFadeEnd = 0.625;   // phi from here: they are not drawn
 constexpr int kScreenMaxOctave = 60;       // |o| is held to this (2^60: far beyond any scene)
 
 // alpha(phi): 1 at or below kScreenFadeStart, 0 at or above kScreenFadeEnd,

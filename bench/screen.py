@@ -1,0 +1,215 @@
+#!/usr/bin/env python3
+"""Screen-stable marks benchmark: object-space (filter on) against screen_gap 0.02 (filter on).
+
+On bench/screen/scenes/screen_wall.pov (a wall receding over more than 20x in depth, hatched with
+vertical lines; one image column is one depth) it measures, from renders by build/bin/povray-qmap:
+
+  * spacing: per band of 40 columns, the dominant line spacing in pixels from the row spectrum
+    (Hann window, power summed over every 4th row of the middle half); near / mid / far and the
+    range over all bands, against the target 0.02 * W;
+  * tone: per band, the mean ink (1 - the linear pixel value), and its difference to the
+    object-space Q-map's;
+  * flicker: a 16-frame dolly (0.24 a frame along z), the mean over consecutive frame pairs of the
+    mean absolute difference of the pixels over the wall (bench/aa.sh's measure, here over every
+    wall column from 4 columns right of the vanishing point);
+  * swimming: qmap_screen's surface-point measure (libqmap/bench/screen_sim.h): of the surface
+    points that are ink in frame t or t + 1, the share whose ink changes, all of them and those not
+    in a fading octave;
+  * cost: POV-Ray's trace time, the median of interleaved +WT1 runs, side by side, and its ratio.
+
+Writes bench/results/screen.md and docs/images/screen_wall.png (object-space | screen-stable, the
+first and the last frame of the dolly). Run through bench/screen.sh.
+"""
+import argparse
+import cmath
+import math
+import os
+import re
+import statistics
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+SCENE = os.path.join(HERE, "screen", "scenes", "screen_wall.pov")
+TRACE_RE = re.compile(r"Trace Time:\s+(\d+) hours\s+(\d+) minutes\s+(\d+) seconds \((\d+\.\d+) seconds\)")
+CONFIGS = [("object", 0), ("screen", 1)]
+SCREEN_GAP = 0.02
+
+
+def read_ppm(path):
+    with open(path, "rb") as f:
+        data = f.read()
+    parts, i = [], 0
+    while len(parts) < 4:  # P6 W H MAX
+        while data[i:i + 1].isspace():
+            i += 1
+        if data[i:i + 1] == b"#":
+            while data[i:i + 1] != b"\n":
+                i += 1
+            continue
+        j = i
+        while not data[j:j + 1].isspace():
+            j += 1
+        parts.append(data[i:j])
+        i = j
+    i += 1
+    w, h, mx = int(parts[1]), int(parts[2]), int(parts[3])
+    step = 2 if mx > 255 else 1
+    px = data[i:]
+    img = []
+    for y in range(h):
+        row = []
+        for x in range(w):
+            o = ((y * w + x) * 3) * step
+            v = (px[o] << 8 | px[o + 1]) if step == 2 else px[o]
+            row.append(v / mx)  # the red channel: the picture is grey
+        img.append(row)
+    return img
+
+
+def render(exe, qms, size, out, extra=()):
+    args = [exe, "+I" + SCENE, "Declare=QMS=%d" % qms, "+W%d" % size[0], "+H%d" % size[1], "-D", "+WT1",
+            "-V", "+GS", "+GR", "-GW", "-GD", "+FP", "File_Gamma=1.0", "-A", "+O" + out] + list(extra)
+    p = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=os.path.dirname(out))
+    if p.returncode != 0 or "POV-Ray finished" not in p.stdout:
+        raise RuntimeError("render failed: %s\n%s" % (" ".join(args), p.stdout[-2000:]))
+    m = TRACE_RE.search(p.stdout)
+    return float(m.group(4)) if m else None
+
+
+def dominant_period(rows):
+    n = len(rows[0])
+    hann = [0.5 - 0.5 * math.cos(2 * math.pi * (x + 0.5) / n) for x in range(n)]
+    best, best_p = 0.0, 0.0
+    period = 2.0
+    while period <= n / 1.5:
+        power = 0.0
+        for row in rows:
+            mean = sum(row) / n
+            s = sum(hann[x] * (row[x] - mean) * cmath.exp(-2j * math.pi * x / period) for x in range(n))
+            power += abs(s) ** 2
+        if power > best:
+            best, best_p = power, period
+        period *= 1.01
+    return best_p
+
+
+def bands(size):
+    w = size[0]
+    band = 40
+    first = int(w / 6) + 4
+    return [(x0, x0 + band) for x0 in range(first, w - band + 1, band)], band
+
+
+def depth_of(size, column):
+    w, h = size
+    aspect = w / h
+    t = math.tan(math.radians(30))
+    yaw = math.atan(2 * t / 3)
+    x0 = (column + 0.5) / w - 0.5
+    d = (math.sin(yaw) * aspect / (2 * t) + math.cos(yaw) * aspect * x0, math.cos(yaw) * aspect / (2 * t) - math.sin(yaw) * aspect * x0)
+    return d[1] / d[0]  # z at x = 1, camera at z = 0 (the distance along z)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--size", default="640x240")
+    ap.add_argument("--frames", type=int, default=16)
+    ap.add_argument("--runs", type=int, default=3)
+    ap.add_argument("--build", default=os.path.join(ROOT, "build"))
+    ap.add_argument("--out", default=os.path.join(HERE, "results", "screen.md"))
+    ap.add_argument("--picture", default=os.path.join(ROOT, "docs", "images", "screen_wall.png"))
+    a = ap.parse_args()
+    size = tuple(int(v) for v in a.size.split("x"))
+    build = os.path.abspath(a.build)
+    if os.path.isdir(os.path.join(build, "povray-home")):
+        os.environ["HOME"] = os.path.join(build, "povray-home")
+    exe = os.path.join(build, "bin", "povray-qmap")
+    work = os.path.join(build, "bench", "screen")
+    os.makedirs(work, exist_ok=True)
+
+    # cost: interleaved runs, side by side
+    times = {k: [] for k, _ in CONFIGS}
+    for r in range(a.runs):
+        for k, q in (CONFIGS if r % 2 == 0 else CONFIGS[::-1]):
+            times[k].append(render(exe, q, size, os.path.join(work, k + ".ppm")))
+    img = {k: read_ppm(os.path.join(work, k + ".ppm")) for k, _ in CONFIGS}
+
+    bl, band = bands(size)
+    h = size[1]
+    rows_y = list(range(h // 4, 3 * h // 4, 4))
+    table = []
+    for x0, x1 in bl:
+        entry = {"x0": x0, "depth": depth_of(size, (x0 + x1) / 2)}
+        for k, _ in CONFIGS:
+            rows = [[1.0 - img[k][y][x] for x in range(x0, x1)] for y in rows_y]
+            entry[k + "_spacing"] = dominant_period(rows)
+            entry[k + "_ink"] = sum(sum(r) for r in rows) / (len(rows) * band)
+        table.append(entry)
+
+    # flicker over the dolly
+    flicker = {}
+    first_last = {}
+    for k, q in CONFIGS:
+        d = os.path.join(work, k + "_dolly")
+        os.makedirs(d, exist_ok=True)
+        render(exe, q, size, os.path.join(d, "frame.ppm"), ["+KFI1", "+KFF%d" % a.frames])
+        names = sorted((f for f in os.listdir(d) if f.endswith(".ppm")), key=lambda f: int(re.search(r"(\d+)\.ppm$", f).group(1)))
+        frames = [read_ppm(os.path.join(d, f)) for f in names]
+        x_first = int(size[0] / 6) + 4
+        diffs = []
+        for t in range(len(frames) - 1):
+            s, n = 0.0, 0
+            for y in range(h):
+                for x in range(x_first, size[0]):
+                    s += abs(frames[t][y][x] - frames[t + 1][y][x])
+                    n += 1
+            diffs.append(s / n)
+        flicker[k] = statistics.mean(diffs)
+        first_last[k] = (os.path.join(d, names[0]), os.path.join(d, names[-1]))
+
+    swim = subprocess.run([os.path.join(build, "libqmap", "qmap_screen"), str(size[0]), str(size[1]), str(a.frames)],
+                          stdout=subprocess.PIPE, text=True, check=True).stdout
+
+    # the picture: object-space | screen-stable, first and last dolly frame
+    panels = [first_last["object"][0], first_last["screen"][0], first_last["object"][1], first_last["screen"][1]]
+    os.makedirs(os.path.dirname(a.picture), exist_ok=True)
+    subprocess.run(["oiiotool"] + panels + ["--mosaic:pad=4", "2x2", "-o", a.picture], check=True, stdout=subprocess.DEVNULL)
+
+    target = SCREEN_GAP * size[0]
+    lines = ["# Screen-stable marks (screen_gap %g), %dx%d" % (SCREEN_GAP, size[0], size[1]), "",
+             "Written by bench/screen.sh (bench/screen.py). Scene: bench/screen/scenes/screen_wall.pov, a wall "
+             "receding from %.2f to %.1f units (%.0fx), vertical lines gap 0.05 width 0.015, filter on in both. "
+             "Target spacing %.1f pixels." % (table[-1]["depth"], table[0]["depth"], table[0]["depth"] / table[-1]["depth"], target), "",
+             "| columns | depth | object-space spacing (px) | screen spacing (px) | object ink | screen ink | ink difference |",
+             "|---|---:|---:|---:|---:|---:|---:|"]
+    for e in table:
+        lines.append("| %d-%d | %.2f | %.1f | %.1f | %.3f | %.3f | %+.3f |" % (
+            e["x0"], e["x0"] + band - 1, e["depth"], e["object_spacing"], e["screen_spacing"], e["object_ink"],
+            e["screen_ink"], e["screen_ink"] - e["object_ink"]))
+    sp = [e["screen_spacing"] for e in table]
+    osp = [e["object_spacing"] for e in table]
+    tone = max(abs(e["screen_ink"] - e["object_ink"]) for e in table)
+    far, mid, near = table[0], table[len(table) // 2], table[-1]
+    lines += ["",
+              "| measure | object-space | screen-stable | goal |", "|---|---:|---:|---|",
+              "| spacing near / mid / far (px) | %.1f / %.1f / %.1f | %.1f / %.1f / %.1f | within 2x of %.1f |" % (
+                  near["object_spacing"], mid["object_spacing"], far["object_spacing"],
+                  near["screen_spacing"], mid["screen_spacing"], far["screen_spacing"], target),
+              "| spacing range over all bands (px) | %.1f .. %.1f (%.1fx) | %.1f .. %.1f (%.2fx of target: %.2f .. %.2f) | 0.5 .. 2 |" % (
+                  min(osp), max(osp), max(osp) / min(osp), min(sp), max(sp), max(sp) / min(sp), min(sp) / target, max(sp) / target),
+              "| worst band tone difference to object-space | - | %.3f | <= 0.05 |" % tone,
+              "| flicker, %d-frame dolly (mean abs diff) | %.4f | %.4f | screen <= object |" % (a.frames, flicker["object"], flicker["screen"]),
+              "| trace time, median of %d (s) | %.3f | %.3f (ratio %.3f) | ratio <= 1.05 |" % (
+                  a.runs, statistics.median(times["object"]), statistics.median(times["screen"]),
+                  statistics.median(times["screen"]) / max(1e-9, statistics.median(times["object"]))),
+              "", "Swimming (qmap_screen, surface points, %d frames):" % a.frames, "", "```", swim.strip(), "```", ""]
+    os.makedirs(os.path.dirname(a.out), exist_ok=True)
+    with open(a.out, "w") as f:
+        f.write("\n".join(lines))
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()

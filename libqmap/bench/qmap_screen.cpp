@@ -1,0 +1,36 @@
+// qmap_screen: the surface-point measure of screen-stable marks for
+// bench/screen.sh. For a dolly toward the hatched wall of
+// bench/screen/scenes/screen_wall.pov (screen_sim.h's WallCamera), prints
+// the share of ink surface points that change between consecutive frames,
+// all of them and those not in a fading octave, with and without screen_gap.
+//   qmap_screen [WIDTH HEIGHT FRAMES STEP]     (default 640 240 16 0.24)
+#include <qmap/qmap.h>
+
+#include "screen_sim.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+int main(int argc, char** argv) {
+    const int W = argc > 1 ? std::atoi(argv[1]) : 640, H = argc > 2 ? std::atoi(argv[2]) : 240;
+    const int frames = argc > 3 ? std::atoi(argv[3]) : 16;
+    const double step = argc > 4 ? std::atof(argv[4]) : 0.24;  // the camera's move along z per frame
+    for (double screenGap : {0.0, 0.02}) {
+        qmap::QMapParams p;
+        qmap::SlabSetParams s;
+        s.normal = qmap::Vec3(0.0, 0.0, 1.0);
+        p.slabSets = {s};
+        p.marks = {"01"};
+        p.gap.value = 0.05;
+        p.width.value = 0.015;
+        p.screenGap = screenGap;
+        p.imageWidth = W;
+        const qmap::QMap m(p);
+        const qmap::sim::Swimming r = qmap::sim::swimming(m, W, H, frames, step, 4.0);
+        std::printf("%s step %g: ink %ld changed %ld fading %ld (%.3f) fading_changed %ld share_all %.5f "
+                    "share_not_fading %.5f\n",
+                    screenGap > 0.0 ? "screen" : "object", step, r.ink, r.changed, r.fading,
+                    r.ink ? static_cast<double>(r.fading) / r.ink : 0.0, r.fadingChanged, r.shareAll(), r.share());
+    }
+    return 0;
+}
