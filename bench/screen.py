@@ -112,6 +112,67 @@ def depth_of(size, column):
     return d[1] / d[0]  # z at x = 1, camera at z = 0 (the distance along z)
 
 
+def column_in_previous(size, u, t):
+    """The column of frame t (0-based) that sees the wall point of column u in frame t + 1: the
+    camera moves 0.24 along z a frame and the lines are vertical, so the row does not matter."""
+    w, h = size
+    aspect = w / h
+    tn = math.tan(math.radians(30))
+    yaw = math.atan(2 * tn / 3)
+    k = aspect / (2 * tn)
+    D = (math.sin(yaw) * k, math.cos(yaw) * k)
+    R = (math.cos(yaw) * aspect, -math.sin(yaw) * aspect)
+    x0 = (u + 0.5) / w - 0.5
+    zw = 0.24 * (t + 1) + (D[1] + R[1] * x0) / (D[0] + R[0] * x0)  # the wall point's z
+    q = zw - 0.24 * t
+    x0p = (q * D[0] - D[1]) / (R[1] - q * R[0])
+    return (x0p + 0.5) * w - 0.5
+
+
+def compensated(a, b, size, t, x_first):
+    """Motion-compensated flicker: the mean |b(u) - a(u')| over the wall, a sampled (linearly)
+    where frame t saw frame t + 1's wall point: what changed beyond the wall's own motion."""
+    w, h = size
+    s, n = 0.0, 0
+    for u in range(x_first, w):
+        up = column_in_previous(size, u, t)
+        if up < x_first or up > w - 1:
+            continue
+        i = int(up)
+        f = up - i
+        j = min(i + 1, w - 1)
+        for y in range(h):
+            s += abs(b[y][u] - ((1 - f) * a[y][i] + f * a[y][j]))
+            n += 1
+    return s / n if n else 0.0
+
+
+def aa_flicker(exe, qcmp, size, frames, work):
+    """bench/aa.sh's flicker on its receding plane (screen_plane_dolly.pov): the mean over the
+    consecutive pairs of qmap-compare's mean abs diff over the static region."""
+    sys.path.insert(0, HERE)
+    import aa  # noqa: E402  (its regions)
+    reg = aa.regions(*size)["static"]
+    out = {}
+    for k, q in CONFIGS:
+        d = os.path.join(work, "plane_" + k)
+        os.makedirs(d, exist_ok=True)
+        args = [exe, "+I" + os.path.join(HERE, "screen", "scenes", "screen_plane_dolly.pov"), "Declare=QMS=%d" % q,
+                "+W%d" % size[0], "+H%d" % size[1], "-D", "+WT1", "-V", "+GS", "+GR", "-GW", "-GD", "+FN", "-A",
+                "+KFI1", "+KFF%d" % frames, "+O" + os.path.join(d, "frame.png")]
+        p = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=d)
+        if p.returncode != 0:
+            raise RuntimeError(p.stdout[-2000:])
+        names = sorted((f for f in os.listdir(d) if f.endswith(".png")), key=lambda f: int(re.search(r"(\d+)\.png$", f).group(1)))
+        vals = []
+        for t in range(len(names) - 1):
+            text = subprocess.run([qcmp, os.path.join(d, names[t]), os.path.join(d, names[t + 1]), "--region",
+                                   "%d,%d,%d,%d" % reg], stdout=subprocess.PIPE, text=True).stdout
+            vals.append(float(re.search(r"^mean abs diff: (\S+)$", text, re.M).group(1)))
+        out[k] = statistics.mean(vals)
+    return out, reg
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--size", default="640x240")
@@ -148,8 +209,21 @@ def main():
             entry[k + "_ink"] = sum(sum(r) for r in rows) / (len(rows) * band)
         table.append(entry)
 
+    # tone on wide bands (about 9 line periods each, so that a partial period biases the mean
+    # by at most r (1 - r) / 9): far, middle and near thirds of the wall
+    first = int(size[0] / 6) + 4
+    third = (size[0] - first) // 3
+    tone_bands = []
+    for i in range(3):
+        x0, x1 = first + i * third, first + (i + 1) * third
+        e = {"x0": x0, "x1": x1, "depth0": depth_of(size, x0), "depth1": depth_of(size, x1 - 1)}
+        for k, _ in CONFIGS:
+            e[k] = sum(1.0 - img[k][y][x] for y in range(h) for x in range(x0, x1)) / (h * (x1 - x0))
+        tone_bands.append(e)
+
     # flicker over the dolly
     flicker = {}
+    flicker_mc = {}
     first_last = {}
     for k, q in CONFIGS:
         d = os.path.join(work, k + "_dolly")
@@ -167,10 +241,14 @@ def main():
                     n += 1
             diffs.append(s / n)
         flicker[k] = statistics.mean(diffs)
+        flicker_mc[k] = statistics.mean(compensated(frames[t], frames[t + 1], size, t, x_first) for t in range(len(frames) - 1))
         first_last[k] = (os.path.join(d, names[0]), os.path.join(d, names[-1]))
 
-    swim = subprocess.run([os.path.join(build, "libqmap", "qmap_screen"), str(size[0]), str(size[1]), str(a.frames)],
-                          stdout=subprocess.PIPE, text=True, check=True).stdout
+    swim = "".join(subprocess.run([os.path.join(build, "libqmap", "qmap_screen"), str(size[0]), str(size[1]),
+                                   str(a.frames), step], stdout=subprocess.PIPE, text=True, check=True).stdout
+                   for step in ("0.24", "0.06"))
+    plane_size = (size[0], size[0] * 3 // 4)
+    aa_fl, aa_reg = aa_flicker(exe, os.path.join(build, "bin", "qmap-compare"), plane_size, a.frames, work)
 
     # the picture: object-space | screen-stable, first and last dolly frame
     panels = [first_last["object"][0], first_last["screen"][0], first_last["object"][1], first_last["screen"][1]]
@@ -190,7 +268,8 @@ def main():
             e["screen_ink"], e["screen_ink"] - e["object_ink"]))
     sp = [e["screen_spacing"] for e in table]
     osp = [e["object_spacing"] for e in table]
-    tone = max(abs(e["screen_ink"] - e["object_ink"]) for e in table)
+    tone = max(abs(e["screen"] - e["object"]) for e in tone_bands)
+    band_tone = max(abs(e["screen_ink"] - e["object_ink"]) for e in table)
     far, mid, near = table[0], table[len(table) // 2], table[-1]
     lines += ["",
               "| measure | object-space | screen-stable | goal |", "|---|---:|---:|---|",
@@ -199,8 +278,14 @@ def main():
                   near["screen_spacing"], mid["screen_spacing"], far["screen_spacing"], target),
               "| spacing range over all bands (px) | %.1f .. %.1f (%.1fx) | %.1f .. %.1f (%.2fx of target: %.2f .. %.2f) | 0.5 .. 2 |" % (
                   min(osp), max(osp), max(osp) / min(osp), min(sp), max(sp), max(sp) / min(sp), min(sp) / target, max(sp) / target),
-              "| worst band tone difference to object-space | - | %.3f | <= 0.05 |" % tone,
-              "| flicker, %d-frame dolly (mean abs diff) | %.4f | %.4f | screen <= object |" % (a.frames, flicker["object"], flicker["screen"]),
+              "| tone: mean ink far / mid / near third (w/g = 0.3) | %s | %s | within 0.05 |" % (
+                  " / ".join("%.3f" % e["object"] for e in tone_bands), " / ".join("%.3f" % e["screen"] for e in tone_bands)),
+              "| tone: worst third's difference to object-space | - | %.3f | <= 0.05 |" % tone,
+              "| tone: worst 40-column band's difference (a band holds about 3 periods) | - | %.3f | - |" % band_tone,
+              "| flicker, wall dolly, raw frame difference (mean abs diff) | %.4f | %.4f | - |" % (flicker["object"], flicker["screen"]),
+              "| flicker, wall dolly, motion-compensated (mean abs diff) | %.4f | %.4f | screen <= object |" % (flicker_mc["object"], flicker_mc["screen"]),
+              "| flicker as bench/aa.sh: receding plane %dx%d, static region %s | %.4f | %.4f | screen <= object |" % (
+                  plane_size[0], plane_size[1], ",".join(str(v) for v in aa_reg), aa_fl["object"], aa_fl["screen"]),
               "| trace time, median of %d (s) | %.3f | %.3f (ratio %.3f) | ratio <= 1.05 |" % (
                   a.runs, statistics.median(times["object"]), statistics.median(times["screen"]),
                   statistics.median(times["screen"]) / max(1e-9, statistics.median(times["object"]))),

@@ -161,8 +161,11 @@ using detail::Tables;
 // footprint extent f_s = W |H_s| (detail::Footprint, G_s of the fold: R's
 // and N's own derivatives are left out, as for the filter), and its extent
 // for the filter (0 with filter off: point tests).
-void screenSets(const QMapParams& p, const detail::FoldedSlabs& folded, int count, const ShadeInput& in,
-                ScreenOctave* octave, double* f) {
+// The reference gap is the set's own unadapted gap g0 (its slab_set gap, or
+// the block's), so every band's gap keeps its ratio to it (Eq. 8).
+void screenSets(const QMapParams& p, const SlabSets& sets, const detail::FoldedSlabs& folded, const ShadeInput& in,
+                ScreenOctave* octave, double* f, bool phase = false) {
+    const int count = sets.count();
     const double W = in.footprint;
     const bool footprint = W > 0.0 && std::isfinite(W);
     const double target = p.screenGap * p.imageWidth;  // T, pixels
@@ -174,7 +177,7 @@ void screenSets(const QMapParams& p, const detail::FoldedSlabs& folded, int coun
     const detail::Footprint fp(in);
     for (int s = 0; s < count; ++s) {
         const double extent = fp.extent(folded.gradientX[s], folded.gradientY[s], folded.gradientZ[s]);
-        octave[s] = screenOctave(extent, p.gap.value, target);
+        octave[s] = detail::octaveOf(2.0 * target * extent / sets[s].gap.value(), phase);  // 2 T f / g0
         f[s] = p.filter ? extent : 0.0;
     }
 }
@@ -183,9 +186,46 @@ void screenSets(const QMapParams& p, const detail::FoldedSlabs& folded, int coun
 // general path, then each image's sets in their octaves, combined by the
 // mark's polynomial (the sets independent, as filter on does; with filter
 // off every c_s is 0 or 1 and the polynomial is the mark itself).
+// The same for a plain Q-map (no squiggle, no fracture): the sets folded
+// into object space, as detail::foldedCoverage evaluates them (d_s = p . G_s
+// + offset_s; Eq. 10's cosine from n . N_s and |n_q|^2). False when the
+// normal's Q-map length leaves the normal range: the general path then.
+bool screenFolded(const QMapParams& p, const Tables& t, const Band& b, const ShadeInput& in,
+                  const detail::FoldedSlabs& f, double* P) {
+    const Vec3& n = in.normal;
+    double inv = 0.0;
+    if (t.widthAdjust) {
+        const Vec3 q = f.normalMetric * n;
+        const double nq2 = n.x * q.x + n.y * q.y + n.z * q.z;  // |n_q|^2
+        if (!(nq2 > 1e-280 && nq2 < 1e280)) return false;
+        inv = 1.0 / nq2;
+    }
+    const int sets = t.slabs.count();
+    ScreenOctave octave[SlabSets::kMaxSets];
+    double fs[SlabSets::kMaxSets];
+    screenSets(p, t.slabs, f, in, octave, fs);
+    const SlabSets::Adapted& a = b.slabs;
+    const Vec3& x = in.position;
+    double c[SlabSets::kMaxSets] = {};  // unused sets: 0, so the polynomial drops them
+    for (int s = 0; s < sets; ++s) {
+        double w = a.w[s];
+        if (t.widthAdjust) {
+            const double cosine = n.x * f.objectNormalX[s] + n.y * f.objectNormalY[s] + n.z * f.objectNormalZ[s];
+            w = a.w[s] * std::sqrt(detail::positive(1.0 - cosine * cosine * inv));  // Eq. 10
+        }
+        const double d = x.x * f.gradientX[s] + x.y * f.gradientY[s] + x.z * f.gradientZ[s] + f.offset[s];  // Eq. 1, 13
+        c[s] = detail::screenSlab(d, a.g[s], w, octave[s], fs[s]);  // Eq. 11, 12 in the octave
+    }
+    const double v = Marks::evaluate(b.markPolynomial, c);  // Eq. 14
+    *P = v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0;
+    return true;
+}
+
 double screenCoverage(const QMap& m, const Tables& t, const Band& b, const ShadeInput& in, bool allIn,
                       const detail::FoldedSlabs& folded) {
     const QMapParams& p = m.params();
+    double folded1;
+    if (t.plain && !allIn && screenFolded(p, t, b, in, folded, &folded1)) return folded1;
     Vec3 ny(0.0);
     bool adjust = t.widthAdjust && !allIn;
     if (adjust) {
@@ -202,7 +242,7 @@ double screenCoverage(const QMap& m, const Tables& t, const Band& b, const Shade
     const int sets = t.slabs.count();
     ScreenOctave octave[SlabSets::kMaxSets];
     double f[SlabSets::kMaxSets];
-    screenSets(p, folded, sets, in, octave, f);
+    screenSets(p, t.slabs, folded, in, octave, f);
     const SlabSets::Adapted& a = b.slabs;
     double missed = 1.0;  // any image in: 1 - prod_i (1 - P_i)
     for (int i = 0; i < count && missed > 0.0; ++i) {
@@ -233,7 +273,7 @@ double screenCoverage(const QMap& m, const Tables& t, const Band& b, const Shade
 bool QMap::screenOctaves(const ShadeInput& in, ScreenOctave* perSet) const {
     if (!(params_.screenGap > 0.0)) return false;
     double f[SlabSets::kMaxSets];
-    screenSets(params_, folded_, tables_->slabs.count(), in, perSet, f);
+    screenSets(params_, tables_->slabs, folded_, in, perSet, f, true);
     return true;
 }
 

@@ -15,18 +15,7 @@ double screenFade(double phase) {
 }
 
 ScreenOctave screenOctave(double extent, double gap, double targetPixels) {
-    ScreenOctave o;
-    const double x = 2.0 * targetPixels * extent / gap;  // 2 T f / g = 2^lambda
-    if (!(x > 0.0) || !std::isfinite(x)) return o;         // no footprint: octave 0, no fade
-    const double lambda = std::log2(x);
-    double level = std::floor(lambda);
-    double phase = lambda - level;
-    if (level > kScreenMaxOctave) level = kScreenMaxOctave, phase = 1.0;   // the coarsest: no in-betweens
-    if (level < -kScreenMaxOctave) level = -kScreenMaxOctave, phase = 0.0; // the finest: all of them
-    o.octave = static_cast<int>(level);
-    o.phase = phase;
-    o.fade = screenFade(phase);
-    return o;
+    return detail::octaveOf(2.0 * targetPixels * extent / gap, true);
 }
 
 double screenSlabCoverage(double d, double g, double w, const ScreenOctave& o, double f) {

@@ -98,8 +98,8 @@ struct QMapParams {
 
     // Screen-stable marks (`screen_gap`, docs/qmap-reference.md section 5.9):
     // with screenGap > 0 each slab set's gap and width are scaled by 2^o,
-    // the octave o chosen from the pixel footprint so that the block's gap
-    // stays near screenGap image widths on screen, and the next finer
+    // the octave o chosen from the pixel footprint so that the set's own
+    // gap (before Eq. 8's bands) stays near screenGap image widths on screen, and the next finer
     // octave's in-between planes fade in with the footprint (see
     // detail::ScreenOctave). 0: off, the object-space marks. Needs the
     // footprint (QMap::usesFootprint), with filter on or off.

@@ -4,9 +4,9 @@
 // The planes d = k g 2^o of octave o contain every plane of octave o + 1, so
 // octaves nest. A slab set's octave at a shading point comes from its
 // footprint extent f (the change of d across one pixel, detail::Footprint):
-// with T the target spacing in pixels and g the block's gap,
-//   lambda = log2(2 T f / g),  o = floor(lambda),  phi = lambda - o,
-// and the set draws the planes at gap G = g_s 2^o (g_s its own adapted gap)
+// with T the target spacing in pixels and g0 the set's own unadapted gap,
+//   lambda = log2(2 T f / g0),  o = floor(lambda),  phi = lambda - o,
+// and the set draws the planes at gap G = g_s 2^o (g_s its gap adapted to I, Eq. 8)
 // plus the in-between planes at odd multiples of G / 2 with weight
 // alpha = fade(phi): 1 up to kFadeStart, 0 from kFadeEnd, a smoothstep between.
 // Width keeps the tone: the lines at G are w_s 2^o (1 - alpha / 2) wide and
@@ -23,6 +23,7 @@ struct ScreenOctave {
     int octave = 0;      // o: the set's gap and width are scaled by 2^o
     double phase = 0.0;  // phi in [0, 1]: where the footprint lies within the octave
     double fade = 0.0;   // alpha in [0, 1]: the in-between planes' share of the width
+    double scale = 1.0;  // 2^o
     // True while the in-between planes are fading (0 < alpha < 1): the only
     // places where a surface point's ink changes with the footprint beyond
     // the filter's own blur.
@@ -37,7 +38,7 @@ constexpr int kScreenMaxOctave = 60;       // |o| is held to this (2^60: far bey
 // 1 - smoothstep between (C1-continuous).
 double screenFade(double phase);
 
-// The octave for a footprint extent f (d units per pixel), the block's gap g
+// The octave for a footprint extent f (d units per pixel), the set's unadapted gap g
 // and the target spacing in pixels T = screen_gap * image width. No usable
 // footprint (f <= 0 or not finite): octave 0, no fade (the object-space marks).
 ScreenOctave screenOctave(double extent, double gap, double targetPixels);

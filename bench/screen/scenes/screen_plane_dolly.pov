@@ -1,0 +1,41 @@
+// File: bench/screen/scenes/screen_plane_dolly.pov
+// Description: bench/aa's flicker case (bench/aa/scenes/receding_plane.pov and its dolly:
+//   the ground plane cross-hatched with lines along x and z, gap 0.05 width 0.015, the
+//   horizon on row H/3, the camera moving 0.24 a frame along z), with screen_gap as an
+//   option, for bench/screen.sh's flicker measure over bench/aa.sh's static region (the
+//   rows just below the horizon).
+// Usage: povray-qmap +Ibench/screen/scenes/screen_plane_dolly.pov Declare=QMS=1 +KFI1 +KFF16 +W640 +H480
+//   Declare=QMS=0|1   screen_gap off or 0.02 [1]
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+#ifndef (QMS) #declare QMS = 1; #end
+#declare Camera_Z = 0.24 * max(frame_number - 1, 0);
+
+#declare Aspect = image_width / image_height;
+#declare Tan_Half_V = tan(radians(30)) / Aspect;
+#declare Tilt = atan(Tan_Half_V / 3);
+camera {
+  perspective
+  location  <0, 1, Camera_Z>
+  direction <0, -sin(Tilt), cos(Tilt)> / (2 * Tan_Half_V)
+  up        <0, cos(Tilt), sin(Tilt)>
+  right     x * Aspect
+}
+light_source { <0.3, 1, -0.5> * 1000 color rgb 1 parallel point_at <0, 0, 0> }
+background { color rgb <0.78, 0.86, 1> }
+
+plane { y, 0
+  pigment { color rgb 1 }
+  finish {
+    ambient 0.15 diffuse 0.75
+    qmap {
+      slab_set { normal x gap 0.05 width 0.015 }
+      slab_set { normal z gap 0.05 width 0.015 }
+      marks { "0111" }
+      in  { color rgb <0.08, 0.07, 0.06> }
+      out { color rgb <1, 0.99, 0.96> }
+      filter on
+      #if (QMS) screen_gap 0.02 #end
+    }
+  }
+}
