@@ -35,6 +35,21 @@ SCENE = os.path.join(HERE, "screen", "scenes", "screen_wall.pov")
 TRACE_RE = re.compile(r"Trace Time:\s+(\d+) hours\s+(\d+) minutes\s+(\d+) seconds \((\d+\.\d+) seconds\)")
 CONFIGS = [("object", 0), ("screen", 1)]
 SCREEN_GAP = 0.02
+FONT = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"
+
+
+def callgrind(exe, qms, size, work, name):
+    out = os.path.join(work, name + ".callgrind")
+    args = ["valgrind", "--tool=callgrind", "--callgrind-out-file=" + out, exe, "+I" + SCENE, "Declare=QMS=%d" % qms,
+            "+W%d" % size[0], "+H%d" % size[1], "-D", "+WT1", "-V", "-GA", "-F", "-A"]
+    subprocess.run(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True, cwd=work)
+    ann = subprocess.run(["callgrind_annotate", "--inclusive=yes", "--threshold=100", out],
+                         stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True).stdout
+    for line in ann.splitlines():
+        m = re.match(r"^\s*([0-9,]+)\s+\(.*?\)\s+(.*)$", line)
+        if m and "pov::TraceTask::Run() [" in m.group(2):
+            return int(m.group(1).replace(",", ""))
+    raise RuntimeError("callgrind: no pov::TraceTask::Run in " + out)
 
 
 def read_ppm(path):
@@ -250,10 +265,25 @@ def main():
     plane_size = (size[0], size[0] * 3 // 4)
     aa_fl, aa_reg = aa_flicker(exe, os.path.join(build, "bin", "qmap-compare"), plane_size, a.frames, work)
 
-    # the picture: object-space | screen-stable, first and last dolly frame
-    panels = [first_last["object"][0], first_last["screen"][0], first_last["object"][1], first_last["screen"][1]]
+    # the picture: object-space | screen-stable, first and last dolly frame, labelled
+    panels = [(first_last["object"][0], "object-space, frame 1"), (first_last["screen"][0], "screen_gap 0.02, frame 1"),
+              (first_last["object"][1], "object-space, frame %d" % a.frames),
+              (first_last["screen"][1], "screen_gap 0.02, frame %d" % a.frames)]
     os.makedirs(os.path.dirname(a.picture), exist_ok=True)
-    subprocess.run(["oiiotool"] + panels + ["--mosaic:pad=4", "2x2", "-o", a.picture], check=True, stdout=subprocess.DEVNULL)
+    labelled = []
+    for i, (img_path, label) in enumerate(panels):
+        out = os.path.join(work, "panel%d.png" % i)
+        args = ["oiiotool", img_path, "--pattern", "constant:color=1,1,1", "%dx%d" % (size[0], size[1] + 24), "3",
+                "--paste", "+0+24"]
+        if os.path.exists(FONT):
+            args += ["--text:x=6:y=18:size=15:color=0,0,0:font=%s" % FONT, label]
+        subprocess.run(args + ["-o", out], check=True, stdout=subprocess.DEVNULL)
+        labelled.append(out)
+    subprocess.run(["oiiotool"] + labelled + ["--mosaic:pad=4", "2x2", "-o", a.picture], check=True,
+                   stdout=subprocess.DEVNULL)
+
+    # cost, repeatable: callgrind's inclusive count of the render phase, side by side
+    ir = {k: callgrind(exe, q, (size[0] // 2, size[1] // 2), work, k) for k, q in CONFIGS}
 
     target = SCREEN_GAP * size[0]
     lines = ["# Screen-stable marks (screen_gap %g), %dx%d" % (SCREEN_GAP, size[0], size[1]), "",
@@ -286,7 +316,9 @@ def main():
               "| flicker, wall dolly, motion-compensated (mean abs diff) | %.4f | %.4f | screen <= object |" % (flicker_mc["object"], flicker_mc["screen"]),
               "| flicker as bench/aa.sh: receding plane %dx%d, static region %s | %.4f | %.4f | screen <= object |" % (
                   plane_size[0], plane_size[1], ",".join(str(v) for v in aa_reg), aa_fl["object"], aa_fl["screen"]),
-              "| trace time, median of %d (s) | %.3f | %.3f (ratio %.3f) | ratio <= 1.05 |" % (
+              "| cost: render-phase instructions at %dx%d (callgrind, TraceTask::Run) | %d | %d (ratio %.3f) | ratio <= 1.05 |" % (
+                  size[0] // 2, size[1] // 2, ir["object"], ir["screen"], ir["screen"] / ir["object"]),
+              "| trace time, median of %d interleaved runs (s; noisy at this size) | %.3f | %.3f (ratio %.3f) | - |" % (
                   a.runs, statistics.median(times["object"]), statistics.median(times["screen"]),
                   statistics.median(times["screen"]) / max(1e-9, statistics.median(times["object"]))),
               "", "Swimming (qmap_screen, surface points, %d frames):" % a.frames, "", "```", swim.strip(), "```", ""]

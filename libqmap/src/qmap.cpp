@@ -175,9 +175,12 @@ void screenSets(const QMapParams& p, const SlabSets& sets, const detail::FoldedS
     }
     if (!footprint) return;  // octave 0, no fade: the object-space marks
     const detail::Footprint fp(in);
+    // The octave follows the whole pixel (a supersample's cone is a share of it).
+    const double P = in.pixelFootprint;
+    const double pixel = P > 0.0 && std::isfinite(P) ? target * (P / W) : target;
     for (int s = 0; s < count; ++s) {
         const double extent = fp.extent(folded.gradientX[s], folded.gradientY[s], folded.gradientZ[s]);
-        octave[s] = detail::octaveOf(2.0 * target * extent / sets[s].gap.value(), phase);  // 2 T f / g0
+        octave[s] = detail::octaveOf(2.0 * pixel * extent / sets[s].gap.value(), phase);  // 2 T f / g0
         f[s] = p.filter ? extent : 0.0;
     }
 }

@@ -180,6 +180,25 @@ TEST(ScreenMarks, OffIsTheObjectSpaceQMapBitForBit) {
     EXPECT_FALSE(a.screenOctaves(faceOn(0.0, 1.0), o));
 }
 
+TEST(ScreenMarks, ASupersampleTakesItsPixelsOctave) {
+    // A cone of a third of the pixel (antialiasing method 1, +R3) with the
+    // whole pixel's footprint beside it: the pixel's octave, filtered over the cone.
+    const QMap m(lines(true));
+    for (double lambda = -1.0; lambda < 3.0; lambda += 0.1) {
+        const double W = footprintAt(lambda);
+        ShadeInput pixel = faceOn(0.0, W), sub = faceOn(0.0, W / 3.0);
+        sub.pixelFootprint = W;
+        ScreenOctave a[1], b[1];
+        m.screenOctaves(pixel, a);
+        m.screenOctaves(sub, b);
+        EXPECT_NEAR(a[0].octave + a[0].phase, b[0].octave + b[0].phase, 1e-9);  // the same lambda
+        ShadeInput third = faceOn(0.0, W / 3.0);  // without it: a finer octave
+        ScreenOctave c[1];
+        m.screenOctaves(third, c);
+        EXPECT_LT(c[0].octave + c[0].phase, a[0].octave + a[0].phase - 1.5);
+    }
+}
+
 TEST(ScreenMarks, NoFootprintGivesTheObjectSpaceMarks) {
     const QMap s(lines(false)), plain(lines(false, 0.0));
     for (double d = 0.0; d < 8.0; d += 0.01) EXPECT_EQ(s.coverage(faceOn(d, 0.0), 1.0), plain.coverage(faceOn(d, 0.0), 1.0));

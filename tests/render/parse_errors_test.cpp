@@ -87,6 +87,9 @@ const ErrorCase kCases[] = {
      false},
     {"diffuse_opacity_negative", "diffuse_opacity -0.1 gap 1", "diffuse_opacity 0 gap 1",
      "diffuse_opacity", false},
+    // screen_gap outside 0..1 (0 is valid: off)
+    {"screen_gap_over", "screen_gap 1.5 gap 1", "screen_gap 1 gap 1", "screen_gap", false},
+    {"screen_gap_negative", "screen_gap -0.02 gap 1", "screen_gap 0 gap 1", "screen_gap", false},
     // mark expressions: wrong length or alphabet, empty marks
     {"marks_wrong_length", "marks { \"0111\" } gap 1", "marks { \"01111111\" } gap 1", "mark",
      true},

@@ -22,13 +22,14 @@ constexpr double kTarget = 0.02 * kWidth;  // the scene's screen_gap 0.02: 12.8 
 // The median distance between the centres of consecutive ink runs (value < 128)
 // along the middle row, per band of kBand columns from 4 columns right of the
 // vanishing point (column W/6) to the right edge.
-std::vector<double> spacings(int screen, int filter) {
-  const std::string tag = "s" + std::to_string(screen) + "f" + std::to_string(filter);
+std::vector<double> spacings(int screen, int filter, bool antialias = false) {
+  const std::string tag = "s" + std::to_string(screen) + "f" + std::to_string(filter) + (antialias ? "a" : "");
   const fs::path dir = fresh_dir("ScreenGap", tag);
   RenderOptions o;
   o.width = kWidth;
   o.height = kHeight;
   o.extra = {"Declare=QMS=" + std::to_string(screen), "Declare=QMF=" + std::to_string(filter)};
+  if (antialias) o.extra.insert(o.extra.end(), {"+A0.0", "+AM1", "+R3", "-J"});  // every pixel: 3 x 3 cones of a third
   const fs::path png = dir / "out.png";
   const fs::path scene = config().scene_dir / ".." / ".." / ".." / "bench" / "screen" / "scenes" / "screen_wall.pov";
   const RunResult r = render(config().patched, scene, png, o);
@@ -64,6 +65,17 @@ TEST(ScreenGap, SpacingStaysNearTheTargetFromFarToNear) {
       EXPECT_GE(s[i], kTarget / 2.0) << "filter " << filter << ", band " << i;
       EXPECT_LE(s[i], kTarget * 2.0) << "filter " << filter << ", band " << i;
     }
+  }
+}
+
+TEST(ScreenGap, SupersamplesKeepTheirPixelsOctave) {
+  // +AM1 +R3: each supersample's cone is a third of the pixel, but the octave
+  // follows the whole pixel (Ray::ConeScale, ShadeInput::pixelFootprint).
+  const std::vector<double> s = spacings(1, 1, true);
+  ASSERT_FALSE(s.empty());
+  for (size_t i = 0; i < s.size(); ++i) {
+    EXPECT_GE(s[i], kTarget / 2.0) << "band " << i;
+    EXPECT_LE(s[i], kTarget * 2.0) << "band " << i;
   }
 }
 

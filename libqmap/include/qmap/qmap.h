@@ -41,6 +41,10 @@ struct ShadeInput {
     // ray's direction (any length > 0). footprint = 0: a point sample.
     Vec3 direction{0.0, 0.0, 0.0};
     double footprint = 0.0;
+    // The whole pixel's width at the point, for screen_gap's octaves, when
+    // the ray's cone stands for a share of the pixel (a supersample of
+    // antialiasing method 1); 0: the same as footprint.
+    double pixelFootprint = 0.0;
 };
 
 // The point's new colour: premultiplied, alpha = opacity. With alpha = 1 the
