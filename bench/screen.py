@@ -9,9 +9,12 @@ vertical lines; one image column is one depth) it measures, from renders by buil
     range over all bands, against the target 0.02 * W;
   * tone: per band, the mean ink (1 - the linear pixel value), and its difference to the
     object-space Q-map's;
-  * flicker: a 16-frame dolly (0.24 a frame along z), the mean over consecutive frame pairs of the
-    mean absolute difference of the pixels over the wall (bench/aa.sh's measure, here over every
-    wall column from 4 columns right of the vanishing point);
+  * flicker: a 16-frame dolly toward the wall (0.04 a frame, from 1 unit away to 0.4), the mean
+    over consecutive frame pairs of the mean absolute difference of the pixels over the wall
+    (bench/aa.sh's measure, here over every wall column from 4 columns right of the vanishing
+    point), raw and motion-compensated (frame t sampled where it saw frame t + 1's wall point);
+    and bench/aa.sh's own flicker on its receding plane (a copy with the option), over its
+    static region;
   * swimming: qmap_screen's surface-point measure (libqmap/bench/screen_sim.h): of the surface
     points that are ink in frame t or t + 1, the share whose ink changes, all of them and those not
     in a fading octave;
@@ -129,7 +132,8 @@ def depth_of(size, column):
 
 def column_in_previous(size, u, t):
     """The column of frame t (0-based) that sees the wall point of column u in frame t + 1: the
-    camera moves 0.24 along z a frame and the lines are vertical, so the row does not matter."""
+    camera moves 0.04 toward the wall (x) a frame and the lines are vertical, so the row does not
+    matter."""
     w, h = size
     aspect = w / h
     tn = math.tan(math.radians(30))
@@ -138,8 +142,8 @@ def column_in_previous(size, u, t):
     D = (math.sin(yaw) * k, math.cos(yaw) * k)
     R = (math.cos(yaw) * aspect, -math.sin(yaw) * aspect)
     x0 = (u + 0.5) / w - 0.5
-    zw = 0.24 * (t + 1) + (D[1] + R[1] * x0) / (D[0] + R[0] * x0)  # the wall point's z
-    q = zw - 0.24 * t
+    zw = (1 - 0.04 * (t + 1)) * (D[1] + R[1] * x0) / (D[0] + R[0] * x0)  # the wall point's z
+    q = zw / (1 - 0.04 * t)
     x0p = (q * D[0] - D[1]) / (R[1] - q * R[0])
     return (x0p + 0.5) * w - 0.5
 
@@ -209,7 +213,9 @@ def main():
     times = {k: [] for k, _ in CONFIGS}
     for r in range(a.runs):
         for k, q in (CONFIGS if r % 2 == 0 else CONFIGS[::-1]):
-            times[k].append(render(exe, q, size, os.path.join(work, k + ".ppm")))
+            times[k].append(render(exe, q, (2 * size[0], 2 * size[1]), os.path.join(work, k + "_timing.ppm")))
+    for k, q in CONFIGS:
+        render(exe, q, size, os.path.join(work, k + ".ppm"))
     img = {k: read_ppm(os.path.join(work, k + ".ppm")) for k, _ in CONFIGS}
 
     bl, band = bands(size)
@@ -260,8 +266,8 @@ def main():
         first_last[k] = (os.path.join(d, names[0]), os.path.join(d, names[-1]))
 
     swim = "".join(subprocess.run([os.path.join(build, "libqmap", "qmap_screen"), str(size[0]), str(size[1]),
-                                   str(a.frames), step], stdout=subprocess.PIPE, text=True, check=True).stdout
-                   for step in ("0.24", "0.06"))
+                                   str(a.frames), step, axis], stdout=subprocess.PIPE, text=True, check=True).stdout
+                   for step, axis in (("0.04", "x"), ("0.02", "x"), ("0.24", "z")))
     plane_size = (size[0], size[0] * 3 // 4)
     aa_fl, aa_reg = aa_flicker(exe, os.path.join(build, "bin", "qmap-compare"), plane_size, a.frames, work)
 
@@ -318,7 +324,7 @@ def main():
                   plane_size[0], plane_size[1], ",".join(str(v) for v in aa_reg), aa_fl["object"], aa_fl["screen"]),
               "| cost: render-phase instructions at %dx%d (callgrind, TraceTask::Run) | %d | %d (ratio %.3f) | ratio <= 1.05 |" % (
                   size[0] // 2, size[1] // 2, ir["object"], ir["screen"], ir["screen"] / ir["object"]),
-              "| trace time, median of %d interleaved runs (s; noisy at this size) | %.3f | %.3f (ratio %.3f) | - |" % (
+              "| trace time at twice the size, median of %d interleaved runs (s) | %.3f | %.3f (ratio %.3f) | - |" % (
                   a.runs, statistics.median(times["object"]), statistics.median(times["screen"]),
                   statistics.median(times["screen"]) / max(1e-9, statistics.median(times["object"]))),
               "", "Swimming (qmap_screen, surface points, %d frames):" % a.frames, "", "```", swim.strip(), "```", ""]

@@ -3,7 +3,8 @@
 // bench/screen/scenes/screen_wall.pov (screen_sim.h's WallCamera), prints
 // the share of ink surface points that change between consecutive frames,
 // all of them and those not in a fading octave, with and without screen_gap.
-//   qmap_screen [WIDTH HEIGHT FRAMES STEP]     (default 640 240 16 0.24)
+//   qmap_screen [WIDTH HEIGHT FRAMES STEP AXIS]   (default 640 240 16 0.04 x)
+// AXIS x: toward the wall (the scene's dolly, Camera_X); z: along it.
 #include <qmap/qmap.h>
 
 #include "screen_sim.h"
@@ -14,7 +15,8 @@
 int main(int argc, char** argv) {
     const int W = argc > 1 ? std::atoi(argv[1]) : 640, H = argc > 2 ? std::atoi(argv[2]) : 240;
     const int frames = argc > 3 ? std::atoi(argv[3]) : 16;
-    const double step = argc > 4 ? std::atof(argv[4]) : 0.24;  // the camera's move along z per frame
+    const double step = argc > 4 ? std::atof(argv[4]) : 0.04;  // the camera's move per frame
+    const bool toward = !(argc > 5 && argv[5][0] == 'z');
     for (double screenGap : {0.0, 0.02}) {
         qmap::QMapParams p;
         qmap::SlabSetParams s;
@@ -26,10 +28,10 @@ int main(int argc, char** argv) {
         p.screenGap = screenGap;
         p.imageWidth = W;
         const qmap::QMap m(p);
-        const qmap::sim::Swimming r = qmap::sim::swimming(m, W, H, frames, step, 4.0);
-        std::printf("%s step %g: ink %ld changed %ld fading %ld (%.3f) fading_changed %ld share_all %.5f "
+        const qmap::sim::Swimming r = qmap::sim::swimming(m, W, H, frames, step, 4.0, toward);
+        std::printf("%s %s %g a frame: ink %ld changed %ld fading %ld (%.3f) fading_changed %ld share_all %.5f "
                     "share_not_fading %.5f\n",
-                    screenGap > 0.0 ? "screen" : "object", step, r.ink, r.changed, r.fading,
+                    screenGap > 0.0 ? "screen" : "object", toward ? "toward the wall" : "along it", step, r.ink, r.changed, r.fading,
                     r.ink ? static_cast<double>(r.fading) / r.ink : 0.0, r.fadingChanged, r.shareAll(), r.share());
     }
     return 0;

@@ -23,10 +23,10 @@ namespace qmap::sim {
 // spectrum gives their spacing, and one image column is one depth.
 struct WallCamera {
     int width = 64, height = 48;
-    double z = 0.0;  // the camera at <0, 0, z>
+    double z = 0.0, x = 0.0;  // the camera at <x, 0, z> (x < 1)
     Vec3 direction, right, up;
 
-    WallCamera(int w, int h, double cameraZ) : width(w), height(h), z(cameraZ) {
+    WallCamera(int w, int h, double cameraZ, double cameraX = 0.0) : width(w), height(h), z(cameraZ), x(cameraX) {
         const double aspect = static_cast<double>(w) / h;
         const double tanHalfH = std::tan(30.0 * M_PI / 180.0);
         const double yaw = std::atan(2.0 * tanHalfH / 3.0);  // z's vanishing point on column W/6
@@ -34,10 +34,10 @@ struct WallCamera {
         right = Vec3(std::cos(yaw), 0.0, -std::sin(yaw)) * aspect;
         up = Vec3(0.0, 1.0, 0.0);
     }
-    Vec3 origin() const { return Vec3(0.0, 0.0, z); }
-    // The ray through pixel (x, y) (0, 0 top left), as CreateCameraRay makes it.
-    Vec3 ray(double x, double y) const {
-        const double x0 = (x + 0.5) / width - 0.5, y0 = 0.5 - (y + 0.5) / height;
+    Vec3 origin() const { return Vec3(x, 0.0, z); }
+    // The ray through pixel (px, py) (0, 0 top left), as CreateCameraRay makes it.
+    Vec3 ray(double px, double py) const {
+        const double x0 = (px + 0.5) / width - 0.5, y0 = 0.5 - (py + 0.5) / height;
         return direction + right * x0 + up * y0;
     }
     // The cone spread for a ray d of CreateCameraRay's scale (SetRayCone's closed form).
@@ -67,18 +67,19 @@ struct WallCamera {
         in.footprint = spread(d) * std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
         return in;
     }
-    // The wall point under pixel (x, y); false where the ray misses the wall.
-    bool wall(double x, double y, Vec3* p) const {
-        const Vec3 d = ray(x, y);
+    // The wall point under pixel (px, py); false where the ray misses the wall.
+    bool wall(double px, double py, Vec3* p) const {
+        const Vec3 d = ray(px, py);
         if (!(d.x > 0.0)) return false;
-        *p = origin() + d * (1.0 / d.x);
+        *p = origin() + d * ((1.0 - x) / d.x);
         return true;
     }
     double vanishingColumn() const { return width / 6.0; }
 };
 
 // The share of ink that changes between frames at fixed surface points, for
-// a dolly of the camera along z: the points are the wall points of frame
+// a dolly of the camera toward the wall (along x, `toward`) or along it (z):
+// the points are the wall points of frame
 // t's pixel centres (from `firstColumn` columns right of the vanishing point), ink is
 // coverage >= 0.5 (I = 1 for every point: the tone of the Q-map's first band).
 struct Swimming {
@@ -106,15 +107,17 @@ inline bool fadingBetween(const QMap& m, const ShadeInput& a, const ShadeInput& 
     return false;
 }
 
-inline Swimming swimming(const QMap& m, int width, int height, int frames, double step, double firstColumn) {
+inline Swimming swimming(const QMap& m, int width, int height, int frames, double step, double firstColumn,
+                         bool toward = true) {
     Swimming r;
     for (int t = 0; t + 1 < frames; ++t) {
-        const WallCamera a(width, height, step * t), b(width, height, step * (t + 1));
+        const WallCamera a(width, height, toward ? 0.0 : step * t, toward ? step * t : 0.0);
+        const WallCamera b(width, height, toward ? 0.0 : step * (t + 1), toward ? step * (t + 1) : 0.0);
         for (int y = 0; y < height; ++y) {
             for (int x = 0; x < width; ++x) {
                 Vec3 p;
                 if (x + 0.5 - a.vanishingColumn() < firstColumn) continue;
-                if (!a.wall(x, y, &p) || !(p.z > b.z + 0.5)) continue;  // still well in front of the next frame's camera
+                if (!a.wall(x, y, &p) || !(p.z > b.z + 0.5 * (1.0 - b.x))) continue;  // well in front of the next camera
                 const ShadeInput ia = a.at(p), ib = b.at(p);
                 const bool inkA = m.coverage(ia, 1.0) >= 0.5, inkB = m.coverage(ib, 1.0) >= 0.5;
                 if (!inkA && !inkB) continue;

@@ -327,7 +327,10 @@ TEST(ScreenMarks, NoSwimmingInADolly) {
     p.slabSets[1].normal = Vec3(0.0, 1.0, 0.0);
     p.marks = {"0111"};
     const QMap m(p);
-    const sim::Swimming s = sim::swimming(m, W, H, 16, 0.24, 4.0);
+    const sim::Swimming s = sim::swimming(m, W, H, 16, 0.04, 4.0);  // toward the wall
+    const sim::Swimming along = sim::swimming(m, W, H, 16, 0.24, 4.0, false);
+    RecordProperty("swimming_share_along", std::to_string(along.share()));
+    EXPECT_LT(along.share(), 0.01);
     RecordProperty("swimming_share", std::to_string(s.share()));
     RecordProperty("changed_all", std::to_string(s.shareAll()));
     EXPECT_GT(s.ink, 10000);

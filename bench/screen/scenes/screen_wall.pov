@@ -1,7 +1,7 @@
 // File: bench/screen/scenes/screen_wall.pov
 // Description: the screen-stable marks benchmark (bench/screen.sh): a wall x = 1 receding
 //   from the camera, hatched with vertical lines (one slab set, normal z, gap 0.05, width
-//   0.015), seen by a camera at <0, 0, Camera_Z> looking along z, 60 degrees across, yawed
+//   0.015), seen by a camera at <Camera_X, 0, Camera_Z> looking along z, 60 degrees across, yawed
 //   so that the vanishing point lies on column W/6. The wall fills the image right of it,
 //   from 0.88 units away at the right edge to about 26 units 20 columns right of the
 //   vanishing point at 640 pixels across: more than 20x in depth. One image column is one
@@ -11,19 +11,22 @@
 // Usage: povray-qmap +Ibench/screen/scenes/screen_wall.pov Declare=QMS=1 +W640 +H240 File_Gamma=1.0
 //   Declare=QMS=0|1   screen_gap off or 0.02 [1]
 //   Declare=QMF=0|1   filter off or on [1]
-//   Camera_Z          the camera's position along z (the dolly: +KFI1 +KFF16 moves it 0.24 a frame)
+//   Camera_X          the camera's position along x, toward the wall (the dolly: +KFI1 +KFF16
+//                     moves it 0.04 a frame, from 1 unit away to 0.4)
+//   Camera_Z          its position along z [0]
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 #ifndef (QMS) #declare QMS = 1; #end
 #ifndef (QMF) #declare QMF = 1; #end
-#ifndef (Camera_Z) #declare Camera_Z = 0.24 * max(frame_number - 1, 0); #end
+#ifndef (Camera_X) #declare Camera_X = 0.04 * max(frame_number - 1, 0); #end
+#ifndef (Camera_Z) #declare Camera_Z = 0; #end
 
 #declare Aspect = image_width / image_height;
 #declare Tan_Half_H = tan(radians(30));
 #declare Yaw = atan(2 * Tan_Half_H / 3);
 camera {
   perspective
-  location  <0, 0, Camera_Z>
+  location  <Camera_X, 0, Camera_Z>
   direction <sin(Yaw), 0, cos(Yaw)> * Aspect / (2 * Tan_Half_H)
   up        y
   right     <cos(Yaw), 0, -sin(Yaw)> * Aspect
