@@ -152,11 +152,7 @@ double coverageImages(const QMap& m, const Tables& t, const Band& b, const Shade
     for (int i = 0; i < count && missed > 0.0; ++i) missed *= 1.0 - image(i);
     return 1.0 - missed;
 }
-}  // namespace
 
-namespace {
-using detail::Band;
-using detail::Tables;
 // Screen-stable marks (qmap/screen.h): each set's octave from its
 // footprint extent f_s = W |H_s| (detail::Footprint, G_s of the fold: R's
 // and N's own derivatives are left out, as for the filter), and its extent
@@ -185,11 +181,7 @@ void screenSets(const QMapParams& p, const SlabSets& sets, const detail::FoldedS
     }
 }
 
-// G with screen-stable marks (Eq. 1, 4, 5, 7, 10-14): M, R and N as on the
-// general path, then each image's sets in their octaves, combined by the
-// mark's polynomial (the sets independent, as filter on does; with filter
-// off every c_s is 0 or 1 and the polynomial is the mark itself).
-// The same for a plain Q-map (no squiggle, no fracture): the sets folded
+// G with screen-stable marks for a plain Q-map (no squiggle, no fracture): the sets folded
 // into object space, as detail::foldedCoverage evaluates them (d_s = p . G_s
 // + offset_s; Eq. 10's cosine from n . N_s and |n_q|^2). False when the
 // normal's Q-map length leaves the normal range: the general path then.
@@ -224,6 +216,10 @@ bool screenFolded(const QMapParams& p, const Tables& t, const Band& b, const Sha
     return true;
 }
 
+// G with screen-stable marks (Eq. 1, 4, 5, 7, 10-14): M, R and N as on the
+// general path, then each image's sets in their octaves, combined by the
+// mark's polynomial (the sets independent, as filter on does; with filter
+// off every c_s is 0 or 1 and the polynomial is the mark itself).
 double screenCoverage(const QMap& m, const Tables& t, const Band& b, const ShadeInput& in, bool allIn,
                       const detail::FoldedSlabs& folded) {
     const QMapParams& p = m.params();
