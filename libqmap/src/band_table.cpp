@@ -7,7 +7,7 @@ namespace qmap::detail {
 Band bandAt(const Squiggle& squiggle, const SlabSets& slabs, const Marks& marks, double I) {
     Band b;
     b.mask = marks.select(I);
-    Marks::polynomial(b.mask, slabs.count(), b.markPolynomial);
+    Marks::polynomial(b.mask, marks.sets(), b.markPolynomial);  // slab sets and patterns
     b.slabs = slabs.adapt(I);
     b.amplitude = squiggle.identity() ? 0.0 : squiggle.amplitudeAt(I);
     b.wavelength = squiggle.identity() ? 1.0 : squiggle.wavelengthAt(I);

@@ -106,6 +106,10 @@ std::string QMapParams::toString() const {
              optional("width", ss.width) + optional("width_base", ss.widthBase) +
              optional("width_bands", ss.widthBands) + "}";
     }
+    for (const PatternParams& t : patterns) {
+        s += ", pattern {" + (t.pattern ? t.pattern->describe() : std::string("none")) + " threshold " +
+             adaptive(t.threshold) + "}";
+    }
     if (!widthAdjust) s += ", width_adjust off";
     if (!filter) s += ", filter off";
     s += ", marks {";

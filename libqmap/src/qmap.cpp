@@ -97,9 +97,47 @@ Vec3 squiggled(const Tables& t, const Band& b, const Vec3& y, const Vec3& n, boo
     return z;
 }
 
+// The binary textures' bits of Eq. 14's r at the Q-map-space point x (after
+// M, R, N): set slabs.count() + j is in where pattern j's value is below its
+// threshold t_j(I).
+unsigned patternBits(const Tables& t, const Vec3& x, double I, void* context) {
+    unsigned r = 0;
+    const int first = t.slabs.count();
+    for (std::size_t j = 0; j < t.patterns.size(); ++j) {
+        const detail::PatternSlot& s = t.patterns[j];
+        r |= static_cast<unsigned>(s.pattern->value(x, context) < s.threshold.at(I)) << (first + static_cast<int>(j));
+    }
+    return r;
+}
+
+// The same, filtered (filter on): the fraction of the footprint where v < t,
+// with v taken as linear across it. Its object-space gradient comes from
+// forward differences one footprint W apart along the object's axes, carried
+// to the image x through M (as for the slabs, R's and N's own derivatives are
+// left out); Footprint::extent gives v's spread f over the pixel, and the
+// box filter of the step at t is clamp(1/2 + (t - v) / f, 0, 1).
+void patternCoverages(const Tables& t, const Vec3& x, const Vec3* offsets,
+                      const detail::Footprint& fp, double I, void* context, double* c) {
+    for (std::size_t j = 0; j < t.patterns.size(); ++j) {
+        const detail::PatternSlot& s = t.patterns[j];
+        const double threshold = s.threshold.at(I);
+        const double v = s.pattern->value(x, context);
+        double g[3];
+        for (int k = 0; k < 3; ++k) g[k] = (s.pattern->value(x + offsets[k], context) - v) / fp.W;
+        const double f = fp.extent(g[0], g[1], g[2]);
+        double cj = v < threshold ? 1.0 : 0.0;
+        if (f > 0.0 && std::isfinite(v)) {
+            cj = 0.5 + (threshold - v) / f;
+            cj = cj > 0.0 ? (cj < 1.0 ? cj : 1.0) : 0.0;
+        }
+        c[j] = cj;
+    }
+}
+
 // G on the general path (Eq. 1, 4, 5, 7, 10-14): M, R and N, then the sets
 // of each image; the band's early outs are taken.
-bool insideImages(const QMap& m, const Tables& t, const Band& b, const Vec3& p, const Vec3& n, bool allIn) {
+bool insideImages(const QMap& m, const Tables& t, const Band& b, const Vec3& p, const Vec3& n, bool allIn,
+                  double I, void* context) {
     Vec3 ny(0.0);
     bool adjust = t.widthAdjust && !allIn;  // all in: the normal is not needed
     if (adjust) {
@@ -116,14 +154,16 @@ bool insideImages(const QMap& m, const Tables& t, const Band& b, const Vec3& p, 
     if (allIn) return true;                      // every r is in
 
     for (int i = 0; i < count; ++i) {            // in if any image is in
-        if (Marks::classify(b.mask, t.slabs.index(b.slabs, images[i], normals[i], adjust, widthChange))) return true;
+        unsigned r = t.slabs.index(b.slabs, images[i], normals[i], adjust, widthChange);
+        if (!t.patterns.empty()) r |= patternBits(t, images[i], I, context);
+        if (Marks::classify(b.mask, r)) return true;
     }
     return false;
 }
 
 // The same, filtered (detail::imageCoverage for each image).
 double coverageImages(const QMap& m, const Tables& t, const Band& b, const ShadeInput& in, bool allIn,
-                      const detail::FoldedSlabs& folded) {
+                      const detail::FoldedSlabs& folded, double I) {
     Vec3 ny(0.0);
     bool adjust = t.widthAdjust && !allIn;
     if (adjust) {
@@ -132,19 +172,33 @@ double coverageImages(const QMap& m, const Tables& t, const Band& b, const Shade
     }
     double change[SlabSets::kMaxSets];
     const double* widthChange;  // Eq. 10 through R
-    const Vec3 z = squiggled(t, b, m.toQMapSpace(in.position), ny, adjust, change, widthChange);  // Eq. 1, 5
+    const Vec3 y = m.toQMapSpace(in.position);
+    const Vec3 z = squiggled(t, b, y, ny, adjust, change, widthChange);  // Eq. 1, 5
     Vec3 images[QMap::kMaxImages], normals[QMap::kMaxImages];
     const int count = t.fracture(z, ny, images, adjust ? normals : nullptr);  // Eq. 7
     if (count == 0) return 0.0;
     if (allIn) return 1.0;
+    // Binary textures: the Q-map-space steps of one footprint along the
+    // object's axes, for their gradients (patternCoverages).
+    Vec3 offsets[3];
+    double pc[SlabSets::kMaxSets] = {};
+    const int patterns = static_cast<int>(t.patterns.size());
+    if (patterns > 0) {
+        for (int k = 0; k < 3; ++k) {
+            Vec3 step = in.position;
+            step[k] += in.footprint;
+            offsets[k] = m.toQMapSpace(step) - y;
+        }
+    }
     const SlabSets::Adapted& a = b.slabs;
     const double* mark = b.markPolynomial;
     const detail::Footprint fp(in);
     const double reach = fp.reach();
     double f[SlabSets::kMaxSets] = {-1.0, -1.0, -1.0};  // each set's extent, when needed
     auto image = [&](int i) {
+        if (patterns > 0) patternCoverages(t, images[i], offsets, fp, I, in.context, pc);
         return detail::imageCoverage(t.slabs, a, images[i], normals[i], adjust, fp, reach, folded, f, mark,
-                                     widthChange);
+                                     widthChange, pc, patterns);
     };
     if (count == 1) return image(0);
     double missed = 1.0;  // any image in: 1 - prod_i (1 - P_i)
@@ -174,7 +228,7 @@ bool QMap::inside(const Vec3& p, const Vec3& n, double I) const {
     if (t.plain && detail::foldedCoverage(t.slabs, b.slabs, folded_, p, n, t.widthAdjust, mask, b.markPolynomial,
                                           nullptr, &P))
         return P != 0.0;
-    return insideImages(*this, t, b, p, n, allIn);
+    return insideImages(*this, t, b, p, n, allIn, I, nullptr);
 }
 
 // G averaged over the footprint (see detail::Footprint for each set's extent).
@@ -192,8 +246,8 @@ double QMap::coverage(const ShadeInput& in, double I) const {
     if (t.plain && detail::foldedCoverage(t.slabs, b.slabs, folded_, in.position, in.normal, t.widthAdjust, mask,
                                           b.markPolynomial, filtered ? &in : nullptr, &P))
         return P;
-    if (!filtered) return insideImages(*this, t, b, in.position, in.normal, allIn) ? 1.0 : 0.0;
-    return coverageImages(*this, t, b, in, allIn, folded_);
+    if (!filtered) return insideImages(*this, t, b, in.position, in.normal, allIn, I, in.context) ? 1.0 : 0.0;
+    return coverageImages(*this, t, b, in, allIn, folded_, I);
 }
 
 bool QMap::usesFootprint() const { return params_.filter && !caseIndependent_; }

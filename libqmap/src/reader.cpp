@@ -37,6 +37,7 @@ const Entry kItems[] = {
     {Section::Block, "marks", ItemKind::Nested, Keyword::Gap, Section::Marks},
     {Section::Block, "in", ItemKind::Nested, Keyword::Gap, Section::In},
     {Section::Block, "out", ItemKind::Nested, Keyword::Gap, Section::Out},
+    {Section::Block, "pattern", ItemKind::Nested, Keyword::Gap, Section::Pattern},
 
     {Section::Squiggle, "amplitude", N, Keyword::Amplitude},
     {Section::Squiggle, "amplitude_base", N, Keyword::AmplitudeBase},
@@ -69,6 +70,10 @@ const Entry kItems[] = {
     {Section::SlabSet, "width", N, Keyword::Width},
     {Section::SlabSet, "width_base", N, Keyword::WidthBase},
     {Section::SlabSet, "width_bands", N, Keyword::WidthBands},
+
+    {Section::Pattern, "threshold", N, Keyword::Threshold},
+    {Section::Pattern, "threshold_base", N, Keyword::ThresholdBase},
+    {Section::Pattern, "threshold_bands", N, Keyword::ThresholdBands},
 
     {Section::In, "operators", ItemKind::Operators},
     {Section::In, "restore_light", ItemKind::Flag},
@@ -127,6 +132,7 @@ const char* sectionName(Section section) {
     case Section::Marks: return "marks";
     case Section::In: return "in";
     case Section::Out: return "out";
+    case Section::Pattern: return "pattern";
     }
     return "?";
 }
@@ -169,6 +175,12 @@ std::string BlockReader::number(Section section, std::string_view keyword, doubl
         else part(isGap(k) ? params_.gap : params_.width, k) = value;
         break;
     case Section::SlabSet: override(slabSet(), k) = value; break;
+    case Section::Pattern: {
+        if (params_.patterns.empty()) params_.patterns.emplace_back();
+        Adaptive& t = params_.patterns.back().threshold;
+        (k == Keyword::ThresholdBase ? t.base : k == Keyword::ThresholdBands ? t.bands : t.value) = value;
+        break;
+    }
     case Section::Squiggle:
         part(isAmplitude(k) ? params_.squiggle.amplitude : params_.squiggle.wavelength, k) = value;
         break;
@@ -284,6 +296,11 @@ std::string BlockReader::open(Section section) {
     case Section::Fracture:
         if (!params_.fracture) params_.fracture.emplace();
         return "";
+    case Section::Pattern:
+        if (!patternsGiven_) params_.patterns.clear();
+        patternsGiven_ = true;
+        params_.patterns.emplace_back();
+        return checkSetCount(params_.slabSets.size(), params_.patterns.size());
     case Section::Marks:
         marksGiven_ = true;
         params_.marks.clear();
@@ -292,8 +309,16 @@ std::string BlockReader::open(Section section) {
     }
 }
 
+void BlockReader::pattern(std::shared_ptr<const PatternEvaluator> evaluator) {
+    modified_ = true;
+    if (params_.patterns.empty()) params_.patterns.emplace_back();
+    params_.patterns.back().pattern = std::move(evaluator);
+}
+
 std::string BlockReader::close(Section section) {
     if (section == Section::Marks) return checkMarksCount(params_.marks.size());
+    if (section == Section::Pattern && (params_.patterns.empty() || !params_.patterns.back().pattern))
+        return "pattern must name a pattern first (bozo, granite, crackle, wood, function { }, image_pattern { }, ...)";
     if (section == Section::WavelengthNoise) {
         const NoiseBoxParams& n = params_.squiggle.wavelengthNoise;
         return checkWavelengthRange(n.lo, n.hi);  // Lambda divides (Eq. 5)
@@ -311,7 +336,7 @@ QMap BlockReader::build() const {
     }
     QMapParams p = params_;
     p.objectFromQMap = p.objectFromQMap.followedBy(moved_);
-    if (!marksGiven_ && slabSetsGiven_) keepDefaultMarks(p.marks, p.slabSets.size());
+    if (!marksGiven_ && (slabSetsGiven_ || patternsGiven_)) keepDefaultMarks(p.marks, p.setCount());
     return QMap(p);
 }
 

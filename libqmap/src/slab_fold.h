@@ -47,11 +47,14 @@ inline double filteredSlab(double e, double g, double invG, double hw, double f)
 // computed only when the bound reach |G_s| does not clear the set's slab
 // edges, once per shading point: fs[s] < 0 until then (G_s = f.gradientX[s], ...,
 // of the fold). widthChange, when given, adds to each set's Eq. 10 factor
-// (warpedWidthChange).
+// (warpedWidthChange). `patterns` coverages of binary textures, when given,
+// are the c of the sets after the slab sets.
 inline double imageCoverage(const SlabSets& sets, const SlabSets::Adapted& a, const Vec3& x, const Vec3& n,
                             bool adjust, const Footprint& fp, double reach, const detail::FoldedSlabs& f, double* fs,
-                            const double* mark, const double* widthChange) {
+                            const double* mark, const double* widthChange, const double* patternCoverage = nullptr,
+                            int patterns = 0) {
     double c[SlabSets::kMaxSets] = {};  // unused sets: 0, so the polynomial drops them
+    for (int j = 0; j < patterns && sets.count() + j < SlabSets::kMaxSets; ++j) c[sets.count() + j] = patternCoverage[j];
     for (int s = 0; s < sets.count(); ++s) {
         const SlabSet& set = sets[s];
         const Vec3& m = set.normal;

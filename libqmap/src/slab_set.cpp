@@ -42,7 +42,7 @@ Vec3 unitNormal(const Vec3& m) {
 
 SlabSets::SlabSets(const QMapParams& p) {
     std::vector<SlabSetParams> sets = p.slabSets;
-    if (sets.empty()) {  // the three major planes: xy, yz, zx
+    if (sets.empty() && p.patterns.empty()) {  // the three major planes: xy, yz, zx (none beside patterns)
         sets.resize(3);
         sets[0].normal = Vec3(0.0, 0.0, 1.0);
         sets[1].normal = Vec3(1.0, 0.0, 0.0);

@@ -21,15 +21,16 @@ Rule ruleOf(Keyword k) {
     switch (k) {
     case Keyword::Gap: case Keyword::GapBase: case Keyword::WidthBase: case Keyword::AmplitudeBase:
     case Keyword::Wavelength: case Keyword::WavelengthBase: case Keyword::NoisePeriod:
-    case Keyword::FracturePeriod:
+    case Keyword::FracturePeriod: case Keyword::ThresholdBase:
         return Rule::Positive;
     case Keyword::Width: case Keyword::Amplitude: return Rule::NonNegative;
     case Keyword::GapBands: case Keyword::WidthBands: case Keyword::AmplitudeBands:
-    case Keyword::WavelengthBands:
+    case Keyword::WavelengthBands: case Keyword::ThresholdBands:
         return Rule::Bands;
     case Keyword::NoiseSamples: case Keyword::FractureSamples: return Rule::Samples;
     case Keyword::FractureAngle: return Rule::Angle;
     case Keyword::LightOpacity: case Keyword::DiffuseOpacity: case Keyword::ColourMapValue:
+    case Keyword::Threshold:
         return Rule::Unit;
     case Keyword::Operator: return Rule::Operator;
     case Keyword::NoiseRange: case Keyword::Seed: return Rule::Finite;
@@ -186,6 +187,9 @@ const char* keywordName(Keyword k) {
     case Keyword::LightOpacity: return "light_opacity";
     case Keyword::DiffuseOpacity: return "diffuse_opacity";
     case Keyword::ColourMapValue: return "color_map";
+    case Keyword::Threshold: return "threshold";
+    case Keyword::ThresholdBase: return "threshold_base";
+    case Keyword::ThresholdBands: return "threshold_bands";
     }
     return "?";
 }
@@ -270,6 +274,12 @@ std::string checkSlabSetCount(std::size_t count) {
     return "slab_set may be given at most 3 times (got " + std::to_string(count) + ")";
 }
 
+std::string checkSetCount(std::size_t slabSets, std::size_t patterns) {
+    if (slabSets + patterns <= 3 || patterns == 0) return "";
+    return "slab_set and pattern may be given at most 3 times together (got " + std::to_string(slabSets) +
+           " slab sets and " + std::to_string(patterns) + " patterns)";
+}
+
 std::string checkMark(const std::string& mark, std::size_t slabSets) {
     const std::size_t length = std::size_t{1} << (slabSets > 3 ? 3 : slabSets);
     bool ok = mark.size() == length;
@@ -338,7 +348,17 @@ std::vector<Problem> validate(const QMapParams& p) {
         if (s.widthBase) c.value(at, Keyword::WidthBase, *s.widthBase);
         if (s.widthBands) c.value(at, Keyword::WidthBands, *s.widthBands);
     }
-    const std::size_t sets = p.slabSets.empty() ? 3 : p.slabSets.size();
+    // Binary textures: each takes the next slot of Eq. 14 after the slab sets.
+    c.add("pattern", checkSetCount(p.slabSets.size(), p.patterns.size()));
+    for (std::size_t i = 0; i < p.patterns.size(); ++i) {
+        const PatternParams& t = p.patterns[i];
+        const std::string at = "pattern[" + std::to_string(i) + "]";
+        if (!t.pattern) c.add(at, "pattern must name a pattern (bozo, granite, function { }, ...) before its threshold");
+        c.value(at, Keyword::Threshold, t.threshold.value);
+        c.value(at, Keyword::ThresholdBase, t.threshold.base);
+        c.value(at, Keyword::ThresholdBands, t.threshold.bands);
+    }
+    const std::size_t sets = p.setCount();
     c.add("marks", checkMarksCount(p.marks.size()));
     for (std::size_t i = 0; i < p.marks.size(); ++i) {
         c.add("marks[" + std::to_string(i) + "]", checkMark(p.marks[i], sets));

@@ -51,6 +51,7 @@ public:
     }
 
     unsigned allIn() const { return allIn_; }  // the mask of "1...1"
+    int sets() const { return slabSets_; }      // S: slab sets and binary textures
     std::size_t size() const { return masks_.size(); }
     std::size_t bytes() const { return masks_.size() * sizeof(unsigned); }
     std::string toString() const;

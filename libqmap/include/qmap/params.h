@@ -4,10 +4,12 @@
 #pragma once
 
 #include <qmap/colour.h>
+#include <qmap/pattern.h>
 #include <qmap/transform.h>
 #include <qmap/vec.h>
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -72,6 +74,18 @@ struct CompositeParams {
     std::vector<std::array<double, 2>> operatorBands;
 };
 
+// One binary texture of a qmap block (section 15 of the reference):
+// `pattern { granite ... threshold 0.5 threshold_base 0.8 threshold_bands 4 }`,
+// in where the pattern's value v(x) < t(I). It takes the place of a slab set
+// in the mark expression (Eq. 14): the slots after the block's slab sets, in
+// the order the patterns are written.
+struct PatternParams {
+    std::shared_ptr<const PatternEvaluator> pattern;  // required
+    // t(I) = threshold * threshold_base^k, k the band of I (Eq. 8, as gap):
+    // threshold in 0..1, threshold_base > 0, threshold_bands whole >= 0.
+    Adaptive threshold{0.5, 1.0, 0.0};
+};
+
 struct QMapParams {
     // M's inverse: the accumulated POV-Ray-style transform that carries Q-map
     // space to object space. A point p is mapped to y = M p = objectFromQMap^-1 p.
@@ -99,6 +113,15 @@ struct QMapParams {
     // Read from the first Q-map of a stack only (see Stack).
     double lightOpacity = 1.0;                  // 0..1
     std::optional<double> diffuseOpacity;       // 0..1; absent: the pigment's own
+
+    // Binary textures (PatternParams), after the slab sets in Eq. 14's r; at
+    // most 3 slab sets and patterns together. A block with patterns and no
+    // slab_set has no slab sets (not the default three planes).
+    std::vector<PatternParams> patterns;
+    // The number of sets of Eq. 14: slab sets (3 when none is given and there
+    // is no pattern) plus patterns.
+    std::size_t slabSetCount() const { return slabSets.empty() ? (patterns.empty() ? 3 : 0) : slabSets.size(); }
+    std::size_t setCount() const { return slabSetCount() + patterns.size(); }
 
     std::string toString() const;
 };

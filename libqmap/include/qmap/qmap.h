@@ -40,6 +40,9 @@ struct ShadeInput {
     // ray's direction (any length > 0). footprint = 0: a point sample.
     Vec3 direction{0.0, 0.0, 0.0};
     double footprint = 0.0;
+    // The renderer's own state for this point's thread, handed to pattern
+    // evaluators (PatternEvaluator::value); null when it has none.
+    void* context = nullptr;
 };
 
 // The point's new colour: premultiplied, alpha = opacity. With alpha = 1 the

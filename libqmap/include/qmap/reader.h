@@ -17,6 +17,7 @@
 #include <qmap/transform.h>
 #include <qmap/vec.h>
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -24,7 +25,7 @@
 namespace qmap {
 
 // The blocks of the grammar; Block is the qmap block itself.
-enum class Section { Block, Squiggle, AmplitudeNoise, WavelengthNoise, Fracture, SlabSet, Marks, In, Out };
+enum class Section { Block, Squiggle, AmplitudeNoise, WavelengthNoise, Fracture, SlabSet, Marks, In, Out, Pattern };
 
 // What follows an item's keyword.
 enum class ItemKind {
@@ -83,6 +84,13 @@ public:
     std::string open(Section section);
     std::string close(Section section);
 
+    // A binary texture, `pattern { granite ... threshold 0.5 }` (section 15
+    // of the reference): open(Section::Pattern) starts one (the first
+    // replaces the inherited ones; at most three slab sets and patterns
+    // together), the parser hands the pattern it read to pattern(), its
+    // threshold items to number(), and close() checks that it has a pattern.
+    void pattern(std::shared_ptr<const PatternEvaluator> evaluator);
+
     // A transform item of the block, in order (M's inverse, Eq. 1, 4).
     void transform(const Transform& t);
 
@@ -106,6 +114,7 @@ private:
     bool modified_ = false;         // an item other than a transform was given
     bool slabSetsGiven_ = false;    // the first slab_set replaces the inherited ones
     bool marksGiven_ = false;       // the block wrote its own marks
+    bool patternsGiven_ = false;    // the first pattern replaces the inherited ones
 };
 
 }  // namespace qmap

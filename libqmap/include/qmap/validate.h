@@ -39,6 +39,7 @@ enum class Keyword {
     NoiseSamples, NoisePeriod, NoiseRange,  // NoiseRange: checks lo <= hi via checkRange
     FractureAngle, FracturePeriod, FractureSamples,
     Seed, Operator, LightOpacity, DiffuseOpacity, ColourMapValue,
+    Threshold, ThresholdBase, ThresholdBands,  // pattern { } (binary textures)
 };
 const char* keywordName(Keyword k);  // the scene keyword, e.g. "gap_base"
 std::string checkValue(Keyword k, double v);
@@ -57,6 +58,7 @@ std::string checkColour(const Colour& c);                  // finite, opacity in
 std::string checkColourMapOrder(double previous, double value);  // values non-decreasing
 std::string checkSlabNormal(const Vec3& n);                // non-zero, finite
 std::string checkSlabSetCount(std::size_t count);          // 0..3
+std::string checkSetCount(std::size_t slabSets, std::size_t patterns);  // slab sets + patterns: 0..3
 std::string checkMark(const std::string& mark, std::size_t slabSets);  // length 2^S, 0/1 only
 std::string checkMarkCharacters(const std::string& mark);  // 0/1 only, whatever the length
 std::string checkMarksCount(std::size_t count);            // 1..kMaxMarks
