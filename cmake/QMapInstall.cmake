@@ -17,7 +17,7 @@ if(QMAP_BUILD_POVRAY)
   install(PROGRAMS ${QMAP_POVRAY_EXECUTABLE} DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT povray)
 endif()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include_files/ DESTINATION ${QMAP_INSTALL_DATADIR}/include
-        COMPONENT povray FILES_MATCHING PATTERN "*.inc")
+        COMPONENT povray FILES_MATCHING PATTERN "*.inc" PATTERN "*.png")  # qmap_strokes.png: QMap_Tonal_Art_Map
 
 # Man pages: docs/man/*.1 with the project version, gzipped (-n: reproducible), as Debian wants.
 set(QMAP_MAN_PAGES povray-qmap qmap-compare qmap-mesh qmap-video qmap-farm)

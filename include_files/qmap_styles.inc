@@ -693,6 +693,104 @@
 #declare QMap_F_Charcoal = QMap_Charcoal(rgb 0.72, 0.06)
 
 // ============================================================================================
+// Binary textures from patterns (docs/qmap-reference.md section 15): a POV-Ray pattern in
+// Q-map space, in where its value is below a threshold that adapts to the light. With a
+// pattern whose values are uniform on [0, 1], the ink coverage at I is the threshold t(I)
+// itself (tone by construction); the three styles below pass the pattern through
+// QMap_Tone_Ramp so that coverage steps down as 1 - (k + 1) / (Bands + 1) over Bands bands,
+// tracking 1 - I as hatching should.
+// --------------------------------------------------------------------------------------------
+// QMap_Engraving_Screen(x, y, z): the line screen of an engraving (after Ostromoukhov,
+// "Digital facial engraving", 1999): a triangle wave across lines one unit apart that wave
+// along x, uniform on [0, 1]; thresholded at t it gives lines t of the period wide.
+#declare QMap_Engraving_Screen = function(x, y, z) {
+   abs(2 * ((y + 0.2 * sin(1.3 * x + 0.4 * z)) - floor(y + 0.2 * sin(1.3 * x + 0.4 * z))) - 1)
+}
+// QMap_Tone_Ramp(U, Base, Bands): a value U uniform on [0, 1] mapped to Base^((Bands + 1)(1 - U)),
+// so that `threshold Base threshold_base Base threshold_bands Bands` inks where
+// U < 1 - (k + 1) / (Bands + 1), k the band of I: a coverage of 1 - (k + 1) / (Bands + 1).
+#declare QMap_Tone_Ramp = function(U, Base, Bands) { pow(Base, (Bands + 1) * (1 - U)) }
+
+// ============================================================================================
+// 24. Line engraving: the engraving screen thresholded by the tone (a dither function), so
+//     the lines swell where the surface is dark and thin out to hairlines in the light.
+// ============================================================================================
+// Usage: QMap_Line_Engraving(Ink, Paper, Scale)
+//    Ink, Paper  colours of the lines and of the paper
+//    Scale       distance between the lines, world units, > 0
+#macro QMap_Line_Engraving(Ink, Paper, Scale)
+   QMap_Styles_Check_Scale("QMap_Line_Engraving", Scale)
+   finish {
+      ambient 0.1 diffuse 0.85
+      qmap {
+         scale Scale
+         rotate <0, 0, 18>
+         pattern {
+            function { QMap_Tone_Ramp(QMap_Engraving_Screen(x, y, z), 0.75, 8) }
+            threshold 0.75 threshold_base 0.75 threshold_bands 8
+         }
+         in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
+         out { color Paper  operators QM_A_ALONE, QM_A_ALONE }
+      }
+   }
+#end
+#declare QMap_F_Line_Engraving = QMap_Line_Engraving(rgb <0.08, 0.05, 0.12>, rgb <0.97, 0.95, 0.9>, 0.05)
+
+// ============================================================================================
+// 25. Tonal art map: hand-drawn-looking strokes from the stroke texture qmap_strokes.png
+//     (made by scripts/gen-stroke-texture.py), a threshold image whose darker tones add
+//     strokes to those of the lighter ones: hatching, then cross-hatching, then a third
+//     direction (Winkenbach and Salesin 1994; Praun et al. 2001). It is tiled in Q-map
+//     space, in the x-y plane.
+// ============================================================================================
+// Usage: QMap_Tonal_Art_Map(Ink, Scale)
+//    Ink         colour of the strokes
+//    Scale       size of one tile of the stroke image, world units, > 0 (2.5: strokes about
+//                0.02 units wide and 0.2 - 0.75 long)
+#declare QMap_Strokes_Fn = function { pattern { image_pattern { png "qmap_strokes.png" } } }
+#macro QMap_Tonal_Art_Map(Ink, Scale)
+   QMap_Styles_Check_Scale("QMap_Tonal_Art_Map", Scale)
+   finish {
+      ambient 0.1 diffuse 0.8
+      qmap {
+         scale Scale
+         pattern {
+            function { QMap_Tone_Ramp(QMap_Strokes_Fn(x, y, z), 0.7, 6) }
+            threshold 0.7 threshold_base 0.7 threshold_bands 6
+         }
+         in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
+         out { color rgb 1  operators QM_A_ALONE, QM_A_ALONE }
+      }
+   }
+#end
+#declare QMap_F_Tonal_Art_Map = QMap_Tonal_Art_Map(rgb <0.1, 0.08, 0.06>, 2.5)
+
+// ============================================================================================
+// 26. Crackle stipple: dots around the random feature points of a crackle pattern (form
+//     <1, 0, 0>: the distance to the nearest point), roughened by turbulence; darker tones
+//     give larger dots, which merge in the shadows.
+// ============================================================================================
+// Usage: QMap_Crackle_Stipple(Ink, Scale)
+//    Ink         colour of the dots
+//    Scale       distance between the dots, world units, > 0
+#macro QMap_Crackle_Stipple(Ink, Scale)
+   QMap_Styles_Check_Scale("QMap_Crackle_Stipple", Scale)
+   finish {
+      ambient 0.1 diffuse 0.8
+      qmap {
+         scale Scale
+         pattern {
+            crackle form <1, 0, 0> turbulence 0.15
+            threshold 0.95 threshold_base 0.82 threshold_bands 6
+         }
+         in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
+         out { color rgb 1  operators QM_A_ALONE, QM_A_ALONE }
+      }
+   }
+#end
+#declare QMap_F_Crackle_Stipple = QMap_Crackle_Stipple(rgb 0, 0.05)
+
+// ============================================================================================
 // Line styles: feature lines drawn by the ray tracer (docs/qmap-reference.md section 14),
 // for any object. Each macro expands to a `lines { }` block, to be written inside a finish,
 // alone or after a style:
@@ -766,21 +864,23 @@
 // The list of every style, for galleries and loops: QMap_Styles_Count finishes in
 // QMap_Styles[] and their display names in QMap_Style_Names[], in the order above.
 // --------------------------------------------------------------------------------------------
-#declare QMap_Styles_Count = 23;
+#declare QMap_Styles_Count = 26;
 #declare QMap_Styles = array[QMap_Styles_Count] {
    QMap_F_Photoreal, QMap_F_Cross_Hatch, QMap_F_Parallel_Hatch, QMap_F_Half_Tone,
    QMap_F_Pen_And_Ink, QMap_F_Ink_Wash, QMap_F_Pastel, QMap_F_Copperplate, QMap_F_Scribble,
    QMap_F_Stipple,
    QMap_F_Wood, QMap_F_Marble, QMap_F_Fur, QMap_F_Toon, QMap_F_Highlight,
    QMap_F_Reversed_Shadow, QMap_F_Tinted_Shadow, QMap_F_Cut_Away, QMap_F_Sci_Vis,
-   QMap_F_Pop_Art, QMap_F_Weave, QMap_F_Blueprint, QMap_F_Charcoal
+   QMap_F_Pop_Art, QMap_F_Weave, QMap_F_Blueprint, QMap_F_Charcoal,
+   QMap_F_Line_Engraving, QMap_F_Tonal_Art_Map, QMap_F_Crackle_Stipple
 }
 #declare QMap_Style_Names = array[QMap_Styles_Count] {
    "Photoreal", "Cross_Hatch", "Parallel_Hatch", "Half_Tone", "Pen_And_Ink",
    "Ink_Wash", "Pastel", "Copperplate", "Scribble", "Stipple",
    "Wood", "Marble", "Fur", "Toon", "Highlight",
    "Reversed_Shadow", "Tinted_Shadow", "Cut_Away", "Sci_Vis",
-   "Pop_Art", "Weave", "Blueprint", "Charcoal"
+   "Pop_Art", "Weave", "Blueprint", "Charcoal",
+   "Line_Engraving", "Tonal_Art_Map", "Crackle_Stipple"
 }
 
 // --------------------------------------------------------------------------------------------

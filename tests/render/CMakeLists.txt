@@ -38,6 +38,7 @@ add_executable(qmap_render_test
   qmap_inc_test.cpp
   operator_bands_test.cpp
   figures_test.cpp
+  pattern_test.cpp
 )
 target_link_libraries(qmap_render_test PRIVATE qmap_tool_common GTest::gtest_main
                       OpenImageIO::OpenImageIO)

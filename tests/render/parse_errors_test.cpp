@@ -120,6 +120,28 @@ const ErrorCase kCases[] = {
     // a zero slab normal
     {"zero_slab_normal", "slab_set { normal <0, 0, 0> } marks { \"01\" }",
      "slab_set { normal <0, 0, 1> } marks { \"01\" }", "normal", false},
+    // binary textures (pattern { }, reference section 15): a threshold out of range, a
+    // pattern that cannot be evaluated at a point, two patterns, a foreign item, a fourth set
+    {"pattern_threshold_over_one", "pattern { granite threshold 1.5 }",
+     "pattern { granite threshold 1 }", "threshold", false},
+    {"pattern_threshold_negative", "pattern { bozo scale 0.2 threshold -0.25 }",
+     "pattern { bozo scale 0.2 threshold 0 }", "threshold", false},
+    {"pattern_threshold_base_zero", "pattern { wood threshold 0.5 threshold_base 0 }",
+     "pattern { wood threshold 0.5 threshold_base 0.5 }", "threshold_base", false},
+    {"pattern_threshold_bands_fraction", "pattern { crackle threshold_bands 1.5 threshold 0.4 }",
+     "pattern { crackle threshold_bands 2 threshold 0.4 }", "threshold_bands", false},
+    {"pattern_slope", "pattern { slope y threshold 0.5 }", "pattern { gradient y threshold 0.5 }",
+     "slope", false},
+    {"pattern_image_map", "pattern { image_map { png \"qmap_strokes.png\" } }",
+     "pattern { image_pattern { png \"qmap_strokes.png\" } }", "image_map", false},
+    {"pattern_missing", "pattern { threshold 0.5 }", "pattern { agate threshold 0.5 }",
+     "pattern", false},
+    {"pattern_two_patterns", "pattern { bozo threshold 0.5 granite }",
+     "pattern { bozo threshold 0.5 turbulence 0.3 }", "one pattern", false},
+    {"pattern_foreign_item", "pattern { bozo threshold 0.5 gap 1 }",
+     "pattern { bozo threshold 0.5 } gap 1", "gap", false},
+    {"pattern_fourth_set", "slab_set { normal x } slab_set { normal y } slab_set { normal z } pattern { bozo }",
+     "slab_set { normal x } slab_set { normal y } pattern { bozo }", "pattern", false},
 };
 
 std::string scene_text(const ErrorCase& c, const char* line) {
