@@ -84,3 +84,9 @@ qmap_povray_home_tests()  # cmake/QMapPovrayHome.cmake
 
 # Feature lines (issue 16): lines_test.cpp measures the lines in the picture (scenes/lines.pov).
 target_sources(qmap_render_test PRIVATE lines_test.cpp)
+
+# Binary textures (pattern_test.cpp): the shipped stroke texture is what its generator writes.
+add_test(NAME scripts.stroke_texture
+         COMMAND python3 ${QMAP_TOP_DIR}/scripts/gen-stroke-texture.py --check
+                 ${QMAP_TOP_DIR}/include_files/qmap_strokes.png)
+set_tests_properties(scripts.stroke_texture PROPERTIES LABELS unit)
