@@ -6,7 +6,7 @@
 // notched sphere (its cut has creases), each over a plain white finish.
 // Produces docs/images/contact_sheet.png:
 //   cd scenes/gallery && povray-qmap +Icontact_sheet.pov +O../../docs/images/contact_sheet.png \
-//       +W800 +H700 -A
+//       +W800 +H880 -A
 // (filtered marks need no anti-aliasing)
 #version 3.7;
 #include "qmap_styles.inc"
