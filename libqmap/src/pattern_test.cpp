@@ -174,7 +174,7 @@ TEST(Pattern, TheRenderersContextReachesTheEvaluator) {
     in.footprint = 0.01;
     in.direction = Vec3(0.0, 0.0, -1.0);
     q.coverage(in, 0.5);
-    EXPECT_EQ(calls.load(), 5);  // filtered: the value and three differences
+    EXPECT_EQ(calls.load(), 4);  // filtered: the value and two differences along the surface
 }
 
 TEST(Pattern, ThreadsGiveTheSameCoverages) {

@@ -112,19 +112,22 @@ unsigned patternBits(const Tables& t, const Vec3& x, double I, void* context) {
 
 // The same, filtered (filter on): the fraction of the footprint where v < t,
 // with v taken as linear across it. Its object-space gradient comes from
-// forward differences one footprint W apart along the object's axes, carried
-// to the image x through M (as for the slabs, R's and N's own derivatives are
-// left out); Footprint::extent gives v's spread f over the pixel, and the
-// box filter of the step at t is clamp(1/2 + (t - v) / f, 0, 1).
-void patternCoverages(const Tables& t, const Vec3& x, const Vec3* offsets,
+// forward differences one footprint W apart along `steps` unit directions
+// (two tangents of the surface, or the object's three axes when there is no
+// normal; the footprint's extent does not depend on the gradient's normal
+// part), carried to the image x through M as `offsets` (as for the slabs,
+// R's and N's own derivatives are left out); Footprint::extent gives v's
+// spread f over the pixel, and the box filter of the step at t is
+// clamp(1/2 + (t - v) / f, 0, 1).
+void patternCoverages(const Tables& t, const Vec3& x, const Vec3* directions, const Vec3* offsets, int steps,
                       const detail::Footprint& fp, double I, void* context, double* c) {
     for (std::size_t j = 0; j < t.patterns.size(); ++j) {
         const detail::PatternSlot& s = t.patterns[j];
         const double threshold = s.threshold.at(I);
         const double v = s.pattern->value(x, context);
-        double g[3];
-        for (int k = 0; k < 3; ++k) g[k] = (s.pattern->value(x + offsets[k], context) - v) / fp.W;
-        const double f = fp.extent(g[0], g[1], g[2]);
+        Vec3 G(0.0);
+        for (int k = 0; k < steps; ++k) G += directions[k] * ((s.pattern->value(x + offsets[k], context) - v) / fp.W);
+        const double f = fp.extent(G.x, G.y, G.z);
         double cj = v < threshold ? 1.0 : 0.0;
         if (f > 0.0 && std::isfinite(v)) {
             cj = 0.5 + (threshold - v) / f;
@@ -178,17 +181,24 @@ double coverageImages(const QMap& m, const Tables& t, const Band& b, const Shade
     const int count = t.fracture(z, ny, images, adjust ? normals : nullptr);  // Eq. 7
     if (count == 0) return 0.0;
     if (allIn) return 1.0;
-    // Binary textures: the Q-map-space steps of one footprint along the
-    // object's axes, for their gradients (patternCoverages).
-    Vec3 offsets[3];
+    // Binary textures: the Q-map-space steps of one footprint along two
+    // tangents of the surface (the three axes without a normal), for their
+    // gradients (patternCoverages).
+    Vec3 directions[3] = {Vec3(1.0, 0.0, 0.0), Vec3(0.0, 1.0, 0.0), Vec3(0.0, 0.0, 1.0)}, offsets[3];
+    int steps = 3;
     double pc[SlabSets::kMaxSets] = {};
     const int patterns = static_cast<int>(t.patterns.size());
     if (patterns > 0) {
-        for (int k = 0; k < 3; ++k) {
-            Vec3 step = in.position;
-            step[k] += in.footprint;
-            offsets[k] = m.toQMapSpace(step) - y;
+        const Vec3& n = in.normal;
+        const double nn = glm::dot(n, n);
+        if (nn > 1e-100 && nn < 1e100) {
+            const Vec3 u = n / std::sqrt(nn);
+            const Vec3 a = std::fabs(u.x) < 0.6 ? Vec3(1.0, 0.0, 0.0) : Vec3(0.0, 1.0, 0.0);  // not along u
+            directions[0] = glm::normalize(glm::cross(u, a));
+            directions[1] = glm::cross(u, directions[0]);
+            steps = 2;
         }
+        for (int k = 0; k < steps; ++k) offsets[k] = m.toQMapSpace(in.position + directions[k] * in.footprint) - y;
     }
     const SlabSets::Adapted& a = b.slabs;
     const double* mark = b.markPolynomial;
@@ -196,7 +206,7 @@ double coverageImages(const QMap& m, const Tables& t, const Band& b, const Shade
     const double reach = fp.reach();
     double f[SlabSets::kMaxSets] = {-1.0, -1.0, -1.0};  // each set's extent, when needed
     auto image = [&](int i) {
-        if (patterns > 0) patternCoverages(t, images[i], offsets, fp, I, in.context, pc);
+        if (patterns > 0) patternCoverages(t, images[i], directions, offsets, steps, fp, I, in.context, pc);
         return detail::imageCoverage(t.slabs, a, images[i], normals[i], adjust, fp, reach, folded, f, mark,
                                      widthChange, pc, patterns);
     };
