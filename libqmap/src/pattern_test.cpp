@@ -150,17 +150,30 @@ TEST(Pattern, WithoutPatternsParamsPrintAsBefore) {
 }
 
 TEST(Pattern, FilterBoxFiltersTheStepOverTheFootprint) {
-    // v = x, face-on footprint W: the fraction of [x - W/2, x + W/2] below t.
+    // v = x, face-on footprint W: the fraction of [x - W/2, x + W/2] (within [0, 1]) below t.
     const double t = 0.3, W = 0.2;
     const QMap q(withPattern(std::make_shared<Ramp>(), Adaptive{t, 1.0, 0.0}));
     for (double x = 0.0; x <= 0.6; x += 0.01) {
         ShadeInput in = at(Vec3(x, 0.0, 0.0), 0.5);
         in.direction = Vec3(0.0, 0.0, -1.0);
         in.footprint = W;
-        const double want = std::fmin(1.0, std::fmax(0.0, (t - (x - 0.5 * W)) / W));
+        const double lo = std::fmax(0.0, x - 0.5 * W), hi = std::fmin(1.0, x + 0.5 * W);
+        const double want = std::fmin(1.0, std::fmax(0.0, (t - lo) / (hi - lo)));
         EXPECT_NEAR(q.coverage(in, 0.5), want, 1e-9) << "x = " << x;
         in.footprint = 0.0;
         EXPECT_EQ(q.coverage(in, 0.5), x < t ? 1.0 : 0.0);
+    }
+}
+
+TEST(Pattern, AFootprintFarWiderThanThePatternsRangeGivesTheThreshold) {
+    // v = x over a footprint 50 units wide: the spread clipped to [0, 1] is all of it, so
+    // the coverage is t, what a uniform pattern averages to (not 1/2).
+    const QMap q(withPattern(std::make_shared<Ramp>(), Adaptive{0.3, 1.0, 0.0}));
+    for (double x : {0.1, 0.5, 0.9}) {
+        ShadeInput in = at(Vec3(x, 0.0, 0.0), 0.5);
+        in.direction = Vec3(0.0, 0.0, -1.0);
+        in.footprint = 50.0;
+        EXPECT_NEAR(q.coverage(in, 0.5), 0.3, 1e-12) << "x = " << x;
     }
 }
 

@@ -117,8 +117,11 @@ unsigned patternBits(const Tables& t, const Vec3& x, double I, void* context) {
 // normal; the footprint's extent does not depend on the gradient's normal
 // part), carried to the image x through M as `offsets` (as for the slabs,
 // R's and N's own derivatives are left out); Footprint::extent gives v's
-// spread f over the pixel, and the box filter of the step at t is
-// clamp(1/2 + (t - v) / f, 0, 1).
+// spread f over the pixel. A pattern's values lie in [0, 1], so the spread
+// is the interval [lo, hi] = [v - f/2, v + f/2] clipped to [0, 1], and the
+// coverage is the fraction of it below t: clamp((t - lo) / (hi - lo), 0, 1),
+// the box filter of the step for a small spread, and t itself (the mean of a
+// uniform pattern) for one far larger than the pattern's range.
 void patternCoverages(const Tables& t, const Vec3& x, const Vec3* directions, const Vec3* offsets, int steps,
                       const detail::Footprint& fp, double I, void* context, double* c) {
     for (std::size_t j = 0; j < t.patterns.size(); ++j) {
@@ -129,8 +132,9 @@ void patternCoverages(const Tables& t, const Vec3& x, const Vec3* directions, co
         for (int k = 0; k < steps; ++k) G += directions[k] * ((s.pattern->value(x + offsets[k], context) - v) / fp.W);
         const double f = fp.extent(G.x, G.y, G.z);
         double cj = v < threshold ? 1.0 : 0.0;
-        if (f > 0.0 && std::isfinite(v)) {
-            cj = 0.5 + (threshold - v) / f;
+        const double lo = std::fmax(v - 0.5 * f, 0.0), hi = std::fmin(v + 0.5 * f, 1.0);
+        if (f > 0.0 && hi > lo) {  // (not for NaN, nor for a v outside [0, 1] by more than f/2)
+            cj = (threshold - lo) / (hi - lo);
             cj = cj > 0.0 ? (cj < 1.0 ? cj : 1.0) : 0.0;
         }
         c[j] = cj;
