@@ -142,7 +142,10 @@ void patternCoverages(const Tables& t, const Vec3& x, const Vec3* directions, co
 }
 
 // G on the general path (Eq. 1, 4, 5, 7, 10-14): M, R and N, then the sets
-// of each image; the band's early outs are taken.
+// of each image; the band's early outs are taken. Patterns: the Q-map has
+// binary textures (a separate instance, so that slabs alone run the code
+// they ran before).
+template <bool Patterns>
 bool insideImages(const QMap& m, const Tables& t, const Band& b, const Vec3& p, const Vec3& n, bool allIn,
                   double I, void* context) {
     Vec3 ny(0.0);
@@ -162,14 +165,21 @@ bool insideImages(const QMap& m, const Tables& t, const Band& b, const Vec3& p, 
 
     for (int i = 0; i < count; ++i) {            // in if any image is in
         unsigned r = t.slabs.index(b.slabs, images[i], normals[i], adjust, widthChange);
-        if (!t.patterns.empty()) r |= patternBits(t, images[i], I, context);
+        if constexpr (Patterns) r |= patternBits(t, images[i], I, context);
         if (Marks::classify(b.mask, r)) return true;
     }
     return false;
 }
 
-// The same, filtered (detail::imageCoverage for each image).
-double coverageImages(const QMap& m, const Tables& t, const Band& b, const ShadeInput& in, bool allIn,
+// The same, filtered (detail::imageCoverage for each image). Inlined in its
+// one caller each, as the compiler did before it had two instances.
+#if defined(__GNUC__)
+#define QMAP_INLINE_ONCE __attribute__((always_inline)) inline
+#else
+#define QMAP_INLINE_ONCE inline
+#endif
+template <bool Patterns>
+QMAP_INLINE_ONCE double coverageImages(const QMap& m, const Tables& t, const Band& b, const ShadeInput& in, bool allIn,
                       const detail::FoldedSlabs& folded, double I) {
     Vec3 ny(0.0);
     bool adjust = t.widthAdjust && !allIn;
@@ -188,13 +198,15 @@ double coverageImages(const QMap& m, const Tables& t, const Band& b, const Shade
     // Binary textures: the Q-map-space steps of one footprint along two
     // tangents of the surface (the three axes without a normal), for their
     // gradients (patternCoverages).
-    Vec3 directions[3] = {Vec3(1.0, 0.0, 0.0), Vec3(0.0, 1.0, 0.0), Vec3(0.0, 0.0, 1.0)}, offsets[3];
-    int steps = 3;
-    double pc[SlabSets::kMaxSets] = {};
-    const int patterns = static_cast<int>(t.patterns.size());
-    if (patterns > 0) {
+    Vec3 directions[3], offsets[3];
+    int steps = 0;
+    double pc[SlabSets::kMaxSets];
+    const int patterns = Patterns ? static_cast<int>(t.patterns.size()) : 0;
+    if constexpr (Patterns) {
         const Vec3& n = in.normal;
         const double nn = glm::dot(n, n);
+        directions[0] = Vec3(1.0, 0.0, 0.0), directions[1] = Vec3(0.0, 1.0, 0.0), directions[2] = Vec3(0.0, 0.0, 1.0);
+        steps = 3;
         if (nn > 1e-100 && nn < 1e100) {
             const Vec3 u = n / std::sqrt(nn);
             const Vec3 a = std::fabs(u.x) < 0.6 ? Vec3(1.0, 0.0, 0.0) : Vec3(0.0, 1.0, 0.0);  // not along u
@@ -210,14 +222,29 @@ double coverageImages(const QMap& m, const Tables& t, const Band& b, const Shade
     const double reach = fp.reach();
     double f[SlabSets::kMaxSets] = {-1.0, -1.0, -1.0};  // each set's extent, when needed
     auto image = [&](int i) {
-        if (patterns > 0) patternCoverages(t, images[i], directions, offsets, steps, fp, I, in.context, pc);
+        if constexpr (Patterns) {
+            patternCoverages(t, images[i], directions, offsets, steps, fp, I, in.context, pc);
+            return detail::imageCoverage(t.slabs, a, images[i], normals[i], adjust, fp, reach, folded, f, mark,
+                                         widthChange, pc, patterns);
+        }
         return detail::imageCoverage(t.slabs, a, images[i], normals[i], adjust, fp, reach, folded, f, mark,
-                                     widthChange, pc, patterns);
+                                     widthChange);
     };
     if (count == 1) return image(0);
     double missed = 1.0;  // any image in: 1 - prod_i (1 - P_i)
     for (int i = 0; i < count && missed > 0.0; ++i) missed *= 1.0 - image(i);
     return 1.0 - missed;
+}
+// The instances with binary textures, out of line: the slab-only instances
+// stay inlined in QMap::inside and QMap::coverage.
+QMAP_NOINLINE bool insideWithPatterns(const QMap& m, const Tables& t, const Band& b, const Vec3& p, const Vec3& n,
+                                      bool allIn, double I, void* context) {
+    return insideImages<true>(m, t, b, p, n, allIn, I, context);
+}
+QMAP_NOINLINE double coverageWithPatterns(const QMap& m, const Tables& t, const Band& b, const ShadeInput& in,
+                                          bool allIn, const detail::FoldedSlabs& folded, double I, bool filtered) {
+    if (!filtered) return insideImages<true>(m, t, b, in.position, in.normal, allIn, I, in.context) ? 1.0 : 0.0;
+    return coverageImages<true>(m, t, b, in, allIn, folded, I);
 }
 }  // namespace
 
@@ -242,7 +269,8 @@ bool QMap::inside(const Vec3& p, const Vec3& n, double I) const {
     if (t.plain && detail::foldedCoverage(t.slabs, b.slabs, folded_, p, n, t.widthAdjust, mask, b.markPolynomial,
                                           nullptr, &P))
         return P != 0.0;
-    return insideImages(*this, t, b, p, n, allIn, I, nullptr);
+    if (!t.patterns.empty()) return insideWithPatterns(*this, t, b, p, n, allIn, I, nullptr);
+    return insideImages<false>(*this, t, b, p, n, allIn, I, nullptr);
 }
 
 // G averaged over the footprint (see detail::Footprint for each set's extent).
@@ -260,8 +288,9 @@ double QMap::coverage(const ShadeInput& in, double I) const {
     if (t.plain && detail::foldedCoverage(t.slabs, b.slabs, folded_, in.position, in.normal, t.widthAdjust, mask,
                                           b.markPolynomial, filtered ? &in : nullptr, &P))
         return P;
-    if (!filtered) return insideImages(*this, t, b, in.position, in.normal, allIn, I, in.context) ? 1.0 : 0.0;
-    return coverageImages(*this, t, b, in, allIn, folded_, I);
+    if (!t.patterns.empty()) return coverageWithPatterns(*this, t, b, in, allIn, folded_, I, filtered);
+    if (!filtered) return insideImages<false>(*this, t, b, in.position, in.normal, allIn, I, nullptr) ? 1.0 : 0.0;
+    return coverageImages<false>(*this, t, b, in, allIn, folded_, I);
 }
 
 bool QMap::usesFootprint() const { return params_.filter && !caseIndependent_; }
