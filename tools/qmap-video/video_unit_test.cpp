@@ -73,13 +73,14 @@ TEST(Args, Size) {
 TEST(Plan, StyleNamesOfTheLibrary) {
   const std::vector<std::string> names =
       parse_style_names(qmap::tool::read_text(QMAP_VIDEO_STYLES_INC));
-  // the 23 styles, then the deprecated name QMap_F_Hatch (of QMap_F_Parallel_Hatch), which
+  // the 26 styles, then the deprecated name QMap_F_Hatch (of QMap_F_Parallel_Hatch), which
   // --style still accepts
-  ASSERT_EQ(names.size(), 24u);
+  ASSERT_EQ(names.size(), 27u);
   EXPECT_EQ(names.front(), "QMap_F_Photoreal");
   EXPECT_EQ(names[1], "QMap_F_Cross_Hatch");
   EXPECT_EQ(names[2], "QMap_F_Parallel_Hatch");
   EXPECT_EQ(names[22], "QMap_F_Charcoal");
+  EXPECT_EQ(names[25], "QMap_F_Crackle_Stipple");
   EXPECT_EQ(names.back(), "QMap_F_Hatch");
 }
 
