@@ -119,6 +119,32 @@ TEST(Pattern, ABlockWithOnlyAPatternHasNoSlabSets) {
     EXPECT_FALSE(q.inside(Vec3(0.3, 5.0, 5.0), Vec3(0.0, 0.0, 1.0), 0.5));
 }
 
+TEST(Pattern, ABlockBasedOnAnotherKeepsItsPatternsUntilItWritesItsOwn) {
+    BlockReader pen;
+    pen.open(Section::SlabSet);
+    pen.vector(Section::SlabSet, "normal", Vec3(0.0, 1.0, 0.0));
+    pen.close(Section::SlabSet);
+    pen.open(Section::Pattern);
+    pen.pattern(std::make_shared<Ramp>());
+    pen.close(Section::Pattern);
+    const QMap base = pen.build();
+    ASSERT_EQ(base.params().setCount(), 2u);
+    EXPECT_EQ(base.params().marks, std::vector<std::string>{"0111"});  // default mark for two sets
+
+    BlockReader moved(base);  // qmap { Pen threshold ... }: the pattern stays
+    moved.transform(Transform::translate(Vec3(1.0, 0.0, 0.0)));
+    EXPECT_EQ(moved.build().params().patterns.size(), 1u);
+
+    BlockReader replaced(base);  // its own pattern replaces Pen's; Pen's slab set stays
+    replaced.open(Section::Pattern);
+    replaced.pattern(std::make_shared<Dither>());
+    replaced.close(Section::Pattern);
+    const QMap q = replaced.build();
+    ASSERT_EQ(q.params().patterns.size(), 1u);
+    EXPECT_EQ(q.params().patterns[0].pattern->describe(), "dither");
+    EXPECT_EQ(q.params().slabSets.size(), 1u);
+}
+
 TEST(Pattern, ThresholdsOutOfRangeAreReported) {
     BlockReader r;
     r.open(Section::Pattern);
