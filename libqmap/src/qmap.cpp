@@ -98,9 +98,57 @@ Vec3 squiggled(const Tables& t, const Band& b, const Vec3& y, const Vec3& n, boo
     return z;
 }
 
+// The binary textures' bits of Eq. 14's r at the Q-map-space point x (after
+// M, R, N): set slabs.count() + j is in where pattern j's value is below its
+// threshold t_j(I).
+unsigned patternBits(const Tables& t, const Vec3& x, double I, void* context) {
+    unsigned r = 0;
+    const int first = t.slabs.count();
+    for (std::size_t j = 0; j < t.patterns.size(); ++j) {
+        const detail::PatternSlot& s = t.patterns[j];
+        r |= static_cast<unsigned>(s.pattern->value(x, context) < s.threshold.at(I)) << (first + static_cast<int>(j));
+    }
+    return r;
+}
+
+// The same, filtered (filter on): the fraction of the footprint where v < t,
+// with v taken as linear across it. Its object-space gradient comes from
+// forward differences one footprint W apart along `steps` unit directions
+// (two tangents of the surface, or the object's three axes when there is no
+// normal; the footprint's extent does not depend on the gradient's normal
+// part), carried to the image x through M as `offsets` (as for the slabs,
+// R's and N's own derivatives are left out); Footprint::extent gives v's
+// spread f over the pixel. A pattern's values lie in [0, 1], so the spread
+// is the interval [lo, hi] = [v - f/2, v + f/2] clipped to [0, 1], and the
+// coverage is the fraction of it below t: clamp((t - lo) / (hi - lo), 0, 1),
+// the box filter of the step for a small spread, and t itself (the mean of a
+// uniform pattern) for one far larger than the pattern's range.
+void patternCoverages(const Tables& t, const Vec3& x, const Vec3* directions, const Vec3* offsets, int steps,
+                      const detail::Footprint& fp, double I, void* context, double* c) {
+    for (std::size_t j = 0; j < t.patterns.size(); ++j) {
+        const detail::PatternSlot& s = t.patterns[j];
+        const double threshold = s.threshold.at(I);
+        const double v = s.pattern->value(x, context);
+        Vec3 G(0.0);
+        for (int k = 0; k < steps; ++k) G += directions[k] * ((s.pattern->value(x + offsets[k], context) - v) / fp.W);
+        const double f = fp.extent(G.x, G.y, G.z);
+        double cj = v < threshold ? 1.0 : 0.0;
+        const double lo = std::fmax(v - 0.5 * f, 0.0), hi = std::fmin(v + 0.5 * f, 1.0);
+        if (f > 0.0 && hi > lo) {  // (not for NaN, nor for a v outside [0, 1] by more than f/2)
+            cj = (threshold - lo) / (hi - lo);
+            cj = cj > 0.0 ? (cj < 1.0 ? cj : 1.0) : 0.0;
+        }
+        c[j] = cj;
+    }
+}
+
 // G on the general path (Eq. 1, 4, 5, 7, 10-14): M, R and N, then the sets
-// of each image; the band's early outs are taken.
-bool insideImages(const QMap& m, const Tables& t, const Band& b, const Vec3& p, const Vec3& n, bool allIn) {
+// of each image; the band's early outs are taken. Patterns: the Q-map has
+// binary textures (a separate instance, so that slabs alone run the code
+// they ran before).
+template <bool Patterns>
+bool insideImages(const QMap& m, const Tables& t, const Band& b, const Vec3& p, const Vec3& n, bool allIn,
+                  double I, void* context) {
     Vec3 ny(0.0);
     bool adjust = t.widthAdjust && !allIn;  // all in: the normal is not needed
     if (adjust) {
@@ -117,14 +165,23 @@ bool insideImages(const QMap& m, const Tables& t, const Band& b, const Vec3& p, 
     if (allIn) return true;                      // every r is in
 
     for (int i = 0; i < count; ++i) {            // in if any image is in
-        if (Marks::classify(b.mask, t.slabs.index(b.slabs, images[i], normals[i], adjust, widthChange))) return true;
+        unsigned r = t.slabs.index(b.slabs, images[i], normals[i], adjust, widthChange);
+        if constexpr (Patterns) r |= patternBits(t, images[i], I, context);
+        if (Marks::classify(b.mask, r)) return true;
     }
     return false;
 }
 
-// The same, filtered (detail::imageCoverage for each image).
-double coverageImages(const QMap& m, const Tables& t, const Band& b, const ShadeInput& in, bool allIn,
-                      const detail::FoldedSlabs& folded) {
+// The same, filtered (detail::imageCoverage for each image). Inlined in its
+// one caller each, as the compiler did before it had two instances.
+#if defined(__GNUC__)
+#define QMAP_INLINE_ONCE __attribute__((always_inline)) inline
+#else
+#define QMAP_INLINE_ONCE inline
+#endif
+template <bool Patterns>
+QMAP_INLINE_ONCE double coverageImages(const QMap& m, const Tables& t, const Band& b, const ShadeInput& in, bool allIn,
+                      const detail::FoldedSlabs& folded, double I) {
     Vec3 ny(0.0);
     bool adjust = t.widthAdjust && !allIn;
     if (adjust) {
@@ -133,17 +190,44 @@ double coverageImages(const QMap& m, const Tables& t, const Band& b, const Shade
     }
     double change[SlabSets::kMaxSets];
     const double* widthChange;  // Eq. 10 through R
-    const Vec3 z = squiggled(t, b, m.toQMapSpace(in.position), ny, adjust, change, widthChange);  // Eq. 1, 5
+    const Vec3 y = m.toQMapSpace(in.position);
+    const Vec3 z = squiggled(t, b, y, ny, adjust, change, widthChange);  // Eq. 1, 5
     Vec3 images[QMap::kMaxImages], normals[QMap::kMaxImages];
     const int count = t.fracture(z, ny, images, adjust ? normals : nullptr);  // Eq. 7
     if (count == 0) return 0.0;
     if (allIn) return 1.0;
+    // Binary textures: the Q-map-space steps of one footprint along two
+    // tangents of the surface (the three axes without a normal), for their
+    // gradients (patternCoverages).
+    Vec3 directions[3], offsets[3];
+    int steps = 0;
+    double pc[SlabSets::kMaxSets];
+    const int patterns = Patterns ? static_cast<int>(t.patterns.size()) : 0;
+    if constexpr (Patterns) {
+        const Vec3& n = in.normal;
+        const double nn = glm::dot(n, n);
+        directions[0] = Vec3(1.0, 0.0, 0.0), directions[1] = Vec3(0.0, 1.0, 0.0), directions[2] = Vec3(0.0, 0.0, 1.0);
+        steps = 3;
+        if (nn > 1e-100 && nn < 1e100) {
+            const Vec3 u = n / std::sqrt(nn);
+            const Vec3 a = std::fabs(u.x) < 0.6 ? Vec3(1.0, 0.0, 0.0) : Vec3(0.0, 1.0, 0.0);  // not along u
+            directions[0] = glm::normalize(glm::cross(u, a));
+            directions[1] = glm::cross(u, directions[0]);
+            steps = 2;
+        }
+        for (int k = 0; k < steps; ++k) offsets[k] = m.toQMapSpace(in.position + directions[k] * in.footprint) - y;
+    }
     const SlabSets::Adapted& a = b.slabs;
     const double* mark = b.markPolynomial;
     const detail::Footprint fp(in);
     const double reach = fp.reach();
     double f[SlabSets::kMaxSets] = {-1.0, -1.0, -1.0};  // each set's extent, when needed
     auto image = [&](int i) {
+        if constexpr (Patterns) {
+            patternCoverages(t, images[i], directions, offsets, steps, fp, I, in.context, pc);
+            return detail::imageCoverage(t.slabs, a, images[i], normals[i], adjust, fp, reach, folded, f, mark,
+                                         widthChange, pc, patterns);
+        }
         return detail::imageCoverage(t.slabs, a, images[i], normals[i], adjust, fp, reach, folded, f, mark,
                                      widthChange);
     };
@@ -267,6 +351,18 @@ double screenCoverage(const QMap& m, const Tables& t, const Band& b, const Shade
     }
     return 1.0 - missed;
 }
+
+// The instances with binary textures, out of line: the slab-only instances
+// stay inlined in QMap::inside and QMap::coverage.
+QMAP_NOINLINE bool insideWithPatterns(const QMap& m, const Tables& t, const Band& b, const Vec3& p, const Vec3& n,
+                                      bool allIn, double I, void* context) {
+    return insideImages<true>(m, t, b, p, n, allIn, I, context);
+}
+QMAP_NOINLINE double coverageWithPatterns(const QMap& m, const Tables& t, const Band& b, const ShadeInput& in,
+                                          bool allIn, const detail::FoldedSlabs& folded, double I, bool filtered) {
+    if (!filtered) return insideImages<true>(m, t, b, in.position, in.normal, allIn, I, in.context) ? 1.0 : 0.0;
+    return coverageImages<true>(m, t, b, in, allIn, folded, I);
+}
 }  // namespace
 
 bool QMap::screenOctaves(const ShadeInput& in, ScreenOctave* perSet) const {
@@ -297,7 +393,8 @@ bool QMap::inside(const Vec3& p, const Vec3& n, double I) const {
     if (t.plain && detail::foldedCoverage(t.slabs, b.slabs, folded_, p, n, t.widthAdjust, mask, b.markPolynomial,
                                           nullptr, &P))
         return P != 0.0;
-    return insideImages(*this, t, b, p, n, allIn);
+    if (!t.patterns.empty()) return insideWithPatterns(*this, t, b, p, n, allIn, I, nullptr);
+    return insideImages<false>(*this, t, b, p, n, allIn, I, nullptr);
 }
 
 // G averaged over the footprint (see detail::Footprint for each set's extent).
@@ -316,8 +413,9 @@ double QMap::coverage(const ShadeInput& in, double I) const {
     if (t.plain && detail::foldedCoverage(t.slabs, b.slabs, folded_, in.position, in.normal, t.widthAdjust, mask,
                                           b.markPolynomial, filtered ? &in : nullptr, &P))
         return P;
-    if (!filtered) return insideImages(*this, t, b, in.position, in.normal, allIn) ? 1.0 : 0.0;
-    return coverageImages(*this, t, b, in, allIn, folded_);
+    if (!t.patterns.empty()) return coverageWithPatterns(*this, t, b, in, allIn, folded_, I, filtered);
+    if (!filtered) return insideImages<false>(*this, t, b, in.position, in.normal, allIn, I, nullptr) ? 1.0 : 0.0;
+    return coverageImages<false>(*this, t, b, in, allIn, folded_, I);
 }
 
 bool QMap::usesFootprint() const { return (params_.filter || params_.screenGap > 0.0) && !caseIndependent_; }

@@ -39,6 +39,7 @@ add_executable(qmap_render_test
   operator_bands_test.cpp
   figures_test.cpp
   screen_test.cpp
+  pattern_test.cpp
 )
 target_link_libraries(qmap_render_test PRIVATE qmap_tool_common GTest::gtest_main
                       OpenImageIO::OpenImageIO)
@@ -88,3 +89,8 @@ target_sources(qmap_render_test PRIVATE lines_test.cpp)
 # Figures in motion (issue 17): Fig. 3's face, Fig. 14's falling bottle and marble Venus, and
 # the mesh scenes rendered from any folder with +I alone (figures_motion_test.cpp).
 target_sources(qmap_render_test PRIVATE figures_motion_test.cpp)
+# Binary textures (pattern_test.cpp): the shipped stroke texture is what its generator writes.
+add_test(NAME scripts.stroke_texture
+         COMMAND python3 ${QMAP_TOP_DIR}/scripts/gen-stroke-texture.py --check
+                 ${QMAP_TOP_DIR}/include_files/qmap_strokes.png)
+set_tests_properties(scripts.stroke_texture PROPERTIES LABELS unit)

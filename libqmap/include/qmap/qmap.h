@@ -45,6 +45,9 @@ struct ShadeInput {
     // the ray's cone stands for a share of the pixel (a supersample of
     // antialiasing method 1); 0: the same as footprint.
     double pixelFootprint = 0.0;
+    // The renderer's own state for this point's thread, handed to pattern
+    // evaluators (PatternEvaluator::value); null when it has none.
+    void* context = nullptr;
 };
 
 // The point's new colour: premultiplied, alpha = opacity. With alpha = 1 the
