@@ -36,6 +36,7 @@ add_library(qmap STATIC
   src/validate.cpp
   src/band_table.cpp
   src/qmap.cpp
+  src/qmap_adaptive.cpp
   src/reader.cpp
   src/stack.cpp
   src/lines.cpp
@@ -50,6 +51,10 @@ target_link_libraries(qmap PUBLIC glm::glm)
 # (M -> R -> N -> slabs -> marks), and compiling them together lets the
 # compiler inline it into QMap::inside and keep vectors in registers.
 set_target_properties(qmap PROPERTIES POSITION_INDEPENDENT_CODE ON UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+# The adaptive frame's and fracture's general path (qmap_adaptive.cpp) is a
+# translation unit of its own, so that the code of Q-maps without adaptation
+# is inlined and allocated as it was.
+set_source_files_properties(src/qmap_adaptive.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set(QMAP_WARNINGS -Wall -Wextra -Wpedantic)
 endif()

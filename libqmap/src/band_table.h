@@ -5,7 +5,9 @@
 // six to eight tables.
 #pragma once
 
+#include <qmap/fracture.h>
 #include <qmap/marks.h>
+#include <qmap/params.h>
 #include <qmap/slab_set.h>
 #include <qmap/squiggle.h>
 
@@ -24,10 +26,32 @@ struct Band {
     double markPolynomial[Marks::kPolynomialTerms];  // the same, for coverages (filter on)
     SlabSets::Adapted slabs;                         // g, 1/g, w per set (Eq. 8, 9)
     double amplitude, wavelength;                    // a, lambda (Eq. 5)
+    const Fracture* fracture;                        // N at this band's angle (Eq. 7)
+    bool frameAdapts;                                // M adapts to I: the three below are set
+    Mat3 framePoint;                                 // A^-1: y -> A^-1 y (FrameAdaptation)
+    Mat3 frameNormal;                                // A^T, its inverse transpose (normals)
+    Mat3 frameLinear;                                // A, for the footprint's fold
+};
+
+// What adapts beside G and R: the adaptive part A of M (FrameAdaptation) and
+// the fracture's angle. A costs no table: it is three 3x3 matrices per band
+// of the band table (or of the scratch band). Each angle band has its own
+// Fracture (equal angles share their tables, fracture.h).
+struct Adaptations {
+    FrameAdaptation frame;
+    bool frameAdapts = false;
+    const Fracture* fracture = nullptr;  // the block's N: at every I when `fractures` is empty
+    std::vector<Fracture> fractures;     // N per band of angleBands
+    double angleBands = 0.0;
+
+    Adaptations() = default;
+    Adaptations(const QMapParams& p, const Fracture& fixed);
+    void fill(Band& b, double I) const;  // fracture, frameAdapts and, when it adapts, the frame
+    std::size_t bytes() const;           // the per-band fractures' tables (the fixed one's not counted)
 };
 
 // The band of I computed from the tables themselves.
-Band bandAt(const Squiggle& squiggle, const SlabSets& slabs, const Marks& marks, double I);
+Band bandAt(const Squiggle& squiggle, const SlabSets& slabs, const Marks& marks, const Adaptations& adapt, double I);
 
 // The edges are exact: edge e of a table of n values is the smallest double x
 // with (size_t)(n * x) >= e, so an interval gives the very value the table's
@@ -39,7 +63,7 @@ public:
     static constexpr std::size_t kMaxEdges = 64;
 
     BandTable() = default;
-    BandTable(const Squiggle& squiggle, const SlabSets& slabs, const Marks& marks);
+    BandTable(const Squiggle& squiggle, const SlabSets& slabs, const Marks& marks, const Adaptations& adapt);
 
     // The band of I, or null when there is no table.
     const Band* find(double I) const {

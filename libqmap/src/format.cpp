@@ -92,12 +92,21 @@ std::string compositeParams(const CompositeParams& c) {
 
 std::string QMapParams::toString() const {
     std::string s = "QMapParams{" + objectFromQMap.toString();
+    const FrameAdaptation& fa = frameAdaptation;
+    if (fa.scaleBands != 0.0 || fa.scaleBase != Vec3(1.0) || fa.rotateBands != 0.0 || fa.rotateBase != Vec3(0.0)) {
+        s += ", scale_base " + detail::vec(fa.scaleBase) + ", scale_bands " + number(fa.scaleBands) + ", rotate_base " +
+             detail::vec(fa.rotateBase) + ", rotate_bands " + number(fa.rotateBands);
+    }
     s += ", squiggle {amplitude " + adaptive(squiggle.amplitude) + ", wavelength " +
          adaptive(squiggle.wavelength) + ", amplitude_noise " + noise(squiggle.amplitudeNoise) +
          ", wavelength_noise " + noise(squiggle.wavelengthNoise) + "}";
     if (fracture) {
         s += ", fracture {angle " + number(fracture->angle) + ", period " + number(fracture->period) +
-             ", samples " + number(fracture->samples) + ", seed " + number(fracture->seed) + "}";
+             ", samples " + number(fracture->samples) + ", seed " + number(fracture->seed);
+        if (fracture->angleBase != 1.0 || fracture->angleBands != 0.0) {
+            s += ", angle_base " + number(fracture->angleBase) + ", angle_bands " + number(fracture->angleBands);
+        }
+        s += "}";
     }
     s += ", gap " + adaptive(gap) + ", width " + adaptive(width);
     for (const SlabSetParams& ss : slabSets) {

@@ -2,6 +2,7 @@
 // compositing block (Fig. 12).
 #include <qmap/qmap.h>
 
+#include "adaptive_path.h"
 #include "footprint.h"
 #include "slab_fold.h"
 #include "tables.h"
@@ -174,6 +175,7 @@ bool QMap::inside(const Vec3& p, const Vec3& n, double I) const {
     if (t.plain && detail::foldedCoverage(t.slabs, b.slabs, folded_, p, n, t.widthAdjust, mask, b.markPolynomial,
                                           nullptr, &P))
         return P != 0.0;
+    if (QMAP_ADAPTS(t.adaptive)) return detail::adaptiveInside(*this, t, b, p, n, allIn);  // M or N adapts to I
     return insideImages(*this, t, b, p, n, allIn);
 }
 
@@ -192,8 +194,10 @@ double QMap::coverage(const ShadeInput& in, double I) const {
     if (t.plain && detail::foldedCoverage(t.slabs, b.slabs, folded_, in.position, in.normal, t.widthAdjust, mask,
                                           b.markPolynomial, filtered ? &in : nullptr, &P))
         return P;
-    if (!filtered) return insideImages(*this, t, b, in.position, in.normal, allIn) ? 1.0 : 0.0;
-    return coverageImages(*this, t, b, in, allIn, folded_);
+    const bool adaptive = QMAP_ADAPTS(t.adaptive);  // M or N adapts to I (qmap_adaptive.cpp)
+    if (!filtered) return (adaptive ? detail::adaptiveInside(*this, t, b, in.position, in.normal, allIn)
+                                    : insideImages(*this, t, b, in.position, in.normal, allIn)) ? 1.0 : 0.0;
+    return adaptive ? detail::adaptiveCoverage(*this, t, b, in, allIn, true) : coverageImages(*this, t, b, in, allIn, folded_);
 }
 
 bool QMap::usesFootprint() const { return params_.filter && !caseIndependent_; }
@@ -201,7 +205,7 @@ bool QMap::usesFootprint() const { return params_.filter && !caseIndependent_; }
 std::size_t QMap::tableBytes() const {
     const detail::Tables& t = *tables_;
     return sizeof(Tables) + t.squiggle.bytes() + t.fracture.bytes() + t.slabs.bytes() + t.marks.bytes() +
-           t.in.bytes() + t.out.bytes();
+           t.in.bytes() + t.out.bytes() + t.adapt.bytes();
 }
 
 }  // namespace qmap

@@ -29,6 +29,10 @@ const Entry kItems[] = {
     {Section::Block, "width_bands", N, Keyword::WidthBands},
     {Section::Block, "light_opacity", N, Keyword::LightOpacity},
     {Section::Block, "diffuse_opacity", N, Keyword::DiffuseOpacity},
+    {Section::Block, "scale_base", ItemKind::Vector},
+    {Section::Block, "scale_bands", N, Keyword::ScaleBands},
+    {Section::Block, "rotate_base", ItemKind::Vector},
+    {Section::Block, "rotate_bands", N, Keyword::RotateBands},
     {Section::Block, "width_adjust", ItemKind::Flag},
     {Section::Block, "filter", ItemKind::Flag},
     {Section::Block, "squiggle", ItemKind::Nested, Keyword::Gap, Section::Squiggle},
@@ -60,6 +64,8 @@ const Entry kItems[] = {
     {Section::Fracture, "period", N, Keyword::FracturePeriod},
     {Section::Fracture, "samples", N, Keyword::FractureSamples},
     {Section::Fracture, "seed", N, Keyword::Seed},
+    {Section::Fracture, "angle_base", N, Keyword::FractureAngleBase},
+    {Section::Fracture, "angle_bands", N, Keyword::FractureAngleBands},
 
     {Section::SlabSet, "normal", ItemKind::Vector},
     {Section::SlabSet, "origin", ItemKind::Vector},
@@ -166,6 +172,8 @@ std::string BlockReader::number(Section section, std::string_view keyword, doubl
     case Section::Block:
         if (k == Keyword::LightOpacity) params_.lightOpacity = value;
         else if (k == Keyword::DiffuseOpacity) params_.diffuseOpacity = value;
+        else if (k == Keyword::ScaleBands) params_.frameAdaptation.scaleBands = value;
+        else if (k == Keyword::RotateBands) params_.frameAdaptation.rotateBands = value;
         else part(isGap(k) ? params_.gap : params_.width, k) = value;
         break;
     case Section::SlabSet: override(slabSet(), k) = value; break;
@@ -183,6 +191,8 @@ std::string BlockReader::number(Section section, std::string_view keyword, doubl
         (k == Keyword::FractureAngle ? f.angle
          : k == Keyword::FracturePeriod ? f.period
          : k == Keyword::FractureSamples ? f.samples
+         : k == Keyword::FractureAngleBase ? f.angleBase
+         : k == Keyword::FractureAngleBands ? f.angleBands
                                           : f.seed) = value;
         break;
     }
@@ -200,6 +210,15 @@ void BlockReader::flag(Section section, std::string_view keyword, bool on) {
 }
 
 std::string BlockReader::vector(Section section, std::string_view keyword, const Vec3& value) {
+    if (section == Section::Block && (keyword == "scale_base" || keyword == "rotate_base")) {
+        modified_ = true;
+        if (keyword == "scale_base") {
+            params_.frameAdaptation.scaleBase = value;
+            return checkScaleBase(value);
+        }
+        params_.frameAdaptation.rotateBase = value;
+        return checkRotateBase(value);
+    }
     if (section != Section::SlabSet || (keyword != "normal" && keyword != "origin")) return notAnItem(section, keyword);
     modified_ = true;
     if (keyword == "origin") {

@@ -22,7 +22,10 @@ struct Tables {
     bool plain = false;             // no squiggle, no fracture: the sets fold into object space
     CompositeCase in, out;          // K (Fig. 12)
     bool caseIndependent = false;   // in and out composite alike: skip G
-    BandTable bands;                // the per-band values of G and R
+    Adaptations adapt;              // M's adaptive part and N per band
+    bool frameAdapts = false;       // M adapts to I (the general path applies it)
+    bool adaptive = false;          // M or N adapts to I: the general path's adaptive instance
+    BandTable bands;                // the per-band values of M, R, N and G
 
     explicit Tables(const QMapParams& p)
         : squiggle(p.squiggle),
@@ -30,16 +33,19 @@ struct Tables {
           slabs(p),
           marks(p.marks, slabs.count()),
           widthAdjust(p.widthAdjust),
-          plain(squiggle.identity() && fracture.identity()),
+          plain(squiggle.identity() && fracture.identity() && !p.frameAdaptation.adapts()),
           in(p.in),
           out(p.out),
           caseIndependent(in.sameEffectAs(out)),
-          bands(squiggle, slabs, marks) {}
+          adapt(p, fracture),
+          frameAdapts(adapt.frameAdapts),
+          adaptive(adapt.frameAdapts || !adapt.fractures.empty()),
+          bands(squiggle, slabs, marks, adapt) {}
 
     // The band of I; scratch holds it when there is no table.
     const Band& band(double I, Band& scratch) const {
         if (const Band* b = bands.find(I)) return *b;
-        return scratch = bandAt(squiggle, slabs, marks, I);
+        return scratch = bandAt(squiggle, slabs, marks, adapt, I);
     }
 };
 

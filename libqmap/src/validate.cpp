@@ -15,18 +15,19 @@ namespace {
 
 using detail::number;
 
-enum class Rule { Positive, NonNegative, Bands, Samples, Angle, Unit, Operator, Finite };
+enum class Rule { Positive, NonNegative, Bands, Samples, Angle, Unit, Operator, Finite, AngleBands };
 
 Rule ruleOf(Keyword k) {
     switch (k) {
     case Keyword::Gap: case Keyword::GapBase: case Keyword::WidthBase: case Keyword::AmplitudeBase:
     case Keyword::Wavelength: case Keyword::WavelengthBase: case Keyword::NoisePeriod:
-    case Keyword::FracturePeriod:
+    case Keyword::FracturePeriod: case Keyword::FractureAngleBase:
         return Rule::Positive;
     case Keyword::Width: case Keyword::Amplitude: return Rule::NonNegative;
     case Keyword::GapBands: case Keyword::WidthBands: case Keyword::AmplitudeBands:
-    case Keyword::WavelengthBands:
+    case Keyword::WavelengthBands: case Keyword::ScaleBands: case Keyword::RotateBands:
         return Rule::Bands;
+    case Keyword::FractureAngleBands: return Rule::AngleBands;
     case Keyword::NoiseSamples: case Keyword::FractureSamples: return Rule::Samples;
     case Keyword::FractureAngle: return Rule::Angle;
     case Keyword::LightOpacity: case Keyword::DiffuseOpacity: case Keyword::ColourMapValue:
@@ -67,6 +68,7 @@ bool allowed(Rule r, double v) {
     case Rule::Unit: return v >= 0.0 && v <= 1.0;
     case Rule::Operator: return whole(v) && v >= 0.0 && v < kOperatorCount;
     case Rule::Finite: return std::isfinite(v);
+    case Rule::AngleBands: return whole(v) && v >= 0.0 && v <= kMaxAngleBands;
     }
     return false;
 }
@@ -84,6 +86,7 @@ std::string range(Rule r, bool finite) {
     case Rule::Unit: return "in 0..1";
     case Rule::Operator: return "a whole number in 0..13";
     case Rule::Finite: return "a finite number";
+    case Rule::AngleBands: return "a whole number in 0.." + number(kMaxAngleBands);
     }
     return "valid";
 }
@@ -186,6 +189,10 @@ const char* keywordName(Keyword k) {
     case Keyword::LightOpacity: return "light_opacity";
     case Keyword::DiffuseOpacity: return "diffuse_opacity";
     case Keyword::ColourMapValue: return "color_map";
+    case Keyword::ScaleBands: return "scale_bands";
+    case Keyword::RotateBands: return "rotate_bands";
+    case Keyword::FractureAngleBase: return "angle_base";
+    case Keyword::FractureAngleBands: return "angle_bands";
     }
     return "?";
 }
@@ -229,6 +236,63 @@ std::string checkSquiggleWavelength(const SquiggleParams& s) {
     if (smallest >= std::numeric_limits<double>::min()) return "";
     return "wavelength * wavelength_noise range must stay >= " + number(std::numeric_limits<double>::min()) +
            " (got " + number(std::fmin(w.value, top)) + " * " + number(n.lo) + " = " + number(smallest) + ")";
+}
+
+std::string checkScaleBase(const Vec3& base) {
+    if (finite(base) && base.x > 0.0 && base.y > 0.0 && base.z > 0.0) return "";
+    return "scale_base must be > 0 and finite in every component (got " + detail::vec(base) + ")";
+}
+
+std::string checkRotateBase(const Vec3& base) {
+    if (finite(base)) return "";
+    return "rotate_base must be a finite vector (got " + detail::vec(base) + ")";
+}
+
+// Band k of scale_bands scales by scale_base^k per component, monotonic in
+// k: the top band k = scale_bands - 1 is the extreme (computed as the band
+// table computes it, std::pow per component).
+std::string checkFrameAdaptation(const FrameAdaptation& f) {
+    std::string s;
+    if (checkScaleBase(f.scaleBase).empty() && checkValue(Keyword::ScaleBands, f.scaleBands).empty() &&
+        f.scaleBands >= 2.0) {
+        const double k = f.scaleBands - 1.0;
+        const Vec3 top(std::pow(f.scaleBase.x, k), std::pow(f.scaleBase.y, k), std::pow(f.scaleBase.z, k));
+        const Vec3 inverse(1.0 / top.x, 1.0 / top.y, 1.0 / top.z);
+        if (!finite(top) || !finite(inverse) || !(top.x > 0.0 && top.y > 0.0 && top.z > 0.0)) {
+            s = "scale adapted over scale_bands must stay finite and > 0, with a finite inverse (got scale_base^(scale_bands - 1) = " +
+                detail::vec(f.scaleBase) + "^" + number(k) + " = " + detail::vec(top) + ")";
+        }
+    }
+    if (s.empty() && checkRotateBase(f.rotateBase).empty() && checkValue(Keyword::RotateBands, f.rotateBands).empty() &&
+        f.rotateBands >= 2.0) {
+        const double k = f.rotateBands - 1.0;
+        if (!finite(f.rotateBase * k)) {
+            s = "rotation adapted over rotate_bands must stay finite (got (rotate_bands - 1) * rotate_base = " + number(k) +
+                " * " + detail::vec(f.rotateBase) + ")";
+        }
+    }
+    return s;
+}
+
+// theta * angle_base^k is monotonic in k: the top band is the extreme.
+std::string checkFractureBands(const FractureParams& f) {
+    if (!checkValue(Keyword::FractureAngle, f.angle).empty() || !checkValue(Keyword::FractureAngleBase, f.angleBase).empty() ||
+        !checkValue(Keyword::FractureAngleBands, f.angleBands).empty() || !checkValue(Keyword::FractureSamples, f.samples).empty()) {
+        return "";  // reported on their own
+    }
+    if (!(f.angleBands >= 2.0)) return "";
+    const double k = f.angleBands - 1.0;
+    const double top = f.angle * std::pow(f.angleBase, k);
+    if (!(top >= 0.0 && top <= 180.0)) {
+        return "angle adapted over angle_bands must stay in 0..180 (got angle * angle_base^(angle_bands - 1) = " +
+               number(f.angle) + " * " + number(f.angleBase) + "^" + number(k) + " = " + number(top) + ")";
+    }
+    const double boxes = f.angleBands * f.samples * f.samples * f.samples;
+    if (f.angle != 0.0 && f.angleBase != 1.0 && boxes > kMaxFractureBoxes) {
+        return "angle_bands * samples^3 must be <= " + number(kMaxFractureBoxes) + " (one table of samples^3 boxes per band; got " +
+               number(f.angleBands) + " * " + number(f.samples) + "^3 = " + number(boxes) + ")";
+    }
+    return "";
 }
 
 std::string checkRange(double lo, double hi) {
@@ -300,6 +364,12 @@ std::vector<Problem> validate(const QMapParams& p) {
     if (!finite(p.objectFromQMap.forward) || !finite(p.objectFromQMap.inverse)) {
         c.add("transform", "transform must be finite and invertible (got " + p.objectFromQMap.toString() + ")");
     }
+    // M's adaptive part
+    c.add("scale_base", checkScaleBase(p.frameAdaptation.scaleBase));
+    c.value("", Keyword::ScaleBands, p.frameAdaptation.scaleBands);
+    c.add("rotate_base", checkRotateBase(p.frameAdaptation.rotateBase));
+    c.value("", Keyword::RotateBands, p.frameAdaptation.rotateBands);
+    c.add("scale_bands", checkFrameAdaptation(p.frameAdaptation));
     // R
     c.adaptive("", p.squiggle.amplitude, Keyword::Amplitude, Keyword::AmplitudeBase, Keyword::AmplitudeBands);
     c.adaptive("", p.squiggle.wavelength, Keyword::Wavelength, Keyword::WavelengthBase, Keyword::WavelengthBands);
@@ -312,6 +382,9 @@ std::vector<Problem> validate(const QMapParams& p) {
         c.value("fracture", Keyword::FracturePeriod, p.fracture->period);
         c.value("fracture", Keyword::FractureSamples, p.fracture->samples);
         c.value("fracture", Keyword::Seed, p.fracture->seed);
+        c.value("fracture", Keyword::FractureAngleBase, p.fracture->angleBase);
+        c.value("fracture", Keyword::FractureAngleBands, p.fracture->angleBands);
+        c.add("fracture.angle_bands", checkFractureBands(*p.fracture));
     }
     // G
     c.adaptive("", p.gap, Keyword::Gap, Keyword::GapBase, Keyword::GapBands);

@@ -46,6 +46,31 @@ struct FractureParams {
     double period = 1.0;   // D_N: > 0
     double samples = 1.0;  // N_N: whole, 1..64
     double seed = 0.0;
+    // theta adapted to I (Eq. 8 form): theta * angleBase^k, k the band of I
+    // over angleBands bands; every band's angle in 0..180. One table per band
+    // (shared between equal angles): angleBands whole, 0..kMaxAngleBands, and
+    // angleBands * samples^3 <= 64^3 (validate.h).
+    double angleBase = 1.0;   // > 0
+    double angleBands = 0.0;  // whole, 0..16
+};
+
+// The part of M that adapts to I (docs/qmap-reference.md, section 5.1.1).
+// In band k of scaleBands the Q-map space is scaled by scaleBase^k (per
+// component), and in band k' of rotateBands rotated by k' * rotateBase
+// (degrees, about x, then y, then z): the texture transform
+//   A = scale scaleBase^k, then rotate k' * rotateBase,
+// applied first, before the block's own transform items (and so before every
+// texture and object transform): objectFromQMap_I = A followedBy
+// objectFromQMap, y = A^-1 M p. Band k = 0 (the darkest, and bands = 0) is
+// the fixed frame itself.
+struct FrameAdaptation {
+    Vec3 scaleBase{1.0, 1.0, 1.0};   // > 0 per component
+    double scaleBands = 0.0;         // whole >= 0
+    Vec3 rotateBase{0.0, 0.0, 0.0};  // degrees per band, finite
+    double rotateBands = 0.0;        // whole >= 0
+    bool scales() const { return scaleBands >= 2.0 && scaleBase != Vec3(1.0); }
+    bool rotates() const { return rotateBands >= 2.0 && rotateBase != Vec3(0.0); }
+    bool adapts() const { return scales() || rotates(); }
 };
 
 // One slab set (Eq. 10-13). Unset overrides take the block-level values.
@@ -76,6 +101,7 @@ struct QMapParams {
     // M's inverse: the accumulated POV-Ray-style transform that carries Q-map
     // space to object space. A point p is mapped to y = M p = objectFromQMap^-1 p.
     Transform objectFromQMap;
+    FrameAdaptation frameAdaptation;  // off by default: M is fixed
 
     SquiggleParams squiggle;
     std::optional<FractureParams> fracture;  // absent: N is the identity

@@ -66,6 +66,14 @@ public:
     // normals is null) and returns how many; both arrays need kMaxImages room.
     static constexpr int kMaxImages = 27;
     int fracture(const Vec3& z, const Vec3& n, Vec3* images, Vec3* normals) const;
+    // The same steps at intensity I (qmap_adaptive.cpp), with M's adaptive
+    // part A (QMapParams::frameAdaptation: y = A^-1 M p, the normal carried
+    // by A^T after Eq. 4 and normalised) and the fracture at I's angle
+    // (FractureParams::angleBands). Without adaptation they equal the steps
+    // above.
+    Vec3 toQMapSpace(const Vec3& p, double I) const;
+    Vec3 normalToQMapSpace(const Vec3& n, double I) const;
+    int fracture(const Vec3& z, const Vec3& n, double I, Vec3* images, Vec3* normals) const;
     // Eq. 10 through R (warpedWidthChange): each slab set's change of its
     // width factor at y, a Q-map-space point before R, with unit normal n;
     // false (nothing written) where R does not bend the slabs.

@@ -29,8 +29,15 @@ namespace qmap {
 //   gap, width, amplitude and wavelength stop at 4096 bands (32 KB each);
 //   more bands are computed on the fly. One Q-map's tables thus stay below
 //   24 MB (QMap::tableBytes()).
+// A fracture whose angle adapts to I holds one table per band (equal angles
+// share one): at most kMaxAngleBands bands, and angle_bands * samples^3 at
+// most kMaxFractureBoxes, so all its tables together hold no more boxes than
+// one 64^3 table (18.9 MB; candidate bytes only below 11^3 boxes per band,
+// at most 16 x 64 KB). The adaptive frame (FrameAdaptation) holds no table.
 constexpr std::size_t kMaxMarks = 256;
 constexpr std::size_t kMaxColourMapEntries = 256;
+constexpr double kMaxAngleBands = 16.0;
+constexpr double kMaxFractureBoxes = 64.0 * 64.0 * 64.0;
 
 enum class Keyword {
     Gap, GapBase, GapBands, Width, WidthBase, WidthBands,
@@ -39,6 +46,8 @@ enum class Keyword {
     NoiseSamples, NoisePeriod, NoiseRange,  // NoiseRange: checks lo <= hi via checkRange
     FractureAngle, FracturePeriod, FractureSamples,
     Seed, Operator, LightOpacity, DiffuseOpacity, ColourMapValue,
+    ScaleBands, RotateBands,                    // the adaptive frame (FrameAdaptation)
+    FractureAngleBase, FractureAngleBands,      // the fracture's adaptive angle
 };
 const char* keywordName(Keyword k);  // the scene keyword, e.g. "gap_base"
 std::string checkValue(Keyword k, double v);
@@ -51,6 +60,17 @@ std::string checkAdaptive(Keyword value, const Adaptive& a);
 // wavelength_noise range's lo must be a normal double (>= DBL_MIN), so that
 // 1 / (lambda Lambda) is finite. Checked by validate() when amplitude != 0.
 std::string checkSquiggleWavelength(const SquiggleParams& s);
+// The adaptive frame: scale_base > 0 and finite in every component,
+// rotate_base finite; and, with both allowed, scale_base^(scale_bands - 1)
+// finite and > 0 with a finite reciprocal in every component, and
+// (rotate_bands - 1) * rotate_base finite.
+std::string checkScaleBase(const Vec3& base);
+std::string checkRotateBase(const Vec3& base);
+std::string checkFrameAdaptation(const FrameAdaptation& f);
+// The fracture's adaptive angle: every band's angle, angle * angle_base^k,
+// in 0..180, and angle_bands * samples^3 <= kMaxFractureBoxes (each part
+// allowed on its own first).
+std::string checkFractureBands(const FractureParams& f);
 std::string checkRange(double lo, double hi);              // noise box range
 std::string checkWavelengthRange(double lo, double hi);    // wavelength_noise range: also lo > 0
 std::string checkColour(const Colour& c);                  // finite, opacity in 0..1

@@ -1,0 +1,31 @@
+// The general path of G for a Q-map whose M or N adapts to I (M's
+// FrameAdaptation, the fracture's angle bands; docs/qmap-reference.md,
+// section 5.1.1): QMap::inside and QMap::coverage hand such Q-maps, which
+// are never plain, to these functions in their own translation unit
+// (qmap_adaptive.cpp), so that the code of Q-maps without adaptation is
+// compiled as it was.
+#pragma once
+
+#include <qmap/qmap.h>
+
+#include "band_table.h"
+#include "tables.h"
+
+// A branch the Q-maps without adaptation take: the compiler lays the other
+// side out of their way.
+#if defined(__GNUC__)
+#define QMAP_ADAPTS(x) __builtin_expect(static_cast<bool>(x), 0)
+#else
+#define QMAP_ADAPTS(x) static_cast<bool>(x)
+#endif
+
+namespace qmap::detail {
+
+// insideImages with this band's A^-1 after M (and A^T on the normal) and
+// this band's fracture.
+bool adaptiveInside(const QMap& m, const Tables& t, const Band& b, const Vec3& p, const Vec3& n, bool allIn);
+// coverageImages likewise (filtered), or adaptiveInside as 0 or 1.
+double adaptiveCoverage(const QMap& m, const Tables& t, const Band& b, const ShadeInput& in, bool allIn,
+                        bool filtered);
+
+}  // namespace qmap::detail
