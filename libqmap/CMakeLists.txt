@@ -114,6 +114,7 @@ if(QMAP_BUILD_TESTS)
     src/reader_test.cpp
     src/filter_test.cpp
     src/lines_test.cpp
+    src/frame_adaptation_test.cpp
   )
   target_link_libraries(qmap_tests PRIVATE qmap::qmap GTest::gtest_main Threads::Threads)
   target_include_directories(qmap_tests PRIVATE src)

@@ -24,11 +24,14 @@ Adaptations::Adaptations(const QMapParams& p, const Fracture& fixed)
 
 void Adaptations::fill(Band& b, double I) const {
     b.fracture = fractures.empty() ? fracture : &fractures[static_cast<std::size_t>(band(angleBands, I))];
-    b.frameAdapts = frameAdapts;
+    b.frameAdapts = false;
     if (!frameAdapts) return;
-    // A = scale s, then rotate r: A = R S, A^-1 = S^-1 R^T, A^T = S R^T.
+    // A = scale s, then rotate r: A = R S, A^-1 = S^-1 R^T, A^T = S R^T. In
+    // band 0 of both A is the identity: the band is the fixed frame itself.
     const double ks = frame.scales() ? band(frame.scaleBands, I) : 0.0;
     const double kr = frame.rotates() ? band(frame.rotateBands, I) : 0.0;
+    if (ks == 0.0 && kr == 0.0) return;
+    b.frameAdapts = true;
     const Vec3 s(std::pow(frame.scaleBase.x, ks), std::pow(frame.scaleBase.y, ks), std::pow(frame.scaleBase.z, ks));
     const Mat3 R = rotationXYZ(frame.rotateBase * kr);
     Mat3 S(1.0), invS(1.0);

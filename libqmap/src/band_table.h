@@ -27,7 +27,7 @@ struct Band {
     SlabSets::Adapted slabs;                         // g, 1/g, w per set (Eq. 8, 9)
     double amplitude, wavelength;                    // a, lambda (Eq. 5)
     const Fracture* fracture;                        // N at this band's angle (Eq. 7)
-    bool frameAdapts;                                // M adapts to I: the three below are set
+    bool frameAdapts;                                // A is not the identity here: the three below are set
     Mat3 framePoint;                                 // A^-1: y -> A^-1 y (FrameAdaptation)
     Mat3 frameNormal;                                // A^T, its inverse transpose (normals)
     Mat3 frameLinear;                                // A, for the footprint's fold
