@@ -28,7 +28,8 @@ def series() -> list[str]:
 def keywords() -> list[str]:
     """Reserved words added to reswords.cpp, in series order, without duplicates. A word on a
     line that a patch only changes (removed and added again, e.g. POV-Ray's last entry "z",
-    which gets a comma) is POV-Ray's own, not new."""
+    which gets a comma) is POV-Ray's own, not new, unless an earlier patch of the series
+    added it (the lines block's "boundary" gets a comma from the adaptive frame's patch)."""
     words: list[str] = []
     removed: set[str] = set()
     entry = r'^([+-])\s*\{\s*[A-Z0-9_]+_TOKEN\s*,\s*"([a-z_][a-z0-9_]*)"\s*\}'
@@ -44,7 +45,8 @@ def keywords() -> list[str]:
                 if not (in_reswords and m):
                     continue
                 if m.group(1) == "-":
-                    removed.add(m.group(2))
+                    if m.group(2) not in words:  # a later patch's comma on an earlier patch's word keeps it
+                        removed.add(m.group(2))
                 elif m.group(2) not in words:
                     words.append(m.group(2))
     words = [w for w in words if w not in removed]

@@ -8,7 +8,9 @@
     "wavelength_base" "wavelength_bands" "amplitude_noise" "wavelength_noise" "period"
     "fracture" "gap" "gap_base" "gap_bands" "width_base" "width_bands" "slab_set"
     "origin" "width_adjust" "marks" "in" "out" "operators" "restore_light"
-    "restore_diffuse" "light_opacity" "lines" "profile" "inner" "boundary")
+    "restore_diffuse" "light_opacity" "diffuse_opacity" "lines" "profile" "inner"
+    "boundary" "scale_base" "scale_bands" "rotate_base" "rotate_bands" "angle_base"
+    "angle_bands")
   "Reserved words that povray-qmap adds to POV-Ray 3.7.")
 
 (defconst pov-qmap-constants

@@ -19,7 +19,7 @@ mapfile -t words < <(
          r && /^[+-][ \t]*\{[A-Z0-9_]+_TOKEN, *"[a-z_][a-z0-9_]*"\}/ {
            w = $0; sub(/^[^"]*"/, "", w); sub(/".*/, "", w); print substr($0, 1, 1), w }' \
       "$root/pov_patch/$p"
-  done | awk '$1 == "-" {gone[$2] = 1; next} {if (!($2 in seen)) {seen[$2] = 1; order[n++] = $2}}
+  done | awk '$1 == "-" {if (!($2 in seen)) gone[$2] = 1; next} {if (!($2 in seen)) {seen[$2] = 1; order[n++] = $2}}
               END {for (i = 0; i < n; i++) if (!(order[i] in gone)) print order[i]}')
 [ ${#words[@]} -ge 20 ] || fail "only ${#words[@]} keywords found in pov_patch/ (expected qmap, squiggle, ...)"
 for w in qmap squiggle slab_set marks gap; do

@@ -37,6 +37,7 @@ add_executable(qmap_render_test
   parse_errors_test.cpp
   qmap_inc_test.cpp
   operator_bands_test.cpp
+  frame_adaptation_test.cpp
   figures_test.cpp
 )
 target_link_libraries(qmap_render_test PRIVATE qmap_tool_common GTest::gtest_main

@@ -120,6 +120,27 @@ const ErrorCase kCases[] = {
     // a zero slab normal
     {"zero_slab_normal", "slab_set { normal <0, 0, 0> } marks { \"01\" }",
      "slab_set { normal <0, 0, 1> } marks { \"01\" }", "normal", false},
+    // the adaptive frame (section 5.1.1): bases > 0 (scale) or finite, bands whole >= 0
+    {"scale_base_zero_component", "scale_base <1, 0, 1> scale_bands 2",
+     "scale_base <1, 0.5, 1> scale_bands 2", "scale_base", false},
+    {"scale_base_negative", "scale_base -2 scale_bands 2", "scale_base 2 scale_bands 2",
+     "scale_base", false},
+    {"scale_bands_fraction", "scale_bands 1.5 scale_base 2", "scale_bands 2 scale_base 2",
+     "scale_bands", false},
+    {"rotate_bands_negative", "rotate_bands -2 rotate_base z*30", "rotate_bands 2 rotate_base z*30",
+     "rotate_bands", false},
+    {"scale_adapted_to_zero", "scale_base 1e-200 scale_bands 3 gap 1",
+     "scale_base 1e-100 scale_bands 3 gap 1", "scale_bands", true},
+    // the fracture's adaptive angle: base > 0, 0..16 bands, every band's angle in 0..180,
+    // angle_bands * samples^3 <= 64^3
+    {"angle_base_zero", "fracture { angle 10 angle_base 0 angle_bands 2 }",
+     "fracture { angle 10 angle_base 0.5 angle_bands 2 }", "angle_base", false},
+    {"angle_bands_17", "fracture { angle 10 angle_base 1.1 angle_bands 17 }",
+     "fracture { angle 10 angle_base 1.1 angle_bands 16 }", "angle_bands", false},
+    {"angle_adapted_over_180", "fracture { angle 100 angle_base 2 angle_bands 2 }",
+     "fracture { angle 90 angle_base 2 angle_bands 2 }", "angle_bands", true},
+    {"angle_bands_boxes", "fracture { angle 10 samples 26 angle_base 1.1 angle_bands 16 }",
+     "fracture { angle 10 samples 25 angle_base 1.1 angle_bands 16 }", "angle_bands", true},
 };
 
 std::string scene_text(const ErrorCase& c, const char* line) {

@@ -1,0 +1,132 @@
+// File: tests/render/frame_adaptation_test.cpp
+// M's scale and rotation adapting to I (docs/qmap-reference.md, section
+// 5.1.1), measured on the picture. One panel faces an orthographic camera
+// with the light behind the camera, so I is its pigment: 0.25 on the left
+// half (band 0 of 2) and 0.8 on the right (band 1). One slab set, normal x:
+// vertical lines where the frame is the block's own.
+//  * rotate_base <0, 0, 40> rotate_bands 2: the dominant line orientation
+//    (structure tensor of the pixel gradients) on the right differs from
+//    the left by 40 degrees (within 1; measured 40.00).
+//  * scale_base 2 scale_bands 2: the lines' spacing (the mean distance between
+//    the left edges of ink runs along rows) on the right is twice the left's
+//    (within 6%; measured 9.50 and 19.25 pixels, 2.03).
+// Mutation checks (libqmap's band_table.cpp broken, povray-qmap rebuilt):
+// the rotation left out of A (rotationXYZ(rotateBase * 0)): Rotate fails
+// (turned by 0.00 degrees); the scale left out (s = 1): Scale fails (9.50
+// and 9.62 pixels, ratio 1.01).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "image_compare.h"
+#include "povray_runner.h"
+
+namespace qmap_test {
+namespace {
+
+const char* kScene = R"(#version 3.7;
+global_settings { assumed_gamma 1 }
+camera { orthographic location <0, 0, -5> look_at 0 right 4*x up 3*y }
+light_source { <0, 0, -50> color rgb 1 }
+background { color rgb <0, 1, 0> }
+box { <-1.9, -1.4, 0>, <1.9, 1.4, 0.1>
+  pigment { gradient x color_map { [0 rgb 0.25] [0.5 rgb 0.25] [0.5 rgb 0.8] [1 rgb 0.8] }
+            scale <3.8, 1, 1> translate -1.9*x }
+  finish { ambient 0 diffuse 1
+    qmap { slab_set { normal x } gap 0.16 width 0.05 marks { "01" }
+           in { color rgb 0 } out { color rgb 1 }
+#ifdef (Rotate) rotate_base <0, 0, Rotate> rotate_bands 2 #end
+#ifdef (Scale) scale_base Scale scale_bands 2 #end
+    } } }
+)";
+
+Image render_panel(const std::string& name, const std::string& declare) {
+  const fs::path dir = fresh_dir("frame_adaptation", name);
+  const fs::path scene = dir / "panel.pov";
+  write_text(scene, kScene);
+  RenderOptions o;
+  o.width = 240;
+  o.height = 180;
+  o.extra = {"File_Gamma=1.0", declare};
+  const RunResult r = render(config().patched, scene, dir / "panel.png", o);
+  EXPECT_TRUE(r.ok()) << r.status() << "\n" << tail(r.out + r.err);
+  Image img = read_image(dir / "panel.png");
+  EXPECT_TRUE(img.valid()) << img.error;
+  return img;
+}
+
+// Ink in [0, 1] (1 = black) at a pixel.
+double ink(const Image& img, int x, int y) { return 1.0 - img.intensity(x, y) / 255.0; }
+
+// The orientation, in degrees in [0, 180), of the lines' normal in the
+// rectangle: half the angle of the structure tensor's (Jxx - Jyy, 2 Jxy),
+// with y up (the scene's), from Scharr's 3x3 gradient (the nearly isotropic
+// one: central differences alone read 40 degrees as 41.7).
+double line_normal_degrees(const Image& img, int x0, int x1, int y0, int y1) {
+  double jxx = 0, jyy = 0, jxy = 0;
+  auto v = [&](int x, int y) { return ink(img, x, y); };
+  for (int y = y0 + 1; y < y1 - 1; ++y)
+    for (int x = x0 + 1; x < x1 - 1; ++x) {
+      const double gx = 3 * (v(x + 1, y - 1) - v(x - 1, y - 1)) + 10 * (v(x + 1, y) - v(x - 1, y)) +
+                        3 * (v(x + 1, y + 1) - v(x - 1, y + 1));
+      const double gy = 3 * (v(x - 1, y - 1) - v(x - 1, y + 1)) + 10 * (v(x, y - 1) - v(x, y + 1)) +
+                        3 * (v(x + 1, y - 1) - v(x + 1, y + 1));  // y up
+      jxx += gx * gx, jyy += gy * gy, jxy += gx * gy;
+    }
+  double a = 0.5 * std::atan2(2.0 * jxy, jxx - jyy) * 180.0 / M_PI;
+  return a < 0 ? a + 180.0 : a;
+}
+
+// The mean distance in pixels between the starts of consecutive ink runs
+// along the rows of the rectangle (ink >= 1/2).
+double line_spacing(const Image& img, int x0, int x1, int y0, int y1) {
+  double total = 0;
+  long gaps = 0;
+  for (int y = y0; y < y1; ++y) {
+    int last = -1;
+    for (int x = x0 + 1; x < x1; ++x) {
+      if (ink(img, x, y) >= 0.5 && ink(img, x - 1, y) < 0.5) {
+        if (last >= 0) total += x - last, ++gaps;
+        last = x;
+      }
+    }
+  }
+  return gaps ? total / gaps : 0.0;
+}
+
+// The panel's halves, away from the band edge (x = 120) and the borders.
+struct Halves {
+  int dark0 = 20, dark1 = 105, light0 = 135, light1 = 220, y0 = 25, y1 = 155;
+};
+
+TEST(FrameAdaptation, RotateTurnsTheHatchWithTheLight) {
+  const Image img = render_panel("rotate", "Declare=Rotate=40");
+  ASSERT_TRUE(img.valid());
+  const Halves h;
+  const double dark = line_normal_degrees(img, h.dark0, h.dark1, h.y0, h.y1);
+  const double light = line_normal_degrees(img, h.light0, h.light1, h.y0, h.y1);
+  double turn = light - dark;
+  if (turn < -90) turn += 180;
+  if (turn > 90) turn -= 180;
+  std::printf("frame_adaptation: line normal %.2f (dark) and %.2f (light) degrees: turned by %.2f\n", dark, light,
+              turn);
+  EXPECT_NEAR(dark, 0.0, 2.0);  // the block's own frame: vertical lines, normal x
+  EXPECT_NEAR(turn, 40.0, 1.0);
+}
+
+TEST(FrameAdaptation, ScaleWidensTheHatchWithTheLight) {
+  const Image img = render_panel("scale", "Declare=Scale=2");
+  ASSERT_TRUE(img.valid());
+  const Halves h;
+  const double dark = line_spacing(img, h.dark0, h.dark1, h.y0, h.y1);
+  const double light = line_spacing(img, h.light0, h.light1, h.y0, h.y1);
+  std::printf("frame_adaptation: line spacing %.2f (dark) and %.2f (light) pixels: ratio %.3f\n", dark, light,
+              dark > 0 ? light / dark : 0.0);
+  ASSERT_GT(dark, 0.0);
+  EXPECT_NEAR(dark, 0.16 * 240 / 4.0, 0.5);  // gap 0.16 of a 4-unit-wide view: 9.6 pixels
+  EXPECT_NEAR(light / dark, 2.0, 0.12);
+}
+
+}  // namespace
+}  // namespace qmap_test
