@@ -10,10 +10,14 @@
 //  * scale_base 2 scale_bands 2: the lines' spacing (the mean distance between
 //    the left edges of ink runs along rows) on the right is twice the left's
 //    (within 6%; measured 9.50 and 19.25 pixels, 2.03).
+//  * fracture { angle 2 angle_base 15 angle_bands 2 }: the boxes turn by up to
+//    2 degrees on the left and 30 on the right, and the right half's
+//    gradients agree far less in orientation (structure tensor coherence).
 // Mutation checks (libqmap's band_table.cpp broken, povray-qmap rebuilt):
 // the rotation left out of A (rotationXYZ(rotateBase * 0)): Rotate fails
 // (turned by 0.00 degrees); the scale left out (s = 1): Scale fails (9.50
-// and 9.62 pixels, ratio 1.01).
+// and 9.62 pixels, ratio 1.01); the block's fracture at every I (no angle
+// bands): FractureAngle fails (coherence 0.826 and 0.822).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -38,6 +42,7 @@ box { <-1.9, -1.4, 0>, <1.9, 1.4, 0.1>
            in { color rgb 0 } out { color rgb 1 }
 #ifdef (Rotate) rotate_base <0, 0, Rotate> rotate_bands 2 #end
 #ifdef (Scale) scale_base Scale scale_bands 2 #end
+#ifdef (Fracture) fracture { angle 2 angle_base Fracture angle_bands 2 samples 6 period 1.5 seed 4 } #end
     } } }
 )";
 
@@ -76,6 +81,23 @@ double line_normal_degrees(const Image& img, int x0, int x1, int y0, int y1) {
     }
   double a = 0.5 * std::atan2(2.0 * jxy, jxx - jyy) * 180.0 / M_PI;
   return a < 0 ? a + 180.0 : a;
+}
+
+// How much the pixel gradients in the rectangle agree in orientation: the
+// structure tensor's coherence, (l1 - l2) / (l1 + l2) in [0, 1] (1: parallel
+// lines only).
+double coherence(const Image& img, int x0, int x1, int y0, int y1) {
+  double jxx = 0, jyy = 0, jxy = 0;
+  auto v = [&](int x, int y) { return ink(img, x, y); };
+  for (int y = y0 + 1; y < y1 - 1; ++y)
+    for (int x = x0 + 1; x < x1 - 1; ++x) {
+      const double gx = 3 * (v(x + 1, y - 1) - v(x - 1, y - 1)) + 10 * (v(x + 1, y) - v(x - 1, y)) +
+                        3 * (v(x + 1, y + 1) - v(x - 1, y + 1));
+      const double gy = 3 * (v(x - 1, y - 1) - v(x - 1, y + 1)) + 10 * (v(x, y - 1) - v(x, y + 1)) +
+                        3 * (v(x + 1, y - 1) - v(x + 1, y + 1));
+      jxx += gx * gx, jyy += gy * gy, jxy += gx * gy;
+    }
+  return std::sqrt((jxx - jyy) * (jxx - jyy) + 4 * jxy * jxy) / (jxx + jyy);
 }
 
 // The mean distance in pixels between the starts of consecutive ink runs
@@ -128,5 +150,21 @@ TEST(FrameAdaptation, ScaleWidensTheHatchWithTheLight) {
   EXPECT_NEAR(light / dark, 2.0, 0.12);
 }
 
+// The fracture's angle adapting to I: angle 2 in the dark band, 2 * 15 = 30
+// degrees in the light one. The boxes' rotations break the vertical lines
+// into pieces turned by up to the band's angle, so the light half's gradients
+// agree far less in orientation than the dark half's.
+TEST(FrameAdaptation, FractureAngleGrowsWithTheLight) {
+  const Image img = render_panel("fracture", "Declare=Fracture=15");
+  ASSERT_TRUE(img.valid());
+  const Halves h;
+  const double dark = coherence(img, h.dark0, h.dark1, h.y0, h.y1);
+  const double light = coherence(img, h.light0, h.light1, h.y0, h.y1);
+  std::printf("frame_adaptation: coherence %.3f (dark, 2 degrees) and %.3f (light, 30 degrees)\n", dark, light);
+  EXPECT_GT(dark, 0.7);  // measured 0.826: the cracks between boxes add gradients across the lines
+  EXPECT_LT(light, dark - 0.25);  // measured 0.405
+}
+
 }  // namespace
 }  // namespace qmap_test
+
