@@ -27,14 +27,13 @@ struct Band {
     SlabSets::Adapted slabs;                         // g, 1/g, w per set (Eq. 8, 9)
     double amplitude, wavelength;                    // a, lambda (Eq. 5)
     const Fracture* fracture;                        // N at this band's angle (Eq. 7)
-    bool frameAdapts;                                // A is not the identity here: the three below are set
+    bool frameAdapts;                                // A is not the identity here: the two below are set
     Mat3 framePoint;                                 // A^-1: y -> A^-1 y (FrameAdaptation)
-    Mat3 frameNormal;                                // A^T, its inverse transpose (normals)
-    Mat3 frameLinear;                                // A, for the footprint's fold
+    Mat3 frameNormal;                                // A^T, its inverse transpose (normals; A for the footprint)
 };
 
 // What adapts beside G and R: the adaptive part A of M (FrameAdaptation) and
-// the fracture's angle. A costs no table: it is three 3x3 matrices per band
+// the fracture's angle. A costs no table: it is two 3x3 matrices per band
 // of the band table (or of the scratch band). Each angle band has its own
 // Fracture (equal angles share their tables, fracture.h).
 struct Adaptations {

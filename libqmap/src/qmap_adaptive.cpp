@@ -11,6 +11,7 @@
 #include "slab_fold.h"
 
 #include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 
 #include <cmath>
 
@@ -64,7 +65,7 @@ Vec3 squiggled(const Tables& t, const Band& b, const Vec3& y, const Vec3& n, boo
 detail::FoldedSlabs bandFold(const QMap& m, const Tables& t, const Band& b) {
     const Transform& frame = m.params().objectFromQMap;
     if (!b.frameAdapts) return t.slabs.fold(frame.inverse, Mat3(frame.forward));
-    return t.slabs.fold(Mat4(b.framePoint) * frame.inverse, Mat3(frame.forward) * b.frameLinear);
+    return t.slabs.fold(Mat4(b.framePoint) * frame.inverse, Mat3(frame.forward) * glm::transpose(b.frameNormal));
 }
 }  // namespace
 
