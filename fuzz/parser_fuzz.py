@@ -49,7 +49,9 @@ KEYWORDS = ["gap", "gap_base", "gap_bands", "width", "width_base", "width_bands"
             "marks { \"%s\" }", "in { color rgb %s operators %s, %s }",
             "out { color rgbft <1, 1, 1, %s, %s> operators %s, %s restore_light %s }",
             "in { color_map { [0 rgb 0] [%s rgb 1] } }", "matrix <%s,0,0, 0,1,0, 0,0,%s, 0,0,0>",
-            "transform { scale %s }", "qmap { }", "{", "}", ",", "\"0101\""]
+            "transform { scale %s }", "qmap { }", "{", "}", ",", "\"0101\"",
+            "scale_base %s scale_bands %s", "rotate_base <0, %s, 30> rotate_bands %s",
+            "fracture { angle %s angle_base %s angle_bands %s samples %s }"]
 NUMBER = re.compile(r"(?<![A-Za-z_0-9.])-?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?|(?<![A-Za-z_0-9])\.\d+")
 TOKEN = re.compile(r"\"[^\"]*\"|[A-Za-z_][A-Za-z_0-9]*|-?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?|\S")
 
