@@ -60,12 +60,20 @@ Vec3 squiggled(const Tables& t, const Band& b, const Vec3& y, const Vec3& n, boo
     return z;
 }
 
-// The sets folded through this band's frame A^-1 M (SlabSets::fold), for
-// the footprint's extents.
-detail::FoldedSlabs bandFold(const QMap& m, const Tables& t, const Band& b) {
-    const Transform& frame = m.params().objectFromQMap;
-    if (!b.frameAdapts) return t.slabs.fold(frame.inverse, Mat3(frame.forward));
-    return t.slabs.fold(Mat4(b.framePoint) * frame.inverse, Mat3(frame.forward) * glm::transpose(b.frameNormal));
+// What the footprint reads of the sets folded through this band's frame
+// A^-1 M (SlabSets::fold): each set's gradient G_s = (A^-1 M)^T m_s and its
+// length, computed as fold computes them; the rest of the fold is unused.
+detail::FoldedSlabs footprintGradients(const QMap& m, const Tables& t, const Band& b) {
+    const Mat3 M(m.params().objectFromQMap.inverse);
+    const Mat3 L = b.frameAdapts ? b.framePoint * M : M;
+    detail::FoldedSlabs f;
+    for (int s = 0; s < t.slabs.count(); ++s) {
+        const Vec3 G = glm::transpose(L) * t.slabs[s].normal;
+        f.gradientX[s] = G.x, f.gradientY[s] = G.y, f.gradientZ[s] = G.z;
+        const double length = std::sqrt(glm::dot(G, G));
+        f.gradientLength[s] = length > 1e-50 && length < 1e50 ? length : HUGE_VAL;
+    }
+    return f;
 }
 }  // namespace
 
@@ -101,7 +109,7 @@ double adaptiveCoverage(const QMap& m, const Tables& t, const Band& b, const Sha
     const int count = (*b.fracture)(z, ny, images, adjust ? normals : nullptr);  // Eq. 7
     if (count == 0) return 0.0;
     if (allIn) return 1.0;
-    const detail::FoldedSlabs folded = bandFold(m, t, b);
+    const detail::FoldedSlabs folded = footprintGradients(m, t, b);
     const detail::Footprint fp(in);
     const double reach = fp.reach();
     double f[SlabSets::kMaxSets] = {-1.0, -1.0, -1.0};  // each set's extent, when needed
