@@ -42,6 +42,10 @@ struct Tables {
           adaptive(adapt.frameAdapts || !adapt.fractures.empty()),
           bands(squiggle, slabs, marks, adapt) {}
 
+    // Bands and `adapt` point into the tables (the fractures): never copied.
+    Tables(const Tables&) = delete;
+    Tables& operator=(const Tables&) = delete;
+
     // The band of I; scratch holds it when there is no table.
     const Band& band(double I, Band& scratch) const {
         if (const Band* b = bands.find(I)) return *b;
