@@ -2,6 +2,7 @@
 // compositing block (Fig. 12).
 #include <qmap/qmap.h>
 
+#include "adaptive_path.h"
 #include "footprint.h"
 #include "screen.h"
 #include "slab_fold.h"
@@ -393,6 +394,7 @@ bool QMap::inside(const Vec3& p, const Vec3& n, double I) const {
     if (t.plain && detail::foldedCoverage(t.slabs, b.slabs, folded_, p, n, t.widthAdjust, mask, b.markPolynomial,
                                           nullptr, &P))
         return P != 0.0;
+    if (QMAP_ADAPTS(t.adaptive)) return detail::adaptiveInside(*this, t, b, p, n, allIn);  // M or N adapts to I
     if (!t.patterns.empty()) return insideWithPatterns(*this, t, b, p, n, allIn, I, nullptr);
     return insideImages<false>(*this, t, b, p, n, allIn, I, nullptr);
 }
@@ -413,6 +415,9 @@ double QMap::coverage(const ShadeInput& in, double I) const {
     if (t.plain && detail::foldedCoverage(t.slabs, b.slabs, folded_, in.position, in.normal, t.widthAdjust, mask,
                                           b.markPolynomial, filtered ? &in : nullptr, &P))
         return P;
+    if (QMAP_ADAPTS(t.adaptive))  // M or N adapts to I (qmap_adaptive.cpp)
+        return filtered ? detail::adaptiveCoverage(*this, t, b, in, allIn, true)
+                        : (detail::adaptiveInside(*this, t, b, in.position, in.normal, allIn) ? 1.0 : 0.0);
     if (!t.patterns.empty()) return coverageWithPatterns(*this, t, b, in, allIn, folded_, I, filtered);
     if (!filtered) return insideImages<false>(*this, t, b, in.position, in.normal, allIn, I, nullptr) ? 1.0 : 0.0;
     return coverageImages<false>(*this, t, b, in, allIn, folded_, I);
@@ -423,7 +428,7 @@ bool QMap::usesFootprint() const { return (params_.filter || params_.screenGap >
 std::size_t QMap::tableBytes() const {
     const detail::Tables& t = *tables_;
     return sizeof(Tables) + t.squiggle.bytes() + t.fracture.bytes() + t.slabs.bytes() + t.marks.bytes() +
-           t.in.bytes() + t.out.bytes();
+           t.in.bytes() + t.out.bytes() + t.adapt.bytes();
 }
 
 }  // namespace qmap

@@ -31,7 +31,10 @@ struct Tables {
     bool plain = false;             // no squiggle, no fracture: the sets fold into object space
     CompositeCase in, out;          // K (Fig. 12)
     bool caseIndependent = false;   // in and out composite alike: skip G
-    BandTable bands;                // the per-band values of G and R
+    Adaptations adapt;              // M's adaptive part and N per band
+    bool frameAdapts = false;       // M adapts to I (the general path applies it)
+    bool adaptive = false;          // M or N adapts to I: the general path's adaptive instance
+    BandTable bands;                // the per-band values of M, R, N and G
     std::vector<PatternSlot> patterns;  // Eq. 14's sets slabs.count() + j
 
     explicit Tables(const QMapParams& p)
@@ -40,19 +43,26 @@ struct Tables {
           slabs(p),
           marks(p.marks, slabs.count() + static_cast<int>(p.patterns.size())),
           widthAdjust(p.widthAdjust),
-          plain(squiggle.identity() && fracture.identity() && p.patterns.empty()),
+          plain(squiggle.identity() && fracture.identity() && p.patterns.empty() && !p.frameAdaptation.adapts()),
           in(p.in),
           out(p.out),
           caseIndependent(in.sameEffectAs(out)),
-          bands(squiggle, slabs, marks) {
+          adapt(p, fracture),
+          frameAdapts(adapt.frameAdapts),
+          adaptive(adapt.frameAdapts || !adapt.fractures.empty()),
+          bands(squiggle, slabs, marks, adapt) {
         for (const PatternParams& t : p.patterns)
             patterns.push_back(PatternSlot{t.pattern, AdaptiveTable(t.threshold, AdaptiveTable::Sign::Up)});
     }
 
+    // Bands and `adapt` point into the tables (the fractures): never copied.
+    Tables(const Tables&) = delete;
+    Tables& operator=(const Tables&) = delete;
+
     // The band of I; scratch holds it when there is no table.
     const Band& band(double I, Band& scratch) const {
         if (const Band* b = bands.find(I)) return *b;
-        return scratch = bandAt(squiggle, slabs, marks, I);
+        return scratch = bandAt(squiggle, slabs, marks, adapt, I);
     }
 };
 
