@@ -39,6 +39,7 @@ add_library(qmap STATIC
   src/reader.cpp
   src/stack.cpp
   src/lines.cpp
+  src/lines_reader.cpp
 )
 add_library(qmap::qmap ALIAS qmap)
 target_compile_features(qmap PUBLIC cxx_std_17)
@@ -109,6 +110,7 @@ if(QMAP_BUILD_TESTS)
     src/reader_test.cpp
     src/filter_test.cpp
     src/lines_test.cpp
+    src/lines_reader_test.cpp
   )
   target_link_libraries(qmap_tests PRIVATE qmap::qmap GTest::gtest_main Threads::Threads)
   target_include_directories(qmap_tests PRIVATE src)

@@ -1,6 +1,8 @@
 // The qmap block's grammar and the contract's rules for what a scene writes.
 #include <qmap/reader.h>
 
+#include "item_table.h"
+
 #include <qmap/marks.h>
 #include <qmap/validate.h>
 
@@ -9,13 +11,9 @@ namespace qmap {
 
 namespace {
 
-struct Entry {
-    Section section;
-    const char* keyword;
-    ItemKind kind;
-    Keyword number = Keyword::Gap;      // Number: the check and the field
-    Section nested = Section::Block;    // Nested: the section it opens
-};
+// A row: its section, keyword, kind, the check of a Number (Gap by default)
+// and the section a Nested item opens (item_table.h).
+using Entry = detail::ItemRow<Section, Keyword, Section>;
 
 constexpr ItemKind N = ItemKind::Number;
 
@@ -83,9 +81,7 @@ const Entry kItems[] = {
 };
 
 const Entry* find(Section section, std::string_view keyword) {
-    for (const Entry& e : kItems)
-        if (e.section == section && keyword == e.keyword) return &e;
-    return nullptr;
+    return detail::findItem(kItems, section, keyword, [](Section a, Section b) { return a == b; });
 }
 
 // The part of an adapted quantity (Eq. 8, 9) that `k` names.
