@@ -43,6 +43,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kWidth = 0.01;  // the scene's default line width (fraction of the image width)
+constexpr int W = 320, H = 240;  // the tests' image size, unless a test says otherwise
 
 struct V3 {
   double x = 0, y = 0, z = 0;
@@ -117,32 +119,56 @@ double seg_distance(double px, double py, double ax, double ay, double bx, doubl
   return std::hypot(px - (ax + t * dx), py - (ay + t * dy));
 }
 
-Image render_lines(const fs::path& dir, const std::string& tag, int scene, int w, int h,
-                   std::vector<std::string> declares = {}, int threads = 1,
-                   const fs::path* binary = nullptr, std::vector<std::string> options = {}) {
-  RenderOptions o;
-  o.width = w;
-  o.height = h;
-  o.threads = threads;
-  o.extra = {"Declare=Scene=" + std::to_string(scene)};
-  for (const auto& d : declares) o.extra.push_back("Declare=" + d);
-  for (const auto& x : options) o.extra.push_back(x);
-  const fs::path png = dir / (tag + ".png");
-  RunResult r = render(binary ? *binary : config().patched, config().scene_dir / "lines.pov", png, o);
-  EXPECT_TRUE(r.ok()) << tag << ": " << r.status() << "\n  " << r.command << "\n" << tail(r.out + r.err);
-  return read_image(png);
-}
+// A render of scenes/lines.pov other than the default one.
+struct Render {
+  int width = W, height = H;
+  int threads = 1;
+  const fs::path* binary = nullptr;  // povray-qmap unless given
+  std::vector<std::string> options;  // e.g. "+A0.05"
+};
+
+// Every test renders into its own fresh scratch directory, work/Lines/<test name>.
+class Lines : public ::testing::Test {
+ protected:
+  void SetUp() override { dir = fresh_dir("Lines", ::testing::UnitTest::GetInstance()->current_test_info()->name()); }
+
+  // dir/<tag>.png: scene number `scene` of lines.pov with the declares (e.g.
+  // "Shape=1"). A render that fails is a test failure; an image that cannot be
+  // read stops the test (an exception).
+  Image render_lines(const std::string& tag, int scene, const std::vector<std::string>& declares = {},
+                     const Render& run = Render()) const {
+    RenderOptions o;
+    o.width = run.width;
+    o.height = run.height;
+    o.threads = run.threads;
+    o.extra = {"Declare=Scene=" + std::to_string(scene)};
+    for (const auto& d : declares) o.extra.push_back("Declare=" + d);
+    for (const auto& x : run.options) o.extra.push_back(x);
+    const fs::path png = dir / (tag + ".png");
+    RunResult r = render(run.binary ? *run.binary : config().patched, config().scene_dir / "lines.pov", png, o);
+    EXPECT_TRUE(r.ok()) << tag << ": " << r.status() << "\n  " << r.command << "\n" << tail(r.out + r.err);
+    Image img = read_image(png);
+    if (!img.valid()) throw std::runtime_error(tag + ": no image in " + dir.string() + ": " + img.error);
+    return img;
+  }
+
+  // The scene's camera (angle 40) from `eye` to `look_at`, for a W x H image.
+  static Camera camera(V3 eye, V3 look_at) { return Camera(eye, look_at, 40, W, H); }
+
+  void expect_round_profile(int shape) const;
+  void expect_same_ink(const Image& reference, int reference_factor, const Image& test, int test_factor,
+                       const std::string& what) const;
+
+  fs::path dir;
+};
 
 // ---- round objects: the profile against the projected circle ----------------
 
-void expect_round_profile(const std::string& name, int shape) {
-  const fs::path dir = fresh_dir("Lines", name);
-  constexpr int W = 320, H = 240;
-  const Image img = render_lines(dir, "round", 0, W, H, {"Shape=" + std::to_string(shape)});
-  ASSERT_TRUE(img.valid()) << img.error;
+void Lines::expect_round_profile(int shape) const {
+  const Image img = render_lines("round", 0, {"Shape=" + std::to_string(shape)});
   // A unit sphere 5 away on the axis: its silhouette is a circle of angular
   // radius asin(1/5) around the image centre.
-  const Camera cam({0, 0, -5}, {0, 0, 0}, 40, W, H);
+  const Camera cam = camera({0, 0, -5}, {0, 0, 0});
   const double rho = std::tan(std::asin(0.2)) * cam.dirLen / cam.rightLen * W;
   const double w = kWidth * W;  // 3.2 pixels
   const double cx = W / 2.0, cy = H / 2.0;
@@ -170,16 +196,15 @@ void expect_round_profile(const std::string& name, int shape) {
   EXPECT_EQ(other_kinds, 0) << "inner or boundary pixels on a smooth round object; in " << dir;
 }
 
-TEST(Lines, SphereProfile) { expect_round_profile("SphereProfile", 0); }
-TEST(Lines, IsosurfaceProfile) { expect_round_profile("IsosurfaceProfile", 1); }
-TEST(Lines, BlobProfile) { expect_round_profile("BlobProfile", 2); }
+TEST_F(Lines, SphereProfile) { expect_round_profile(0); }
+TEST_F(Lines, IsosurfaceProfile) { expect_round_profile(1); }
+TEST_F(Lines, BlobProfile) { expect_round_profile(2); }
 
 // A no_image sphere just around the sphere: the camera rays pass through it,
 // and so must the stencil rays (no boundary lines against it, the same picture).
-TEST(Lines, StencilSeesWhatTheRaySees) {
-  const fs::path dir = fresh_dir("Lines", "StencilSeesWhatTheRaySees");
-  const Image plain = render_lines(dir, "plain", 0, 320, 240);
-  const Image shell = render_lines(dir, "shell", 0, 320, 240, {"Shell=1"});
+TEST_F(Lines, StencilSeesWhatTheRaySees) {
+  const Image plain = render_lines("plain", 0);
+  const Image shell = render_lines("shell", 0, {"Shell=1"});
   const ImageDiff d = diff(plain, shell);
   EXPECT_TRUE(d.identical()) << "a no_image object changes the lines: " << d.summary() << "\n  in " << dir;
 }
@@ -187,10 +212,9 @@ TEST(Lines, StencilSeesWhatTheRaySees) {
 // A mesh2 sphere of 15-degree facets: with its normals (smooth) no facet edge
 // is drawn even at a crease angle of 10 degrees; without them (flat facets)
 // the facet edges are inner lines.
-TEST(Lines, SmoothMeshHasNoFalseCreases) {
-  const fs::path dir = fresh_dir("Lines", "SmoothMeshHasNoFalseCreases");
+TEST_F(Lines, SmoothMeshHasNoFalseCreases) {
   auto inner_pixels = [&](int shape, const std::string& tag) {
-    const Image img = render_lines(dir, tag, 0, 320, 240, {"Shape=" + std::to_string(shape), "Angle=10"});
+    const Image img = render_lines(tag, 0, {"Shape=" + std::to_string(shape), "Angle=10"});
     long n = 0, ink = 0;
     for (int y = 0; y < img.height; ++y)
       for (int x = 0; x < img.width; ++x) {
@@ -228,13 +252,10 @@ std::vector<Edge> visible_cube_edges(V3 eye) {
   return out;
 }
 
-TEST(Lines, CsgCubeEdges) {
-  const fs::path dir = fresh_dir("Lines", "CsgCubeEdges");
-  constexpr int W = 320, H = 240;
-  const Image img = render_lines(dir, "cube", 1, W, H);
-  ASSERT_TRUE(img.valid()) << img.error;
+TEST_F(Lines, CsgCubeEdges) {
+  const Image img = render_lines("cube", 1);
   const V3 eye{3, 4, -5};
-  const Camera cam(eye, {0, 0, 0}, 40, W, H);
+  const Camera cam = camera(eye, {0, 0, 0});
   const std::vector<Edge> edges = visible_cube_edges(eye);
   int profile_edges = 0, inner_edges = 0;
   int samples[2] = {0, 0}, hits[2] = {0, 0};
@@ -283,8 +304,7 @@ TEST(Lines, CsgCubeEdges) {
 // The same cube as a mesh through qmap-mesh --edges (its profile edges seen
 // from the eye, and its creases, as cylinders): our line pixels lie on its
 // edges, kind by kind, for at least 90% of them.
-TEST(Lines, CubeAgreesWithQmapMeshEdges) {
-  const fs::path dir = fresh_dir("Lines", "CubeAgreesWithQmapMeshEdges");
+TEST_F(Lines, CubeAgreesWithQmapMeshEdges) {
   const fs::path mesh_tool = config().patched.parent_path() / "qmap-mesh";
   if (!fs::exists(mesh_tool)) GTEST_SKIP() << "no " << mesh_tool;
   write_text(dir / "cube.off",
@@ -311,8 +331,8 @@ TEST(Lines, CubeAgreesWithQmapMeshEdges) {
   const RunResult r = render(config().patched, dir / "mesh.pov", dir / "mesh.png", o);
   ASSERT_TRUE(r.ok()) << r.status() << "\n" << tail(r.out + r.err);
   const Image mesh = read_image(dir / "mesh.png");
-  const Image ours = render_lines(dir, "ours", 1, 320, 240);
-  ASSERT_TRUE(mesh.valid() && ours.valid());
+  const Image ours = render_lines("ours", 1);
+  ASSERT_TRUE(mesh.valid()) << mesh.error;
   long lines = 0, agree = 0, mesh_edge = 0;
   for (int y = 0; y < ours.height; ++y)
     for (int x = 0; x < ours.width; ++x) {
@@ -330,13 +350,10 @@ TEST(Lines, CubeAgreesWithQmapMeshEdges) {
 
 // ---- cylinders -------------------------------------------------------------------
 
-TEST(Lines, CylinderCrease) {
-  const fs::path dir = fresh_dir("Lines", "CylinderCrease");
-  constexpr int W = 320, H = 240;
-  const Image img = render_lines(dir, "cylinder", 2, W, H);
-  ASSERT_TRUE(img.valid()) << img.error;
+TEST_F(Lines, CylinderCrease) {
+  const Image img = render_lines("cylinder", 2);
   const V3 eye{0, 3, -6};
-  const Camera cam(eye, {0, 0, 0}, 40, W, H);
+  const Camera cam = camera(eye, {0, 0, 0});
   // The side, away from its rims and its profile: white, no inner line.
   long side = 0, side_white = 0, side_inner = 0;
   for (int i = 0; i < 60; ++i)
@@ -384,13 +401,10 @@ TEST(Lines, CylinderCrease) {
                               << dir;
 }
 
-TEST(Lines, CylinderOnBoxBoundary) {
-  const fs::path dir = fresh_dir("Lines", "CylinderOnBoxBoundary");
-  constexpr int W = 320, H = 240;
-  const Image img = render_lines(dir, "stand", 3, W, H);
-  ASSERT_TRUE(img.valid()) << img.error;
+TEST_F(Lines, CylinderOnBoxBoundary) {
+  const Image img = render_lines("stand", 3);
   const V3 eye{0, 3, -6};
-  const Camera cam(eye, {0, 0.5, 0}, 40, W, H);
+  const Camera cam = camera(eye, {0, 0.5, 0});
   int n = 0, h = 0;
   for (int i = 0; i < 180; ++i) {
     const double phi = 2 * kPi * (i + 0.5) / 180;
@@ -412,14 +426,11 @@ TEST(Lines, CylinderOnBoxBoundary) {
 
 // ---- refraction -------------------------------------------------------------------
 
-TEST(Lines, RefractedLines) {
-  const fs::path dir = fresh_dir("Lines", "RefractedLines");
-  constexpr int W = 320, H = 240;
-  const Image glass = render_lines(dir, "glass", 4, W, H);
-  const Image bare = render_lines(dir, "bare", 4, W, H, {"Glass=0"});
-  const Image plain = render_lines(dir, "glass_nolines", 4, W, H, {"Lines=0"});
-  ASSERT_TRUE(glass.valid() && bare.valid() && plain.valid());
-  const Camera cam({0, 0, -6}, {0, 0, 0}, 40, W, H);
+TEST_F(Lines, RefractedLines) {
+  const Image glass = render_lines("glass", 4);
+  const Image bare = render_lines("bare", 4, {"Glass=0"});
+  const Image plain = render_lines("glass_nolines", 4, {"Lines=0"});
+  const Camera cam = camera({0, 0, -6}, {0, 0, 0});
   // The glass sphere <0, 0, -1>, 1.2 is 5 away on the axis: a disc.
   const double rho = std::tan(std::asin(1.2 / 5.0)) * cam.dirLen / cam.rightLen * W;
   long in_glass = 0, moved = 0, plain_lines = 0;
@@ -442,12 +453,10 @@ TEST(Lines, RefractedLines) {
 // (6 pixels, a quarter of the dashes' period) with its texture, the sphere's
 // dashed profile is the first picture moved by 6 pixels, and not the same
 // picture (the dashes are not fixed to the screen).
-TEST(Lines, DashesMoveWithTheObject) {
-  const fs::path dir = fresh_dir("Lines", "DashesMoveWithTheObject");
-  constexpr int W = 320, H = 240, kShift = 6;  // 60 pixels per unit
-  const Image a = render_lines(dir, "at0", 5, W, H);
-  const Image b = render_lines(dir, "moved", 5, W, H, {"Shift=0.1"});
-  ASSERT_TRUE(a.valid() && b.valid());
+TEST_F(Lines, DashesMoveWithTheObject) {
+  constexpr int kShift = 6;  // 60 pixels per unit
+  const Image a = render_lines("at0", 5);
+  const Image b = render_lines("moved", 5, {"Shift=0.1"});
   long ink = 0, moved_same = 0, fixed_same = 0, surface = 0;
   for (int y = kShift; y < H; ++y)
     for (int x = 0; x < W; ++x) {
@@ -482,60 +491,56 @@ std::vector<double> ink_map(const Image& img, int factor) {
   return m;
 }
 
-TEST(Lines, ResolutionPair) {
-  const fs::path dir = fresh_dir("Lines", "ResolutionPair");
-  const Image small = render_lines(dir, "small", 1, 320, 240);
-  const Image large = render_lines(dir, "large", 1, 1280, 960);
-  ASSERT_TRUE(small.valid() && large.valid());
-  const std::vector<double> a = ink_map(small, 1), b = ink_map(large, 4);
-  ASSERT_EQ(a.size(), b.size());
-  double inkA = 0, inkB = 0, both = 0, either = 0;
+double total_ink(const std::vector<double>& m) {
+  double ink = 0;
+  for (double v : m) ink += v;
+  return ink;
+}
+
+// The ink of `test` against `reference`, each box-filtered by its factor to
+// one size: the same amount within 15%, in the same places (weighted Jaccard
+// overlap at least 0.75).
+void Lines::expect_same_ink(const Image& reference, int reference_factor, const Image& test, int test_factor,
+                            const std::string& what) const {
+  const std::vector<double> a = ink_map(reference, reference_factor), b = ink_map(test, test_factor);
+  ASSERT_EQ(a.size(), b.size()) << what;
+  double both = 0, either = 0;
   for (size_t i = 0; i < a.size(); ++i) {
-    inkA += a[i];
-    inkB += b[i];
     both += std::min(a[i], b[i]);
     either += std::max(a[i], b[i]);
   }
-  std::printf("ink 1280x960/320x240 = %.3f, weighted Jaccard = %.3f\n", inkB / inkA, both / either);
-  // The same amount of ink (the widths scale with the image) in the same places.
-  EXPECT_NEAR(inkB / inkA, 1.0, 0.15) << "total ink 1280x960 / 320x240; in " << dir;
-  EXPECT_GE(both / either, 0.75) << "ink overlap (weighted Jaccard); in " << dir;
+  const double ratio = total_ink(b) / total_ink(a), jaccard = both / either;
+  std::printf("ink %s = %.3f, weighted Jaccard = %.3f\n", what.c_str(), ratio, jaccard);
+  EXPECT_NEAR(ratio, 1.0, 0.15) << "total ink " << what << "; in " << dir;
+  EXPECT_GE(jaccard, 0.75) << "ink overlap (weighted Jaccard), " << what << "; in " << dir;
+}
+
+// The widths scale with the image: 1280x960, box-filtered to 320x240, has the
+// same ink as 320x240.
+TEST_F(Lines, ResolutionPair) {
+  const Image small = render_lines("small", 1);
+  expect_same_ink(small, 1, render_lines("large", 1, {}, Render{1280, 960}), 4, "1280x960 / 320x240");
   // And a thin-line control: half the width gives clearly less ink.
-  const Image thin = render_lines(dir, "thin", 1, 320, 240, {"Width=0.005"});
-  const std::vector<double> t = ink_map(thin, 1);
-  double inkT = 0;
-  for (double v : t) inkT += v;
-  EXPECT_LT(inkT, 0.75 * inkA) << "halving the width should thin the lines; in " << dir;
+  const Image thin = render_lines("thin", 1, {"Width=0.005"});
+  EXPECT_LT(total_ink(ink_map(thin, 1)), 0.75 * total_ink(ink_map(small, 1)))
+      << "halving the width should thin the lines; in " << dir;
 }
 
 // +A (method 1, 3x3 supersamples at the edges): the supersamples' ray cones
 // are a third of a pixel, and the lines keep their width (same ink as 1 spp).
-TEST(Lines, AntialiasingKeepsTheWidth) {
-  const fs::path dir = fresh_dir("Lines", "AntialiasingKeepsTheWidth");
-  const Image one = render_lines(dir, "spp1", 1, 320, 240);
-  const Image aa = render_lines(dir, "aa", 1, 320, 240, {}, 1, nullptr, {"+A0.05", "+AM1", "+R3"});
-  ASSERT_TRUE(one.valid() && aa.valid());
-  const std::vector<double> a = ink_map(one, 1), b = ink_map(aa, 1);
-  double inkA = 0, inkB = 0, both = 0, either = 0;
-  for (size_t i = 0; i < a.size(); ++i) {
-    inkA += a[i];
-    inkB += b[i];
-    both += std::min(a[i], b[i]);
-    either += std::max(a[i], b[i]);
-  }
-  std::printf("ink +A / 1 spp = %.3f, weighted Jaccard = %.3f\n", inkB / inkA, both / either);
-  EXPECT_NEAR(inkB / inkA, 1.0, 0.15) << "total ink +A / 1 spp; in " << dir;
-  EXPECT_GE(both / either, 0.75) << "ink overlap (weighted Jaccard); in " << dir;
+TEST_F(Lines, AntialiasingKeepsTheWidth) {
+  const Image one = render_lines("spp1", 1);
+  const Image aa = render_lines("aa", 1, {}, Render{W, H, 1, nullptr, {"+A0.05", "+AM1", "+R3"}});
+  expect_same_ink(one, 1, aa, 1, "+A / 1 spp");
 }
 
-TEST(Lines, ThreadsAndStock) {
-  const fs::path dir = fresh_dir("Lines", "ThreadsAndStock");
-  const Image one = render_lines(dir, "wt1", 1, 320, 240, {}, 1);
-  const Image two = render_lines(dir, "wt2", 1, 320, 240, {}, 2);
+TEST_F(Lines, ThreadsAndStock) {
+  const Image one = render_lines("wt1", 1);
+  const Image two = render_lines("wt2", 1, {}, Render{W, H, 2});
   const ImageDiff d = diff(one, two);
   EXPECT_TRUE(d.identical()) << "+WT1 vs +WT2: " << d.summary() << "\n  in " << dir;
-  const Image plain = render_lines(dir, "nolines", 1, 320, 240, {"Lines=0"}, 1);
-  const Image stock = render_lines(dir, "stock", 1, 320, 240, {"Lines=0"}, 1, &config().stock);
+  const Image plain = render_lines("nolines", 1, {"Lines=0"});
+  const Image stock = render_lines("stock", 1, {"Lines=0"}, Render{W, H, 1, &config().stock});
   const ImageDiff s = diff(plain, stock);
   EXPECT_TRUE(s.identical()) << "without lines vs stock: " << s.summary() << "\n  in " << dir;
   EXPECT_GT(diff(one, plain).differing_pixels, 500) << "the lines are not drawn; in " << dir;
@@ -543,8 +548,7 @@ TEST(Lines, ThreadsAndStock) {
 
 // ---- parse errors -----------------------------------------------------------------------
 
-TEST(Lines, BadInputIsAParseError) {
-  const fs::path dir = fresh_dir("Lines", "BadInputIsAParseError");
+TEST_F(Lines, BadInputIsAParseError) {
   struct Case {
     const char* name;
     const char* item;      // on line 4
