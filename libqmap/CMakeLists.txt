@@ -40,6 +40,7 @@ add_library(qmap STATIC
   src/stack.cpp
   src/lines.cpp
   src/lines_reader.cpp
+  src/screen.cpp
 )
 add_library(qmap::qmap ALIAS qmap)
 target_compile_features(qmap PUBLIC cxx_std_17)
@@ -111,6 +112,8 @@ if(QMAP_BUILD_TESTS)
     src/filter_test.cpp
     src/lines_test.cpp
     src/lines_reader_test.cpp
+    src/screen_test.cpp
+    src/pattern_test.cpp
   )
   target_link_libraries(qmap_tests PRIVATE qmap::qmap GTest::gtest_main Threads::Threads)
   target_include_directories(qmap_tests PRIVATE src)
@@ -143,6 +146,10 @@ if(QMAP_BUILD_BENCH)
   target_link_libraries(qmap_points PRIVATE qmap::qmap)
   target_compile_options(qmap_points PRIVATE ${QMAP_WARNINGS})
   target_include_directories(qmap_points PRIVATE src)
+  # Screen-stable marks: the dolly's surface-point measure (bench/screen.sh).
+  add_executable(qmap_screen bench/qmap_screen.cpp)
+  target_link_libraries(qmap_screen PRIVATE qmap::qmap)
+  target_compile_options(qmap_screen PRIVATE ${QMAP_WARNINGS})
   # Hashes of results over random Q-maps and inputs, to diff before/after.
   add_executable(qmap_hashes bench/qmap_hashes.cpp)
   target_link_libraries(qmap_hashes PRIVATE qmap::qmap)

@@ -3,6 +3,7 @@
 #include <qmap/qmap.h>
 
 #include "footprint.h"
+#include "screen.h"
 #include "slab_fold.h"
 #include "tables.h"
 
@@ -97,9 +98,57 @@ Vec3 squiggled(const Tables& t, const Band& b, const Vec3& y, const Vec3& n, boo
     return z;
 }
 
+// The binary textures' bits of Eq. 14's r at the Q-map-space point x (after
+// M, R, N): set slabs.count() + j is in where pattern j's value is below its
+// threshold t_j(I).
+unsigned patternBits(const Tables& t, const Vec3& x, double I, void* context) {
+    unsigned r = 0;
+    const int first = t.slabs.count();
+    for (std::size_t j = 0; j < t.patterns.size(); ++j) {
+        const detail::PatternSlot& s = t.patterns[j];
+        r |= static_cast<unsigned>(s.pattern->value(x, context) < s.threshold.at(I)) << (first + static_cast<int>(j));
+    }
+    return r;
+}
+
+// The same, filtered (filter on): the fraction of the footprint where v < t,
+// with v taken as linear across it. Its object-space gradient comes from
+// forward differences one footprint W apart along `steps` unit directions
+// (two tangents of the surface, or the object's three axes when there is no
+// normal; the footprint's extent does not depend on the gradient's normal
+// part), carried to the image x through M as `offsets` (as for the slabs,
+// R's and N's own derivatives are left out); Footprint::extent gives v's
+// spread f over the pixel. A pattern's values lie in [0, 1], so the spread
+// is the interval [lo, hi] = [v - f/2, v + f/2] clipped to [0, 1], and the
+// coverage is the fraction of it below t: clamp((t - lo) / (hi - lo), 0, 1),
+// the box filter of the step for a small spread, and t itself (the mean of a
+// uniform pattern) for one far larger than the pattern's range.
+void patternCoverages(const Tables& t, const Vec3& x, const Vec3* directions, const Vec3* offsets, int steps,
+                      const detail::Footprint& fp, double I, void* context, double* c) {
+    for (std::size_t j = 0; j < t.patterns.size(); ++j) {
+        const detail::PatternSlot& s = t.patterns[j];
+        const double threshold = s.threshold.at(I);
+        const double v = s.pattern->value(x, context);
+        Vec3 G(0.0);
+        for (int k = 0; k < steps; ++k) G += directions[k] * ((s.pattern->value(x + offsets[k], context) - v) / fp.W);
+        const double f = fp.extent(G.x, G.y, G.z);
+        double cj = v < threshold ? 1.0 : 0.0;
+        const double lo = std::fmax(v - 0.5 * f, 0.0), hi = std::fmin(v + 0.5 * f, 1.0);
+        if (f > 0.0 && hi > lo) {  // (not for NaN, nor for a v outside [0, 1] by more than f/2)
+            cj = (threshold - lo) / (hi - lo);
+            cj = cj > 0.0 ? (cj < 1.0 ? cj : 1.0) : 0.0;
+        }
+        c[j] = cj;
+    }
+}
+
 // G on the general path (Eq. 1, 4, 5, 7, 10-14): M, R and N, then the sets
-// of each image; the band's early outs are taken.
-bool insideImages(const QMap& m, const Tables& t, const Band& b, const Vec3& p, const Vec3& n, bool allIn) {
+// of each image; the band's early outs are taken. Patterns: the Q-map has
+// binary textures (a separate instance, so that slabs alone run the code
+// they ran before).
+template <bool Patterns>
+bool insideImages(const QMap& m, const Tables& t, const Band& b, const Vec3& p, const Vec3& n, bool allIn,
+                  double I, void* context) {
     Vec3 ny(0.0);
     bool adjust = t.widthAdjust && !allIn;  // all in: the normal is not needed
     if (adjust) {
@@ -116,14 +165,150 @@ bool insideImages(const QMap& m, const Tables& t, const Band& b, const Vec3& p, 
     if (allIn) return true;                      // every r is in
 
     for (int i = 0; i < count; ++i) {            // in if any image is in
-        if (Marks::classify(b.mask, t.slabs.index(b.slabs, images[i], normals[i], adjust, widthChange))) return true;
+        unsigned r = t.slabs.index(b.slabs, images[i], normals[i], adjust, widthChange);
+        if constexpr (Patterns) r |= patternBits(t, images[i], I, context);
+        if (Marks::classify(b.mask, r)) return true;
     }
     return false;
 }
 
-// The same, filtered (detail::imageCoverage for each image).
-double coverageImages(const QMap& m, const Tables& t, const Band& b, const ShadeInput& in, bool allIn,
+// The same, filtered (detail::imageCoverage for each image). Inlined in its
+// one caller each, as the compiler did before it had two instances.
+#if defined(__GNUC__)
+#define QMAP_INLINE_ONCE __attribute__((always_inline)) inline
+#else
+#define QMAP_INLINE_ONCE inline
+#endif
+template <bool Patterns>
+QMAP_INLINE_ONCE double coverageImages(const QMap& m, const Tables& t, const Band& b, const ShadeInput& in, bool allIn,
+                      const detail::FoldedSlabs& folded, double I) {
+    Vec3 ny(0.0);
+    bool adjust = t.widthAdjust && !allIn;
+    if (adjust) {
+        ny = m.normalToQMapSpace(in.normal);                 // Eq. 4
+        adjust = ny.x != 0.0 || ny.y != 0.0 || ny.z != 0.0;  // no normal: no Eq. 10
+    }
+    double change[SlabSets::kMaxSets];
+    const double* widthChange;  // Eq. 10 through R
+    const Vec3 y = m.toQMapSpace(in.position);
+    const Vec3 z = squiggled(t, b, y, ny, adjust, change, widthChange);  // Eq. 1, 5
+    Vec3 images[QMap::kMaxImages], normals[QMap::kMaxImages];
+    const int count = t.fracture(z, ny, images, adjust ? normals : nullptr);  // Eq. 7
+    if (count == 0) return 0.0;
+    if (allIn) return 1.0;
+    // Binary textures: the Q-map-space steps of one footprint along two
+    // tangents of the surface (the three axes without a normal), for their
+    // gradients (patternCoverages).
+    Vec3 directions[3], offsets[3];
+    int steps = 0;
+    double pc[SlabSets::kMaxSets];
+    const int patterns = Patterns ? static_cast<int>(t.patterns.size()) : 0;
+    if constexpr (Patterns) {
+        const Vec3& n = in.normal;
+        const double nn = glm::dot(n, n);
+        directions[0] = Vec3(1.0, 0.0, 0.0), directions[1] = Vec3(0.0, 1.0, 0.0), directions[2] = Vec3(0.0, 0.0, 1.0);
+        steps = 3;
+        if (nn > 1e-100 && nn < 1e100) {
+            const Vec3 u = n / std::sqrt(nn);
+            const Vec3 a = std::fabs(u.x) < 0.6 ? Vec3(1.0, 0.0, 0.0) : Vec3(0.0, 1.0, 0.0);  // not along u
+            directions[0] = glm::normalize(glm::cross(u, a));
+            directions[1] = glm::cross(u, directions[0]);
+            steps = 2;
+        }
+        for (int k = 0; k < steps; ++k) offsets[k] = m.toQMapSpace(in.position + directions[k] * in.footprint) - y;
+    }
+    const SlabSets::Adapted& a = b.slabs;
+    const double* mark = b.markPolynomial;
+    const detail::Footprint fp(in);
+    const double reach = fp.reach();
+    double f[SlabSets::kMaxSets] = {-1.0, -1.0, -1.0};  // each set's extent, when needed
+    auto image = [&](int i) {
+        if constexpr (Patterns) {
+            patternCoverages(t, images[i], directions, offsets, steps, fp, I, in.context, pc);
+            return detail::imageCoverage(t.slabs, a, images[i], normals[i], adjust, fp, reach, folded, f, mark,
+                                         widthChange, pc, patterns);
+        }
+        return detail::imageCoverage(t.slabs, a, images[i], normals[i], adjust, fp, reach, folded, f, mark,
+                                     widthChange);
+    };
+    if (count == 1) return image(0);
+    double missed = 1.0;  // any image in: 1 - prod_i (1 - P_i)
+    for (int i = 0; i < count && missed > 0.0; ++i) missed *= 1.0 - image(i);
+    return 1.0 - missed;
+}
+
+// Screen-stable marks (qmap/screen.h): each set's octave from its
+// footprint extent f_s = W |H_s| (detail::Footprint, G_s of the fold: R's
+// and N's own derivatives are left out, as for the filter), and its extent
+// for the filter (0 with filter off: point tests).
+// The reference gap is the set's own unadapted gap g0 (its slab_set gap, or
+// the block's), so every band's gap keeps its ratio to it (Eq. 8).
+void screenSets(const QMapParams& p, const SlabSets& sets, const detail::FoldedSlabs& folded, const ShadeInput& in,
+                ScreenOctave* octave, double* f, bool phase = false) {
+    const int count = sets.count();
+    const double W = in.footprint;
+    const bool footprint = W > 0.0 && std::isfinite(W);
+    const double target = p.screenGap * p.imageWidth;  // T, pixels
+    for (int s = 0; s < count; ++s) {
+        f[s] = 0.0;
+        octave[s] = ScreenOctave{};
+    }
+    if (!footprint) return;  // octave 0, no fade: the object-space marks
+    const detail::Footprint fp(in);
+    // The octave follows the whole pixel (a supersample's cone is a share of it).
+    const double P = in.pixelFootprint;
+    const double pixel = P > 0.0 && std::isfinite(P) ? target * (P / W) : target;
+    for (int s = 0; s < count; ++s) {
+        const double extent = fp.extent(folded.gradientX[s], folded.gradientY[s], folded.gradientZ[s]);
+        octave[s] = detail::octaveOf(2.0 * pixel * extent / sets[s].gap.value(), phase);  // 2 T f / g0
+        f[s] = p.filter ? extent : 0.0;
+    }
+}
+
+// G with screen-stable marks for a plain Q-map (no squiggle, no fracture): the sets folded
+// into object space, as detail::foldedCoverage evaluates them (d_s = p . G_s
+// + offset_s; Eq. 10's cosine from n . N_s and |n_q|^2). False when the
+// normal's Q-map length leaves the normal range: the general path then.
+bool screenFolded(const QMapParams& p, const Tables& t, const Band& b, const ShadeInput& in,
+                  const detail::FoldedSlabs& f, double* P) {
+    const Vec3& n = in.normal;
+    double inv = 0.0;
+    if (t.widthAdjust) {
+        const Vec3 q = f.normalMetric * n;
+        const double nq2 = n.x * q.x + n.y * q.y + n.z * q.z;  // |n_q|^2
+        if (!(nq2 > 1e-280 && nq2 < 1e280)) return false;
+        inv = 1.0 / nq2;
+    }
+    const int sets = t.slabs.count();
+    ScreenOctave octave[SlabSets::kMaxSets];
+    double fs[SlabSets::kMaxSets];
+    screenSets(p, t.slabs, f, in, octave, fs);
+    const SlabSets::Adapted& a = b.slabs;
+    const Vec3& x = in.position;
+    double c[SlabSets::kMaxSets] = {};  // unused sets: 0, so the polynomial drops them
+    for (int s = 0; s < sets; ++s) {
+        double w = a.w[s];
+        if (t.widthAdjust) {
+            const double cosine = n.x * f.objectNormalX[s] + n.y * f.objectNormalY[s] + n.z * f.objectNormalZ[s];
+            w = a.w[s] * std::sqrt(detail::positive(1.0 - cosine * cosine * inv));  // Eq. 10
+        }
+        const double d = x.x * f.gradientX[s] + x.y * f.gradientY[s] + x.z * f.gradientZ[s] + f.offset[s];  // Eq. 1, 13
+        c[s] = detail::screenSlab(d, a.g[s], w, octave[s], fs[s]);  // Eq. 11, 12 in the octave
+    }
+    const double v = Marks::evaluate(b.markPolynomial, c);  // Eq. 14
+    *P = v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0;
+    return true;
+}
+
+// G with screen-stable marks (Eq. 1, 4, 5, 7, 10-14): M, R and N as on the
+// general path, then each image's sets in their octaves, combined by the
+// mark's polynomial (the sets independent, as filter on does; with filter
+// off every c_s is 0 or 1 and the polynomial is the mark itself).
+double screenCoverage(const QMap& m, const Tables& t, const Band& b, const ShadeInput& in, bool allIn,
                       const detail::FoldedSlabs& folded) {
+    const QMapParams& p = m.params();
+    double folded1;
+    if (t.plain && !allIn && screenFolded(p, t, b, in, folded, &folded1)) return folded1;
     Vec3 ny(0.0);
     bool adjust = t.widthAdjust && !allIn;
     if (adjust) {
@@ -137,21 +322,55 @@ double coverageImages(const QMap& m, const Tables& t, const Band& b, const Shade
     const int count = t.fracture(z, ny, images, adjust ? normals : nullptr);  // Eq. 7
     if (count == 0) return 0.0;
     if (allIn) return 1.0;
+    const int sets = t.slabs.count();
+    ScreenOctave octave[SlabSets::kMaxSets];
+    double f[SlabSets::kMaxSets];
+    screenSets(p, t.slabs, folded, in, octave, f);
     const SlabSets::Adapted& a = b.slabs;
-    const double* mark = b.markPolynomial;
-    const detail::Footprint fp(in);
-    const double reach = fp.reach();
-    double f[SlabSets::kMaxSets] = {-1.0, -1.0, -1.0};  // each set's extent, when needed
-    auto image = [&](int i) {
-        return detail::imageCoverage(t.slabs, a, images[i], normals[i], adjust, fp, reach, folded, f, mark,
-                                     widthChange);
-    };
-    if (count == 1) return image(0);
     double missed = 1.0;  // any image in: 1 - prod_i (1 - P_i)
-    for (int i = 0; i < count && missed > 0.0; ++i) missed *= 1.0 - image(i);
+    for (int i = 0; i < count && missed > 0.0; ++i) {
+        const Vec3& x = images[i];
+        const Vec3& n = normals[i];
+        double c[SlabSets::kMaxSets] = {};  // unused sets: 0, so the polynomial drops them
+        for (int s = 0; s < sets; ++s) {
+            const SlabSet& set = t.slabs[s];
+            const Vec3& ms = set.normal;
+            double w = a.w[s];
+            if (adjust) {
+                const double cosine = n.x * ms.x + n.y * ms.y + n.z * ms.z;               // n . m
+                double sine = std::sqrt(detail::positive(1.0 - cosine * cosine));         // |n x m|
+                if (widthChange) sine = detail::positive(sine + widthChange[s]);          // through R
+                w = a.w[s] * sine;                                                        // Eq. 10
+            }
+            const double d = (x.x * ms.x + x.y * ms.y + x.z * ms.z) - set.originDotNormal;  // Eq. 13
+            c[s] = detail::screenSlab(d, a.g[s], w, octave[s], f[s]);  // Eq. 11, 12 in the octave
+        }
+        double P = Marks::evaluate(b.markPolynomial, c);  // Eq. 14
+        P = P > 0.0 ? (P < 1.0 ? P : 1.0) : 0.0;
+        missed *= 1.0 - P;
+    }
     return 1.0 - missed;
 }
+
+// The instances with binary textures, out of line: the slab-only instances
+// stay inlined in QMap::inside and QMap::coverage.
+QMAP_NOINLINE bool insideWithPatterns(const QMap& m, const Tables& t, const Band& b, const Vec3& p, const Vec3& n,
+                                      bool allIn, double I, void* context) {
+    return insideImages<true>(m, t, b, p, n, allIn, I, context);
+}
+QMAP_NOINLINE double coverageWithPatterns(const QMap& m, const Tables& t, const Band& b, const ShadeInput& in,
+                                          bool allIn, const detail::FoldedSlabs& folded, double I, bool filtered) {
+    if (!filtered) return insideImages<true>(m, t, b, in.position, in.normal, allIn, I, in.context) ? 1.0 : 0.0;
+    return coverageImages<true>(m, t, b, in, allIn, folded, I);
+}
 }  // namespace
+
+bool QMap::screenOctaves(const ShadeInput& in, ScreenOctave* perSet) const {
+    if (!(params_.screenGap > 0.0)) return false;
+    double f[SlabSets::kMaxSets];
+    screenSets(params_, tables_->slabs, folded_, in, perSet, f, true);
+    return true;
+}
 
 bool QMap::widthChange(const Vec3& y, const Vec3& n, double I, double* change) const {
     const detail::Tables& t = *tables_;
@@ -174,7 +393,8 @@ bool QMap::inside(const Vec3& p, const Vec3& n, double I) const {
     if (t.plain && detail::foldedCoverage(t.slabs, b.slabs, folded_, p, n, t.widthAdjust, mask, b.markPolynomial,
                                           nullptr, &P))
         return P != 0.0;
-    return insideImages(*this, t, b, p, n, allIn);
+    if (!t.patterns.empty()) return insideWithPatterns(*this, t, b, p, n, allIn, I, nullptr);
+    return insideImages<false>(*this, t, b, p, n, allIn, I, nullptr);
 }
 
 // G averaged over the footprint (see detail::Footprint for each set's extent).
@@ -186,17 +406,19 @@ double QMap::coverage(const ShadeInput& in, double I) const {
     if (mask == 0) return 0.0;                        // nothing is ever in
     const bool allIn = mask == t.marks.allIn();
     if (allIn && t.fracture.identity()) return 1.0;  // one image, and every r is in
+    if (params_.screenGap > 0.0) return screenCoverage(*this, t, b, in, allIn, folded_);  // screen-stable marks
     const double W = in.footprint;
     const bool filtered = params_.filter && W > 0.0 && std::isfinite(W);
     double P;  // plain: one image, the sets folded into object space
     if (t.plain && detail::foldedCoverage(t.slabs, b.slabs, folded_, in.position, in.normal, t.widthAdjust, mask,
                                           b.markPolynomial, filtered ? &in : nullptr, &P))
         return P;
-    if (!filtered) return insideImages(*this, t, b, in.position, in.normal, allIn) ? 1.0 : 0.0;
-    return coverageImages(*this, t, b, in, allIn, folded_);
+    if (!t.patterns.empty()) return coverageWithPatterns(*this, t, b, in, allIn, folded_, I, filtered);
+    if (!filtered) return insideImages<false>(*this, t, b, in.position, in.normal, allIn, I, nullptr) ? 1.0 : 0.0;
+    return coverageImages<false>(*this, t, b, in, allIn, folded_, I);
 }
 
-bool QMap::usesFootprint() const { return params_.filter && !caseIndependent_; }
+bool QMap::usesFootprint() const { return (params_.filter || params_.screenGap > 0.0) && !caseIndependent_; }
 
 std::size_t QMap::tableBytes() const {
     const detail::Tables& t = *tables_;
