@@ -40,6 +40,7 @@ add_library(qmap STATIC
   src/reader.cpp
   src/stack.cpp
   src/lines.cpp
+  src/lines_reader.cpp
   src/screen.cpp
 )
 add_library(qmap::qmap ALIAS qmap)
@@ -115,6 +116,7 @@ if(QMAP_BUILD_TESTS)
     src/reader_test.cpp
     src/filter_test.cpp
     src/lines_test.cpp
+    src/lines_reader_test.cpp
     src/screen_test.cpp
     src/pattern_test.cpp
     src/frame_adaptation_test.cpp
