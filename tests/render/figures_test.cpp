@@ -41,33 +41,12 @@
 #include <fstream>
 #include <sstream>
 
+#include "figure_render.h"
 #include "image_compare.h"
 #include "povray_runner.h"
 
 namespace qmap_test {
 namespace {
-
-fs::path figure_scene(const std::string& stem) {
-  const char* v = std::getenv("QMAP_FIGURE_SCENE_DIR");
-  const fs::path dir = (v && *v) ? fs::path(v) : fs::path(QMAP_FIGURE_SCENE_DIR_DEFAULT);
-  return dir / (stem + ".pov");
-}
-
-Image render_figure(const std::string& stem, const fs::path& dir, const std::string& tag,
-                    int width, int height, const std::vector<std::string>& more = {}) {
-  RenderOptions o;
-  o.width = width;
-  o.height = height;
-  o.extra = {"File_Gamma=1.0"};
-  o.extra.insert(o.extra.end(), more.begin(), more.end());
-  const fs::path png = dir / (tag + ".png");
-  RunResult r = render(config().patched, figure_scene(stem), png, o);
-  EXPECT_TRUE(r.ok()) << tag << ": " << r.status() << "\n  " << r.command << "\n"
-                      << tail(r.out + r.err);
-  Image img = read_image(png);
-  EXPECT_TRUE(img.valid()) << png << ": " << img.error;
-  return img;
-}
 
 // Ink fraction of a grey ink-on-paper pixel (linear values): 0 paper, 1 ink.
 double ink(const Image& img, int x, int y) {
