@@ -305,7 +305,7 @@ bool screenFolded(const QMapParams& p, const Tables& t, const Band& b, const Sha
 // general path, then each image's sets in their octaves, combined by the
 // mark's polynomial (the sets independent, as filter on does; with filter
 // off every c_s is 0 or 1 and the polynomial is the mark itself).
-double screenCoverage(const QMap& m, const Tables& t, const Band& b, const ShadeInput& in, bool allIn,
+QMAP_NOINLINE double screenCoverage(const QMap& m, const Tables& t, const Band& b, const ShadeInput& in, bool allIn,
                       const detail::FoldedSlabs& folded) {
     const QMapParams& p = m.params();
     double folded1;
