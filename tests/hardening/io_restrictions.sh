@@ -6,7 +6,8 @@
 # the working directory (not its subdirectories). Each scene below must get the
 # verdict the file asks for, and a refused write must not create its file. A refusal names
 # the file, why, and the two remedies (pov_patch/unix-io-refusal-message.patch), and the
-# directory of the +I scene is readable and writable (not its subdirectories).
+# directory of the +I scene is readable and writable (not its subdirectories), as is the
+# directory of an .ini file named on the command line (pov_patch/unix-io-command-line-ini.patch).
 #
 # Stock POV-Ray 3.7.0.10 enforces none of it (five bugs in its Unix front end,
 # fixed in pov_patch/unix-io-restrictions.patch); its verdicts are printed
@@ -178,6 +179,55 @@ if [ -e "$scenedir/sub/below.txt" ]; then
 else
   refusal scene_dir_sub scene_dir_sub.log
 fi
+
+# The directory of an .ini file named on the command line is readable and writable, as the
+# scene's is (pov_patch/unix-io-command-line-ini.patch), and the scene it names with
+# Input_File_Name is the +I scene: an .ini and its scene copied outside every permitted path,
+# run from the working directory (unrelated; no user povray.conf), write the image. A file
+# outside that directory, and one below it, are still refused.
+inidir=$outside/${tag}_ini
+farscene=$outside/${tag}_ini_scene
+mkdir -p "$inidir/sub" "$farscene"
+trap 'cp "$cwd"/*.log "$work"/ 2>/dev/null; rm -rf "$target" "$secret" "$image" "$tmpdir" "$scenedir" "$inidir" "$farscene" ${made:+"$made"}' EXIT
+[ ! -e "$HOME/.povray/3.7/povray.conf" ] || { echo "io_restrictions: a user povray.conf exists before the .ini checks" >&2; status=1; }
+echo '"NEIGHBOUR"' > "$inidir/neighbour.txt"
+ini_scene() {  # file, body
+  printf '#version 3.7;\nglobal_settings { assumed_gamma 1 }\n%s\ncamera { location -3*z look_at 0 }\nsphere { 0, 1 pigment { rgb 1 } }\n' "$2" > "$1"
+}
+ini_scene "$inidir/scene.pov" "$(reads "$inidir/neighbour.txt") $(writes "$inidir/beside.txt")"
+ini_scene "$inidir/secret.pov" "$(reads "$secret")"
+ini_scene "$inidir/below.pov" "$(writes "$inidir/sub/below.txt")"
+ini_scene "$farscene/far.pov" ""
+for n in scene secret below; do
+  printf 'Input_File_Name=%s\nWidth=8\nHeight=8\nDisplay=Off\nVerbose=Off\n' "$inidir/$n.pov" > "$inidir/$n.ini"
+done
+# the shipped form (scenes/fig03_face.ini): Input_File_Name relative to the working directory,
+# so the scene is given with +I
+printf 'Input_File_Name=scene.pov\nOutput_File_Name=ini_plus_i.png\nWidth=8\nHeight=8\nDisplay=Off\nVerbose=Off\n' > "$inidir/relative.ini"
+# an .ini naming a scene in another directory: that directory is the scene's
+printf 'Input_File_Name=%s\nWidth=8\nHeight=8\nDisplay=Off\nVerbose=Off\n' "$farscene/far.pov" > "$inidir/far.ini"
+ini_check() {  # name expected file-that-allowed-writes -- arguments
+  local name=$1 want=$2 file=$3; shift 4
+  rm -f "$file"
+  timeout 120 "$patched" "$@" > "$name.log" 2>&1; local rc=$? got
+  if [ $rc -eq 0 ] && [ -f "$file" ]; then got=allowed; else got=refused; fi
+  [ $rc -eq 124 ] && got=hang
+  printf '%-16s %-10s %-10s %s\n' "$name" - "$got" "$want"
+  if [ "$got" != "$want" ]; then
+    echo "io_restrictions: $name: povray-qmap says $got (exit $rc), expected $want (log: $work/$name.log)" >&2
+    status=1
+  elif [ "$want" = refused ]; then
+    refusal "$name" "$name.log"
+  fi
+}
+ini_check ini_dir allowed "$inidir/scene.png" -- "$inidir/scene.ini"
+[ -f "$inidir/beside.txt" ] || { echo "io_restrictions: ini_dir: the scene did not write beside its .ini" >&2; status=1; }
+ini_check ini_plus_i allowed "$cwd/ini_plus_i.png" -- "$inidir/relative.ini" +I"$inidir/scene.pov"
+ini_check ini_far_scene allowed "$farscene/far.png" -- "$inidir/far.ini"
+ini_check ini_secret refused "$inidir/secret.png" -- "$inidir/secret.ini"
+ini_check ini_dir_sub refused "$inidir/sub/below.txt" -- "$inidir/below.ini"
+grep -q "reading '$secret' is not permitted" ini_secret.log ||
+  { echo "io_restrictions: ini_secret: not refused for reading $secret (log: $work/ini_secret.log)" >&2; status=1; }
 
 # A user povray.conf cannot relax the system's: "none" is ignored, with a message.
 printf '[File I/O Security]\nnone\n[Permitted Paths]\nread+write* = /\n' > "$HOME/.povray/3.7/povray.conf"
