@@ -38,7 +38,8 @@ add_custom_command(
           "${CMAKE_BINARY_DIR}/scenes/meshes"
   # the script leaves an unchanged binary alone; mark the step done
   COMMAND "${CMAKE_COMMAND}" -E touch "${QMAP_POVRAY_EXECUTABLE}"
-  DEPENDS qmap
+  # qmap-deb-changelog: the component's install rules include libqmap-dev's changelog
+  DEPENDS qmap qmap-deb-changelog
           "${QMAP_POVRAY_SCRIPT}"
           "${PROJECT_SOURCE_DIR}/pov_patch/series"
           ${QMAP_POVRAY_PATCHES}
