@@ -6,6 +6,7 @@
 #include "footprint.h"
 #include "screen.h"
 #include "slab_fold.h"
+#include "squiggled.h"
 #include "tables.h"
 
 #include <glm/geometric.hpp>
@@ -76,28 +77,9 @@ namespace {
 using detail::Band;
 using detail::Tables;
 
-// Eq. 10 through R (warpedWidthChange): each set's change of its width
-// factor at y, the point before R, with unit normal n; null when R does not
-// bend the slabs here (no squiggle, a = 0 in this band, or no Eq. 10).
-bool bendsSlabs(const Tables& t, const Band& b, bool adjust) {
-    return adjust && !t.squiggle.identity() && b.amplitude != 0.0;
-}
-const double* widthChanges(const Tables& t, const Mat3& J, const Vec3& n, double* change) {
-    for (int s = 0; s < t.slabs.count(); ++s) change[s] = warpedWidthChange(J, t.slabs[s].normal, n);
-    return change;
-}
-
-// z = R(y) (Eq. 5), and where R bends the slabs the change of each set's
-// Eq. 10 factor (widthChange null elsewhere).
-Vec3 squiggled(const Tables& t, const Band& b, const Vec3& y, const Vec3& n, bool adjust, double* change,
-               const double*& widthChange) {
-    widthChange = nullptr;
-    if (!bendsSlabs(t, b, adjust)) return t.squiggle.apply(y, b.amplitude, b.wavelength);
-    Mat3 J;
-    const Vec3 z = t.squiggle.applyWithJacobian(y, b.amplitude, b.wavelength, J);
-    widthChange = widthChanges(t, J, n, change);
-    return z;
-}
+using detail::bendsSlabs;
+using detail::squiggled;
+using detail::widthChanges;
 
 // The binary textures' bits of Eq. 14's r at the Q-map-space point x (after
 // M, R, N): set slabs.count() + j is in where pattern j's value is below its

@@ -2,13 +2,14 @@
 // (docs/qmap-reference.md, section 5.1.1): per band, y = A^-1 M p with the
 // band's A (scale, then rotate, before the block's fixed transform items),
 // and the band's fracture. This mirrors qmap.cpp's insideImages and
-// coverageImages step for step (keep the two in step; the unit test
+// coverageImages step for step (R's step, squiggled.h, is shared) (keep the two in step; the unit test
 // FrameAdaptation.DarkestBandIsTheFixedQMap checks that band 0 gives the
 // fixed Q-map's bits on the squiggled, fractured, filtered path).
 #include "adaptive_path.h"
 
 #include "footprint.h"
 #include "slab_fold.h"
+#include "squiggled.h"
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
@@ -47,18 +48,7 @@ Vec3 adaptedPoint(const QMap& m, const Band& b, const Vec3& p, const Vec3& n, bo
     return b.frameAdapts ? b.framePoint * y : y;
 }
 
-// z = R(y) (Eq. 5), and where R bends the slabs each set's change of its
-// Eq. 10 factor (qmap.cpp's squiggled()).
-Vec3 squiggled(const Tables& t, const Band& b, const Vec3& y, const Vec3& n, bool adjust, double* change,
-               const double*& widthChange) {
-    widthChange = nullptr;
-    if (!(adjust && !t.squiggle.identity() && b.amplitude != 0.0)) return t.squiggle.apply(y, b.amplitude, b.wavelength);
-    Mat3 J;
-    const Vec3 z = t.squiggle.applyWithJacobian(y, b.amplitude, b.wavelength, J);
-    for (int s = 0; s < t.slabs.count(); ++s) change[s] = warpedWidthChange(J, t.slabs[s].normal, n);
-    widthChange = change;
-    return z;
-}
+using detail::squiggled;
 
 // What the footprint reads of the sets folded through this band's frame
 // A^-1 M (SlabSets::fold): each set's gradient G_s = (A^-1 M)^T m_s and its
