@@ -64,12 +64,14 @@ Image render_panel(const std::string& name, const std::string& declare) {
 // Ink in [0, 1] (1 = black) at a pixel.
 double ink(const Image& img, int x, int y) { return 1.0 - img.intensity(x, y) / 255.0; }
 
-// The orientation, in degrees in [0, 180), of the lines' normal in the
-// rectangle: half the angle of the structure tensor's (Jxx - Jyy, 2 Jxy),
-// with y up (the scene's), from Scharr's 3x3 gradient (the nearly isotropic
-// one: central differences alone read 40 degrees as 41.7).
-double line_normal_degrees(const Image& img, int x0, int x1, int y0, int y1) {
+// The ink's structure tensor over the rectangle (its border pixels left out):
+// sums of gx^2, gy^2 and gx gy, from Scharr's 3x3 gradient (the nearly
+// isotropic one: central differences alone read 40 degrees as 41.7), y up (the scene's).
+struct StructureTensor {
   double jxx = 0, jyy = 0, jxy = 0;
+};
+StructureTensor structure_tensor(const Image& img, int x0, int x1, int y0, int y1) {
+  StructureTensor j;
   auto v = [&](int x, int y) { return ink(img, x, y); };
   for (int y = y0 + 1; y < y1 - 1; ++y)
     for (int x = x0 + 1; x < x1 - 1; ++x) {
@@ -77,9 +79,16 @@ double line_normal_degrees(const Image& img, int x0, int x1, int y0, int y1) {
                         3 * (v(x + 1, y + 1) - v(x - 1, y + 1));
       const double gy = 3 * (v(x - 1, y - 1) - v(x - 1, y + 1)) + 10 * (v(x, y - 1) - v(x, y + 1)) +
                         3 * (v(x + 1, y - 1) - v(x + 1, y + 1));  // y up
-      jxx += gx * gx, jyy += gy * gy, jxy += gx * gy;
+      j.jxx += gx * gx, j.jyy += gy * gy, j.jxy += gx * gy;
     }
-  double a = 0.5 * std::atan2(2.0 * jxy, jxx - jyy) * 180.0 / M_PI;
+  return j;
+}
+
+// The orientation, in degrees in [0, 180), of the lines' normal in the
+// rectangle: half the angle of the structure tensor's (Jxx - Jyy, 2 Jxy).
+double line_normal_degrees(const Image& img, int x0, int x1, int y0, int y1) {
+  const StructureTensor j = structure_tensor(img, x0, x1, y0, y1);
+  double a = 0.5 * std::atan2(2.0 * j.jxy, j.jxx - j.jyy) * 180.0 / M_PI;
   return a < 0 ? a + 180.0 : a;
 }
 
@@ -87,17 +96,8 @@ double line_normal_degrees(const Image& img, int x0, int x1, int y0, int y1) {
 // structure tensor's coherence, (l1 - l2) / (l1 + l2) in [0, 1] (1: parallel
 // lines only).
 double coherence(const Image& img, int x0, int x1, int y0, int y1) {
-  double jxx = 0, jyy = 0, jxy = 0;
-  auto v = [&](int x, int y) { return ink(img, x, y); };
-  for (int y = y0 + 1; y < y1 - 1; ++y)
-    for (int x = x0 + 1; x < x1 - 1; ++x) {
-      const double gx = 3 * (v(x + 1, y - 1) - v(x - 1, y - 1)) + 10 * (v(x + 1, y) - v(x - 1, y)) +
-                        3 * (v(x + 1, y + 1) - v(x - 1, y + 1));
-      const double gy = 3 * (v(x - 1, y - 1) - v(x - 1, y + 1)) + 10 * (v(x, y - 1) - v(x, y + 1)) +
-                        3 * (v(x + 1, y - 1) - v(x + 1, y + 1));
-      jxx += gx * gx, jyy += gy * gy, jxy += gx * gy;
-    }
-  return std::sqrt((jxx - jyy) * (jxx - jyy) + 4 * jxy * jxy) / (jxx + jyy);
+  const StructureTensor j = structure_tensor(img, x0, x1, y0, y1);
+  return std::sqrt((j.jxx - j.jyy) * (j.jxx - j.jyy) + 4 * j.jxy * j.jxy) / (j.jxx + j.jyy);
 }
 
 // The mean distance in pixels between the starts of consecutive ink runs
