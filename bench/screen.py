@@ -15,9 +15,11 @@ vertical lines; one image column is one depth) it measures, from renders by buil
     point), raw and motion-compensated (frame t sampled where it saw frame t + 1's wall point);
     and bench/aa.sh's own flicker on its receding plane (a copy with the option), over its
     static region;
-  * swimming: qmap_screen's surface-point measure (libqmap/bench/screen_sim.h): of the surface
-    points that are ink in frame t or t + 1, the share whose ink changes, all of them and those not
-    in a fading octave;
+  * swimming, from the renders of the wall dolly (render_swimming): of the wall pixels that are
+    ink in frame t + 1 or at the same wall point in frame t (reprojected), the share whose ink
+    changes, all of them and those not in a fading octave; the same for a swimming control
+    (Declare=Swim=1: lines fixed to the image); and beside it qmap_screen's analytic
+    surface-point measure (libqmap/bench/screen_sim.h);
   * cost: POV-Ray's trace time, the median of interleaved +WT1 runs, side by side, and its ratio.
 
 Writes bench/results/screen.md and docs/images/screen_wall.png (object-space | screen-stable, the
@@ -166,6 +168,136 @@ def compensated(a, b, size, t, x_first):
     return s / n if n else 0.0
 
 
+# ---- swimming from the renders ------------------------------------------------------------
+# The measure the issue asks for, on the rendered dolly: each wall pixel of frame t + 1 is
+# paired with the point of frame t that shows the same wall point (reprojection through the
+# two cameras), and frame t is read there by bilinear interpolation. A pixel is ink where
+# its value is below INK (0.5: halfway between the hatch colour, rgb 0, and the paper, rgb 1;
+# the output is linear, so the value is 1 - the coverage). A pair counts when either side is
+# ink; it changed when one side is ink by a margin and the other paper by a margin (value
+# below INK - TOL against above INK + TOL, TOL = 0.15): a line's edge pixel moves by a
+# sub-pixel amount from frame to frame, the bilinear reading of a box-filtered edge (a
+# 1-pixel ramp) is off by up to 0.0625 at the threshold, and a line under a pixel wide (the
+# object-space lines 2 to 3 pixels apart) swings its peak pixel by up to 0.4 with its
+# sub-pixel phase; so only a swing of more than 0.3 across the threshold counts, and the
+# table shows the share at other margins too. A line that slides on the surface by a pixel
+# or more, or appears or vanishes at once, swings its pixels by up to 1. It
+# is fading when some octave fades on the wall point between the two frames: the point's
+# lambda = log2(2 T f / g0) (libqmap/src/screen.cpp, qmap-reference.md section 5.9; f the
+# footprint extent from the scene's camera, as pov_patch's ray cones give it) passes
+# through a fade window [k + 0.375, k + 0.625] on the way from frame t to frame t + 1
+# (libqmap/bench/screen_sim.h's fadingBetween). Object-space marks have no octave: nothing
+# fades.
+INK = 0.5
+TOL = 0.15
+TOLS = (TOL, 0.0, 0.05, 0.1, 0.2)  # the margin, then others, for the sensitivity row
+FADE_START, FADE_END = 0.375, 0.625  # qmap::kScreenFadeStart, kScreenFadeEnd
+WALL_GAP = 0.05  # the slab set's gap g0 in screen_wall.pov
+
+
+def wall_camera(size, t):
+    """Frame t's (0-based) camera of screen_wall.pov: origin, direction, right, up."""
+    w, h = size
+    aspect = w / h
+    tn = math.tan(math.radians(30))
+    yaw = math.atan(2 * tn / 3)
+    k = aspect / (2 * tn)
+    return ((0.04 * t, 0.0, 0.0), (math.sin(yaw) * k, 0.0, math.cos(yaw) * k),
+            (math.cos(yaw) * aspect, 0.0, -math.sin(yaw) * aspect), (0.0, 1.0, 0.0))
+
+
+def _dot(a, b):
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
+def wall_point(cam, size, px, py):
+    """The point of the wall x = 1 under pixel (px, py) (0, 0 the top left pixel's centre)."""
+    o, d, r, u = cam
+    x0, y0 = (px + 0.5) / size[0] - 0.5, 0.5 - (py + 0.5) / size[1]
+    ray = tuple(d[i] + r[i] * x0 + u[i] * y0 for i in range(3))
+    s = (1.0 - o[0]) / ray[0]
+    return tuple(o[i] + ray[i] * s for i in range(3))
+
+
+def project(cam, size, p):
+    """The pixel coordinates (as wall_point takes them) where cam sees the point p."""
+    o, d, r, u = cam
+    v = tuple(p[i] - o[i] for i in range(3))
+    along = _dot(v, d) / _dot(d, d)
+    x0 = _dot(v, r) / _dot(r, r) / along
+    y0 = _dot(v, u) / _dot(u, u) / along
+    return (x0 + 0.5) * size[0] - 0.5, (0.5 - y0) * size[1] - 0.5
+
+
+def wall_lambda(cam, size, p, target, scale=1.0):
+    """log2(2 T f / g0) at the wall point p: the ray cone's width there (the RMS over the
+    right and up pixel steps of the angle to the ray, times the distance; SetRayCone's closed
+    form), projected onto the wall and taken along the set's gradient (0, 0, 1 / scale):
+    f = W |H|, H = G - n (G . v) / (n . v) (libqmap/src/footprint.h)."""
+    o, d, r, u = cam
+    w, h = size
+    v = tuple(p[i] - o[i] for i in range(3))
+    ray = tuple(c * _dot(d, d) / _dot(v, d) for c in v)  # at CreateCameraRay's scale
+    rr = _dot(ray, ray)
+    s2 = 0.0
+    for e in ((r[0] / w, r[1] / w, r[2] / w), (u[0] / h, u[1] / h, u[2] / h)):
+        s2 += (_dot(e, e) - _dot(e, ray) ** 2 / rr) / rr
+    cone = math.sqrt(s2 / 2.0) * math.sqrt(_dot(v, v))
+    f = cone * math.sqrt(1.0 + (v[2] / v[0]) ** 2) / scale
+    return math.log2(2.0 * target * f / WALL_GAP)
+
+
+def fading_between(la, lb):
+    lo, hi = min(la, lb), max(la, lb)
+    return math.floor(hi - FADE_START) >= math.ceil(lo - FADE_END)
+
+
+def bilinear(img, x, y):
+    i, j = int(x), int(y)
+    fx, fy = x - i, y - j
+    i1, j1 = min(i + 1, len(img[0]) - 1), min(j + 1, len(img) - 1)
+    top = (1 - fx) * img[j][i] + fx * img[j][i1]
+    bottom = (1 - fx) * img[j1][i] + fx * img[j1][i1]
+    return (1 - fy) * top + fy * bottom
+
+
+def render_swimming(frames, size, x_first, target, octaves, scales=None, tols=TOLS):
+    """Of the wall pixels that are ink in frame t + 1 or (reprojected) in frame t, over every
+    consecutive pair: how many ("ink"), how many fade ("fading"), and per margin in tols how
+    many changed ("changed", "fading_changed": lists in the order of tols; share_all,
+    share_not_fading the same). octaves: whether the marks have octaves (screen_gap) at all;
+    scales: each frame's Q-map scale along z (the swimming control), all 1 when None."""
+    w, h = size
+    r = {"ink": 0, "fading": 0, "changed": [0] * len(tols), "fading_changed": [0] * len(tols)}
+    for t in range(len(frames) - 1):
+        a, b = frames[t], frames[t + 1]
+        ca, cb = wall_camera(size, t), wall_camera(size, t + 1)
+        sa = scales[t] if scales else 1.0
+        sb = scales[t + 1] if scales else 1.0
+        for y in range(h):
+            for x in range(x_first, w):
+                p = wall_point(cb, size, x, y)
+                ax, ay = project(ca, size, p)
+                if ax < x_first or ax > w - 1 or ay < 0 or ay > h - 1:
+                    continue
+                vb, va = b[y][x], bilinear(a, ax, ay)
+                if not (vb < INK or va < INK):
+                    continue
+                fade = octaves and fading_between(wall_lambda(ca, size, p, target, sa),
+                                                  wall_lambda(cb, size, p, target, sb))
+                lo, hi = min(va, vb), max(va, vb)
+                r["ink"] += 1
+                r["fading"] += fade
+                for i, tol in enumerate(tols):
+                    if lo < INK - tol and hi > INK + tol:
+                        r["changed"][i] += 1
+                        r["fading_changed"][i] += fade
+    n = max(1, r["ink"])
+    r["share_all"] = [c / n for c in r["changed"]]
+    r["share_not_fading"] = [(c - f) / n for c, f in zip(r["changed"], r["fading_changed"])]
+    return r
+
+
 def aa_flicker(exe, qcmp, size, frames, work):
     """bench/aa.sh's flicker on its receding plane (screen_plane_dolly.pov): the mean over the
     consecutive pairs of qmap-compare's mean abs diff over the static region."""
@@ -246,6 +378,7 @@ def main():
     flicker = {}
     flicker_mc = {}
     first_last = {}
+    swim_r = {}
     for k, q in CONFIGS:
         d = os.path.join(work, k + "_dolly")
         os.makedirs(d, exist_ok=True)
@@ -264,10 +397,24 @@ def main():
         flicker[k] = statistics.mean(diffs)
         flicker_mc[k] = statistics.mean(compensated(frames[t], frames[t + 1], size, t, x_first) for t in range(len(frames) - 1))
         first_last[k] = (os.path.join(d, names[0]), os.path.join(d, names[-1]))
+        swim_r[k] = render_swimming(frames, size, x_first, SCREEN_GAP * size[0], q == 1)
+    # the swimming control: screen_gap with the Q-map scaled by the camera's distance (Swim=1),
+    # so that the lines stay put on the image and slide over the wall
+    d = os.path.join(work, "swim_dolly")
+    os.makedirs(d, exist_ok=True)
+    render(exe, 1, size, os.path.join(d, "frame.ppm"), ["+KFI1", "+KFF%d" % a.frames, "Declare=Swim=1"])
+    names = sorted((f for f in os.listdir(d) if f.endswith(".ppm")), key=lambda f: int(re.search(r"(\d+)\.ppm$", f).group(1)))
+    frames = [read_ppm(os.path.join(d, f)) for f in names]
+    swim_r["control"] = render_swimming(frames, size, int(size[0] / 6) + 4, SCREEN_GAP * size[0], True,
+                                        [1 - 0.04 * t for t in range(len(frames))])
 
     swim = "".join(subprocess.run([os.path.join(build, "libqmap", "qmap_screen"), str(size[0]), str(size[1]),
                                    str(a.frames), step, axis], stdout=subprocess.PIPE, text=True, check=True).stdout
                    for step, axis in (("0.04", "x"), ("0.02", "x"), ("0.24", "z")))
+    analytic = {}
+    for k, _ in CONFIGS:
+        m = re.search(r"^%s toward the wall 0\.04 a frame: .*share_all (\S+) share_not_fading (\S+)$" % k, swim, re.M)
+        analytic[k] = (m.group(1), m.group(2))
     plane_size = (size[0], size[0] * 3 // 4)
     aa_fl, aa_reg = aa_flicker(exe, os.path.join(build, "bin", "qmap-compare"), plane_size, a.frames, work)
 
@@ -327,6 +474,30 @@ def main():
               "| trace time at twice the size, median of %d interleaved runs (s) | %.3f | %.3f (ratio %.3f) | - |" % (
                   a.runs, statistics.median(times["object"]), statistics.median(times["screen"]),
                   statistics.median(times["screen"]) / max(1e-9, statistics.median(times["object"]))),
+              "| swimming from the renders, wall dolly 0.04 a frame: ink pixels (in frame t + 1 or t), share in a fading octave | %d, %.3f | %d, %.3f | - |" % (
+                  swim_r["object"]["ink"], swim_r["object"]["fading"] / max(1, swim_r["object"]["ink"]),
+                  swim_r["screen"]["ink"], swim_r["screen"]["fading"] / max(1, swim_r["screen"]["ink"])),
+              "| swimming from the renders: share of ink pixels that change, all (margin %.2f) | %.5f | %.5f | - |" % (
+                  TOL, swim_r["object"]["share_all"][0], swim_r["screen"]["share_all"][0]),
+              "| swimming from the renders: share that change and are not in a fading octave (margin %.2f) | %.5f | %.5f | screen < 0.01 |" % (
+                  TOL, swim_r["object"]["share_not_fading"][0], swim_r["screen"]["share_not_fading"][0]),
+              "| the same at the margins %s | %s | %s | - |" % (
+                  " / ".join("%g" % v for v in TOLS[1:]),
+                  " / ".join("%.4f" % v for v in swim_r["object"]["share_not_fading"][1:]),
+                  " / ".join("%.4f" % v for v in swim_r["screen"]["share_not_fading"][1:])),
+              "| swimming analytic (qmap_screen below, surface points, 0.04 a frame): share all / not fading | %s / %s | %s / %s | - |" % (
+                  analytic["object"] + analytic["screen"]),
+              "| swimming control (Declare=Swim=1: screen_gap, lines fixed to the image), from the renders: all / not fading | - | %.3f / %.3f | large |" % (
+                  swim_r["control"]["share_all"][0], swim_r["control"]["share_not_fading"][0]),
+              "", "Swimming from the renders: each wall pixel of frame t + 1 is paired with the point of frame t that "
+              "shows the same wall point (reprojection through the two cameras) and frame t is read there "
+              "bilinearly; ink is a value below %.1f (halfway between the hatch, rgb 0, and the paper, rgb 1, in linear "
+              "output); a pixel changed when one frame is below %.2f and the other above %.2f (the margin %.2f keeps "
+              "a line edge's sub-pixel motion and the phase swing of lines under a pixel wide out); it is in a fading "
+              "octave when its wall point's lambda = log2(2 T f / g0), f from the scene's camera, passes through a fade "
+              "window [k + 0.375, k + 0.625] between the frames (qmap-reference.md section 5.9). "
+              "Counted from %d columns right of the vanishing point, over every pair of the %d frames." % (
+                  INK, INK - TOL, INK + TOL, TOL, 4, a.frames),
               "", "Swimming (qmap_screen, surface points, %d frames):" % a.frames, "", "```", swim.strip(), "```", ""]
     os.makedirs(os.path.dirname(a.out), exist_ok=True)
     with open(a.out, "w") as f:

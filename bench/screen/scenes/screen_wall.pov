@@ -14,12 +14,17 @@
 //   Camera_X          the camera's position along x, toward the wall (the dolly: +KFI1 +KFF16
 //                     moves it 0.04 a frame, from 1 unit away to 0.4)
 //   Camera_Z          its position along z [0]
+//   Declare=Swim=0|1  1: the swimming control of the no-swimming measure (bench/screen.py,
+//                     tests/render/screen_test.cpp): the Q-map scaled along z by the camera's
+//                     distance to the wall, 1 - Camera_X, so that the lines keep their places
+//                     on the image and slide over the wall as the camera approaches [0]
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 #ifndef (QMS) #declare QMS = 1; #end
 #ifndef (QMF) #declare QMF = 1; #end
 #ifndef (Camera_X) #declare Camera_X = 0.04 * max(frame_number - 1, 0); #end
 #ifndef (Camera_Z) #declare Camera_Z = 0; #end
+#ifndef (Swim) #declare Swim = 0; #end
 
 #declare Aspect = image_width / image_height;
 #declare Tan_Half_H = tan(radians(30));
@@ -43,6 +48,7 @@ plane { x, 1
       in  { color rgb 0 }
       out { color rgb 1 }
       filter QMF
+      #if (Swim) scale <1, 1, 1 - Camera_X> #end
       #if (QMS) screen_gap 0.02 #end
     }
   }
