@@ -42,6 +42,7 @@ inline double positive(double x) { return x > 0.0 ? x : 0.0; }
 inline double sqrtLanes(double x) { return std::sqrt(x); }
 inline unsigned laneBits(bool b) { return static_cast<unsigned>(b); }
 inline double absLanes(double x) { return std::fabs(x); }
+inline double copySign(double x, double y) { return std::copysign(x, y); }
 
 // std::fmin(x, y) as glibc computes it on x86-64 (minsd when ordered, so y
 // for equal zeros; the number when one is NaN), inline: GCC calls libm's.
@@ -122,6 +123,10 @@ inline bool allLanes(Mask2 m) {
 
 inline Double2 positive(Double2 x) { return select(x > splat(0.0), x, splat(0.0)); }
 inline Double2 absLanes(Double2 x) { return abs(x); }
+// std::copysign of each lane: |x| with the sign bit of y.
+inline Double2 copySign(Double2 x, Double2 y) {
+    return (Double2)(((Mask2)x & Mask2{INT64_MAX, INT64_MAX}) | ((Mask2)y & Mask2{INT64_MIN, INT64_MIN}));
+}
 
 // The lanes of a mask as bits: lane 0 is bit 0. (Or the bits, not the masks:
 // GCC 12 turns an | of two compare masks into a round trip through integers.)

@@ -6,6 +6,7 @@
 #include <qmap/squiggle.h>
 
 #include "band_table.h"
+#include "fastmath.h"
 #include "tables.h"
 
 namespace qmap::detail {
@@ -16,8 +17,36 @@ namespace qmap::detail {
 static bool bendsSlabs(const Tables& t, const Band& b, bool adjust) {
     return adjust && !t.squiggle.identity() && b.amplitude != 0.0;
 }
+// warpedWidthChange(J, m_s, n) of each set s, written once for a lane type
+// (double, or Double2 for sets 0 and 1 at a time, set 2 alone) with glm's
+// order of operations: g = m + (J^T m), |g x n| - |m x n|.
 static const double* widthChanges(const Tables& t, const Mat3& J, const Vec3& n, double* change) {
-    for (int s = 0; s < t.slabs.count(); ++s) change[s] = warpedWidthChange(J, t.slabs[s].normal, n);
+    auto length = [](auto x, auto y, auto z) { return sqrtLanes((x * x + y * y) + z * z); };
+    auto crossLength = [&](auto x, auto y, auto z) {  // |(x, y, z) x n|
+        return length(y * n.z - n.y * z, z * n.x - n.z * x, x * n.y - n.x * y);
+    };
+    auto of = [&](auto mx, auto my, auto mz) {
+        const auto gx = mx + ((J[0][0] * mx + J[0][1] * my) + J[0][2] * mz);
+        const auto gy = my + ((J[1][0] * mx + J[1][1] * my) + J[1][2] * mz);
+        const auto gz = mz + ((J[2][0] * mx + J[2][1] * my) + J[2][2] * mz);
+        return crossLength(gx, gy, gz) - crossLength(mx, my, mz);
+    };
+    const int count = t.slabs.count();
+#if defined(__GNUC__)
+    const Vec3 &m0 = t.slabs[0].normal, &m1 = t.slabs[1].normal;  // (unused sets: not written)
+    const Double2 c01 = of(Double2{m0.x, m1.x}, Double2{m0.y, m1.y}, Double2{m0.z, m1.z});
+    change[0] = c01[0];
+    if (count > 1) change[1] = c01[1];
+    if (count > 2) {
+        const Vec3& m2 = t.slabs[2].normal;
+        change[2] = of(m2.x, m2.y, m2.z);
+    }
+#else
+    for (int s = 0; s < count; ++s) {
+        const Vec3& m = t.slabs[s].normal;
+        change[s] = of(m.x, m.y, m.z);
+    }
+#endif
     return change;
 }
 
