@@ -23,7 +23,7 @@ include(CMakePackageConfigHelpers)
 find_package(glm CONFIG REQUIRED)
 
 # ---- the library ------------------------------------------------------------
-add_library(qmap STATIC
+set(QMAP_SOURCES
   src/format.cpp
   src/transform.cpp
   src/adaptation.cpp
@@ -43,6 +43,7 @@ add_library(qmap STATIC
   src/lines_reader.cpp
   src/screen.cpp
 )
+add_library(qmap STATIC ${QMAP_SOURCES})
 add_library(qmap::qmap ALIAS qmap)
 target_compile_features(qmap PUBLIC cxx_std_17)
 target_include_directories(qmap PUBLIC
@@ -62,6 +63,46 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 # -fno-math-errno: sqrt need not set errno (no value changes).
 target_compile_options(qmap PRIVATE ${QMAP_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno>)
+
+# ---- the AVX2 copy (include/qmap/isa.h, src/avx2_path.cpp) -----------------
+# Every source again, compiled with -mavx2 (FMA off; -ffp-contract=off as
+# everywhere), then made self-contained with objcopy: -G keeps only
+# qmap_shade_avx2 global (every other symbol it defines turns local) and
+# --remove-section=.group drops its COMDAT groups, so that the linker can
+# neither merge its inline and template code with the baseline's nor let one
+# stand in for the other. x86-64 with GCC or Clang, and an objcopy, only.
+option(QMAP_AVX2_PATH "Build libqmap's AVX2 copy, taken at run time on a CPU with AVX2" ON)
+set(QMAP_HAS_AVX2 OFF)
+if(QMAP_AVX2_PATH AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang"
+   AND CMAKE_OBJCOPY)
+  set(QMAP_HAS_AVX2 ON)
+endif()
+if(QMAP_HAS_AVX2)
+  set(includes "")
+  foreach(src IN LISTS QMAP_SOURCES)
+    if(NOT src STREQUAL "src/qmap_adaptive.cpp")  # its own unit in the baseline, too: called, not copied
+      string(APPEND includes "#include \"${CMAKE_CURRENT_SOURCE_DIR}/${src}\"\n")
+    endif()
+  endforeach()
+  file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/avx2/qmap_avx2_sources.inc CONTENT "${includes}")
+  add_library(qmap_avx2_unit OBJECT src/avx2_path.cpp)
+  target_include_directories(qmap_avx2_unit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src
+                             ${CMAKE_CURRENT_BINARY_DIR}/avx2)
+  target_link_libraries(qmap_avx2_unit PRIVATE glm::glm)
+  target_compile_features(qmap_avx2_unit PRIVATE cxx_std_17)
+  set_target_properties(qmap_avx2_unit PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(qmap_avx2_unit PRIVATE ${QMAP_WARNINGS} -fno-math-errno -ffp-contract=off -mavx2 -mno-fma -fno-gnu-unique -fno-semantic-interposition)
+  set(QMAP_AVX2_OBJECT ${CMAKE_CURRENT_BINARY_DIR}/avx2/qmap_avx2.o)
+  add_custom_command(OUTPUT ${QMAP_AVX2_OBJECT}
+    COMMAND ${CMAKE_OBJCOPY} -G qmap_shade_avx2 --remove-section=.group $<TARGET_OBJECTS:qmap_avx2_unit> ${QMAP_AVX2_OBJECT}
+    DEPENDS qmap_avx2_unit $<TARGET_OBJECTS:qmap_avx2_unit>
+    COMMENT "libqmap's AVX2 copy: only qmap_shade_avx2 stays global"
+    VERBATIM)
+  set_source_files_properties(${QMAP_AVX2_OBJECT} PROPERTIES EXTERNAL_OBJECT TRUE GENERATED TRUE)
+  target_sources(qmap PRIVATE ${QMAP_AVX2_OBJECT})
+  target_compile_definitions(qmap PRIVATE QMAP_HAS_AVX2_PATH=1)
+  target_compile_definitions(qmap_avx2_unit PRIVATE QMAP_HAS_AVX2_PATH=1)
+endif()
 
 # ---- install: headers, libqmap.a, CMake package, pkg-config -------------------
 set(QMAP_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/qmap)
@@ -120,6 +161,7 @@ if(QMAP_BUILD_TESTS)
     src/screen_test.cpp
     src/pattern_test.cpp
     src/frame_adaptation_test.cpp
+    src/isa_test.cpp
   )
   target_link_libraries(qmap_tests PRIVATE qmap::qmap GTest::gtest_main Threads::Threads)
   target_include_directories(qmap_tests PRIVATE src)
@@ -161,4 +203,16 @@ if(QMAP_BUILD_BENCH)
   target_link_libraries(qmap_hashes PRIVATE qmap::qmap)
   target_compile_options(qmap_hashes PRIVATE ${QMAP_WARNINGS})
   target_include_directories(qmap_hashes PRIVATE src)
+endif()
+
+# Both paths of Stack::shade, the same bits (include/qmap/isa.h).
+if(QMAP_BUILD_TESTS AND QMAP_BUILD_BENCH)
+  set(QMAP_AVX2_OBJECT_ARG "")
+  if(QMAP_HAS_AVX2)
+    set(QMAP_AVX2_OBJECT_ARG ${QMAP_AVX2_OBJECT})
+  endif()
+  add_test(NAME libqmap.isa_paths
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/isa_paths.sh $<TARGET_FILE:qmap_hashes> $<TARGET_FILE:qmap_points>
+            ${QMAP_AVX2_OBJECT_ARG})
+  set_tests_properties(libqmap.isa_paths PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 endif()

@@ -6,6 +6,8 @@
 // Prints a checksum so the work cannot be optimised away.
 #include "bench_cases.h"
 
+#include <qmap/isa.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -35,6 +37,7 @@ int main(int argc, char** argv) {
     const long count = argc > 2 ? std::atol(argv[2]) : 40960;
     const Stack stack = makeCase(name);
     const std::vector<ShadeInput>& pts = pointsOf(name);  // built outside the measured function
+    std::fprintf(stderr, "qmap_points: the %s path\n", isaName(activeIsa()));
     const double sum = qmap_bench_shade(stack, pts, count);
     // FNV-1a over the bits of every result: equal hashes, equal pixels.
     std::uint64_t h = 1469598103934665603ull;

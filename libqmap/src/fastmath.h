@@ -16,6 +16,14 @@
 #else
 #define QMAP_NOINLINE
 #endif
+// A small function of the hot path that must stay inlined: in the unity
+// build, GCC's budget for inlining is the whole unit's, so that code added
+// anywhere in the library can otherwise move it out of line.
+#if defined(__GNUC__)
+#define QMAP_ALWAYS_INLINE __attribute__((always_inline)) inline
+#else
+#define QMAP_ALWAYS_INLINE inline
+#endif
 
 namespace qmap::detail {
 

@@ -21,7 +21,7 @@ namespace qmap::detail {
 // With t = e + hw the slabs are the intervals [k g, k g + w), w = 2 hw, and
 // the train's integral over [0, t], t >= 0, is floor(t/g) w + min(t mod g, w).
 // Below 1e-9 g the footprint is a point: the Eq. 11 test itself.
-inline double filteredSlab(double e, double g, double invG, double hw, double f) {
+QMAP_ALWAYS_INLINE double filteredSlabInline(double e, double g, double invG, double hw, double f) {
     const double in = ((e < hw) | (e > g - hw)) ? 1.0 : 0.0;  // Eq. 11
     // A point, or a footprint that reaches no slab edge (at hw and g - hw in
     // residue space; the others are farther): the point test is the integral.
@@ -37,6 +37,11 @@ inline double filteredSlab(double e, double g, double invG, double hw, double f)
     const double inside = k * w + minNum(hi - k * g, w) - minNum(lo, w);
     const double c = inside / f;
     return c > 0.0 ? (c < 1.0 ? c : 1.0) : 0.0;
+}
+// The same, where the compiler chooses whether to inline it (filteredFolded
+// always inlines it: there the call cost 22 instructions a point).
+inline double filteredSlab(double e, double g, double invG, double hw, double f) {
+    return filteredSlabInline(e, g, invG, hw, f);
 }
 
 // The filtered counterpart of Marks::classify(mask, sets.index(a, x, n,
@@ -108,7 +113,7 @@ QMAP_NOINLINE inline bool filteredFolded(int count, const SlabSets::Adapted& a, 
     if (!near) return false;
     double c[kMaxSets] = {};  // unused sets: 0, so the polynomial drops them
     for (int s = 0; s < count; ++s) {
-        c[s] = (near >> s) & 1u ? filteredSlab(e[s], a.g[s], a.invG[s], halfW[s],
+        c[s] = (near >> s) & 1u ? filteredSlabInline(e[s], a.g[s], a.invG[s], halfW[s],
                                                fp.extent(f.gradientX[s], f.gradientY[s], f.gradientZ[s]))  // Eq. 11, filtered
                                 : static_cast<double>((r >> s) & 1u);
     }

@@ -6,6 +6,7 @@
 #include <qmap/qmap.h>
 #include <qmap/transform.h>
 
+#include <atomic>
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -13,6 +14,20 @@
 #include <vector>
 
 namespace qmap {
+class Stack;
+}  // namespace qmap
+
+// Stack::shadeHere of libqmap's AVX2 copy (src/avx2_path.cpp), where it has
+// one (else never called).
+extern "C" qmap::ShadeResult qmap_shade_avx2(const qmap::Stack& stack, const qmap::ShadeInput& in);
+
+namespace qmap {
+namespace detail {
+// Which path Stack::shade takes (qmap/isa.h): set once, at start-up, from
+// QMAP_ISA and the CPU, and by forceIsa.
+constexpr int kBaselinePath = 1, kAvx2Path = 2;
+extern std::atomic<int> shadePath;
+}  // namespace detail
 
 class LineStyle;  // lines.h
 
@@ -37,7 +52,15 @@ public:
     void setLines(std::shared_ptr<const LineStyle> lines) { lines_ = std::move(lines); }
     const LineStyle* lines() const { return lines_.get(); }
 
-    ShadeResult shade(const ShadeInput& in) const;
+    // Fig. 12 for one point, on the path activeIsa() names (qmap/isa.h):
+    // inline, so that the caller calls the path's code directly.
+    ShadeResult shade(const ShadeInput& in) const {
+        if (detail::shadePath.load(std::memory_order_relaxed) == detail::kAvx2Path) return qmap_shade_avx2(*this, in);
+        return shadeHere(in);
+    }
+    // The same, compiled for the instruction set of the copy of libqmap it
+    // is called in: baseline x86-64 here (src/avx2_path.cpp calls its own).
+    ShadeResult shadeHere(const ShadeInput& in) const;
 
     std::string toString() const;
 private:
