@@ -187,4 +187,53 @@ inline Double2 cosTurns(Double2 turns) {
 }
 #endif
 
+#if defined(__GNUC__) && defined(__AVX2__)
+// Four lanes of doubles: one AVX register, in libqmap's AVX2 copy only
+// (src/avx2_path.cpp). As for Double2, each operation is the IEEE
+// operation of each lane, so a lane has the bits of the scalar code.
+typedef double Double4 __attribute__((vector_size(32)));
+typedef std::int64_t Mask4 __attribute__((vector_size(32)));
+typedef std::int32_t Int4 __attribute__((vector_size(16)));
+
+inline Double4 splat4(double c) { return Double4{c, c, c, c}; }
+inline Double4 select(Mask4 m, Double4 a, Double4 b) { return (Double4)(((Mask4)a & m) | ((Mask4)b & ~m)); }
+inline Double4 abs(Double4 a) { return (Double4)((Mask4)a & INT64_MAX); }
+inline bool allLanes(Mask4 m) { return __builtin_ia32_movmskpd256((Double4)m) == 15; }
+inline Double4 positive(Double4 x) { return select(x > 0.0, x, splat4(0.0)); }
+inline Double4 absLanes(Double4 x) { return abs(x); }
+inline Double4 copySign(Double4 x, Double4 y) { return (Double4)(((Mask4)x & INT64_MAX) | ((Mask4)y & INT64_MIN)); }
+inline unsigned laneBits(Mask4 m) { return static_cast<unsigned>(__builtin_ia32_movmskpd256((Double4)m)); }
+inline Double4 sqrtLanes(Double4 x) { return __builtin_ia32_sqrtpd256(x); }
+
+// fastFloor of each lane.
+inline Double4 fastFloor(Double4 x) {
+    if (!allLanes(abs(x) < 2147483648.0))
+        return Double4{fastFloor(x[0]), fastFloor(x[1]), fastFloor(x[2]), fastFloor(x[3])};  // rare
+    const Double4 t = __builtin_convertvector(__builtin_convertvector(x, Int4), Double4);  // toward 0
+    return t - select(x < t, splat4(1.0), splat4(0.0));
+}
+
+// cosTurns of each lane, with cosTurns' arithmetic (Double2's, four wide).
+inline Double4 cosTurns(Double4 turns) {
+    const Double4 h = turns + 0.5;
+    if (!allLanes(abs(h) < 2147483648.0))  // huge, Inf, NaN
+        return Double4{cosTurns(turns[0]), cosTurns(turns[1]), cosTurns(turns[2]), cosTurns(turns[3])};
+    const Double4 t0 = __builtin_convertvector(__builtin_convertvector(h, Int4), Double4);  // toward 0
+    const Double4 r = t0 - select(h < t0, splat4(1.0), splat4(0.0));                        // floor
+    const Double4 u = abs(turns - r);
+    const Mask4 past = u > 0.25;
+    const Double4 w = 0.5 - u;
+    const Double4 q = select(u < w, u, w);  // = past ? w : u (equal at u = 1/4; no NaN here)
+    const Double4 t = 6.283185307179586476925286766559 * q;
+    const Double4 x = t * t, x2 = x * x, x4 = x2 * x2, x8 = x4 * x4;
+    const Double4 p01 = 1.0 - 0.5 * x;
+    const Double4 p23 = 0.041666666666666664 - 0.001388888888888889 * x;
+    const Double4 p45 = 2.48015873015873e-05 - 2.755731922398589e-07 * x;
+    const Double4 p67 = 2.08767569878681e-09 - 1.1470745597729725e-11 * x;
+    const Double4 p89 = 4.779477332387385e-14 - 1.5619206968586225e-16 * x;
+    const Double4 p = (p01 + x2 * p23) + x4 * (p45 + x2 * p67) + x8 * p89;
+    return (Double4)((Mask4)p ^ (past & INT64_MIN));  // past ? -p : p
+}
+#endif
+
 }  // namespace qmap::detail

@@ -101,7 +101,10 @@ QMAP_NOINLINE inline bool filteredFolded(int count, const SlabSets::Adapted& a, 
     auto cleared = [](auto e, auto g, auto hw, auto half) {  // filteredSlab's quick exit, with half >= f / 2
         return laneBits(half < absLanes(e - hw)) & laneBits(half < absLanes(e - (g - hw)));
     };
-#if defined(__GNUC__)
+#if defined(__GNUC__) && defined(__AVX2__)  // the AVX2 copy: the three sets as lanes (lane 3 idle)
+    auto four = [](const double* x) { return Double4{x[0], x[1], x[2], 0.0}; };
+    unsigned near = ~cleared(four(e), four(a.g), four(halfW), reach * four(f.gradientLength));
+#elif defined(__GNUC__)
     auto two = [](const double* x) { return Double2{x[0], x[1]}; };  // sets 0 and 1 as lanes
     unsigned near = ~(cleared(two(e), two(a.g), two(halfW), reach * two(f.gradientLength)) |
                       cleared(e[2], a.g[2], halfW[2], reach * f.gradientLength[2]) << 2);
@@ -146,7 +149,26 @@ inline bool foldedCoverage(const SlabSets& sets, const SlabSets::Adapted& a, con
     // r of Eq. 14. An unused set (no normal: d = 0 or NaN; g = 1, w = 0) is
     // never in: e = 0 or NaN, neither below 0 nor above 1.
     unsigned r = 0;
-#if defined(__GNUC__)
+#if defined(__GNUC__) && defined(__AVX2__)
+    // The AVX2 copy: the three sets as lanes 0 to 2 of a Double4 (lane 3
+    // idle, its bit dropped); |n_q|^2 as below.
+    auto two = [](const double* x) { return Double2{x[0], x[1]}; };
+    auto four = [](const double* x) { return Double4{x[0], x[1], x[2], 0.0}; };
+    Double4 hw;
+    if (adjust) {
+        const Double2 qxy = two(&f.normalMetric[0][0]) * n.x + two(&f.normalMetric[1][0]) * n.y + two(&f.normalMetric[2][0]) * n.z;
+        const double qz = f.normalMetric[0][2] * n.x + f.normalMetric[1][2] * n.y + f.normalMetric[2][2] * n.z;
+        const Double2 t = two(&n.x) * qxy;
+        const double nq2 = t[0] + t[1] + n.z * qz;  // |n_q|^2
+        if (!(nq2 > 1e-280 && nq2 < 1e280)) return false;
+        hw = halfWidth(cosine(four(f.objectNormalX), four(f.objectNormalY), four(f.objectNormalZ)), four(a.w), 1.0 / nq2);
+    } else {
+        hw = 0.5 * four(a.w);
+    }
+    const Double4 g = four(a.g);
+    const Double4 e4 = residue(distance(four(f.gradientX), four(f.gradientY), four(f.gradientZ), four(f.offset)), g, four(a.invG));
+    r = in(e4, g, hw) & 7u;
+#elif defined(__GNUC__)
     // Sets 0 and 1 as the two lanes of a Double2, set 2 alone.
     auto two = [](const double* x) { return Double2{x[0], x[1]}; };  // x[0], x[1] as lanes
     Double2 hw01;
@@ -185,7 +207,9 @@ inline bool foldedCoverage(const SlabSets& sets, const SlabSets::Adapted& a, con
     }
 #endif
     if (footprint) {
-#if defined(__GNUC__)
+#if defined(__GNUC__) && defined(__AVX2__)
+        const double halfW[kMaxSets] = {hw[0], hw[1], hw[2]}, e[kMaxSets] = {e4[0], e4[1], e4[2]};
+#elif defined(__GNUC__)
         const double halfW[kMaxSets] = {hw01[0], hw01[1], hw2}, e[kMaxSets] = {e01[0], e01[1], e2};
 #endif
         if (filteredFolded(count, a, f, *footprint, r, e, halfW, mark, P)) return true;

@@ -99,10 +99,29 @@ void SlabSets::halfWidths(const Adapted& a, const Vec3& n, bool adjust, const do
 
 unsigned SlabSets::index(const Adapted& a, const Vec3& x, const Vec3& n, bool adjust,
                          const double* widthChange) const {
+#if defined(__GNUC__) && defined(__AVX2__)
+    // The AVX2 copy: halfWidths, Eq. 13 and indexOf with the three sets as
+    // lanes 0 to 2 (lane 3 idle, its bit dropped), the same operations.
+    using detail::Double4;
+    auto four = [](const double* v) { return Double4{v[0], v[1], v[2], 0.0}; };
+    const Double4 mx = four(normalX_), my = four(normalY_), mz = four(normalZ_), w = four(a.w);
+    Double4 hw = 0.5 * w;
+    if (adjust) {
+        const Double4 c = n.x * mx + n.y * my + n.z * mz;  // n . m
+        Double4 sine = detail::sqrtLanes(detail::positive(1.0 - c * c));  // |n x m|
+        if (widthChange) sine = detail::positive(sine + four(widthChange));  // through R
+        hw = 0.5 * (w * sine);                                               // Eq. 10
+    }
+    const Double4 d = (x.x * mx + x.y * my + x.z * mz) - four(originDotNormal_);  // Eq. 13
+    const Double4 g = four(a.g);
+    const Double4 e = d - g * detail::fastFloor(d * four(a.invG));  // Eq. 12
+    return detail::laneBits((e < hw) | (e > g - hw)) & ((1u << count_) - 1u);  // Eq. 11, 14
+#else
     double halfW[kMaxSets], d[kMaxSets];
     halfWidths(a, n, adjust, widthChange, halfW);
     for (int s = 0; s < kMaxSets; ++s) d[s] = (x.x * normalX_[s] + x.y * normalY_[s] + x.z * normalZ_[s]) - originDotNormal_[s];  // Eq. 13
     return indexOf(a, d, halfW);
+#endif
 }
 
 unsigned SlabSets::indexOf(const Adapted& a, const double* d, const double* halfW) const {

@@ -27,7 +27,10 @@ Vec3 Squiggle::squiggled(const Vec3& y, double a, double lambda) const {
     const double x2 = y.x * y.x, y2 = y.y * y.y, z2 = y.z * y.z;
     // cos(2 pi r / (lambda Lambda)) = cosTurns(r / (lambda Lambda)), two
     // lanes at a time where the compiler has them.
-#if defined(__GNUC__)
+#if defined(__GNUC__) && defined(__AVX2__)  // the AVX2 copy: the three in one register
+    const detail::Double4 c = detail::cosTurns(detail::sqrtLanes(detail::Double4{y2 + z2, z2 + x2, x2 + y2, 0.0}) * turns);
+    const double c1 = c[0], c2 = c[1], c3 = c[2];
+#elif defined(__GNUC__)
     const detail::Double2 r12{std::sqrt(y2 + z2), std::sqrt(z2 + x2)}, r3 = detail::splat(std::sqrt(x2 + y2));
     const detail::Double2 c12 = detail::cosTurns(r12 * detail::splat(turns));
     const double c1 = c12[0], c2 = c12[1], c3 = detail::cosTurns(r3 * detail::splat(turns))[0];
@@ -74,7 +77,24 @@ Vec3 Squiggle::applyWithJacobian(const Vec3& y, double a, double lambda, Mat3& J
         rz = ac * gradA.z - as * (kTwoPi * (gz * turns + rho * gradTurns.z));
     };
     Vec3 z;
-#if defined(__GNUC__)
+#if defined(__GNUC__) && defined(__AVX2__)
+    // The AVX2 copy: i = 1, 2, 3 as lanes 0 to 2 (lane 3 idle). grad rho_i
+    // has y_j / rho_i and y_k / rho_i, and 0 at i (and where rho_i = 0).
+    using detail::Double4;
+    const Double4 rho = detail::sqrtLanes(Double4{y2 + z2, z2 + x2, x2 + y2, 0.0});
+    const Double4 d1 = Double4{y.y, y.z, y.x, y.z} / Double4{rho[0], rho[0], rho[1], rho[1]};
+    const Double4 d2 = Double4{y.x, y.y, 0.0, 0.0} / Double4{rho[2], rho[2], 1.0, 1.0};
+    const detail::Mask4 some = rho > 0.0;
+    const Double4 zero = detail::splat4(0.0);
+    Double4 c, rx, ry, rz;
+    step(rho, detail::select(some, Double4{0.0, d1[2], d2[0], 0.0}, zero),
+         detail::select(some, Double4{d1[0], 0.0, d2[1], 0.0}, zero),
+         detail::select(some, Double4{d1[1], d1[3], 0.0, 0.0}, zero), c, rx, ry, rz);
+    for (int i = 0; i < 3; ++i) {
+        J[0][i] = rx[i], J[1][i] = ry[i], J[2][i] = rz[i];
+        z[i] = y[i] + amplitude * c[i];  // Eq. 5
+    }
+#elif defined(__GNUC__)
     using detail::Double2;
     using detail::splat;
     // i = 1, 2 as lanes: rho_1 = |(y, z)|, rho_2 = |(z, x)|; grad rho_1 =
