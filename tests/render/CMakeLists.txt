@@ -34,6 +34,7 @@ add_executable(qmap_render_test
   filter_test.cpp
   coherence_test.cpp
   threads_test.cpp
+  isa_test.cpp
   parse_errors_test.cpp
   qmap_inc_test.cpp
   operator_bands_test.cpp
