@@ -125,6 +125,18 @@ QMAP_NOINLINE inline bool filteredFolded(int count, const SlabSets::Adapted& a, 
     return true;
 }
 
+#if defined(__GNUC__)
+// |n_q|^2 = glm::dot(n, Q n) for the fold's normal metric Q, with (Q n).x
+// and .y as lanes (glm's order of operations).
+inline double normalLength2(const Mat3& Q, const Vec3& n) {
+    auto two = [](const double* x) { return Double2{x[0], x[1]}; };
+    const Double2 qxy = two(&Q[0][0]) * n.x + two(&Q[1][0]) * n.y + two(&Q[2][0]) * n.z;
+    const double qz = Q[0][2] * n.x + Q[1][2] * n.y + Q[2][2] * n.z;
+    const Double2 t = two(&n.x) * qxy;
+    return t[0] + t[1] + n.z * qz;
+}
+#endif
+
 // The whole of G (Eq. 10-14) for the object-space point p with normal n
 // through the fold f of `sets`, for the mark `mask` (and its
 // Marks::polynomial `mark`): *P = 0 or 1, or, given a footprint (filter on,
@@ -151,15 +163,11 @@ inline bool foldedCoverage(const SlabSets& sets, const SlabSets::Adapted& a, con
     unsigned r = 0;
 #if defined(__GNUC__) && defined(__AVX2__)
     // The AVX2 copy: the three sets as lanes 0 to 2 of a Double4 (lane 3
-    // idle, its bit dropped); |n_q|^2 as below.
-    auto two = [](const double* x) { return Double2{x[0], x[1]}; };
+    // idle, its bit dropped).
     auto four = [](const double* x) { return Double4{x[0], x[1], x[2], 0.0}; };
     Double4 hw;
     if (adjust) {
-        const Double2 qxy = two(&f.normalMetric[0][0]) * n.x + two(&f.normalMetric[1][0]) * n.y + two(&f.normalMetric[2][0]) * n.z;
-        const double qz = f.normalMetric[0][2] * n.x + f.normalMetric[1][2] * n.y + f.normalMetric[2][2] * n.z;
-        const Double2 t = two(&n.x) * qxy;
-        const double nq2 = t[0] + t[1] + n.z * qz;  // |n_q|^2
+        const double nq2 = normalLength2(f.normalMetric, n);  // |n_q|^2
         if (!(nq2 > 1e-280 && nq2 < 1e280)) return false;
         hw = halfWidth(cosine(four(f.objectNormalX), four(f.objectNormalY), four(f.objectNormalZ)), four(a.w), 1.0 / nq2);
     } else {
@@ -174,11 +182,7 @@ inline bool foldedCoverage(const SlabSets& sets, const SlabSets::Adapted& a, con
     Double2 hw01;
     double hw2;
     if (adjust) {
-        // glm::dot(n, f.normalMetric * n), with (Q n).x and .y as lanes.
-        const Double2 qxy = two(&f.normalMetric[0][0]) * n.x + two(&f.normalMetric[1][0]) * n.y + two(&f.normalMetric[2][0]) * n.z;
-        const double qz = f.normalMetric[0][2] * n.x + f.normalMetric[1][2] * n.y + f.normalMetric[2][2] * n.z;
-        const Double2 t = two(&n.x) * qxy;
-        const double nq2 = t[0] + t[1] + n.z * qz;  // |n_q|^2
+        const double nq2 = normalLength2(f.normalMetric, n);  // |n_q|^2
         if (!(nq2 > 1e-280 && nq2 < 1e280)) return false;
         const double inv = 1.0 / nq2;
         hw01 = halfWidth(cosine(two(f.objectNormalX), two(f.objectNormalY), two(f.objectNormalZ)), two(a.w), inv);
