@@ -35,6 +35,7 @@ SCENES = os.path.join(HERE, "scenes")
 
 MODES = {0: "no qmap", 1: "one Q-map", 4: "one Q-map, filter off", 2: "full model", 3: "stack of four"}
 SCENE_TITLES = {"still_life": "still life", "bunny": "bunny mesh"}
+ISA_TITLES = {"baseline": "baseline path", "avx2": "AVX2 path"}
 
 
 def log(msg):
@@ -62,16 +63,26 @@ def ensure_bunny(build, work):
 # One render
 # ----------------------------------------------------------------------------------------------
 class Config:
-    def __init__(self, scene, binary, mode, aa):
+    """isa: libqmap's path for povray-qmap's Q-maps (QMAP_ISA: baseline or avx2; include/qmap/isa.h),
+    None for renders without a Q-map, which do not reach libqmap."""
+    def __init__(self, scene, binary, mode, aa, isa=None):
         self.scene, self.binary, self.mode, self.aa = scene, binary, mode, aa
+        self.isa = isa if binary == "qmap" and mode else None
 
     @property
     def key(self):
-        return (self.scene, self.binary, self.mode, self.aa)
+        return (self.scene, self.binary, self.mode, self.aa, self.isa)
 
     @property
     def name(self):
-        return "%s-%s-m%d%s" % (self.scene, self.binary, self.mode, "-aa" if self.aa else "")
+        return "%s-%s-m%d%s%s" % (self.scene, self.binary, self.mode, "-aa" if self.aa else "",
+                                  "-" + self.isa if self.isa else "")
+
+    @property
+    def env(self):
+        env = dict(os.environ)
+        env["QMAP_ISA"] = self.isa or "baseline"
+        return env
 
 
 def pov_args(cfg, exe, work, size, out):
@@ -90,11 +101,11 @@ PIXELS_RE = re.compile(r"Pixels:\s+(\d+)\s+Samples:\s+(\d+)\s+Smpls/Pxl:\s+([0-9
 RAYS_RE = re.compile(r"^Rays:\s+(\d+)", re.M)
 
 
-def run_pov(args, cwd, name, check):
+def run_pov(args, cwd, name, check, env=None):
     """Runs POV-Ray; retries twice when it fails (on a loaded machine POV-Ray 3.7 can give up
     with "Timed out waiting for worker thread startup")."""
     for attempt in range(3):
-        p = subprocess.run(args, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        p = subprocess.run(args, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
         if p.returncode == 0 and check(p.stdout):
             return p
         log("bench:   %s failed (attempt %d), retrying: %s" % (name, attempt + 1, p.stdout.strip().splitlines()[-1:]))
@@ -104,7 +115,7 @@ def run_pov(args, cwd, name, check):
 def render_time(cfg, exes, work, size):
     out = os.path.join(work, cfg.name + ".png")
     p = run_pov(pov_args(cfg, exes[cfg.binary], work, size, out), work, cfg.name,
-                lambda text: TRACE_RE.search(text) is not None)
+                lambda text: TRACE_RE.search(text) is not None, cfg.env)
     m = TRACE_RE.search(p.stdout)
     px = PIXELS_RE.search(p.stdout)
     pixels, samples = (int(px.group(1)), int(px.group(2))) if px else (0, 0)
@@ -116,7 +127,7 @@ def callgrind(cfg, exes, work, size, cgdir):
     img = os.path.join(work, cfg.name + "-cg.png")
     args = ["valgrind", "--tool=callgrind", "--callgrind-out-file=" + out] + \
         pov_args(cfg, exes[cfg.binary], work, size, img)
-    p = run_pov(args, work, cfg.name + " (callgrind)", lambda text: "POV-Ray finished" in text)
+    p = run_pov(args, work, cfg.name + " (callgrind)", lambda text: "POV-Ray finished" in text, cfg.env)
     ann = subprocess.run(["callgrind_annotate", "--inclusive=yes", "--threshold=100", out],
                          stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True).stdout
     res = {"total": None, "trace": None, "qmap": 0}
@@ -129,8 +140,9 @@ def callgrind(cfg, exes, work, size, cgdir):
             res["total"] = n
         elif "pov::TraceTask::Run() [" in what and res["trace"] is None:
             res["trace"] = n
-        elif "qmap::Stack::shade(qmap::ShadeInput const&) const [" in what and res["qmap"] == 0:
-            res["qmap"] = n
+        elif ("qmap::Stack::shadeHere(qmap::ShadeInput const&) const [" in what or
+              ":qmap_shade_avx2 [" in what):
+            res["qmap"] += n  # Stack::shade's two paths (include/qmap/isa.h)
     px = PIXELS_RE.search(p.stdout)
     res["pixels"], res["samples"] = (int(px.group(1)), int(px.group(2))) if px else (0, 0)
     rays = RAYS_RE.search(p.stdout)
@@ -142,30 +154,39 @@ def callgrind(cfg, exes, work, size, cgdir):
 # libqmap per point
 # ----------------------------------------------------------------------------------------------
 def libqmap_points(build, quick, cgdir):
+    """Per case: (case, benchmark name, {isa: ns}, {isa: instructions per point}), each libqmap
+    path forced by QMAP_ISA (include/qmap/isa.h); the two benchmark runs alternate."""
     rows = []
     bench = os.path.join(build, "libqmap", "qmap_bench")
     ns = {}
-    if os.path.exists(bench):
+    isas = ("baseline", "avx2")
+    for isa in isas:
+        if not os.path.exists(bench):
+            break
         p = subprocess.run([bench, "--benchmark_min_time=%s" % ("0.05" if quick else "0.3"),
                             "--benchmark_format=csv"], stdout=subprocess.PIPE,
-                           stderr=subprocess.DEVNULL, text=True)
+                           stderr=subprocess.DEVNULL, text=True, env=dict(os.environ, QMAP_ISA=isa))
         for r in csv.DictReader(l for l in p.stdout.splitlines() if not l.startswith("#")):
             if r.get("name") and r.get("cpu_time"):
-                ns[r["name"]] = float(r["cpu_time"])
+                ns.setdefault(r["name"], {})[isa] = float(r["cpu_time"])
     points = os.path.join(build, "libqmap", "qmap_points")
-    cases = [("plain", "BM_PlainSlabs"), ("full", "BM_FullModel/fracture_samples:4"),
-             ("stack4", "BM_StackOfFour"), ("photoreal", "BM_Photoreal")]
+    cases = [("plain", "BM_PlainSlabs"), ("plainf", "BM_PlainFiltered"), ("full", "BM_FullModel/fracture_samples:4"),
+             ("fullf", "BM_FullFiltered"), ("stack4", "BM_StackOfFour"), ("photoreal", "BM_Photoreal")]
     count = 4096 * 5
     for case, bm in cases:
-        ir = None
-        if os.path.exists(points):
-            out = os.path.join(cgdir, "qmap_points-%s.callgrind" % case)
+        ir = {}
+        for isa in isas:
+            if not os.path.exists(points):
+                break
+            out = os.path.join(cgdir, "qmap_points-%s-%s.callgrind" % (case, isa))
             p = subprocess.run(["valgrind", "--tool=callgrind", "--callgrind-out-file=" + out,
                                 "--toggle-collect=qmap_bench_shade*", points, case, str(count)],
-                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                               env=dict(os.environ, QMAP_ISA=isa))
             m = re.search(r"Collected : (\d+)", p.stdout)
-            ir = int(m.group(1)) / count if m else None
-        rows.append((case, bm, ns.get(bm), ir))
+            if m:
+                ir[isa] = int(m.group(1)) / count
+        rows.append((case, bm, ns.get(bm, {}), ir))
     return rows
 
 
@@ -210,9 +231,12 @@ def main():
         rows.append((s, "stock povray vs povray-qmap, no qmap", Config(s, "stock", 0, False), Config(s, "qmap", 0, False)))
         # quick mode: the mesh scene without its AA rows (its parse dominates every run)
         for aa in ((False,) if a.quick and s == "bunny" else (False, True)):
-            for m in (1, 4, 2, 3):
-                rows.append((s, "plain vs %s%s" % (MODES[m], " +A0.3" if aa else ""),
-                             Config(s, "qmap", 0, aa), Config(s, "qmap", m, aa)))
+            # libqmap's baseline path (as Debian builds it), and without AA its AVX2 path too
+            # (QMAP_ISA forces each; include/qmap/isa.h)
+            for isa in (("baseline",) if aa else ("baseline", "avx2")):
+                for m in (1, 4, 2, 3):
+                    rows.append((s, "plain vs %s%s, %s" % (MODES[m], " +A0.3" if aa else "", ISA_TITLES[isa]),
+                                 Config(s, "qmap", 0, aa), Config(s, "qmap", m, aa, isa)))
     configs = {}
     for _, _, A, B in rows:
         configs.setdefault(A.key, A)
@@ -330,11 +354,19 @@ def report(a, rows, times, cg, per_point, runs, size, cg_size, t0):
            "spp: antialiasing samples per pixel (POV-Ray's Smpls/Pxl). Ir/ray ratio (AA rows): "
            "instructions per camera ray (POV-Ray's Rays, every AA sample is one), B over A: the cost "
            "of the Q-map per sample, with the extra samples its hatch edges trigger taken out.", "",
-           "## libqmap per point", "",
-           "| case | Google Benchmark ns (CPU, loaded machine) | callgrind instructions per point |",
-           "|---|---:|---:|"]
+           "## libqmap per point, each path forced (QMAP_ISA)", "",
+           "| case | ns, baseline | ns, AVX2 | ns ratio | instructions, baseline | instructions, AVX2 | instructions ratio |",
+           "|---|---:|---:|---:|---:|---:|---:|"]
+
+    def ratio(d):
+        return d["avx2"] / d["baseline"] if d.get("avx2") and d.get("baseline") else None
+
     for case, bm, ns, ir in per_point:
-        md.append("| %s (%s) | %s | %s |" % (case, bm, f(ns, 1), f(ir, 0)))
+        if not isinstance(ns, dict):  # raw.json of a run before the two paths
+            ns, ir = {"baseline": ns}, {"baseline": ir}
+        md.append("| %s (%s) | %s | %s | %s | %s | %s | %s |" % (
+            case, bm, f(ns.get("baseline"), 1), f(ns.get("avx2"), 1), f(ratio(ns), 2),
+            f(ir.get("baseline"), 0), f(ir.get("avx2"), 0), f(ratio(ir), 3)))
     elapsed = (datetime.datetime.now() - t0).total_seconds()
     md += ["", "Bench run took %.0f s." % elapsed, ""]
     text = "\n".join(md)
