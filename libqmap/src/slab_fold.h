@@ -21,7 +21,7 @@ namespace qmap::detail {
 // With t = e + hw the slabs are the intervals [k g, k g + w), w = 2 hw, and
 // the train's integral over [0, t], t >= 0, is floor(t/g) w + min(t mod g, w).
 // Below 1e-9 g the footprint is a point: the Eq. 11 test itself.
-inline double filteredSlab(double e, double g, double invG, double hw, double f) {
+QMAP_ALWAYS_INLINE double filteredSlabInline(double e, double g, double invG, double hw, double f) {
     const double in = ((e < hw) | (e > g - hw)) ? 1.0 : 0.0;  // Eq. 11
     // A point, or a footprint that reaches no slab edge (at hw and g - hw in
     // residue space; the others are farther): the point test is the integral.
@@ -37,6 +37,11 @@ inline double filteredSlab(double e, double g, double invG, double hw, double f)
     const double inside = k * w + minNum(hi - k * g, w) - minNum(lo, w);
     const double c = inside / f;
     return c > 0.0 ? (c < 1.0 ? c : 1.0) : 0.0;
+}
+// The same, where the compiler chooses whether to inline it (filteredFolded
+// always inlines it: there the call cost 22 instructions a point).
+inline double filteredSlab(double e, double g, double invG, double hw, double f) {
+    return filteredSlabInline(e, g, invG, hw, f);
 }
 
 // The filtered counterpart of Marks::classify(mask, sets.index(a, x, n,
@@ -96,7 +101,10 @@ QMAP_NOINLINE inline bool filteredFolded(int count, const SlabSets::Adapted& a, 
     auto cleared = [](auto e, auto g, auto hw, auto half) {  // filteredSlab's quick exit, with half >= f / 2
         return laneBits(half < absLanes(e - hw)) & laneBits(half < absLanes(e - (g - hw)));
     };
-#if defined(__GNUC__)
+#if defined(__GNUC__) && defined(__AVX2__)  // the AVX2 copy: the three sets as lanes (lane 3 idle)
+    auto four = [](const double* x) { return Double4{x[0], x[1], x[2], 0.0}; };
+    unsigned near = ~cleared(four(e), four(a.g), four(halfW), reach * four(f.gradientLength));
+#elif defined(__GNUC__)
     auto two = [](const double* x) { return Double2{x[0], x[1]}; };  // sets 0 and 1 as lanes
     unsigned near = ~(cleared(two(e), two(a.g), two(halfW), reach * two(f.gradientLength)) |
                       cleared(e[2], a.g[2], halfW[2], reach * f.gradientLength[2]) << 2);
@@ -108,7 +116,7 @@ QMAP_NOINLINE inline bool filteredFolded(int count, const SlabSets::Adapted& a, 
     if (!near) return false;
     double c[kMaxSets] = {};  // unused sets: 0, so the polynomial drops them
     for (int s = 0; s < count; ++s) {
-        c[s] = (near >> s) & 1u ? filteredSlab(e[s], a.g[s], a.invG[s], halfW[s],
+        c[s] = (near >> s) & 1u ? filteredSlabInline(e[s], a.g[s], a.invG[s], halfW[s],
                                                fp.extent(f.gradientX[s], f.gradientY[s], f.gradientZ[s]))  // Eq. 11, filtered
                                 : static_cast<double>((r >> s) & 1u);
     }
@@ -116,6 +124,18 @@ QMAP_NOINLINE inline bool filteredFolded(int count, const SlabSets::Adapted& a, 
     *P = v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0;
     return true;
 }
+
+#if defined(__GNUC__)
+// |n_q|^2 = glm::dot(n, Q n) for the fold's normal metric Q, with (Q n).x
+// and .y as lanes (glm's order of operations).
+inline double normalLength2(const Mat3& Q, const Vec3& n) {
+    auto two = [](const double* x) { return Double2{x[0], x[1]}; };
+    const Double2 qxy = two(&Q[0][0]) * n.x + two(&Q[1][0]) * n.y + two(&Q[2][0]) * n.z;
+    const double qz = Q[0][2] * n.x + Q[1][2] * n.y + Q[2][2] * n.z;
+    const Double2 t = two(&n.x) * qxy;
+    return t[0] + t[1] + n.z * qz;
+}
+#endif
 
 // The whole of G (Eq. 10-14) for the object-space point p with normal n
 // through the fold f of `sets`, for the mark `mask` (and its
@@ -141,17 +161,28 @@ inline bool foldedCoverage(const SlabSets& sets, const SlabSets::Adapted& a, con
     // r of Eq. 14. An unused set (no normal: d = 0 or NaN; g = 1, w = 0) is
     // never in: e = 0 or NaN, neither below 0 nor above 1.
     unsigned r = 0;
-#if defined(__GNUC__)
+#if defined(__GNUC__) && defined(__AVX2__)
+    // The AVX2 copy: the three sets as lanes 0 to 2 of a Double4 (lane 3
+    // idle, its bit dropped).
+    auto four = [](const double* x) { return Double4{x[0], x[1], x[2], 0.0}; };
+    Double4 hw;
+    if (adjust) {
+        const double nq2 = normalLength2(f.normalMetric, n);  // |n_q|^2
+        if (!(nq2 > 1e-280 && nq2 < 1e280)) return false;
+        hw = halfWidth(cosine(four(f.objectNormalX), four(f.objectNormalY), four(f.objectNormalZ)), four(a.w), 1.0 / nq2);
+    } else {
+        hw = 0.5 * four(a.w);
+    }
+    const Double4 g = four(a.g);
+    const Double4 e4 = residue(distance(four(f.gradientX), four(f.gradientY), four(f.gradientZ), four(f.offset)), g, four(a.invG));
+    r = in(e4, g, hw) & 7u;
+#elif defined(__GNUC__)
     // Sets 0 and 1 as the two lanes of a Double2, set 2 alone.
     auto two = [](const double* x) { return Double2{x[0], x[1]}; };  // x[0], x[1] as lanes
     Double2 hw01;
     double hw2;
     if (adjust) {
-        // glm::dot(n, f.normalMetric * n), with (Q n).x and .y as lanes.
-        const Double2 qxy = two(&f.normalMetric[0][0]) * n.x + two(&f.normalMetric[1][0]) * n.y + two(&f.normalMetric[2][0]) * n.z;
-        const double qz = f.normalMetric[0][2] * n.x + f.normalMetric[1][2] * n.y + f.normalMetric[2][2] * n.z;
-        const Double2 t = two(&n.x) * qxy;
-        const double nq2 = t[0] + t[1] + n.z * qz;  // |n_q|^2
+        const double nq2 = normalLength2(f.normalMetric, n);  // |n_q|^2
         if (!(nq2 > 1e-280 && nq2 < 1e280)) return false;
         const double inv = 1.0 / nq2;
         hw01 = halfWidth(cosine(two(f.objectNormalX), two(f.objectNormalY), two(f.objectNormalZ)), two(a.w), inv);
@@ -180,7 +211,9 @@ inline bool foldedCoverage(const SlabSets& sets, const SlabSets::Adapted& a, con
     }
 #endif
     if (footprint) {
-#if defined(__GNUC__)
+#if defined(__GNUC__) && defined(__AVX2__)
+        const double halfW[kMaxSets] = {hw[0], hw[1], hw[2]}, e[kMaxSets] = {e4[0], e4[1], e4[2]};
+#elif defined(__GNUC__)
         const double halfW[kMaxSets] = {hw01[0], hw01[1], hw2}, e[kMaxSets] = {e01[0], e01[1], e2};
 #endif
         if (filteredFolded(count, a, f, *footprint, r, e, halfW, mark, P)) return true;
