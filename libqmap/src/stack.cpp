@@ -62,6 +62,9 @@ QMAP_FLATTEN ShadeResult Stack::shadeHere(const ShadeInput& in) const {
 namespace {
 bool cpuHasAvx2() {
 #if QMAP_HAS_AVX2_PATH
+    // Called from a start-up initialiser, which may run before libgcc's own
+    // (GCC's manual, __builtin_cpu_init): initialise the CPU model first.
+    __builtin_cpu_init();
     return __builtin_cpu_supports("avx2");  // libgcc checks that the OS saves the AVX state, too
 #else
     return false;
