@@ -61,12 +61,14 @@ set_source_files_properties(src/qmap_adaptive.cpp PROPERTIES SKIP_UNITY_BUILD_IN
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set(QMAP_WARNINGS -Wall -Wextra -Wpedantic)
 endif()
-# -fno-math-errno: sqrt need not set errno (no value changes).
-target_compile_options(qmap PRIVATE ${QMAP_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno>)
+# -fno-math-errno: sqrt need not set errno (no value changes). -ffp-contract=off:
+# no product fused into a sum where the flags allow FMA (-march=native), so that
+# both paths (include/qmap/isa.h) keep the same bits.
+target_compile_options(qmap PRIVATE ${QMAP_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno -ffp-contract=off>)
 
 # ---- the AVX2 copy (include/qmap/isa.h, src/avx2_path.cpp) -----------------
-# Every source again, compiled with -mavx2 (FMA off; -ffp-contract=off as
-# everywhere), then made self-contained with objcopy: -G keeps only
+# Every source again, compiled with -mavx2 (FMA off, -ffp-contract=off as for
+# the baseline), then made self-contained with objcopy: -G keeps only
 # qmap_shade_avx2 global (every other symbol it defines turns local) and
 # --remove-section=.group drops its COMDAT groups, so that the linker can
 # neither merge its inline and template code with the baseline's nor let one

@@ -49,9 +49,9 @@ Vec3 Squiggle::squiggled(const Vec3& y, double a, double lambda) const {
 //   d(dy_i)/dy = a cos(theta_i) grad A - a A sin(theta_i) grad theta_i,
 //   grad theta_i = 2 pi (grad rho_i / (lambda Lambda) - rho_i lambda grad Lambda / (lambda Lambda)^2).
 // The point's arithmetic is squiggled()'s (cosTurns per lane is the scalar's).
-// Each step is written once for a lane type: double, or Double2 for i = 1, 2
-// at a time (i = 3 alone), every lane doing the IEEE operations of the
-// scalar code in the same order.
+// Each step is written once for a lane type: double, Double2 for i = 1, 2 at
+// a time (i = 3 alone), or in the AVX2 copy Double4 for all three, every
+// lane doing the IEEE operations of the scalar code in the same order.
 Vec3 Squiggle::applyWithJacobian(const Vec3& y, double a, double lambda, Mat3& J) const {
     J = Mat3(0.0);
     if (identity_) return y;
