@@ -8,6 +8,8 @@
 // its octave fades (no swimming), measured on the frames as bench/screen.py does.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -81,6 +83,56 @@ TEST(ScreenGap, SupersamplesKeepTheirPixelsOctave) {
     EXPECT_GE(s[i], kTarget / 2.0) << "band " << i;
     EXPECT_LE(s[i], kTarget * 2.0) << "band " << i;
   }
+}
+
+// The dashes of a line style's Q-map with screen_gap (scenes/lines_screen.pov): the
+// block's profile line, per column the first row from the top that is not the
+// grey background, ink if that row or one of the 3 below it is dark (< 64). The
+// median distance, in columns, between the starts of consecutive ink runs from
+// column 150 (about 10 units away) to the right edge (0.9 units).
+double dash_period(bool antialias) {
+  const std::string tag = std::string("lines") + (antialias ? "a" : "");
+  const fs::path dir = fresh_dir("ScreenGap", tag);
+  RenderOptions o;
+  o.width = kWidth;
+  o.height = 160;
+  o.extra = {"Declare=QMS=1", "File_Gamma=1.0"};
+  if (antialias) o.extra.insert(o.extra.end(), {"+A0.0", "+AM1", "+R3", "-J"});  // 3 x 3 cones of a third
+  const fs::path png = dir / "out.png";
+  const RunResult r = render(config().patched, config().scene_dir / "lines_screen.pov", png, o);
+  EXPECT_TRUE(r.ok()) << tag << ": " << r.status() << "\n  " << r.command << "\n" << tail(r.out + r.err);
+  const Image img = read_image(png);
+  if (!img.valid()) {
+    ADD_FAILURE() << tag << ": " << img.error;
+    return 0.0;
+  }
+  std::vector<int> starts;
+  bool before = false;
+  for (int x = 150; x < img.width; ++x) {
+    int y = 0;
+    while (y < img.height && std::abs(img.intensity(x, y) - 128) < 40) ++y;  // the background
+    bool ink = false;
+    for (int k = 0; k < 4 && y + k < img.height; ++k) ink = ink || img.intensity(x, y + k) < 64;
+    if (ink && !before) starts.push_back(x);
+    before = ink;
+  }
+  std::vector<double> d;
+  for (size_t i = 1; i < starts.size(); ++i) d.push_back(starts[i] - starts[i - 1]);
+  EXPECT_GE(d.size(), 8u) << tag << ": too few dashes";
+  if (d.empty()) return 0.0;
+  std::sort(d.begin(), d.end());
+  return d[d.size() / 2];
+}
+
+TEST(ScreenGap, LineDashesKeepTheirPixelsOctave) {
+  // The line style's Q-map takes the whole pixel's footprint too: with +AM1
+  // +R3 each supersample's cone is a third of the pixel, and without the
+  // correction the dashes were two to three times as fine.
+  const double plain = dash_period(false), supersampled = dash_period(true);
+  EXPECT_GE(plain, 0.5 * 0.03 * kWidth) << "the dashes' period, no antialiasing";
+  EXPECT_LE(plain, 2.0 * 0.03 * kWidth);
+  EXPECT_GE(supersampled, 0.75 * plain) << "with +AM1 +R3: " << supersampled << " against " << plain;
+  EXPECT_LE(supersampled, 1.33 * plain) << "with +AM1 +R3: " << supersampled << " against " << plain;
 }
 
 TEST(ScreenGap, WithoutItTheSpacingFollowsTheDepth) {
