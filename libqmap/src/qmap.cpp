@@ -125,6 +125,24 @@ void patternCoverages(const Tables& t, const Vec3& x, const Vec3* directions, co
     }
 }
 
+// M, R and N of the general path (Eq. 1, 4, 5, 7) for y = M p with normal n:
+// the images of R(y) and, where Eq. 10 applies (adjust: width_adjust on, not
+// all in, a normal), their normals and R's change of each set's width factor
+// (widthChange, into change; null where R does not bend the slabs). Returns
+// the number of images.
+QMAP_ALWAYS_INLINE int generalImages(const QMap& m, const Tables& t, const Band& b, const Vec3& y, const Vec3& n,
+                                     bool allIn, bool& adjust, double* change, const double*& widthChange,
+                                     Vec3* images, Vec3* normals) {
+    Vec3 ny(0.0);
+    adjust = t.widthAdjust && !allIn;  // all in: the normal is not needed
+    if (adjust) {
+        ny = m.normalToQMapSpace(n);                         // Eq. 4
+        adjust = ny.x != 0.0 || ny.y != 0.0 || ny.z != 0.0;  // no normal: no Eq. 10
+    }
+    const Vec3 z = squiggled(t, b, y, ny, adjust, change, widthChange);  // Eq. 1, 5
+    return t.fracture(z, ny, images, adjust ? normals : nullptr);        // Eq. 7
+}
+
 // G on the general path (Eq. 1, 4, 5, 7, 10-14): M, R and N, then the sets
 // of each image; the band's early outs are taken. Patterns: the Q-map has
 // binary textures (a separate instance, so that slabs alone run the code
@@ -132,18 +150,11 @@ void patternCoverages(const Tables& t, const Vec3& x, const Vec3* directions, co
 template <bool Patterns>
 bool insideImages(const QMap& m, const Tables& t, const Band& b, const Vec3& p, const Vec3& n, bool allIn,
                   double I, void* context) {
-    Vec3 ny(0.0);
-    bool adjust = t.widthAdjust && !allIn;  // all in: the normal is not needed
-    if (adjust) {
-        ny = m.normalToQMapSpace(n);                          // Eq. 4
-        adjust = ny.x != 0.0 || ny.y != 0.0 || ny.z != 0.0;  // no normal: no Eq. 10
-    }
+    bool adjust;
     double change[SlabSets::kMaxSets];
     const double* widthChange;  // Eq. 10 through R
-    const Vec3 z = squiggled(t, b, m.toQMapSpace(p), ny, adjust, change, widthChange);  // Eq. 1, 5
-
     Vec3 images[QMap::kMaxImages], normals[QMap::kMaxImages];
-    const int count = t.fracture(z, ny, images, adjust ? normals : nullptr);  // Eq. 7
+    const int count = generalImages(m, t, b, m.toQMapSpace(p), n, allIn, adjust, change, widthChange, images, normals);
     if (count == 0) return false;                // blank region: out
     if (allIn) return true;                      // every r is in
 
@@ -165,18 +176,12 @@ bool insideImages(const QMap& m, const Tables& t, const Band& b, const Vec3& p, 
 template <bool Patterns>
 QMAP_INLINE_ONCE double coverageImages(const QMap& m, const Tables& t, const Band& b, const ShadeInput& in, bool allIn,
                       const detail::FoldedSlabs& folded, double I) {
-    Vec3 ny(0.0);
-    bool adjust = t.widthAdjust && !allIn;
-    if (adjust) {
-        ny = m.normalToQMapSpace(in.normal);                 // Eq. 4
-        adjust = ny.x != 0.0 || ny.y != 0.0 || ny.z != 0.0;  // no normal: no Eq. 10
-    }
+    bool adjust;
     double change[SlabSets::kMaxSets];
     const double* widthChange;  // Eq. 10 through R
     const Vec3 y = m.toQMapSpace(in.position);
-    const Vec3 z = squiggled(t, b, y, ny, adjust, change, widthChange);  // Eq. 1, 5
     Vec3 images[QMap::kMaxImages], normals[QMap::kMaxImages];
-    const int count = t.fracture(z, ny, images, adjust ? normals : nullptr);  // Eq. 7
+    const int count = generalImages(m, t, b, y, in.normal, allIn, adjust, change, widthChange, images, normals);
     if (count == 0) return 0.0;
     if (allIn) return 1.0;
     // Binary textures: the Q-map-space steps of one footprint along two
@@ -292,17 +297,12 @@ QMAP_NOINLINE double screenCoverage(const QMap& m, const Tables& t, const Band& 
     const QMapParams& p = m.params();
     double folded1;
     if (t.plain && !allIn && screenFolded(p, t, b, in, folded, &folded1)) return folded1;
-    Vec3 ny(0.0);
-    bool adjust = t.widthAdjust && !allIn;
-    if (adjust) {
-        ny = m.normalToQMapSpace(in.normal);                 // Eq. 4
-        adjust = ny.x != 0.0 || ny.y != 0.0 || ny.z != 0.0;  // no normal: no Eq. 10
-    }
+    bool adjust;
     double change[SlabSets::kMaxSets];
     const double* widthChange;  // Eq. 10 through R
-    const Vec3 z = squiggled(t, b, m.toQMapSpace(in.position), ny, adjust, change, widthChange);  // Eq. 1, 5
     Vec3 images[QMap::kMaxImages], normals[QMap::kMaxImages];
-    const int count = t.fracture(z, ny, images, adjust ? normals : nullptr);  // Eq. 7
+    const int count =
+        generalImages(m, t, b, m.toQMapSpace(in.position), in.normal, allIn, adjust, change, widthChange, images, normals);
     if (count == 0) return 0.0;
     if (allIn) return 1.0;
     const int sets = t.slabs.count();
