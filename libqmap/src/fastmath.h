@@ -85,9 +85,25 @@ struct SmallModulus {
 // Below this magnitude (in lattice cells) the integer paths above apply.
 constexpr double kIntegerCells = 16777216.0;  // 2^24
 
+// cos(2 pi q) for q in [0, 1/4] (any lane type: double, Double2, Double4):
+// 1 - t^2/2! + t^4/4! - ... - t^18/18! with t = 2 pi q, a degree-9
+// polynomial in x = t^2 evaluated by Estrin's scheme (short dependency
+// chains). Every lane does the scalar's operations in the same order.
+template <class V>
+inline V cosQuarterTurn(V q) {
+    const V t = 6.283185307179586476925286766559 * q;
+    const V x = t * t, x2 = x * x, x4 = x2 * x2, x8 = x4 * x4;
+    const V p01 = 1.0 - 0.5 * x;                                      // 1, -1/2!
+    const V p23 = 0.041666666666666664 - 0.001388888888888889 * x;    // 1/4!, -1/6!
+    const V p45 = 2.48015873015873e-05 - 2.755731922398589e-07 * x;   // 1/8!, -1/10!
+    const V p67 = 2.08767569878681e-09 - 1.1470745597729725e-11 * x;  // 1/12!, -1/14!
+    const V p89 = 4.779477332387385e-14 - 1.5619206968586225e-16 * x; // 1/16!, -1/18!
+    return (p01 + x2 * p23) + x4 * (p45 + x2 * p67) + x8 * p89;
+}
+
 // cos(2 pi turns): reduced to a quarter turn, then the Taylor series of cos
-// to theta^18 (error below 4e-15 on [0, pi/2]). Branch-free (the phase is
-// random): u = |x - floor(x + 1/2)| in [0, 1/2]; past a quarter turn,
+// to theta^18 (cosQuarterTurn; error below 4e-15 on [0, pi/2]). Branch-free
+// (the phase is random): u = |x - floor(x + 1/2)| in [0, 1/2]; past a quarter turn,
 // cos(2 pi u) = -cos(2 pi (1/2 - u)), and 1/2 - u is exact there.
 inline double cosTurns(double turns) {
     const double h = turns + 0.5;
@@ -95,16 +111,7 @@ inline double cosTurns(double turns) {
     const double u = std::fabs(turns - r);
     const bool past = u > 0.25;
     const double q = past ? 0.5 - u : u;  // [0, 1/4]
-    const double t = 6.283185307179586476925286766559 * q;
-    // 1 - t^2/2! + t^4/4! - ... - t^18/18!, a degree-9 polynomial in x = t^2,
-    // evaluated by Estrin's scheme (short dependency chains).
-    const double x = t * t, x2 = x * x, x4 = x2 * x2, x8 = x4 * x4;
-    const double p01 = 1.0 - 0.5 * x;                                      // 1, -1/2!
-    const double p23 = 0.041666666666666664 - 0.001388888888888889 * x;    // 1/4!, -1/6!
-    const double p45 = 2.48015873015873e-05 - 2.755731922398589e-07 * x;   // 1/8!, -1/10!
-    const double p67 = 2.08767569878681e-09 - 1.1470745597729725e-11 * x;  // 1/12!, -1/14!
-    const double p89 = 4.779477332387385e-14 - 1.5619206968586225e-16 * x; // 1/16!, -1/18!
-    const double p = (p01 + x2 * p23) + x4 * (p45 + x2 * p67) + x8 * p89;
+    const double p = cosQuarterTurn(q);
     return past ? -p : p;
 }
 
@@ -175,14 +182,7 @@ inline Double2 cosTurns(Double2 turns) {
     const Mask2 past = u > splat(0.25);
     const Double2 w = splat(0.5) - u;
     const Double2 q = u < w ? u : w;  // = past ? w : u (equal at u = 1/4; no NaN here)
-    const Double2 t = splat(6.283185307179586476925286766559) * q;
-    const Double2 x = t * t, x2 = x * x, x4 = x2 * x2, x8 = x4 * x4;
-    const Double2 p01 = splat(1.0) - splat(0.5) * x;
-    const Double2 p23 = splat(0.041666666666666664) - splat(0.001388888888888889) * x;
-    const Double2 p45 = splat(2.48015873015873e-05) - splat(2.755731922398589e-07) * x;
-    const Double2 p67 = splat(2.08767569878681e-09) - splat(1.1470745597729725e-11) * x;
-    const Double2 p89 = splat(4.779477332387385e-14) - splat(1.5619206968586225e-16) * x;
-    const Double2 p = (p01 + x2 * p23) + x4 * (p45 + x2 * p67) + x8 * p89;
+    const Double2 p = cosQuarterTurn(q);
     return (Double2)((Mask2)p ^ (past & Mask2{INT64_MIN, INT64_MIN}));  // past ? -p : p
 }
 #endif
@@ -224,14 +224,7 @@ inline Double4 cosTurns(Double4 turns) {
     const Mask4 past = u > 0.25;
     const Double4 w = 0.5 - u;
     const Double4 q = select(u < w, u, w);  // = past ? w : u (equal at u = 1/4; no NaN here)
-    const Double4 t = 6.283185307179586476925286766559 * q;
-    const Double4 x = t * t, x2 = x * x, x4 = x2 * x2, x8 = x4 * x4;
-    const Double4 p01 = 1.0 - 0.5 * x;
-    const Double4 p23 = 0.041666666666666664 - 0.001388888888888889 * x;
-    const Double4 p45 = 2.48015873015873e-05 - 2.755731922398589e-07 * x;
-    const Double4 p67 = 2.08767569878681e-09 - 1.1470745597729725e-11 * x;
-    const Double4 p89 = 4.779477332387385e-14 - 1.5619206968586225e-16 * x;
-    const Double4 p = (p01 + x2 * p23) + x4 * (p45 + x2 * p67) + x8 * p89;
+    const Double4 p = cosQuarterTurn(q);
     return (Double4)((Mask4)p ^ (past & INT64_MIN));  // past ? -p : p
 }
 #endif
