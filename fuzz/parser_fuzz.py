@@ -52,7 +52,8 @@ KEYWORDS = ["gap", "gap_base", "gap_bands", "width", "width_base", "width_bands"
             "transform { scale %s }", "qmap { }", "{", "}", ",", "\"0101\"",
             "scale_base %s scale_bands %s", "rotate_base <0, %s, 30> rotate_bands %s",
             "fracture { angle %s angle_base %s angle_bands %s samples %s }",
-            "screen_gap %s", "pattern { bozo scale %s threshold %s threshold_base %s threshold_bands %s }"]
+            "screen_gap %s", "screen_gap 0.02 screen_foreshortening %s",
+            "pattern { bozo scale %s threshold %s threshold_base %s threshold_bands %s }"]
 NUMBER = re.compile(r"(?<![A-Za-z_0-9.])-?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?|(?<![A-Za-z_0-9])\.\d+")
 TOKEN = re.compile(r"\"[^\"]*\"|[A-Za-z_][A-Za-z_0-9]*|-?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?|\S")
 

@@ -87,7 +87,9 @@ struct Swimming {
     long changed = 0;     // of those, the points whose ink changed
     long fadingChanged = 0;  // ... where some set's octave fades between frame t and t + 1
     long fading = 0;      // ink points whose octave fades between the frames
-    double share() const { return ink ? static_cast<double>(changed - fadingChanged) / ink : 0.0; }
+    long clampChanged = 0;   // ... where no octave fades but some set's contrast (the frequency clamp) changes
+    long clamped = 0;        // ink points, no octave fading, whose contrast changes between the frames
+    double share() const { return ink ? static_cast<double>(changed - fadingChanged - clampChanged) / ink : 0.0; }
     double shareAll() const { return ink ? static_cast<double>(changed) / ink : 0.0; }
 };
 
@@ -107,6 +109,22 @@ inline bool fadingBetween(const QMap& m, const ShadeInput& a, const ShadeInput& 
     return false;
 }
 
+// Whether some set's contrast (the frequency clamp of screen_foreshortening,
+// qmap/screen.h) differs between two frames at the point: its lines are
+// becoming their tone, or coming out of it. The sets' own gaps stand for
+// their adapted ones (the first band of a Q-map without gap bands).
+inline bool contrastChangesBetween(const QMap& m, const ShadeInput& a, const ShadeInput& b) {
+    ScreenOctave oa[3], ob[3];
+    if (!m.screenOctaves(a, oa) || !m.screenOctaves(b, ob)) return false;
+    const QMapParams& p = m.params();
+    const int sets = p.slabSets.empty() ? 3 : static_cast<int>(p.slabSets.size());
+    for (int s = 0; s < sets; ++s) {
+        const double g = !p.slabSets.empty() && p.slabSets[s].gap ? *p.slabSets[s].gap : p.gap.value;
+        if (oa[s].contrast(g) != ob[s].contrast(g)) return true;
+    }
+    return false;
+}
+
 inline Swimming swimming(const QMap& m, int width, int height, int frames, double step, double firstColumn,
                          bool toward = true) {
     Swimming r;
@@ -122,11 +140,14 @@ inline Swimming swimming(const QMap& m, int width, int height, int frames, doubl
                 const bool inkA = m.coverage(ia, 1.0) >= 0.5, inkB = m.coverage(ib, 1.0) >= 0.5;
                 if (!inkA && !inkB) continue;
                 const bool fade = fadingBetween(m, ia, ib);
+                const bool clamp = !fade && contrastChangesBetween(m, ia, ib);
                 ++r.ink;
                 r.fading += fade;
+                r.clamped += clamp;
                 if (inkA != inkB) {
                     ++r.changed;
                     r.fadingChanged += fade;
+                    r.clampChanged += clamp;
                 }
             }
         }

@@ -122,6 +122,7 @@ std::string QMapParams::toString() const {
     if (!widthAdjust) s += ", width_adjust off";
     if (!filter) s += ", filter off";
     if (screenGap != 0.0) s += ", screen_gap " + number(screenGap) + " of " + number(imageWidth) + " pixels";
+    if (!screenForeshortening) s += ", screen_foreshortening off";
     s += ", marks {";
     for (std::size_t i = 0; i < marks.size(); ++i) s += (i ? ", \"" : "\"") + marks[i] + "\"";
     s += "}, in " + compositeParams(in) + ", out " + compositeParams(out);

@@ -226,9 +226,11 @@ QMAP_INLINE_ONCE double coverageImages(const QMap& m, const Tables& t, const Ban
 }
 
 // Screen-stable marks (qmap/screen.h): each set's octave from its
-// footprint extent f_s = W |H_s| (detail::Footprint, G_s of the fold: R's
-// and N's own derivatives are left out, as for the filter), and its extent
-// for the filter (0 with filter off: point tests).
+// footprint extent f_s = W |H_s| (screen_foreshortening off) or its
+// tangential extent W |G_t| (on) (detail::Footprint, G_s of the fold: R's
+// and N's own derivatives are left out, as for the filter), its extent for
+// the filter (0 with filter off: point tests) and, with foreshortening and
+// the filter, its crowding for the frequency clamp.
 // The reference gap is the set's own unadapted gap g0 (its slab_set gap, or
 // the block's), so every band's gap keeps its ratio to it (Eq. 8).
 void screenSets(const QMapParams& p, const SlabSets& sets, const detail::FoldedSlabs& folded, const ShadeInput& in,
@@ -247,8 +249,16 @@ void screenSets(const QMapParams& p, const SlabSets& sets, const detail::FoldedS
     const double P = in.pixelFootprint;
     const double pixel = P > 0.0 && std::isfinite(P) ? target * (P / W) : target;
     for (int s = 0; s < count; ++s) {
-        const double extent = fp.extent(folded.gradientX[s], folded.gradientY[s], folded.gradientZ[s]);
-        octave[s] = detail::octaveOf(2.0 * pixel * extent / sets[s].gap.value(), phase);  // 2 T f / g0
+        const double gx = folded.gradientX[s], gy = folded.gradientY[s], gz = folded.gradientZ[s];
+        const double extent = fp.extent(gx, gy, gz);
+        const double g0 = sets[s].gap.value();
+        if (p.screenForeshortening) {
+            const double tangential = fp.tangentialExtent(gx, gy, gz);
+            octave[s] = detail::octaveOf(2.0 * pixel * tangential / g0, phase);  // 2 T f_t / g0
+            if (p.filter && extent > 0.0) octave[s].crowding = target * tangential / (g0 * extent);  // q / g_s
+        } else {
+            octave[s] = detail::octaveOf(2.0 * pixel * extent / g0, phase);  // 2 T f / g0
+        }
         f[s] = p.filter ? extent : 0.0;
     }
 }

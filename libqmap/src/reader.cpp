@@ -34,6 +34,7 @@ const Entry kItems[] = {
     {Section::Block, "rotate_bands", N, Keyword::RotateBands},
     {Section::Block, "width_adjust", ItemKind::Flag},
     {Section::Block, "filter", ItemKind::Flag},
+    {Section::Block, "screen_foreshortening", ItemKind::Flag},
     {Section::Block, "squiggle", ItemKind::Nested, Keyword::Gap, Section::Squiggle},
     {Section::Block, "fracture", ItemKind::Nested, Keyword::Gap, Section::Fracture},
     {Section::Block, "slab_set", ItemKind::Nested, Keyword::Gap, Section::SlabSet},
@@ -215,6 +216,7 @@ void BlockReader::flag(Section section, std::string_view keyword, bool on) {
     modified_ = true;
     if (keyword == "width_adjust") params_.widthAdjust = on;
     else if (keyword == "filter") params_.filter = on;
+    else if (keyword == "screen_foreshortening") params_.screenForeshortening = on;
     else if (takesColour(section) && keyword == "restore_light") composite(section).restoreLight = on;
     else if (takesColour(section) && keyword == "restore_diffuse") composite(section).restoreDiffuse = on;
 }

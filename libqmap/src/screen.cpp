@@ -14,6 +14,12 @@ double screenFade(double phase) {
     return 1.0 - t * t * (3.0 - 2.0 * t);
 }
 
+double screenContrast(double pixels) { return detail::screenContrast(pixels); }
+
+double ScreenOctave::contrast(double adaptedGap) const {
+    return crowding > 0.0 ? detail::screenContrast(adaptedGap * crowding) : 1.0;
+}
+
 ScreenOctave screenOctave(double extent, double gap, double targetPixels) {
     return detail::octaveOf(2.0 * targetPixels * extent / gap, true);
 }

@@ -49,6 +49,14 @@ inline ScreenOctave octaveOf(double x, bool phase) {
     return o;
 }
 
+// beta(q), qmap/screen.h.
+inline double screenContrast(double pixels) {
+    if (!(pixels < kScreenCrowdFull)) return 1.0;
+    if (!(pixels > kScreenCrowdGrey)) return 0.0;
+    const double t = (pixels - kScreenCrowdGrey) / (kScreenCrowdFull - kScreenCrowdGrey);
+    return t * t * (3.0 - 2.0 * t);
+}
+
 // Set coverage for the Eq. 12 distance d, the set's adapted gap g, its
 // Eq. 10 width w (before the octave's scale) and footprint extent f (0: point
 // tests): the lines on the planes k G and, while they fade in, on
@@ -62,6 +70,13 @@ inline double screenSlab(double d, double g, double w, const ScreenOctave& o, do
         const double half = 0.5 * G;
         const double e2 = e < half ? e + half : e - half;         // the residue for the planes (k + 1/2) G
         c += filteredSlab(e2, G, invG, 0.25 * wide * o.fade, f);
+    }
+    if (o.crowding > 0.0) {  // the frequency clamp (qmap/screen.h): crowded lines become their tone
+        const double beta = screenContrast(g * o.crowding);
+        if (beta < 1.0) {
+            const double mean = w / g;
+            c = mean + beta * (c - mean);
+        }
     }
     return c < 1.0 ? c : 1.0;
 }

@@ -224,6 +224,18 @@ TEST(ScreenMarks, BadValuesAreErrors) {
     EXPECT_EQ(r.number(Section::Block, "screen_gap", 2.0), "screen_gap must be in 0..1 (got 2)");
 }
 
+TEST(ScreenMarks, ForeshorteningIsAFlagOnByDefault) {
+    EXPECT_TRUE(QMapParams{}.screenForeshortening);
+    BlockReader r;
+    EXPECT_EQ(BlockReader::item(Section::Block, "screen_foreshortening").kind, ItemKind::Flag);
+    EXPECT_EQ(r.number(Section::Block, "screen_gap", 0.02), "");
+    EXPECT_TRUE(r.build().params().screenForeshortening);
+    r.flag(Section::Block, "screen_foreshortening", false);
+    EXPECT_FALSE(r.build().params().screenForeshortening);
+    EXPECT_NE(r.build().params().toString().find("screen_foreshortening off"), std::string::npos)
+        << r.build().params().toString();
+}
+
 // The dominant period (pixels) of rows of coverage: the Hann-windowed power
 // spectrum (mean removed) summed over the rows, at periods from 2 pixels to
 // two thirds of the band, on a fine grid of frequencies.
@@ -262,8 +274,12 @@ double spacingAt(const QMap& m, const sim::WallCamera& cam, int x0, int band) {
     return dominantPeriod(rows);
 }
 
-QMapParams wall(double screenGap, double imageWidth) {
+// The wall's vertical lines (planes z = k g: across the wall's slant). With
+// screen_foreshortening off they keep the target spacing on screen; on, the
+// slant crowds them toward the far end.
+QMapParams wall(double screenGap, double imageWidth, bool foreshortening = false) {
     QMapParams p = lines(true, screenGap);
+    p.screenForeshortening = foreshortening;
     p.slabSets[0].normal = Vec3(0.0, 0.0, 1.0);  // vertical lines on the wall
     p.gap.value = 0.05;
     p.width.value = 0.015;
@@ -277,7 +293,24 @@ double depthAt(const sim::WallCamera& cam, double x) {
     return p.z - cam.z;
 }
 
+// The wall's dominant spacing down the columns of the band of `band` columns
+// from column x0 (lines along the wall's slant, as the planes y = k g draw).
+double spacingDownAt(const QMap& m, const sim::WallCamera& cam, int x0, int band) {
+    std::vector<std::vector<double>> columns;
+    for (int x = x0; x < x0 + band; x += 4) {
+        std::vector<double> column;
+        for (int y = 0; y < cam.height; ++y) {
+            Vec3 p;
+            cam.wall(x, y, &p);
+            column.push_back(m.coverage(cam.at(p), 1.0));
+        }
+        columns.push_back(column);
+    }
+    return dominantPeriod(columns);
+}
+
 TEST(ScreenMarks, SpacingOnScreenStaysNearTheTargetOverTwentyFoldDepth) {
+    // screen_foreshortening off: the lines across the slant keep the spacing.
     const int W = 640, H = 96, band = 40;
     const sim::WallCamera cam(W, H, 0.0);
     const double target = 0.02 * W;  // 12.8 pixels
@@ -300,9 +333,126 @@ TEST(ScreenMarks, SpacingOnScreenStaysNearTheTargetOverTwentyFoldDepth) {
     EXPECT_GT(objectNear / objectMid, 2.0);  // without the option the spacing follows the depth
 }
 
+TEST(ScreenMarks, WithForeshorteningLinesAlongTheSlantKeepTheSpacing) {
+    // screen_foreshortening on (the default): the octave follows distance alone, so the
+    // wall's horizontal lines (planes y = k g, along its slant) stay near the target from
+    // the far end to the near one, and the vertical ones (across it) crowd toward the far
+    // end, where they become their tone.
+    const int W = 640, H = 128, band = 40;
+    const sim::WallCamera cam(W, H, 0.0);
+    const double target = 0.02 * W;  // 12.8 pixels
+    QMapParams p = wall(0.02, W, true);
+    p.slabSets[0].normal = Vec3(0.0, 1.0, 0.0);
+    const QMap along(p);
+    const int far = static_cast<int>(cam.vanishingColumn()) + 4, near = W - band;
+    double lo = 1e9, hi = 0.0;
+    for (int x0 = far; x0 <= near; x0 += band) {
+        const double s = spacingDownAt(along, cam, x0, band);
+        lo = std::fmin(lo, s), hi = std::fmax(hi, s);
+    }
+    RecordProperty("spacing_along", std::to_string(lo) + ".." + std::to_string(hi));
+    EXPECT_GE(lo, target / 2.0);
+    EXPECT_LE(hi, target * 2.0);
+    // Across the slant: near the target close by, crowded far away.
+    const QMap across(wall(0.02, W, true)), off(wall(0.02, W, false));
+    const double nearSpacing = spacingAt(across, cam, near, band);
+    EXPECT_GE(nearSpacing, target / 2.0);
+    EXPECT_LE(nearSpacing, target * 2.0);
+    // Far away the crowded lines are their tone: no contrast left, the mean kept.
+    double lowest = 1.0, highest = 0.0, mean = 0.0;
+    int n = 0;
+    for (int x = far; x < far + 32; ++x) {
+        Vec3 q;
+        cam.wall(x, H / 2, &q);
+        const double c = across.coverage(cam.at(q), 1.0);
+        lowest = std::fmin(lowest, c), highest = std::fmax(highest, c), mean += c, ++n;
+    }
+    mean /= n;
+    RecordProperty("far_coverage", std::to_string(lowest) + ".." + std::to_string(highest));
+    EXPECT_LT(highest - lowest, 1e-9);
+    EXPECT_NEAR(mean, 0.015 / 0.05, 1e-9);
+    // Off, the same band still draws lines.
+    double offLowest = 1.0, offHighest = 0.0;
+    for (int x = far; x < far + 32; ++x) {
+        Vec3 q;
+        cam.wall(x, H / 2, &q);
+        const double c = off.coverage(cam.at(q), 1.0);
+        offLowest = std::fmin(offLowest, c), offHighest = std::fmax(offHighest, c);
+    }
+    EXPECT_GT(offHighest - offLowest, 0.5);
+}
+
+// A plane y = 0 seen at `slant` radians from its normal (the ray in the x-y
+// plane), at x = d, with footprint W: the set of normal x lies across the slant.
+ShadeInput slanted(double d, double W, double slant) {
+    ShadeInput in = faceOn(d, W);
+    in.direction = Vec3(std::sin(slant), -std::cos(slant), 0.0);
+    return in;
+}
+
+TEST(ScreenMarks, ForeshorteningTakesTheOctaveFromTheSurfaceFacingTheRay) {
+    QMapParams p = lines(true);
+    const QMap on(p);
+    p.screenForeshortening = false;
+    const QMap off(p);
+    for (double lambda : {-1.3, 0.2, 2.7}) {
+        const double W = footprintAt(lambda);
+        ScreenOctave face[1], a[1], b[1];
+        on.screenOctaves(faceOn(0.0, W), face);
+        on.screenOctaves(slanted(0.0, W, 1.2), a);   // cos 1.2 = 0.36: the footprint 2.76 W across
+        off.screenOctaves(slanted(0.0, W, 1.2), b);
+        EXPECT_EQ(a[0].octave, face[0].octave) << lambda;
+        EXPECT_NEAR(a[0].phase, face[0].phase, 1e-12) << lambda;
+        EXPECT_NEAR(b[0].octave + b[0].phase, lambda + std::log2(1.0 / std::cos(1.2)), 1e-9) << lambda;
+        EXPECT_EQ(b[0].crowding, 0.0);  // off: no clamp
+        EXPECT_NEAR(a[0].crowding, kScreenGap * kImageWidth * std::cos(1.2) / kGap, 1e-9);  // T cos / g0
+    }
+    // Filter off: no clamp, the marks stay binary.
+    p.screenForeshortening = true;
+    p.filter = false;
+    ScreenOctave o[1];
+    QMap(p).screenOctaves(slanted(0.0, footprintAt(0.2), 1.5), o);
+    EXPECT_EQ(o[0].crowding, 0.0);
+}
+
+TEST(ScreenMarks, CrowdedLinesFadeToTheirToneContinuously) {
+    // The slant sweeps from face-on to grazing at a fixed footprint: the lines'
+    // period on screen falls from 5 pixels (T) toward 0. Their contrast (the
+    // coverage's range over d) goes from whole to none between 4 and 2 pixels,
+    // the tone (its mean) stays w / g, and the coverage at every d is continuous
+    // in the slant.
+    const QMap m(lines(true));
+    const double W = footprintAt(0.2);
+    const int samples = 2048;
+    std::vector<double> before(samples, -1.0);
+    double worstTone = 0.0, worstJump = 0.0, contrastAt3 = -1.0;
+    const double step = 1.0 / 4096.0;
+    for (double slant = 0.0; slant < 1.55; slant += step) {
+        const double q = kScreenGap * kImageWidth * std::cos(slant);  // the period in pixels, at least
+        double mean = 0.0, lo = 1.0, hi = 0.0;
+        for (int i = 0; i < samples; ++i) {
+            const double c = m.coverage(slanted(8.0 * (i + 0.5) / samples, W, slant), 1.0);
+            mean += c / samples, lo = std::fmin(lo, c), hi = std::fmax(hi, c);
+            if (before[i] >= 0.0) worstJump = std::fmax(worstJump, std::fabs(c - before[i]));
+            before[i] = c;
+        }
+        worstTone = std::fmax(worstTone, std::fabs(mean - kWidth / kGap));
+        if (q <= kScreenCrowdGrey) EXPECT_LT(hi - lo, 1e-12) << "slant " << slant;
+        if (q >= kScreenCrowdFull) EXPECT_GT(hi - lo, 0.5) << "slant " << slant;
+        if (contrastAt3 < 0.0 && q < 3.0) contrastAt3 = hi - lo;
+    }
+    RecordProperty("worst_tone_error", std::to_string(worstTone));
+    RecordProperty("worst_jump", std::to_string(worstJump));
+    EXPECT_LT(worstTone, 0.01);
+    EXPECT_GT(contrastAt3, 0.05);  // half way, part of the contrast is left
+    EXPECT_LT(worstJump, 0.02);    // no step anywhere in the sweep
+}
+
 TEST(ScreenMarks, ResolutionDoesNotChangeTheOctaves) {
     // The same view at 160 and 640 pixels across: the same octave at each wall point.
-    const QMap small(wall(0.04, 160.0)), large(wall(0.04, 640.0));
+    // The frequency clamp's crowding is in pixels, as the filter is: four times as many.
+    for (bool foreshortening : {false, true}) {
+    const QMap small(wall(0.04, 160.0, foreshortening)), large(wall(0.04, 640.0, foreshortening));
     const sim::WallCamera a(160, 120, 0.0), b(640, 480, 0.0);
     int same = 0, all = 0;
     for (int y = 0; y < 120; y += 5) {
@@ -312,30 +462,40 @@ TEST(ScreenMarks, ResolutionDoesNotChangeTheOctaves) {
             ScreenOctave oa[1], ob[1];
             small.screenOctaves(a.at(p), oa);
             large.screenOctaves(b.at(p), ob);
-            same += oa[0].octave == ob[0].octave && std::fabs(oa[0].phase - ob[0].phase) < 0.01;
+            same += oa[0].octave == ob[0].octave && std::fabs(oa[0].phase - ob[0].phase) < 0.01 &&
+                    std::fabs(4.0 * oa[0].crowding - ob[0].crowding) <= 0.01 * ob[0].crowding;  // pixels: 4 x as many
         }
     }
-    EXPECT_GE(same, all * 95 / 100) << same << " of " << all;
+    EXPECT_GE(same, all * 95 / 100) << same << " of " << all << ", foreshortening " << foreshortening;
+    }
 }
 
 TEST(ScreenMarks, NoSwimmingInADolly) {
     // 16 frames toward the wall: a surface point's ink changes only where an
     // octave fades between the frames (sim::fadingBetween).
+    // With screen_foreshortening on, also where the frequency clamp changes a
+    // set's contrast (sim::contrastChangesBetween), counted apart.
     const int W = 160, H = 120;
-    QMapParams p = wall(0.04, W);
-    p.slabSets.push_back(SlabSetParams{});  // and the y-normal set: a cross-hatch
-    p.slabSets[1].normal = Vec3(0.0, 1.0, 0.0);
-    p.marks = {"0111"};
-    const QMap m(p);
-    const sim::Swimming s = sim::swimming(m, W, H, 16, 0.04, 4.0);  // toward the wall
-    const sim::Swimming along = sim::swimming(m, W, H, 16, 0.24, 4.0, false);
-    RecordProperty("swimming_share_along", std::to_string(along.share()));
-    EXPECT_LT(along.share(), 0.01);
-    RecordProperty("swimming_share", std::to_string(s.share()));
-    RecordProperty("changed_all", std::to_string(s.shareAll()));
-    EXPECT_GT(s.ink, 10000);
-    EXPECT_GT(s.fadingChanged, 0);  // the fade does change ink (it is where lines appear)
-    EXPECT_LT(s.share(), 0.01) << s.changed << " changed, " << s.fadingChanged << " fading, of " << s.ink;
+    for (bool foreshortening : {false, true}) {
+        QMapParams p = wall(0.04, W, foreshortening);
+        p.slabSets.push_back(SlabSetParams{});  // and the y-normal set: a cross-hatch
+        p.slabSets[1].normal = Vec3(0.0, 1.0, 0.0);
+        p.marks = {"0111"};
+        const QMap m(p);
+        const std::string tag = foreshortening ? "_foreshortening" : "";
+        const sim::Swimming s = sim::swimming(m, W, H, 16, 0.04, 4.0);  // toward the wall
+        const sim::Swimming along = sim::swimming(m, W, H, 16, 0.24, 4.0, false);
+        RecordProperty("swimming_share_along" + tag, std::to_string(along.share()));
+        EXPECT_LT(along.share(), 0.01) << "foreshortening " << foreshortening;
+        RecordProperty("swimming_share" + tag, std::to_string(s.share()));
+        RecordProperty("changed_all" + tag, std::to_string(s.shareAll()));
+        RecordProperty("changed_in_clamp" + tag, std::to_string(s.ink ? double(s.clampChanged) / s.ink : 0.0));
+        EXPECT_GT(s.ink, 10000);
+        EXPECT_GT(s.fadingChanged, 0);  // the fade does change ink (it is where lines appear)
+        if (!foreshortening) EXPECT_EQ(s.clamped, 0);
+        EXPECT_LT(s.share(), 0.01) << s.changed << " changed, " << s.fadingChanged << " fading, " << s.clampChanged
+                                   << " in the clamp, of " << s.ink << ", foreshortening " << foreshortening;
+    }
 }
 
 // Mean coverage over random points and normals (face-on views) of a Q-map

@@ -1,11 +1,15 @@
 // File: tests/render/screen_test.cpp
-// Screen-stable marks (`screen_gap`, qmap-reference.md section 5.9) through the renderer:
-// bench/screen's receding wall, hatched with vertical lines, keeps its line spacing near
-// the target (a fraction of the image width, so the parser must hand the Q-map the image
-// width) from the far end to the near one, with filter on and with filter off (the option
-// needs the ray cones even then); without the option the spacing follows the depth. In a
-// dolly toward the wall, a wall point's ink does not change from frame to frame except where
-// its octave fades (no swimming), measured on the frames as bench/screen.py does.
+// Screen-stable marks (`screen_gap`, qmap-reference.md section 5.9) through the renderer.
+// With screen_foreshortening off, bench/screen's receding wall, hatched with lines across its
+// slant, keeps its line spacing near the target (a fraction of the image width, so the parser
+// must hand the Q-map the image width) from the far end to the near one, with filter on and
+// with filter off (the option needs the ray cones even then); without the option the spacing
+// follows the depth. In a dolly toward the wall, a wall point's ink does not change from frame
+// to frame except where its octave fades (no swimming), measured on the frames as
+// bench/screen.py does. With screen_foreshortening on (the default), bench/screen's receding
+// plane keeps the spacing of its lines along the depth near the target from near to far, its
+// tone stays the object-space Q-map's, and the rows below the horizon stay as still as the
+// object-space Q-map's in bench/aa's dolly (its flicker measure).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -283,6 +287,134 @@ TEST(ScreenGap, DollyInkChangesOnlyWhereTheOctaveFades) {
       << "ink " << stable.ink << ", changed " << stable.changed << ", of them fading " << stable.fading_changed;
   // the measure sees swimming: lines held on the image slide over the wall
   EXPECT_GT(swim.share_not_fading(), 0.2) << "ink " << swim.ink << ", changed " << swim.changed;
+}
+
+// ---- screen_foreshortening on (the default): bench/screen's receding plane ----------------
+// screen_plane_dolly.pov: the ground plane below a horizon on row H/3, one image row one
+// depth (about 554 / r units at r rows below it at 640 x 240), the camera dollying 0.24 a
+// frame along z.
+constexpr int kPlaneWidth = 640, kPlaneHeight = 240;
+
+Image render_plane(const std::string& tag, const std::vector<std::string>& declares, int frames = 1,
+                   int width = kPlaneWidth, int height = kPlaneHeight, std::vector<Image>* all = nullptr) {
+  const fs::path dir = fresh_dir("ScreenGapPlane", tag);
+  RenderOptions o;
+  o.width = width;
+  o.height = height;
+  o.extra = declares;
+  if (frames > 1) o.extra.insert(o.extra.end(), {"+KFI1", "+KFF" + std::to_string(frames)});
+  const fs::path scene = config().scene_dir / ".." / ".." / ".." / "bench" / "screen" / "scenes" / "screen_plane_dolly.pov";
+  const fs::path png = dir / "frame.png";
+  const RunResult r = render(config().patched, scene, png, o);
+  EXPECT_TRUE(r.ok()) << tag << ": " << r.status() << "\n  " << r.command << "\n" << tail(r.out + r.err);
+  if (frames == 1) return read_image(png);
+  for (int f = 1; f <= frames; ++f) all->push_back(read_image(dir / ("frame" + std::to_string(f) + ".png")));
+  return all->front();
+}
+
+// The bands of rows, r rows below the horizon: [3, 6), [6, 12), ... [96, 160).
+std::vector<std::pair<int, int>> plane_bands() {
+  std::vector<std::pair<int, int>> b;
+  for (int r = 3; r < 96; r *= 2) b.push_back({r, r * 2});
+  b.push_back({96, 160});
+  return b;
+}
+
+TEST(ScreenGap, ForeshorteningPlaneKeepsTheSpacingAlongTheDepth) {
+  // The lines along z alone (Sets=1), black on white: per band of rows, the median distance
+  // between the centres of consecutive ink runs along each row, within 2x of the target
+  // from 3 rows below the horizon (about 185 units away) to 160 (3.5 units): 50x in depth.
+  // Without the option the spacing follows the depth: 6 pixels near, 2 at rows 24..48, and
+  // farther the lines merge into grey (no runs).
+  for (int screen : {1, 0}) {
+    const Image img = render_plane("spacing" + std::to_string(screen),
+                                   {"Declare=QMS=" + std::to_string(screen), "Declare=Sets=1", "Declare=Ink=1",
+                                    "File_Gamma=1.0"});
+    ASSERT_TRUE(img.valid()) << img.error;
+    const int horizon = kPlaneHeight / 3;
+    std::vector<double> medians;
+    for (const auto& band : plane_bands()) {
+      std::vector<double> d;
+      for (int y = horizon + band.first; y < horizon + band.second && y < kPlaneHeight; ++y) {
+        double last = -1.0;
+        int start = -1;
+        for (int x = 0; x < kPlaneWidth; ++x) {
+          const bool ink = img.intensity(x, y) < 128;
+          if (ink && start < 0) start = x;
+          if (!ink && start >= 0) {
+            const double c = 0.5 * (start + x - 1);
+            if (last >= 0.0) d.push_back(c - last);
+            last = c, start = -1;
+          }
+        }
+      }
+      std::sort(d.begin(), d.end());
+      medians.push_back(d.empty() ? 1e9 : d[d.size() / 2]);
+    }
+    for (size_t i = 0; i < medians.size(); ++i) {
+      std::printf("screen_gap %s: rows %d..%d below the horizon: spacing %.1f pixels\n", screen ? "on" : "off",
+                  plane_bands()[i].first, plane_bands()[i].second, medians[i]);
+      if (screen) {
+        EXPECT_GE(medians[i], kTarget / 2.0) << "band " << i;
+        EXPECT_LE(medians[i], kTarget * 2.0) << "band " << i;
+      }
+    }
+    if (!screen) {  // without the option the spacing follows the depth, and far away the lines merge
+      EXPECT_GE(medians.back(), 2.5 * medians[3]);
+      EXPECT_TRUE(medians[0] < kTarget / 2.0 || medians[0] > 2.0 * kTarget) << medians[0];
+    }
+  }
+}
+
+TEST(ScreenGap, ForeshorteningPlaneKeepsTheTone) {
+  // The cross-hatch in black and white, linear output: the mean ink (1 - value) per band of
+  // rows within 0.05 of the object-space Q-map's (filter on in both).
+  const Image object = render_plane("tone0", {"Declare=QMS=0", "Declare=Ink=1", "File_Gamma=1.0"});
+  const Image screen = render_plane("tone1", {"Declare=QMS=1", "Declare=Ink=1", "File_Gamma=1.0"});
+  ASSERT_TRUE(object.valid() && screen.valid());
+  const int horizon = kPlaneHeight / 3;
+  for (const auto& band : plane_bands()) {
+    double a = 0.0, b = 0.0;
+    long n = 0;
+    for (int y = horizon + band.first; y < horizon + band.second && y < kPlaneHeight; ++y)
+      for (int x = 0; x < kPlaneWidth; ++x, ++n) a += 1.0 - value(object, x, y), b += 1.0 - value(screen, x, y);
+    std::printf("rows %d..%d: ink object %.3f, screen_gap %.3f\n", band.first, band.second, a / n, b / n);
+    EXPECT_NEAR(b / n, a / n, 0.05) << "rows " << band.first << ".." << band.second << " below the horizon";
+  }
+}
+
+// bench/aa.sh's flicker: the mean over consecutive frame pairs of the mean absolute
+// difference (RGB, 0..1) over its static region, the rows from just below the horizon to
+// 0.08 H below it (bench/aa.py's regions).
+double static_flicker(const std::string& tag, const std::vector<std::string>& declares) {
+  const int w = 320, h = 240, frames = 4;
+  std::vector<Image> all;
+  render_plane(tag, declares, frames, w, h, &all);
+  const int top = (h + 2) / 3 + 1, end = int(std::floor(h / 3.0 + 0.08 * h));
+  double sum = 0.0;
+  for (int t = 0; t + 1 < frames; ++t) {
+    EXPECT_TRUE(all[t].valid() && all[t + 1].valid()) << tag << " frame " << t + 1;
+    if (!all[t].valid() || !all[t + 1].valid()) return 1.0;
+    double d = 0.0;
+    for (int y = top; y < end; ++y)
+      for (int x = 0; x < w; ++x)
+        for (int c = 0; c < 3; ++c) d += std::abs(all[t].at(x, y)[c] - all[t + 1].at(x, y)[c]) / 255.0;
+    sum += d / (3.0 * w * (end - top));
+  }
+  return sum / (frames - 1);
+}
+
+TEST(ScreenGap, ForeshorteningKeepsTheRowsBelowTheHorizonStill) {
+  // bench/results/screen.md at 640 x 480: 0.0000 against the object-space Q-map's 0.0014.
+  // With screen_foreshortening off the lines across the view keep the target spacing up to
+  // the horizon and move with the plane: that flickers by this measure (0.017 there).
+  const double object = static_flicker("flicker0", {"Declare=QMS=0"});
+  const double screen = static_flicker("flicker1", {"Declare=QMS=1"});
+  const double off = static_flicker("flicker2", {"Declare=QMS=1", "Declare=QMSF=0"});
+  std::printf("static region flicker: object %.5f, screen_gap %.5f, screen_foreshortening off %.5f\n", object, screen,
+              off);
+  EXPECT_LE(screen, object);
+  EXPECT_GT(off, 4.0 * object);  // the measure sees lines that move
 }
 
 }  // namespace

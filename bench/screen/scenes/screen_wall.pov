@@ -11,6 +11,9 @@
 // Usage: povray-qmap +Ibench/screen/scenes/screen_wall.pov Declare=QMS=1 +W640 +H240 File_Gamma=1.0
 //   Declare=QMS=0|1   screen_gap off or 0.02 [1]
 //   Declare=QMF=0|1   filter off or on [1]
+//   Declare=QMSF=0|1  screen_foreshortening off or on [0]: off, the lines across the wall's
+//                     slant keep the target spacing (qmap-reference.md section 5.9); on (the
+//                     option's default), the slant crowds them toward the far end
 //   Camera_X          the camera's position along x, toward the wall (the dolly: +KFI1 +KFF16
 //                     moves it 0.04 a frame, from 1 unit away to 0.4)
 //   Camera_Z          its position along z [0]
@@ -22,6 +25,7 @@
 global_settings { assumed_gamma 1.0 }
 #ifndef (QMS) #declare QMS = 1; #end
 #ifndef (QMF) #declare QMF = 1; #end
+#ifndef (QMSF) #declare QMSF = 0; #end
 #ifndef (Camera_X) #declare Camera_X = 0.04 * max(frame_number - 1, 0); #end
 #ifndef (Camera_Z) #declare Camera_Z = 0; #end
 #ifndef (Swim) #declare Swim = 0; #end
@@ -49,7 +53,7 @@ plane { x, 1
       out { color rgb 1 }
       filter QMF
       #if (Swim) scale <1, 1, 1 - Camera_X> #end
-      #if (QMS) screen_gap 0.02 #end
+      #if (QMS) screen_gap 0.02 screen_foreshortening QMSF #end
     }
   }
 }

@@ -144,6 +144,15 @@ struct QMapParams {
     // detail::ScreenOctave). 0: off, the object-space marks. Needs the
     // footprint (QMap::usesFootprint), with filter on or off.
     double screenGap = 0.0;   // 0..1 (a fraction of the image width)
+    // `screen_foreshortening` (on by default): the octave follows the
+    // footprint the pixel would have if the surface faced the ray (W |G_t|,
+    // G_t the gradient of d within the surface), so distance no longer
+    // scales the marks but a surface's slant still crowds the lines across
+    // it, as in a perspective drawing; where they crowd closer than
+    // kScreenClampStart pixels they fade to their mean tone (with filter on).
+    // Off: the octave follows the footprint's own extent along each set
+    // (W |H|), so the lines across a slanted surface keep the spacing too.
+    bool screenForeshortening = true;
     // The image's width in pixels, which screenGap is a fraction of; the
     // renderer's parser sets it (a footprint is one pixel across). > 0.
     double imageWidth = 160.0;

@@ -15,6 +15,17 @@
 // between lines; at phi = 0 octave o, all in, is octave o - 1 at phi -> 1,
 // all out, so coverage is continuous across octave changes. No line moves:
 // every line is centred on a plane of the set.
+//
+// With screen_foreshortening on (the default) f is the tangential extent
+// f_t = W |G_t| (the footprint with the surface facing the ray), so a
+// surface's slant still crowds the lines across it on screen, by f / f_t.
+// Their period there is at least q = T (g_s / g0) f_t / f pixels; the set's
+// coverage c fades to its mean w_s / g_s as q falls from kScreenCrowdFull
+// to kScreenCrowdGrey pixels (a frequency clamp: lines too close for the
+// pixels become their tone instead of aliasing),
+//   c' = w_s / g_s + beta(q) (c - w_s / g_s),
+// beta a smoothstep from 0 to 1. It depends on the footprint alone, so the
+// coverage stays continuous, and it keeps the mean: the tone is kept.
 #pragma once
 
 namespace qmap {
@@ -24,15 +35,28 @@ struct ScreenOctave {
     double phase = 0.0;  // phi in [0, 1]: where the footprint lies within the octave
     double fade = 0.0;   // alpha in [0, 1]: the in-between planes' share of the width
     double scale = 1.0;  // 2^o
+    // The frequency clamp: q / g_s = T f_t / (g0 f), the set's period on
+    // screen in pixels per unit of its adapted gap; 0: no clamp
+    // (screen_foreshortening off, filter off, or a set parallel to the surface).
+    double crowding = 0.0;
     // True while the in-between planes are fading (0 < alpha < 1): the only
     // places where a surface point's ink changes with the footprint beyond
     // the filter's own blur.
     bool fading() const { return fade > 0.0 && fade < 1.0; }
+    // beta for the set's adapted gap g_s: the share of its lines' contrast
+    // the frequency clamp keeps (1: no clamp).
+    double contrast(double adaptedGap) const;
 };
 
 constexpr double kScreenFadeStart = 0.375; // phi up to here: the in-between planes are full lines
 constexpr double kScreenFadeEnd = 0.625;   // phi from here: they are not drawn
 constexpr int kScreenMaxOctave = 60;       // |o| is held to this (2^60: far beyond any scene)
+constexpr double kScreenCrowdFull = 4.0;   // lines at least this many pixels apart: drawn in full
+constexpr double kScreenCrowdGrey = 2.0;   // at most this many: their mean tone alone
+
+// beta(q) for lines q pixels apart on screen: 0 at or below
+// kScreenCrowdGrey, 1 at or above kScreenCrowdFull, a smoothstep between.
+double screenContrast(double pixels);
 
 // alpha(phi): 1 at or below kScreenFadeStart, 0 at or above kScreenFadeEnd,
 // 1 - smoothstep between (C1-continuous).
