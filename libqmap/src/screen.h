@@ -62,6 +62,11 @@ inline double screenContrast(double pixels) {
 // tests): the lines on the planes k G and, while they fade in, on
 // (k + 1/2) G, G = g 2^o. The two trains never overlap while w < g.
 inline double screenSlab(double d, double g, double w, const ScreenOctave& o, double f) {
+    double beta = 1.0;
+    if (o.crowding > 0.0) {  // the frequency clamp (qmap/screen.h): crowded lines become their tone
+        beta = screenContrast(g * o.crowding);
+        if (beta == 0.0) return w < g ? w / g : 1.0;  // their tone alone
+    }
     const double G = g * o.scale, invG = 1.0 / G;                // exact: scale is a power of 2
     const double wide = w * o.scale;                              // w 2^o: the octave's width
     const double e = d - G * fastFloor(d * invG);                 // Eq. 12 at gap G
@@ -71,12 +76,9 @@ inline double screenSlab(double d, double g, double w, const ScreenOctave& o, do
         const double e2 = e < half ? e + half : e - half;         // the residue for the planes (k + 1/2) G
         c += filteredSlab(e2, G, invG, 0.25 * wide * o.fade, f);
     }
-    if (o.crowding > 0.0) {  // the frequency clamp (qmap/screen.h): crowded lines become their tone
-        const double beta = screenContrast(g * o.crowding);
-        if (beta < 1.0) {
-            const double mean = w / g;
-            c = mean + beta * (c - mean);
-        }
+    if (beta < 1.0) {
+        const double mean = w / g;
+        c = mean + beta * (c - mean);
     }
     return c < 1.0 ? c : 1.0;
 }
