@@ -1,8 +1,22 @@
 #!/usr/bin/env python3
 """Screen-stable marks benchmark: object-space (filter on) against screen_gap 0.02 (filter on).
 
+On bench/screen/scenes/screen_plane_dolly.pov (bench/aa's receding plane: the ground below a
+horizon on row H/3, cross-hatched; one image row is one depth), for screen_gap with
+screen_foreshortening on (the option's default) and off:
+
+  * spacing: per band of rows, the dominant spacing of the lines along the depth (the row
+    spectrum), against the target 0.02 * W;
+  * tone: per band of rows, the mean ink of the cross-hatch against the object-space Q-map's;
+  * flicker: bench/aa.sh's own measure over its static region (the rows just below the horizon);
+  * swimming: render_swimming's measure on the plane's dolly (render_swimming_plane), with the
+    frequency clamp's contrast changes counted apart from the fading octaves;
+  * cost: render-phase instructions against the object-space Q-map.
+
 On bench/screen/scenes/screen_wall.pov (a wall receding over more than 20x in depth, hatched with
-vertical lines; one image column is one depth) it measures, from renders by build/bin/povray-qmap:
+vertical lines across its slant; one image column is one depth), with screen_foreshortening off
+(the lines across the slant kept at the target), it measures, from renders by
+build/bin/povray-qmap:
 
   * spacing: per band of 40 columns, the dominant line spacing in pixels from the row spectrum
     (Hann window, power summed over every 4th row of the middle half); near / mid / far and the
@@ -22,8 +36,10 @@ vertical lines; one image column is one depth) it measures, from renders by buil
     surface-point measure (libqmap/bench/screen_sim.h);
   * cost: POV-Ray's trace time, the median of interleaved +WT1 runs, side by side, and its ratio.
 
-Writes bench/results/screen.md and docs/images/screen_wall.png (object-space | screen-stable, the
-first and the last frame of the dolly). Run through bench/screen.sh.
+Writes bench/results/screen.md, docs/images/screen_plane.png (object-space | screen_gap |
+screen_gap with foreshortening off, the first and the last frame of the plane's dolly) and
+docs/images/screen_wall.png (object-space | screen_gap with foreshortening off, the first and the
+last frame of the wall's dolly). Run through bench/screen.sh.
 """
 import argparse
 import cmath
@@ -43,11 +59,15 @@ SCREEN_GAP = 0.02
 FONT = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"
 
 
-def callgrind(exe, qms, size, work, name):
+def callgrind(exe, qms, size, work, name, scene=SCENE, declares=None):
     out = os.path.join(work, name + ".callgrind")
-    args = ["valgrind", "--tool=callgrind", "--callgrind-out-file=" + out, exe, "+I" + SCENE, "Declare=QMS=%d" % qms,
+    declares = declares if declares is not None else ["Declare=QMS=%d" % qms]
+    args = ["valgrind", "--tool=callgrind", "--callgrind-out-file=" + out, exe, "+I" + scene] + declares + [
             "+W%d" % size[0], "+H%d" % size[1], "-D", "+WT1", "-V", "-GA", "-F", "-A"]
-    subprocess.run(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True, cwd=work)
+    # libqmap's baseline path: valgrind 3.19's VEX does not decode every AVX2 form that GCC
+    # emits into the AVX2 copy (the register form of VMOVQ, 66 0F D6, in screenCoverage)
+    env = dict(os.environ, QMAP_ISA="baseline")
+    subprocess.run(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True, cwd=work, env=env)
     ann = subprocess.run(["callgrind_annotate", "--inclusive=yes", "--threshold=100", out],
                          stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True).stdout
     for line in ann.splitlines():
@@ -229,11 +249,9 @@ def project(cam, size, p):
     return (x0 + 0.5) * size[0] - 0.5, (0.5 - y0) * size[1] - 0.5
 
 
-def wall_lambda(cam, size, p, target, scale=1.0):
-    """log2(2 T f / g0) at the wall point p: the ray cone's width there (the RMS over the
-    right and up pixel steps of the angle to the ray, times the distance; SetRayCone's closed
-    form), projected onto the wall and taken along the set's gradient (0, 0, 1 / scale):
-    f = W |H|, H = G - n (G . v) / (n . v) (libqmap/src/footprint.h)."""
+def cone_width(cam, size, p):
+    """The ray cone's width W at the point p (the RMS over the right and up pixel steps of the
+    angle to the ray, times the distance; SetRayCone's closed form), and v = p - the camera."""
     o, d, r, u = cam
     w, h = size
     v = tuple(p[i] - o[i] for i in range(3))
@@ -242,7 +260,14 @@ def wall_lambda(cam, size, p, target, scale=1.0):
     s2 = 0.0
     for e in ((r[0] / w, r[1] / w, r[2] / w), (u[0] / h, u[1] / h, u[2] / h)):
         s2 += (_dot(e, e) - _dot(e, ray) ** 2 / rr) / rr
-    cone = math.sqrt(s2 / 2.0) * math.sqrt(_dot(v, v))
+    return math.sqrt(s2 / 2.0) * math.sqrt(_dot(v, v)), v
+
+
+def wall_lambda(cam, size, p, target, scale=1.0):
+    """log2(2 T f / g0) at the wall point p (screen_foreshortening off): the ray cone's width
+    there, projected onto the wall and taken along the set's gradient (0, 0, 1 / scale):
+    f = W |H|, H = G - n (G . v) / (n . v) (libqmap/src/footprint.h)."""
+    cone, v = cone_width(cam, size, p)
     f = cone * math.sqrt(1.0 + (v[2] / v[0]) ** 2) / scale
     return math.log2(2.0 * target * f / WALL_GAP)
 
@@ -259,6 +284,118 @@ def bilinear(img, x, y):
     top = (1 - fx) * img[j][i] + fx * img[j][i1]
     bottom = (1 - fx) * img[j1][i] + fx * img[j1][i1]
     return (1 - fy) * top + fy * bottom
+
+
+# ---- the receding plane: screen_foreshortening on (the option's default) ---------------------
+PLANE = os.path.join(HERE, "screen", "scenes", "screen_plane_dolly.pov")
+PLANE_CONFIGS = [("object", ["Declare=QMS=0"]), ("foreshortened", ["Declare=QMS=1"]),
+                 ("screen", ["Declare=QMS=1", "Declare=QMSF=0"])]
+CROWD_FULL, CROWD_GREY = 4.0, 2.0  # qmap::kScreenCrowdFull, kScreenCrowdGrey
+
+
+def render_plane(exe, declares, size, out, extra=()):
+    args = [exe, "+I" + PLANE, "+W%d" % size[0], "+H%d" % size[1], "-D", "+WT1", "-V", "+GS", "+GR", "-GW", "-GD",
+            "+FP", "File_Gamma=1.0", "-A", "Declare=Ink=1", "+O" + out] + list(declares) + list(extra)
+    p = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=os.path.dirname(out))
+    if p.returncode != 0 or "POV-Ray finished" not in p.stdout:
+        raise RuntimeError("render failed: %s\n%s" % (" ".join(args), p.stdout[-2000:]))
+
+
+def plane_camera(size, t):
+    """Frame t's (0-based) camera of screen_plane_dolly.pov: origin, direction, right, up."""
+    w, h = size
+    aspect = w / h
+    thv = math.tan(math.radians(30)) / aspect
+    tilt = math.atan(thv / 3)
+    return ((0.0, 1.0, 0.24 * t), (0.0, -math.sin(tilt) / (2 * thv), math.cos(tilt) / (2 * thv)),
+            (aspect, 0.0, 0.0), (0.0, math.cos(tilt), math.sin(tilt)))
+
+
+def ground_point(cam, size, px, py):
+    """The point of the plane y = 0 under pixel (px, py), or None above the horizon."""
+    o, d, r, u = cam
+    x0, y0 = (px + 0.5) / size[0] - 0.5, 0.5 - (py + 0.5) / size[1]
+    ray = tuple(d[i] + r[i] * x0 + u[i] * y0 for i in range(3))
+    if not ray[1] < 0.0:
+        return None
+    s = -o[1] / ray[1]
+    return tuple(o[i] + ray[i] * s for i in range(3))
+
+
+def smooth_contrast(q):
+    """beta(q), qmap::screenContrast."""
+    if not q < CROWD_FULL:
+        return 1.0
+    if not q > CROWD_GREY:
+        return 0.0
+    t = (q - CROWD_GREY) / (CROWD_FULL - CROWD_GREY)
+    return t * t * (3.0 - 2.0 * t)
+
+
+def plane_octaves(cam, size, p, target):
+    """At the ground point p, screen_foreshortening on: lambda = log2(2 T f_t / g0), the same
+    for both sets (f_t = W: x and z lie in the plane), and each set's beta(q), q = T f_t / f,
+    f = W |H|, H = G - n (G . v) / (n . v) with n = y: |H| = sqrt(1 + (v_x / v_y)^2) for the
+    set of normal x, sqrt(1 + (v_z / v_y)^2) for normal z."""
+    cone, v = cone_width(cam, size, p)
+    lam = math.log2(2.0 * target * cone / WALL_GAP)
+    return lam, [smooth_contrast(target / math.sqrt(1.0 + (v[k] / v[1]) ** 2)) for k in (0, 2)]
+
+
+def render_swimming_plane(frames, size, target, tols=TOLS):
+    """render_swimming's measure on the plane dolly (0.24 a frame along z), for
+    screen_foreshortening on: a pair is in a fading octave when lambda passes a fade window
+    between the frames, and in the clamp (when not fading) when some set's beta differs.
+    From 2 rows below the horizon down."""
+    w, h = size
+    r = {"ink": 0, "fading": 0, "clamp": 0, "changed": [0] * len(tols), "fading_changed": [0] * len(tols),
+         "clamp_changed": [0] * len(tols)}
+    top = int(math.ceil(h / 3)) + 2
+    for t in range(len(frames) - 1):
+        a, b = frames[t], frames[t + 1]
+        ca, cb = plane_camera(size, t), plane_camera(size, t + 1)
+        for y in range(top, h):
+            for x in range(w):
+                p = ground_point(cb, size, x, y)
+                ax, ay = project(ca, size, p)
+                if ax < 0 or ax > w - 1 or ay < top or ay > h - 1:
+                    continue
+                vb, va = b[y][x], bilinear(a, ax, ay)
+                if not (vb < INK or va < INK):
+                    continue
+                la, ba = plane_octaves(ca, size, p, target)
+                lb, bb = plane_octaves(cb, size, p, target)
+                fade = fading_between(la, lb)
+                clamp = not fade and ba != bb
+                lo, hi = min(va, vb), max(va, vb)
+                r["ink"] += 1
+                r["fading"] += fade
+                r["clamp"] += clamp
+                for i, tol in enumerate(tols):
+                    if lo < INK - tol and hi > INK + tol:
+                        r["changed"][i] += 1
+                        r["fading_changed"][i] += fade
+                        r["clamp_changed"][i] += clamp
+    n = max(1, r["ink"])
+    r["share_all"] = [c / n for c in r["changed"]]
+    r["share_not_fading"] = [(c - f - k) / n for c, f, k in zip(r["changed"], r["fading_changed"], r["clamp_changed"])]
+    return r
+
+
+def plane_bands(h):
+    """Bands of rows r below the horizon (row h/3): [3, 6), [6, 12), ..., [96, 2h/3)."""
+    out, r = [], 3
+    while r < 96:
+        out.append((r, 2 * r))
+        r *= 2
+    out.append((96, 2 * h // 3))
+    return out
+
+
+def plane_depth(size, r):
+    """The distance along z from the camera to the plane r rows below the horizon."""
+    p = ground_point(plane_camera(size, 0), size, size[0] / 2, size[1] / 3 + r - 0.5)
+    return p[2]
 
 
 def render_swimming(frames, size, x_first, target, octaves, scales=None, tols=TOLS):
@@ -300,15 +437,16 @@ def render_swimming(frames, size, x_first, target, octaves, scales=None, tols=TO
 
 def aa_flicker(exe, qcmp, size, frames, work):
     """bench/aa.sh's flicker on its receding plane (screen_plane_dolly.pov): the mean over the
-    consecutive pairs of qmap-compare's mean abs diff over the static region."""
+    consecutive pairs of qmap-compare's mean abs diff over the static region; and each
+    configuration's first and last frame (PNG)."""
     sys.path.insert(0, HERE)
     import aa  # noqa: E402  (its regions)
     reg = aa.regions(*size)["static"]
-    out = {}
-    for k, q in CONFIGS:
+    out, first_last = {}, {}
+    for k, declares in PLANE_CONFIGS:
         d = os.path.join(work, "plane_" + k)
         os.makedirs(d, exist_ok=True)
-        args = [exe, "+I" + os.path.join(HERE, "screen", "scenes", "screen_plane_dolly.pov"), "Declare=QMS=%d" % q,
+        args = [exe, "+I" + PLANE] + declares + [
                 "+W%d" % size[0], "+H%d" % size[1], "-D", "+WT1", "-V", "+GS", "+GR", "-GW", "-GD", "+FN", "-A",
                 "+KFI1", "+KFF%d" % frames, "+O" + os.path.join(d, "frame.png")]
         p = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=d)
@@ -321,7 +459,24 @@ def aa_flicker(exe, qcmp, size, frames, work):
                                    "%d,%d,%d,%d" % reg], stdout=subprocess.PIPE, text=True).stdout
             vals.append(float(re.search(r"^mean abs diff: (\S+)$", text, re.M).group(1)))
         out[k] = statistics.mean(vals)
-    return out, reg
+        first_last[k] = (os.path.join(d, names[0]), os.path.join(d, names[-1]))
+    return out, reg, first_last
+
+
+def labelled_mosaic(panels, size, columns, picture, work, tag):
+    """panels: (image, label) in reading order, each shown at size with its label above."""
+    labelled = []
+    for i, (img_path, label) in enumerate(panels):
+        out = os.path.join(work, "%s_panel%d.png" % (tag, i))
+        args = ["oiiotool", img_path, "--resize", "%dx%d" % size, "--pattern", "constant:color=1,1,1",
+                "%dx%d" % (size[0], size[1] + 24), "3", "--paste", "+0+24"]
+        if os.path.exists(FONT):
+            args += ["--text:x=6:y=18:size=15:color=0,0,0:font=%s" % FONT, label]
+        subprocess.run(args + ["-o", out], check=True, stdout=subprocess.DEVNULL)
+        labelled.append(out)
+    os.makedirs(os.path.dirname(picture), exist_ok=True)
+    subprocess.run(["oiiotool"] + labelled + ["--mosaic:pad=4", "%dx%d" % (columns, len(panels) // columns), "-o",
+                   picture], check=True, stdout=subprocess.DEVNULL)
 
 
 def main():
@@ -332,6 +487,7 @@ def main():
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
     ap.add_argument("--out", default=os.path.join(HERE, "results", "screen.md"))
     ap.add_argument("--picture", default=os.path.join(ROOT, "docs", "images", "screen_wall.png"))
+    ap.add_argument("--plane-picture", default=os.path.join(ROOT, "docs", "images", "screen_plane.png"))
     a = ap.parse_args()
     size = tuple(int(v) for v in a.size.split("x"))
     build = os.path.abspath(a.build)
@@ -416,33 +572,103 @@ def main():
         m = re.search(r"^%s toward the wall 0\.04 a frame: .*share_all (\S+) share_not_fading (\S+)$" % k, swim, re.M)
         analytic[k] = (m.group(1), m.group(2))
     plane_size = (size[0], size[0] * 3 // 4)
-    aa_fl, aa_reg = aa_flicker(exe, os.path.join(build, "bin", "qmap-compare"), plane_size, a.frames, work)
+    aa_fl, aa_reg, plane_frames = aa_flicker(exe, os.path.join(build, "bin", "qmap-compare"), plane_size, a.frames,
+                                             work)
 
-    # the picture: object-space | screen-stable, first and last dolly frame, labelled
-    panels = [(first_last["object"][0], "object-space, frame 1"), (first_last["screen"][0], "screen_gap 0.02, frame 1"),
-              (first_last["object"][1], "object-space, frame %d" % a.frames),
-              (first_last["screen"][1], "screen_gap 0.02, frame %d" % a.frames)]
-    os.makedirs(os.path.dirname(a.picture), exist_ok=True)
-    labelled = []
-    for i, (img_path, label) in enumerate(panels):
-        out = os.path.join(work, "panel%d.png" % i)
-        args = ["oiiotool", img_path, "--pattern", "constant:color=1,1,1", "%dx%d" % (size[0], size[1] + 24), "3",
-                "--paste", "+0+24"]
-        if os.path.exists(FONT):
-            args += ["--text:x=6:y=18:size=15:color=0,0,0:font=%s" % FONT, label]
-        subprocess.run(args + ["-o", out], check=True, stdout=subprocess.DEVNULL)
-        labelled.append(out)
-    subprocess.run(["oiiotool"] + labelled + ["--mosaic:pad=4", "2x2", "-o", a.picture], check=True,
-                   stdout=subprocess.DEVNULL)
+    # the pictures: object-space | screen-stable, first and last dolly frame, labelled
+    off = "screen_gap 0.02, foreshortening off"
+    labelled_mosaic([(first_last["object"][0], "object-space, frame 1"), (first_last["screen"][0], off + ", frame 1"),
+                     (first_last["object"][1], "object-space, frame %d" % a.frames),
+                     (first_last["screen"][1], off + ", frame %d" % a.frames)], size, 2, a.picture, work, "wall")
+    names = {"object": "object-space", "foreshortened": "screen_gap 0.02", "screen": "foreshortening off"}
+    labelled_mosaic([(plane_frames[k][i], "%s, frame %d" % (names[k], 1 if i == 0 else a.frames))
+                     for i in (0, 1) for k, _ in PLANE_CONFIGS], (plane_size[0] // 2, plane_size[1] // 2), 3,
+                    a.plane_picture, work, "plane")
+
+    # the plane, screen_foreshortening on: spacing of the lines along z per band of rows (the
+    # row spectrum over every 4th row of the middle half of the columns), tone per band (the
+    # cross-hatch), swimming in the dolly
+    pw, ph = size
+    horizon = ph // 3
+    pbands = plane_bands(ph)
+    plane = {}
+    for k, declares in PLANE_CONFIGS:
+        single = os.path.join(work, "plane_%s_lines.ppm" % k)
+        cross = os.path.join(work, "plane_%s_cross.ppm" % k)
+        render_plane(exe, declares + ["Declare=Sets=1"], size, single)
+        render_plane(exe, declares, size, cross)
+        si, ci = read_ppm(single), read_ppm(cross)
+        plane[k] = []
+        for r0, r1 in pbands:
+            ys = list(range(horizon + r0, min(ph, horizon + r1)))
+            rows = [[1.0 - si[y][x] for x in range(pw // 4, 3 * pw // 4)] for y in ys[::4]]
+            ink = sum(1.0 - ci[y][x] for y in ys for x in range(pw)) / (len(ys) * pw)
+            plane[k].append({"spacing": dominant_period(rows), "ink": ink})
+    d = os.path.join(work, "plane_swim")
+    os.makedirs(d, exist_ok=True)
+    render_plane(exe, ["Declare=QMS=1"], size, os.path.join(d, "frame.ppm"), ["+KFI1", "+KFF%d" % a.frames])
+    names_ = sorted((f for f in os.listdir(d) if f.endswith(".ppm")), key=lambda f: int(re.search(r"(\d+)\.ppm$", f).group(1)))
+    plane_swim = render_swimming_plane([read_ppm(os.path.join(d, f)) for f in names_], size, SCREEN_GAP * size[0])
 
     # cost, repeatable: callgrind's inclusive count of the render phase, side by side
     ir = {k: callgrind(exe, q, (size[0] // 2, size[1] // 2), work, k) for k, q in CONFIGS}
+    ir_plane = {k: callgrind(exe, 0, (size[0] // 2, size[1] // 2), work, "plane_" + k, PLANE,
+                             declares + ["Declare=Ink=1"]) for k, declares in PLANE_CONFIGS[:2]}
 
     target = SCREEN_GAP * size[0]
+    pl_sp = [e["spacing"] for e in plane["foreshortened"]]
+    pl_tone = max(abs(e["ink"] - o["ink"]) for e, o in zip(plane["foreshortened"], plane["object"]))
     lines = ["# Screen-stable marks (screen_gap %g), %dx%d" % (SCREEN_GAP, size[0], size[1]), "",
-             "Written by bench/screen.sh (bench/screen.py). Scene: bench/screen/scenes/screen_wall.pov, a wall "
-             "receding from %.2f to %.1f units (%.0fx), vertical lines gap 0.05 width 0.015, filter on in both. "
-             "Target spacing %.1f pixels." % (table[-1]["depth"], table[0]["depth"], table[0]["depth"] / table[-1]["depth"], target), "",
+             "Written by bench/screen.sh (bench/screen.py). Target spacing %.1f pixels, filter on throughout." % target, "",
+             "## The receding plane: screen_gap with screen_foreshortening on (the default)", "",
+             "Scene: bench/screen/scenes/screen_plane_dolly.pov, the ground plane below a horizon on row H/3, "
+             "cross-hatched (lines along x and z, gap 0.05 width 0.015); one image row is one depth, from %.1f units "
+             "at the bottom to %.0f at %d rows below the horizon (%.0fx). Spacing: the lines along z alone (Sets=1), "
+             "the row spectrum over every 4th row of the middle half of the columns. Ink: the cross-hatch, black on "
+             "white, linear output." % (plane_depth(size, pbands[-1][1] - 1), plane_depth(size, pbands[0][0]),
+                                       pbands[0][0], plane_depth(size, pbands[0][0]) / plane_depth(size, pbands[-1][1] - 1)),
+             "",
+             "| rows below the horizon | depth | object-space spacing (px) | screen_gap spacing (px) | off: spacing (px) | object ink | screen_gap ink | off: ink |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|"]
+    for i, (r0, r1) in enumerate(pbands):
+        o, f, s = plane["object"][i], plane["foreshortened"][i], plane["screen"][i]
+        lines.append("| %d-%d | %.1f | %.1f | %.1f | %.1f | %.3f | %.3f | %.3f |" % (
+            r0, r1 - 1, plane_depth(size, (r0 + r1) / 2), o["spacing"], f["spacing"], s["spacing"], o["ink"], f["ink"],
+            s["ink"]))
+    ps = plane_swim
+    lines += ["",
+              "| measure | object-space | screen_gap 0.02 | screen_gap, foreshortening off | goal |", "|---|---:|---:|---:|---|",
+              "| spacing of the lines along the depth, over all bands (px) | %.1f .. %.1f | %.1f .. %.1f (%.2f .. %.2f of target) | %.1f .. %.1f | 0.5 .. 2 of target |" % (
+                  min(e["spacing"] for e in plane["object"]), max(e["spacing"] for e in plane["object"]),
+                  min(pl_sp), max(pl_sp), min(pl_sp) / target, max(pl_sp) / target,
+                  min(e["spacing"] for e in plane["screen"]), max(e["spacing"] for e in plane["screen"])),
+              "| tone: worst band's difference of mean ink to object-space | - | %.3f | %.3f | <= 0.05 |" % (
+                  pl_tone, max(abs(e["ink"] - o["ink"]) for e, o in zip(plane["screen"], plane["object"]))),
+              "| flicker as bench/aa.sh: receding plane %dx%d, static region %s (dolly 0.24 a frame, %d frames) | %.4f | %.4f | %.4f | screen_gap <= object |" % (
+                  plane_size[0], plane_size[1], ",".join(str(v) for v in aa_reg), a.frames, aa_fl["object"],
+                  aa_fl["foreshortened"], aa_fl["screen"]),
+              "| swimming from the renders, plane dolly: ink pixels; share in a fading octave; share in the clamp (not fading) | - | %d; %.3f; %.3f | - | - |" % (
+                  ps["ink"], ps["fading"] / max(1, ps["ink"]), ps["clamp"] / max(1, ps["ink"])),
+              "| swimming from the renders, plane dolly: share of ink pixels that change, all (margin %.2f) | - | %.5f | - | - |" % (
+                  TOL, ps["share_all"][0]),
+              "| swimming from the renders, plane dolly: share that change outside a fading octave and the clamp (margin %.2f) | - | %.5f | - | < 0.01 |" % (
+                  TOL, ps["share_not_fading"][0]),
+              "| the same at the margins %s | - | %s | - | - |" % (
+                  " / ".join("%g" % v for v in TOLS[1:]), " / ".join("%.4f" % v for v in ps["share_not_fading"][1:])),
+              "| cost: render-phase instructions at %dx%d (callgrind, TraceTask::Run, Ink=1, baseline path) | %d | %d (ratio %.3f) | - | ratio <= 1.05 |" % (
+                  size[0] // 2, size[1] // 2, ir_plane["object"], ir_plane["foreshortened"],
+                  ir_plane["foreshortened"] / ir_plane["object"]),
+              "",
+              "Swimming on the plane: as on the wall below, through the plane's cameras, from 2 rows below the "
+              "horizon; a pair is in a fading octave when lambda = log2(2 T f_t / g0) (f_t the ray cone's width, "
+              "the same for both sets) passes a fade window, and in the clamp when, not fading, some set's beta(q), "
+              "q = T f_t / f, differs between the frames (qmap-reference.md section 5.9).",
+              "",
+              "## The receding wall: screen_gap with screen_foreshortening off", "",
+             "Scene: bench/screen/scenes/screen_wall.pov, a wall "
+             "receding from %.2f to %.1f units (%.0fx), vertical lines (across its slant) gap 0.05 width 0.015, "
+             "screen_foreshortening off (Declare=QMSF=0, the scene's default)." % (
+                 table[-1]["depth"], table[0]["depth"], table[0]["depth"] / table[-1]["depth"]), "",
              "| columns | depth | object-space spacing (px) | screen spacing (px) | object ink | screen ink | ink difference |",
              "|---|---:|---:|---:|---:|---:|---:|"]
     for e in table:
@@ -467,9 +693,9 @@ def main():
               "| tone: worst 40-column band's difference (a band holds about 3 periods) | - | %.3f | - |" % band_tone,
               "| flicker, wall dolly, raw frame difference (mean abs diff) | %.4f | %.4f | - |" % (flicker["object"], flicker["screen"]),
               "| flicker, wall dolly, motion-compensated (mean abs diff) | %.4f | %.4f | screen <= object |" % (flicker_mc["object"], flicker_mc["screen"]),
-              "| flicker as bench/aa.sh: receding plane %dx%d, static region %s | %.4f | %.4f | screen <= object |" % (
+              "| flicker as bench/aa.sh: receding plane %dx%d, static region %s (screen_foreshortening off) | %.4f | %.4f | - |" % (
                   plane_size[0], plane_size[1], ",".join(str(v) for v in aa_reg), aa_fl["object"], aa_fl["screen"]),
-              "| cost: render-phase instructions at %dx%d (callgrind, TraceTask::Run) | %d | %d (ratio %.3f) | ratio <= 1.05 |" % (
+              "| cost: render-phase instructions at %dx%d (callgrind, TraceTask::Run, baseline path) | %d | %d (ratio %.3f) | ratio <= 1.05 |" % (
                   size[0] // 2, size[1] // 2, ir["object"], ir["screen"], ir["screen"] / ir["object"]),
               "| trace time at twice the size, median of %d interleaved runs (s) | %.3f | %.3f (ratio %.3f) | - |" % (
                   a.runs, statistics.median(times["object"]), statistics.median(times["screen"]),
