@@ -404,6 +404,111 @@ double static_flicker(const std::string& tag, const std::vector<std::string>& de
   return sum / (frames - 1);
 }
 
+// bench/screen.py's render_swimming_plane at a small size: the plane's dolly (0.24 a frame
+// along z), the cross-hatch in black and white, linear output. Each plane pixel of frame t + 1
+// (from 2 rows below the horizon) is paired with the point of frame t that shows the same
+// plane point, read bilinearly; ink, changed and the margin as on the wall. A pair is in a
+// fading octave when lambda = log2(2 T W / g0) (W the ray cone's width at the point: both
+// sets lie in the plane) passes a fade window, and in the clamp when, not fading, some set's
+// beta(q) differs, q = T / |H|, |H| = sqrt(1 + (v_k / v_y)^2) for the set of normal k.
+struct PlaneCamera {
+  int w, h;
+  Vec o, d, r, u;
+  PlaneCamera(int width, int height, int t) : w(width), h(height) {
+    const double aspect = double(w) / h, thv = std::tan(M_PI / 6.0) / aspect, tilt = std::atan(thv / 3.0);
+    o = {0.0, 1.0, 0.24 * t};
+    d = {0.0, -std::sin(tilt) / (2.0 * thv), std::cos(tilt) / (2.0 * thv)};
+    r = {aspect, 0.0, 0.0};
+    u = {0.0, std::cos(tilt), std::sin(tilt)};
+  }
+  Vec ground(double px, double py) const {  // the plane point under pixel (px, py), below the horizon
+    const Vec ray = d + r * ((px + 0.5) / w - 0.5) + u * (0.5 - (py + 0.5) / h);
+    return o + ray * (-o.y / ray.y);
+  }
+  void project(Vec p, double* px, double* py) const {
+    const Vec v = p - o;
+    const double along = dot(v, d) / dot(d, d);
+    *px = (dot(v, r) / dot(r, r) / along + 0.5) * w - 0.5;
+    *py = (0.5 - dot(v, u) / dot(u, u) / along) * h - 0.5;
+  }
+  double lambda(Vec p) const {
+    const Vec v = p - o;
+    const Vec ray = v * (dot(d, d) / dot(v, d));
+    const double rr = dot(ray, ray);
+    double s2 = 0.0;
+    for (const Vec e : {r * (1.0 / w), u * (1.0 / h)}) s2 += (dot(e, e) - dot(e, ray) * dot(e, ray) / rr) / rr;
+    return std::log2(2.0 * 0.02 * w * std::sqrt(s2 / 2.0) * std::sqrt(dot(v, v)) / kWallGap);
+  }
+  double beta(Vec p, bool alongX) const {  // qmap::screenContrast(q)
+    const Vec v = p - o;
+    const double k = (alongX ? v.x : v.z) / v.y, q = 0.02 * w / std::sqrt(1.0 + k * k);
+    if (q >= 4.0) return 1.0;
+    if (q <= 2.0) return 0.0;
+    const double t = (q - 2.0) / 2.0;
+    return t * t * (3.0 - 2.0 * t);
+  }
+};
+
+struct PlaneSwimming {
+  long ink = 0, fading = 0, clamp = 0, changed = 0, excused = 0;
+  double share_all() const { return ink ? double(changed) / ink : 0.0; }
+  double share_not_fading() const { return ink ? double(changed - excused) / ink : 0.0; }
+};
+
+PlaneSwimming plane_swimming(bool swim) {
+  const int w = 640, h = 240, frames = 8;
+  std::vector<Image> all;
+  render_plane(swim ? "swim" : "stable",
+               {"Declare=QMS=1", "Declare=Ink=1", "File_Gamma=1.0", "Declare=Swim=" + std::to_string(swim ? 1 : 0)},
+               frames, w, h, &all);
+  PlaneSwimming s;
+  for (const Image& i : all)
+    if (!i.valid()) {
+      ADD_FAILURE() << i.error;
+      return s;
+    }
+  const int top = (h + 2) / 3 + 2;
+  for (int t = 0; t + 1 < frames; ++t) {
+    const PlaneCamera ca(w, h, t), cb(w, h, t + 1);
+    for (int y = top; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        const Vec p = cb.ground(x, y);
+        double ax, ay;
+        ca.project(p, &ax, &ay);
+        if (ax < 0 || ax > w - 1 || ay < top || ay > h - 1) continue;
+        const double vb = value(all[t + 1], x, y), va = bilinear(all[t], ax, ay);
+        if (!(vb < 0.5 || va < 0.5)) continue;
+        const bool fade = fading_between(ca.lambda(p), cb.lambda(p));
+        const bool clamp = !fade && (ca.beta(p, true) != cb.beta(p, true) || ca.beta(p, false) != cb.beta(p, false));
+        const bool changed = std::min(va, vb) < 0.5 - kMargin && std::max(va, vb) > 0.5 + kMargin;
+        ++s.ink;
+        s.fading += fade;
+        s.clamp += clamp;
+        s.changed += changed;
+        s.excused += changed && (fade || clamp);
+      }
+    }
+  }
+  return s;
+}
+
+TEST(ScreenGap, ForeshorteningPlaneDollyInkChangesOnlyWhereItFades) {
+  // 640 x 240, 8 frames (bench/results/screen.md, 16 frames: the same): 0.007% of the ink
+  // pixels change, none outside a fading octave or the clamp; the swimming control (the
+  // Q-map moving with the camera along z and as far along x: lines that slide over the plane)
+  // changes far more.
+  const PlaneSwimming stable = plane_swimming(false), swim = plane_swimming(true);
+  std::printf("plane dolly: ink %ld, fading %ld, clamp %ld, share_all %.5f, share_not_fading %.5f; swimming control: "
+              "share_all %.3f, share_not_fading %.3f\n", stable.ink, stable.fading, stable.clamp, stable.share_all(),
+              stable.share_not_fading(), swim.share_all(), swim.share_not_fading());
+  ASSERT_GT(stable.ink, 10000);
+  EXPECT_GT(stable.fading, 0);
+  EXPECT_GT(stable.clamp, 0);
+  EXPECT_LT(stable.share_not_fading(), 0.01) << "ink " << stable.ink << ", changed " << stable.changed;
+  // the measure sees swimming: 37% of the control's ink pixels change, 7% outside the windows
+  EXPECT_GT(swim.share_not_fading(), 0.04) << "ink " << swim.ink << ", changed " << swim.changed;
+}
+
 TEST(ScreenGap, ForeshorteningKeepsTheRowsBelowTheHorizonStill) {
   // bench/results/screen.md at 640 x 480: 0.0000 against the object-space Q-map's 0.0014.
   // With screen_foreshortening off the lines across the view keep the target spacing up to

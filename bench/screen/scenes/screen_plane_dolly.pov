@@ -14,12 +14,17 @@
 //                     not change in the dolly; 2: the cross-hatch [2]
 //   Declare=Ink=0|1   1: black lines on white paper, ambient 1 (for linear output,
 //                     File_Gamma=1.0, a pixel's ink is 1 - its value) [0]
+//   Declare=Swim=0|1  1: the swimming control of the no-swimming measure
+//                     (tests/render/screen_test.cpp): the Q-map moves with the camera along z
+//                     and as far along x, so that the lines across the view keep their places
+//                     on the image and the lines along it slide sideways over the plane [0]
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 #ifndef (QMS) #declare QMS = 1; #end
 #ifndef (QMSF) #declare QMSF = 1; #end
 #ifndef (Sets) #declare Sets = 2; #end
 #ifndef (Ink) #declare Ink = 0; #end
+#ifndef (Swim) #declare Swim = 0; #end
 #declare Camera_Z = 0.24 * max(frame_number - 1, 0);
 
 #declare Aspect = image_width / image_height;
@@ -55,6 +60,7 @@ plane { y, 0
         out { color rgb <1, 0.99, 0.96> }
       #end
       filter on
+      #if (Swim) translate <1, 0, 1> * Camera_Z #end
       #if (QMS) screen_gap 0.02 screen_foreshortening QMSF #end
     }
   }
