@@ -12,6 +12,7 @@
 #   scenes.fig.<file>          parse + render scenes/<file>.pov at 64x48
 #   scenes.gallery.contact_sheet  the same for scenes/gallery/contact_sheet.pov
 #   scenes.gallery.pattern_styles the same for scenes/gallery/pattern_styles.pov
+#   scenes.gallery.screen_stable  the same for scenes/gallery/screen_stable.pov
 #
 # Uses QMAP_POVRAY_EXECUTABLE (the patched binary) and OpenImageIO. Also
 # configures on its own:
@@ -85,13 +86,14 @@ set_tests_properties(scenes.styles_list PROPERTIES LABELS render)
 # ---- figure scenes and the contact sheet: parse + tiny render ---------------------------
 file(GLOB _figs ${QMAP_TOP_DIR}/scenes/fig*.pov)
 foreach(_fig IN LISTS _figs ITEMS ${QMAP_TOP_DIR}/scenes/gallery/contact_sheet.pov
-                                   ${QMAP_TOP_DIR}/scenes/gallery/pattern_styles.pov)
+                                   ${QMAP_TOP_DIR}/scenes/gallery/pattern_styles.pov
+                                   ${QMAP_TOP_DIR}/scenes/gallery/screen_stable.pov)
   get_filename_component(_stem ${_fig} NAME_WE)
   if(_stem MATCHES "_mesh$" AND NOT QMAP_SCENE_MESH_DIR)
     continue()  # its mesh (bunny.inc, head.inc) is made by the superbuild's qmap-mesh step
   endif()
   get_filename_component(_dir ${_fig} DIRECTORY)
-  if(_stem STREQUAL "contact_sheet" OR _stem STREQUAL "pattern_styles")
+  if(_dir MATCHES "/gallery$")
     set(_test scenes.gallery.${_stem})
   else()
     set(_test scenes.fig.${_stem})
