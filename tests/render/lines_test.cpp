@@ -156,6 +156,7 @@ class Lines : public ::testing::Test {
   static Camera camera(V3 eye, V3 look_at) { return Camera(eye, look_at, 40, W, H); }
 
   void expect_round_profile(int shape) const;
+  void expect_dashes_move_with_the_object(int pattern) const;
   void expect_same_ink(const Image& reference, int reference_factor, const Image& test, int test_factor,
                        const std::string& what) const;
 
@@ -453,10 +454,11 @@ TEST_F(Lines, RefractedLines) {
 // (6 pixels, a quarter of the dashes' period) with its texture, the sphere's
 // dashed profile is the first picture moved by 6 pixels, and not the same
 // picture (the dashes are not fixed to the screen).
-TEST_F(Lines, DashesMoveWithTheObject) {
+void Lines::expect_dashes_move_with_the_object(int pattern) const {
   constexpr int kShift = 6;  // 60 pixels per unit
-  const Image a = render_lines("at0", 5);
-  const Image b = render_lines("moved", 5, {"Shift=0.1"});
+  const std::string p = "Pattern=" + std::to_string(pattern);
+  const Image a = render_lines("at0_p" + std::to_string(pattern), 5, {p});
+  const Image b = render_lines("moved_p" + std::to_string(pattern), 5, {"Shift=0.1", p});
   long ink = 0, moved_same = 0, fixed_same = 0, surface = 0;
   for (int y = kShift; y < H; ++y)
     for (int x = 0; x < W; ++x) {
@@ -474,6 +476,12 @@ TEST_F(Lines, DashesMoveWithTheObject) {
   EXPECT_LE(fixed_same, ink * 70 / 100) << "dashes look fixed to the screen; in " << dir;
   EXPECT_GT(surface, 20000);
 }
+
+TEST_F(Lines, DashesMoveWithTheObject) { expect_dashes_move_with_the_object(0); }
+
+// The same dashes from a pattern (gradient y) in the line style's Q-map: it is
+// evaluated with the rendering thread's data there too.
+TEST_F(Lines, PatternDashesMoveWithTheObject) { expect_dashes_move_with_the_object(1); }
 
 // ---- resolution, threads, stock ---------------------------------------------------------
 

@@ -9,7 +9,8 @@
 //          3 a cylinder (radius 0.8, y 0..1.5) standing on a box (y -1..0), two objects
 //          4 a cube behind a glass sphere (Glass 0: no sphere)
 //          5 dashed (Q-mapped) profile of a sphere, orthographic camera, the
-//            sphere translated by <0, Shift, 0> with its texture
+//            sphere translated by <0, Shift, 0> with its texture; Pattern 1: the
+//            line style's Q-map draws the same dashes from a pattern (gradient y)
 //   Lines  1 lines on (0: the same scene without them)
 //   Width  the lines' width, a fraction of the image width [0.01]
 //   Angle  the inner lines' crease angle [45]
@@ -27,6 +28,7 @@ global_settings { assumed_gamma 1 }
 #ifndef (Shift) #declare Shift = 0; #end
 #ifndef (Angle) #declare Angle = 45; #end
 #ifndef (Shell) #declare Shell = 0; #end
+#ifndef (Pattern) #declare Pattern = 0; #end
 
 background { rgb <0, 1, 0> }
 
@@ -115,7 +117,11 @@ background { rgb <0, 1, 0> }
       lines {
         profile { width 0.01 color rgb 0 } inner off boundary off
         // dashes 0.2 long every 0.4 along y, fixed to the sphere
-        qmap { slab_set { normal y } gap 0.4 width 0.2 width_adjust off marks { "01" } filter off }
+        #if (Pattern)
+          qmap { pattern { gradient y frequency 2.5 threshold 0.5 } filter off }
+        #else
+          qmap { slab_set { normal y } gap 0.4 width 0.2 width_adjust off marks { "01" } filter off }
+        #end
       }
     }
     translate <0, Shift, 0>
