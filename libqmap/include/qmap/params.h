@@ -149,7 +149,7 @@ struct QMapParams {
     // G_t the gradient of d within the surface), so distance no longer
     // scales the marks but a surface's slant still crowds the lines across
     // it, as in a perspective drawing; where they crowd closer than
-    // kScreenClampStart pixels they fade to their mean tone (with filter on).
+    // kScreenCrowdFull pixels they fade to their mean tone (with filter on).
     // Off: the octave follows the footprint's own extent along each set
     // (W |H|), so the lines across a slanted surface keep the spacing too.
     bool screenForeshortening = true;
