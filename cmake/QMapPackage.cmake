@@ -101,7 +101,7 @@ foreach(_pair IN ITEMS povray-qmap:docs povray-qmap-tools:tools libqmap-dev:qmap
           DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/${_package} COMPONENT ${_component})
 endforeach()
 # lintian: what it says that is not so (each override says why)
-foreach(_pair IN ITEMS povray-qmap-tools:tools libqmap-dev:qmap)
+foreach(_pair IN ITEMS povray-qmap-tools:tools)
   string(REPLACE ":" ";" _pair "${_pair}")
   list(GET _pair 0 _package)
   list(GET _pair 1 _component)

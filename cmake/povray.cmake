@@ -30,6 +30,8 @@ file(GLOB_RECURSE QMAP_POVRAY_QMAP_HEADERS CONFIGURE_DEPENDS
 
 add_custom_command(
   OUTPUT "${QMAP_POVRAY_EXECUTABLE}"
+  # a fresh stage: nothing left from an earlier layout (lib/ before lib/<triplet>)
+  COMMAND "${CMAKE_COMMAND}" -E rm -rf "${QMAP_POVRAY_STAGE}"
   COMMAND "${CMAKE_COMMAND}" --install "${CMAKE_BINARY_DIR}"
           --component qmap --prefix "${QMAP_POVRAY_STAGE}"
   # the library path compiled in: the include files, then the meshes made for the

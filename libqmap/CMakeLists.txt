@@ -17,6 +17,14 @@ if(QMAP_TOP_LEVEL)
   endif()
 endif()
 
+# Debian's multi-arch layout (lib/<triplet>) for libqmap.a, its CMake package and qmap.pc,
+# whatever the prefix: the compiler's, find_package's and pkg-config's default paths hold
+# <prefix>/lib/<triplet> for /usr and /usr/local alike (GNUInstallDirs itself picks it
+# only for the prefix /usr, and CPack packages for /usr from a /usr/local build).
+if(CMAKE_LIBRARY_ARCHITECTURE AND NOT DEFINED CACHE{CMAKE_INSTALL_LIBDIR})
+  set(CMAKE_INSTALL_LIBDIR "lib/${CMAKE_LIBRARY_ARCHITECTURE}" CACHE PATH
+      "Object code libraries (lib/<multi-arch triplet>)")
+endif()
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 

@@ -25,7 +25,7 @@
 #     rebuilds only what really changed;
 #   * unix/prebuild.sh runs again only when configure.ac, prebuild.sh or the
 #     list of source files changed; configure only when its inputs changed;
-#   * make (with ccache) relinks when QMAP_PREFIX/lib/libqmap.a changes.
+#   * make (with ccache) relinks when QMAP_PREFIX/lib*/libqmap.a changes.
 set -euo pipefail
 
 if [ $# -lt 2 ]; then

@@ -61,7 +61,10 @@ pov_under() {  # SANITIZE DIR -> DIR/bin/povray-qmap
   cmake -S "$root/tests/hardening/sanitize" -B "$dir/libqmap-build" -G Ninja -DCMAKE_CXX_COMPILER="$(command -v "$cxx")" \
         -DQMAP_SANITIZE="$san" >/dev/null
   cmake --build "$dir/libqmap-build" --target qmap -j "$jobs" >/dev/null
+  rm -rf "$dir/stage"  # a fresh stage: nothing left from an earlier layout
   cmake --install "$dir/libqmap-build" --component qmap --prefix "$dir/stage" >/dev/null
+  local pcdir  # lib/<triplet>/pkgconfig on Debian (libqmap/CMakeLists.txt)
+  pcdir=$(dirname "$(find "$dir/stage"/lib* -path '*/pkgconfig/qmap.pc' | head -n 1)")
   local src=$dir/$(basename "$tree")
   mkdir -p "$src"
   # sources and generated build files, no objects (tar: rsync is not installed everywhere)
@@ -72,10 +75,10 @@ pov_under() {  # SANITIZE DIR -> DIR/bin/povray-qmap
   local cc=gcc cxxc=g++
   command -v ccache >/dev/null && { cc="ccache gcc"; cxxc="ccache g++"; }
   local sig
-  sig=$(printf '%s\n' "$san" "$flags" | sha1sum | cut -c1-40)
+  sig=$(printf '%s\n' "$san" "$flags" "$pcdir" | sha1sum | cut -c1-40)
   if [ ! -f "$src/config.status" ] || [ "$(cat "$src/.sanitize.sig" 2>/dev/null)" != "$sig" ]; then
     log "configuring $src ($san)"
-    (cd "$src" && PKG_CONFIG_PATH="$dir/stage/lib/pkgconfig" ./configure \
+    (cd "$src" && PKG_CONFIG_PATH="$pcdir" ./configure \
       --build=x86_64-linux-gnu --prefix=/usr --sysconfdir=/etc --localstatedir=/var \
       --disable-silent-rules --disable-maintainer-mode --disable-optimiz --disable-strip \
       --with-boost-thread=boost_thread \

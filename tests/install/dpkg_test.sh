@@ -107,11 +107,12 @@ if command -v man > /dev/null; then
   done
 fi
 
-# libqmap-dev: find_package(qmap) finds /usr/lib/cmake/qmap with no hint, and the program runs
+# libqmap-dev: find_package(qmap) finds /usr/lib/<triplet>/cmake/qmap with no hint, and the program runs
+cmake_dir=/usr/lib/$(gcc -print-multiarch)/cmake/qmap
 cmake -S "$src/libqmap/tests/consumer" -B consumer -DCMAKE_BUILD_TYPE=Release > consumer.log 2>&1 &&
   cmake --build consumer >> consumer.log 2>&1 ||
   { tail -n 20 consumer.log >&2; fail "a libqmap consumer does not build with the installed libqmap-dev"; }
-grep -q '/usr/lib/cmake/qmap' consumer/CMakeCache.txt || fail "find_package(qmap) did not use /usr/lib/cmake/qmap"
+grep -q "$cmake_dir" consumer/CMakeCache.txt || fail "find_package(qmap) did not use $cmake_dir"
 consumer/qmap_consumer > consumer.out 2>&1 || fail "the libqmap consumer failed: $(cat consumer.out)"
 
 # the stock povray: its files unchanged, and it still renders (with its own conf)
@@ -172,7 +173,7 @@ for p in "${packages[@]}"; do
   echo "dpkg_test: $p purged, none of its $(wc -l < "$work/$p.files") paths left"
 done
 for d in /usr/share/povray-qmap /usr/share/doc/povray-qmap /usr/share/doc/povray-qmap-tools \
-         /usr/share/doc/libqmap-dev /etc/povray-qmap /usr/include/qmap /usr/lib/cmake/qmap; do
+         /usr/share/doc/libqmap-dev /etc/povray-qmap /usr/include/qmap "$cmake_dir"; do
   [ ! -e "$d" ] || fail "after --purge, $d is left"
 done
 stock_sums > "$work/stock.purged"

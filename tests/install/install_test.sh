@@ -38,7 +38,8 @@ for f in bin/povray-qmap bin/qmap-compare bin/qmap-mesh bin/qmap-video bin/qmap-
          share/doc/povray-qmap/docs/styles.md share/doc/povray-qmap/tools/README.md \
          share/doc/povray-qmap/tools/qmap-farm/README.md \
          share/doc/povray-qmap/examples/demo_still_life.pov \
-         include/qmap/qmap.h lib/libqmap.a lib/pkgconfig/qmap.pc etc/povray-qmap/3.7/povray.conf; do
+         include/qmap/qmap.h "lib/$(gcc -print-multiarch)/libqmap.a" "lib/$(gcc -print-multiarch)/pkgconfig/qmap.pc" \
+         etc/povray-qmap/3.7/povray.conf; do
   [ -e "$p/$f" ] || fail "cmake --install did not install $f"
 done
 [ ! -e "$p/bin/qmap_farm" ] || fail "bin/qmap_farm: the package belongs in share/povray-qmap/python"

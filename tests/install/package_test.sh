@@ -63,8 +63,9 @@ has tools /usr/bin/qmap-compare /usr/bin/qmap-mesh /usr/bin/qmap-video /usr/bin/
   /usr/share/man/man1/qmap-compare.1.gz /usr/share/man/man1/qmap-mesh.1.gz \
   /usr/share/man/man1/qmap-video.1.gz /usr/share/man/man1/qmap-farm.1.gz \
   /usr/share/doc/povray-qmap-tools/copyright /usr/share/doc/povray-qmap-tools/changelog.Debian.gz
-has dev /usr/include/qmap/qmap.h /usr/lib/libqmap.a /usr/lib/pkgconfig/qmap.pc \
-  /usr/lib/cmake/qmap/qmapConfig.cmake /usr/lib/cmake/qmap/qmapTargets.cmake \
+lib=/usr/lib/$(gcc -print-multiarch)  # libqmap-dev's multi-arch directory
+has dev /usr/include/qmap/qmap.h $lib/libqmap.a $lib/pkgconfig/qmap.pc \
+  $lib/cmake/qmap/qmapConfig.cmake $lib/cmake/qmap/qmapTargets.cmake \
   /usr/share/doc/libqmap-dev/copyright /usr/share/doc/libqmap-dev/changelog.Debian.gz
 grep -E '^/usr/(bin|share/man)/' "$work/main.txt" | grep -v povray-qmap &&
   fail "povray-qmap holds a tool or its man page (above)"
@@ -104,7 +105,7 @@ for t in qmap-compare qmap-mesh qmap-video qmap-farm; do
   "$root/usr/bin/$t" --version > /dev/null 2>&1 || fail "the extracted $t --version failed"
 done
 # libqmap-dev: a program built with `pkg-config qmap` from the extracted root runs
-export PKG_CONFIG_PATH=$root/usr/lib/pkgconfig
+export PKG_CONFIG_PATH=$root$lib/pkgconfig
 flags=$(pkg-config --cflags --libs qmap) || fail "pkg-config qmap failed with libqmap-dev's qmap.pc"
 grep -q -- "-I$root/usr/" <<<"$flags" || fail "qmap.pc does not point into the root: $flags"
 g++ -std=c++17 "$src/libqmap/tests/consumer/main.cpp" -o consumer $flags > consumer.log 2>&1 ||
