@@ -206,7 +206,7 @@ def compensated(a, b, size, t, x_first):
 # lambda = log2(2 T f / g0) (libqmap/src/screen.cpp, qmap-reference.md section 5.9; f the
 # footprint extent from the scene's camera, as pov_patch's ray cones give it) passes
 # through a fade window [k + 0.375, k + 0.625] on the way from frame t to frame t + 1
-# (libqmap/bench/screen_sim.h's fadingBetween). Object-space marks have no octave: nothing
+# (libqmap/bench/screen_sim.h's windowsBetween). Object-space marks have no octave: nothing
 # fades.
 INK = 0.5
 TOL = 0.15

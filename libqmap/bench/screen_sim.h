@@ -93,36 +93,33 @@ struct Swimming {
     double shareAll() const { return ink ? static_cast<double>(changed) / ink : 0.0; }
 };
 
-// Whether some set's octave is fading at the point between two frames: its
-// lambda (octave + phase) passes through a fade window [o + kScreenFadeStart,
-// o + kScreenFadeEnd] on the way from frame t's footprint to frame t + 1's
-// (a frame's step can cross a whole window).
-inline bool fadingBetween(const QMap& m, const ShadeInput& a, const ShadeInput& b) {
-    ScreenOctave oa[3], ob[3];
-    if (!m.screenOctaves(a, oa) || !m.screenOctaves(b, ob)) return false;
-    const int sets = m.params().slabSets.empty() ? 3 : static_cast<int>(m.params().slabSets.size());
-    for (int s = 0; s < sets; ++s) {
-        const double la = oa[s].octave + oa[s].phase, lb = ob[s].octave + ob[s].phase;
-        const double lo = std::fmin(la, lb), hi = std::fmax(la, lb);
-        if (std::floor(hi - kScreenFadeStart) >= std::ceil(lo - kScreenFadeEnd)) return true;
-    }
-    return false;
-}
+// What changes at the point between two frames besides the lines themselves,
+// from each set's octave in both frames (QMap::screenOctaves, once a frame):
+//   fading:   some set's lambda (octave + phase) passes through a fade window
+//             [o + kScreenFadeStart, o + kScreenFadeEnd] on the way from frame t's
+//             footprint to frame t + 1's (a frame's step can cross a whole window);
+//   contrast: some set's contrast (the frequency clamp of screen_foreshortening,
+//             qmap/screen.h) differs: its lines are becoming their tone, or coming
+//             out of it. The sets' own gaps stand for their adapted ones (the first
+//             band of a Q-map without gap bands).
+struct Windows {
+    bool fading = false, contrast = false;
+};
 
-// Whether some set's contrast (the frequency clamp of screen_foreshortening,
-// qmap/screen.h) differs between two frames at the point: its lines are
-// becoming their tone, or coming out of it. The sets' own gaps stand for
-// their adapted ones (the first band of a Q-map without gap bands).
-inline bool contrastChangesBetween(const QMap& m, const ShadeInput& a, const ShadeInput& b) {
+inline Windows windowsBetween(const QMap& m, const ShadeInput& a, const ShadeInput& b) {
+    Windows w;
     ScreenOctave oa[3], ob[3];
-    if (!m.screenOctaves(a, oa) || !m.screenOctaves(b, ob)) return false;
+    if (!m.screenOctaves(a, oa) || !m.screenOctaves(b, ob)) return w;
     const QMapParams& p = m.params();
     const int sets = p.slabSets.empty() ? 3 : static_cast<int>(p.slabSets.size());
     for (int s = 0; s < sets; ++s) {
+        const double la = oa[s].octave + oa[s].phase, lb = ob[s].octave + ob[s].phase;
+        const double lo = std::fmin(la, lb), hi = std::fmax(la, lb);
+        w.fading = w.fading || std::floor(hi - kScreenFadeStart) >= std::ceil(lo - kScreenFadeEnd);
         const double g = !p.slabSets.empty() && p.slabSets[s].gap ? *p.slabSets[s].gap : p.gap.value;
-        if (oa[s].contrast(g) != ob[s].contrast(g)) return true;
+        w.contrast = w.contrast || oa[s].contrast(g) != ob[s].contrast(g);
     }
-    return false;
+    return w;
 }
 
 inline Swimming swimming(const QMap& m, int width, int height, int frames, double step, double firstColumn,
@@ -139,8 +136,8 @@ inline Swimming swimming(const QMap& m, int width, int height, int frames, doubl
                 const ShadeInput ia = a.at(p), ib = b.at(p);
                 const bool inkA = m.coverage(ia, 1.0) >= 0.5, inkB = m.coverage(ib, 1.0) >= 0.5;
                 if (!inkA && !inkB) continue;
-                const bool fade = fadingBetween(m, ia, ib);
-                const bool clamp = !fade && contrastChangesBetween(m, ia, ib);
+                const Windows w = windowsBetween(m, ia, ib);
+                const bool fade = w.fading, clamp = !fade && w.contrast;
                 ++r.ink;
                 r.fading += fade;
                 r.clamped += clamp;

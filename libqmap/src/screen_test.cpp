@@ -472,9 +472,9 @@ TEST(ScreenMarks, ResolutionDoesNotChangeTheOctaves) {
 
 TEST(ScreenMarks, NoSwimmingInADolly) {
     // 16 frames toward the wall: a surface point's ink changes only where an
-    // octave fades between the frames (sim::fadingBetween).
+    // octave fades between the frames (sim::windowsBetween).
     // With screen_foreshortening on, also where the frequency clamp changes a
-    // set's contrast (sim::contrastChangesBetween), counted apart.
+    // set's contrast (sim::windowsBetween), counted apart.
     const int W = 160, H = 120;
     for (bool foreshortening : {false, true}) {
         QMapParams p = wall(0.04, W, foreshortening);
