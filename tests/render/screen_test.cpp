@@ -147,6 +147,21 @@ TEST(ScreenGap, WithoutItTheSpacingFollowsTheDepth) {
   EXPECT_TRUE(s.front() < kTarget / 2.0 || s.front() > 2.0 * kTarget) << s.front();
 }
 
+// bench/screen's scene `name` rendered with `o` into a fresh folder <group>/<tag>: its first
+// frame, or with frames > 1 the frames 1 .. frames of its dolly (+KFI1 +KFFn), in order.
+std::vector<Image> render_frames(const std::string& name, const std::string& group, const std::string& tag,
+                                 RenderOptions o, int frames = 1) {
+  const fs::path dir = fresh_dir(group, tag);
+  if (frames > 1) o.extra.insert(o.extra.end(), {"+KFI1", "+KFF" + std::to_string(frames)});
+  const fs::path scene = config().scene_dir / ".." / ".." / ".." / "bench" / "screen" / "scenes" / name;
+  const RunResult r = render(config().patched, scene, dir / "frame.png", o);
+  EXPECT_TRUE(r.ok()) << tag << ": " << r.status() << "\n  " << r.command << "\n" << tail(r.out + r.err);
+  if (frames == 1) return {read_image(dir / "frame.png")};
+  std::vector<Image> all;
+  for (int f = 1; f <= frames; ++f) all.push_back(read_image(dir / ("frame" + std::to_string(f) + ".png")));
+  return all;
+}
+
 // ---- no swimming: a dolly toward the wall -------------------------------------------------
 // bench/screen.py's render_swimming at a small size: the wall dolly of screen_wall.pov
 // (0.04 a frame toward the wall), kSwimFrames frames of kWidth x kSwimHeight. Each wall pixel
@@ -169,11 +184,36 @@ Vec operator-(Vec a, Vec b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 Vec operator*(Vec a, double s) { return {a.x * s, a.y * s, a.z * s}; }
 double dot(Vec a, Vec b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
-// Frame t's (0-based) camera of screen_wall.pov.
-struct WallCamera {
+// A perspective camera of a w x h image as POV-Ray's CreateCameraRay makes its rays: at o,
+// direction d, right r, up u.
+struct Camera {
   int w, h;
   Vec o, d, r, u;
-  WallCamera(int width, int height, int t) : w(width), h(height) {
+  Vec ray(double px, double py) const {  // through pixel (px, py), (0, 0) the top left pixel's centre
+    return d + r * ((px + 0.5) / w - 0.5) + u * (0.5 - (py + 0.5) / h);
+  }
+  void project(Vec p, double* px, double* py) const {  // where the camera sees the point p
+    const Vec v = p - o;
+    const double along = dot(v, d) / dot(d, d);
+    *px = (dot(v, r) / dot(r, r) / along + 0.5) * w - 0.5;
+    *py = (0.5 - dot(v, u) / dot(u, u) / along) * h - 0.5;
+  }
+  // The ray cone's width at the point p (pov_patch/trace-ray-cones.patch: the RMS over the right
+  // and up pixel steps of the angle to the ray, times the distance).
+  double cone(Vec p) const {
+    const Vec v = p - o;
+    const Vec ray = v * (dot(d, d) / dot(v, d));
+    const double rr = dot(ray, ray);
+    double s2 = 0.0;
+    for (const Vec e : {r * (1.0 / w), u * (1.0 / h)}) s2 += (dot(e, e) - dot(e, ray) * dot(e, ray) / rr) / rr;
+    return std::sqrt(s2 / 2.0) * std::sqrt(dot(v, v));
+  }
+};
+
+// Frame t's (0-based) camera of screen_wall.pov.
+struct WallCamera : Camera {
+  WallCamera(int width, int height, int t) {
+    w = width, h = height;
     const double aspect = double(w) / h, tn = std::tan(M_PI / 6.0), yaw = std::atan(2.0 * tn / 3.0);
     const double k = aspect / (2.0 * tn);
     o = {0.04 * t, 0.0, 0.0};
@@ -181,25 +221,14 @@ struct WallCamera {
     r = {std::cos(yaw) * aspect, 0.0, -std::sin(yaw) * aspect};
     u = {0.0, 1.0, 0.0};
   }
-  Vec wall(double px, double py) const {  // the point of the wall x = 1 under pixel (px, py)
-    const Vec ray = d + r * ((px + 0.5) / w - 0.5) + u * (0.5 - (py + 0.5) / h);
-    return o + ray * ((1.0 - o.x) / ray.x);
-  }
-  void project(Vec p, double* px, double* py) const {
-    const Vec v = p - o;
-    const double along = dot(v, d) / dot(d, d);
-    *px = (dot(v, r) / dot(r, r) / along + 0.5) * w - 0.5;
-    *py = (0.5 - dot(v, u) / dot(u, u) / along) * h - 0.5;
+  Vec point(double px, double py) const {  // the point of the wall x = 1 under pixel (px, py)
+    const Vec v = ray(px, py);
+    return o + v * ((1.0 - o.x) / v.x);
   }
   // log2(2 T f / g0) at the wall point p, T = 0.02 w, for the Q-map scaled by `scale` along z.
   double lambda(Vec p, double scale) const {
     const Vec v = p - o;
-    const Vec ray = v * (dot(d, d) / dot(v, d));
-    const double rr = dot(ray, ray);
-    double s2 = 0.0;
-    for (const Vec e : {r * (1.0 / w), u * (1.0 / h)}) s2 += (dot(e, e) - dot(e, ray) * dot(e, ray) / rr) / rr;
-    const double cone = std::sqrt(s2 / 2.0) * std::sqrt(dot(v, v));
-    const double f = cone * std::sqrt(1.0 + (v.z / v.x) * (v.z / v.x)) / scale;
+    const double f = cone(p) * std::sqrt(1.0 + (v.z / v.x) * (v.z / v.x)) / scale;
     return std::log2(2.0 * 0.02 * w * f / kWallGap);
   }
 };
@@ -217,6 +246,29 @@ double bilinear(const Image& img, double x, double y) {
          fy * ((1 - fx) * value(img, i, j1) + fx * value(img, i1, j1));
 }
 
+// Ink is a linear value below 0.5; a pair changed when one side is below 0.5 - kMargin and
+// the other above 0.5 + kMargin.
+bool changed_ink(double va, double vb) { return std::min(va, vb) < 0.5 - kMargin && std::max(va, vb) > 0.5 + kMargin; }
+
+// Each pixel (x, y) of frames[t + 1] from column x0 and row y0 on, followed to the place where
+// frames[t] shows the same surface point (cb's point under it, projected by ca), when that lies
+// in the same region: visit(p, va, vb) with frames[t] read there bilinearly and frames[t + 1]'s
+// value, for the pairs of which either side is ink.
+template <class Cam, class Visit>
+void follow_ink(const std::vector<Image>& frames, int t, const Cam& ca, const Cam& cb, int x0, int y0, Visit visit) {
+  const int w = ca.w, h = ca.h;
+  for (int y = y0; y < h; ++y) {
+    for (int x = x0; x < w; ++x) {
+      const Vec p = cb.point(x, y);
+      double ax, ay;
+      ca.project(p, &ax, &ay);
+      if (ax < x0 || ax > w - 1 || ay < y0 || ay > h - 1) continue;
+      const double vb = value(frames[t + 1], x, y), va = bilinear(frames[t], ax, ay);
+      if (vb < 0.5 || va < 0.5) visit(p, va, vb);
+    }
+  }
+}
+
 struct Swimming {
   long ink = 0, fading = 0, changed = 0, fading_changed = 0;
   double share_all() const { return ink ? double(changed) / ink : 0.0; }
@@ -229,21 +281,15 @@ struct Swimming {
 // image and slide over the wall).
 Swimming dolly_swimming(bool swim) {
   const std::string tag = swim ? "swim" : "stable";
-  const fs::path dir = fresh_dir("ScreenGapDolly", tag);
   RenderOptions o;
   o.width = kWidth;
   o.height = kSwimHeight;
-  o.extra = {"Declare=QMS=1", "Declare=QMF=1", "Declare=Swim=" + std::to_string(swim ? 1 : 0), "+KFI1",
-             "+KFF" + std::to_string(kSwimFrames), "File_Gamma=1.0"};
-  const fs::path scene = config().scene_dir / ".." / ".." / ".." / "bench" / "screen" / "scenes" / "screen_wall.pov";
-  const RunResult r = render(config().patched, scene, dir / "frame.png", o);
+  o.extra = {"Declare=QMS=1", "Declare=QMF=1", "Declare=Swim=" + std::to_string(swim ? 1 : 0), "File_Gamma=1.0"};
+  const std::vector<Image> frames = render_frames("screen_wall.pov", "ScreenGapDolly", tag, o, kSwimFrames);
   Swimming s;
-  EXPECT_TRUE(r.ok()) << tag << ": " << r.status() << "\n  " << r.command << "\n" << tail(r.out + r.err);
-  std::vector<Image> frames;
-  for (int f = 1; f <= kSwimFrames; ++f) {
-    frames.push_back(read_image(dir / ("frame" + std::to_string(f) + ".png")));
-    if (!frames.back().valid()) {
-      ADD_FAILURE() << tag << ", frame " << f << ": " << frames.back().error;
+  for (int f = 0; f < kSwimFrames; ++f) {
+    if (!frames[f].valid()) {
+      ADD_FAILURE() << tag << ", frame " << f + 1 << ": " << frames[f].error;
       return s;
     }
   }
@@ -251,22 +297,14 @@ Swimming dolly_swimming(bool swim) {
   for (int t = 0; t + 1 < kSwimFrames; ++t) {
     const WallCamera ca(kWidth, kSwimHeight, t), cb(kWidth, kSwimHeight, t + 1);
     const double sa = swim ? 1.0 - 0.04 * t : 1.0, sb = swim ? 1.0 - 0.04 * (t + 1) : 1.0;
-    for (int y = 0; y < kSwimHeight; ++y) {
-      for (int x = x_first; x < kWidth; ++x) {
-        const Vec p = cb.wall(x, y);
-        double ax, ay;
-        ca.project(p, &ax, &ay);
-        if (ax < x_first || ax > kWidth - 1 || ay < 0 || ay > kSwimHeight - 1) continue;
-        const double vb = value(frames[t + 1], x, y), va = bilinear(frames[t], ax, ay);
-        if (!(vb < 0.5 || va < 0.5)) continue;
-        const bool fade = fading_between(ca.lambda(p, sa), cb.lambda(p, sb));
-        const bool changed = std::min(va, vb) < 0.5 - kMargin && std::max(va, vb) > 0.5 + kMargin;
-        ++s.ink;
-        s.fading += fade;
-        s.changed += changed;
-        s.fading_changed += changed && fade;
-      }
-    }
+    follow_ink(frames, t, ca, cb, x_first, 0, [&](Vec p, double va, double vb) {
+      const bool fade = fading_between(ca.lambda(p, sa), cb.lambda(p, sb));
+      const bool changed = changed_ink(va, vb);
+      ++s.ink;
+      s.fading += fade;
+      s.changed += changed;
+      s.fading_changed += changed && fade;
+    });
   }
   return s;
 }
@@ -295,21 +333,14 @@ TEST(ScreenGap, DollyInkChangesOnlyWhereTheOctaveFades) {
 // frame along z.
 constexpr int kPlaneWidth = 640, kPlaneHeight = 240;
 
-Image render_plane(const std::string& tag, const std::vector<std::string>& declares, int frames = 1,
-                   int width = kPlaneWidth, int height = kPlaneHeight, std::vector<Image>* all = nullptr) {
-  const fs::path dir = fresh_dir("ScreenGapPlane", tag);
+// The frames of the plane's dolly (one: the first alone, frame.png).
+std::vector<Image> render_plane(const std::string& tag, const std::vector<std::string>& declares, int frames = 1,
+                                int width = kPlaneWidth, int height = kPlaneHeight) {
   RenderOptions o;
   o.width = width;
   o.height = height;
   o.extra = declares;
-  if (frames > 1) o.extra.insert(o.extra.end(), {"+KFI1", "+KFF" + std::to_string(frames)});
-  const fs::path scene = config().scene_dir / ".." / ".." / ".." / "bench" / "screen" / "scenes" / "screen_plane_dolly.pov";
-  const fs::path png = dir / "frame.png";
-  const RunResult r = render(config().patched, scene, png, o);
-  EXPECT_TRUE(r.ok()) << tag << ": " << r.status() << "\n  " << r.command << "\n" << tail(r.out + r.err);
-  if (frames == 1) return read_image(png);
-  for (int f = 1; f <= frames; ++f) all->push_back(read_image(dir / ("frame" + std::to_string(f) + ".png")));
-  return all->front();
+  return render_frames("screen_plane_dolly.pov", "ScreenGapPlane", tag, o, frames);
 }
 
 // The bands of rows, r rows below the horizon: [3, 6), [6, 12), ... [96, 160).
@@ -329,7 +360,7 @@ TEST(ScreenGap, ForeshorteningPlaneKeepsTheSpacingAlongTheDepth) {
   for (int screen : {1, 0}) {
     const Image img = render_plane("spacing" + std::to_string(screen),
                                    {"Declare=QMS=" + std::to_string(screen), "Declare=Sets=1", "Declare=Ink=1",
-                                    "File_Gamma=1.0"});
+                                    "File_Gamma=1.0"})[0];
     ASSERT_TRUE(img.valid()) << img.error;
     const int horizon = kPlaneHeight / 3;
     std::vector<double> medians;
@@ -369,8 +400,8 @@ TEST(ScreenGap, ForeshorteningPlaneKeepsTheSpacingAlongTheDepth) {
 TEST(ScreenGap, ForeshorteningPlaneKeepsTheTone) {
   // The cross-hatch in black and white, linear output: the mean ink (1 - value) per band of
   // rows within 0.05 of the object-space Q-map's (filter on in both).
-  const Image object = render_plane("tone0", {"Declare=QMS=0", "Declare=Ink=1", "File_Gamma=1.0"});
-  const Image screen = render_plane("tone1", {"Declare=QMS=1", "Declare=Ink=1", "File_Gamma=1.0"});
+  const Image object = render_plane("tone0", {"Declare=QMS=0", "Declare=Ink=1", "File_Gamma=1.0"})[0];
+  const Image screen = render_plane("tone1", {"Declare=QMS=1", "Declare=Ink=1", "File_Gamma=1.0"})[0];
   ASSERT_TRUE(object.valid() && screen.valid());
   const int horizon = kPlaneHeight / 3;
   for (const auto& band : plane_bands()) {
@@ -388,8 +419,7 @@ TEST(ScreenGap, ForeshorteningPlaneKeepsTheTone) {
 // 0.08 H below it (bench/aa.py's regions).
 double static_flicker(const std::string& tag, const std::vector<std::string>& declares) {
   const int w = 320, h = 240, frames = 4;
-  std::vector<Image> all;
-  render_plane(tag, declares, frames, w, h, &all);
+  const std::vector<Image> all = render_plane(tag, declares, frames, w, h);
   const int top = (h + 2) / 3 + 1, end = int(std::floor(h / 3.0 + 0.08 * h));
   double sum = 0.0;
   for (int t = 0; t + 1 < frames; ++t) {
@@ -411,34 +441,20 @@ double static_flicker(const std::string& tag, const std::vector<std::string>& de
 // fading octave when lambda = log2(2 T W / g0) (W the ray cone's width at the point: both
 // sets lie in the plane) passes a fade window, and in the clamp when, not fading, some set's
 // beta(q) differs, q = T / |H|, |H| = sqrt(1 + (v_k / v_y)^2) for the set of normal k.
-struct PlaneCamera {
-  int w, h;
-  Vec o, d, r, u;
-  PlaneCamera(int width, int height, int t) : w(width), h(height) {
+struct PlaneCamera : Camera {
+  PlaneCamera(int width, int height, int t) {
+    w = width, h = height;
     const double aspect = double(w) / h, thv = std::tan(M_PI / 6.0) / aspect, tilt = std::atan(thv / 3.0);
     o = {0.0, 1.0, 0.24 * t};
     d = {0.0, -std::sin(tilt) / (2.0 * thv), std::cos(tilt) / (2.0 * thv)};
     r = {aspect, 0.0, 0.0};
     u = {0.0, std::cos(tilt), std::sin(tilt)};
   }
-  Vec ground(double px, double py) const {  // the plane point under pixel (px, py), below the horizon
-    const Vec ray = d + r * ((px + 0.5) / w - 0.5) + u * (0.5 - (py + 0.5) / h);
-    return o + ray * (-o.y / ray.y);
+  Vec point(double px, double py) const {  // the plane point under pixel (px, py), below the horizon
+    const Vec v = ray(px, py);
+    return o + v * (-o.y / v.y);
   }
-  void project(Vec p, double* px, double* py) const {
-    const Vec v = p - o;
-    const double along = dot(v, d) / dot(d, d);
-    *px = (dot(v, r) / dot(r, r) / along + 0.5) * w - 0.5;
-    *py = (0.5 - dot(v, u) / dot(u, u) / along) * h - 0.5;
-  }
-  double lambda(Vec p) const {
-    const Vec v = p - o;
-    const Vec ray = v * (dot(d, d) / dot(v, d));
-    const double rr = dot(ray, ray);
-    double s2 = 0.0;
-    for (const Vec e : {r * (1.0 / w), u * (1.0 / h)}) s2 += (dot(e, e) - dot(e, ray) * dot(e, ray) / rr) / rr;
-    return std::log2(2.0 * 0.02 * w * std::sqrt(s2 / 2.0) * std::sqrt(dot(v, v)) / kWallGap);
-  }
+  double lambda(Vec p) const { return std::log2(2.0 * 0.02 * w * cone(p) / kWallGap); }
   double beta(Vec p, bool alongX) const {  // qmap::screenContrast(q)
     const Vec v = p - o;
     const double k = (alongX ? v.x : v.z) / v.y, q = 0.02 * w / std::sqrt(1.0 + k * k);
@@ -457,10 +473,9 @@ struct PlaneSwimming {
 
 PlaneSwimming plane_swimming(bool swim) {
   const int w = 640, h = 240, frames = 8;
-  std::vector<Image> all;
-  render_plane(swim ? "swim" : "stable",
-               {"Declare=QMS=1", "Declare=Ink=1", "File_Gamma=1.0", "Declare=Swim=" + std::to_string(swim ? 1 : 0)},
-               frames, w, h, &all);
+  const std::vector<Image> all = render_plane(
+      swim ? "swim" : "stable",
+      {"Declare=QMS=1", "Declare=Ink=1", "File_Gamma=1.0", "Declare=Swim=" + std::to_string(swim ? 1 : 0)}, frames, w, h);
   PlaneSwimming s;
   for (const Image& i : all)
     if (!i.valid()) {
@@ -470,24 +485,16 @@ PlaneSwimming plane_swimming(bool swim) {
   const int top = (h + 2) / 3 + 2;
   for (int t = 0; t + 1 < frames; ++t) {
     const PlaneCamera ca(w, h, t), cb(w, h, t + 1);
-    for (int y = top; y < h; ++y) {
-      for (int x = 0; x < w; ++x) {
-        const Vec p = cb.ground(x, y);
-        double ax, ay;
-        ca.project(p, &ax, &ay);
-        if (ax < 0 || ax > w - 1 || ay < top || ay > h - 1) continue;
-        const double vb = value(all[t + 1], x, y), va = bilinear(all[t], ax, ay);
-        if (!(vb < 0.5 || va < 0.5)) continue;
-        const bool fade = fading_between(ca.lambda(p), cb.lambda(p));
-        const bool clamp = !fade && (ca.beta(p, true) != cb.beta(p, true) || ca.beta(p, false) != cb.beta(p, false));
-        const bool changed = std::min(va, vb) < 0.5 - kMargin && std::max(va, vb) > 0.5 + kMargin;
-        ++s.ink;
-        s.fading += fade;
-        s.clamp += clamp;
-        s.changed += changed;
-        s.excused += changed && (fade || clamp);
-      }
-    }
+    follow_ink(all, t, ca, cb, 0, top, [&](Vec p, double va, double vb) {
+      const bool fade = fading_between(ca.lambda(p), cb.lambda(p));
+      const bool clamp = !fade && (ca.beta(p, true) != cb.beta(p, true) || ca.beta(p, false) != cb.beta(p, false));
+      const bool changed = changed_ink(va, vb);
+      ++s.ink;
+      s.fading += fade;
+      s.clamp += clamp;
+      s.changed += changed;
+      s.excused += changed && (fade || clamp);
+    });
   }
   return s;
 }
