@@ -108,8 +108,11 @@ def read_ppm(path):
     return img
 
 
-def render(exe, qms, size, out, extra=()):
-    args = [exe, "+I" + SCENE, "Declare=QMS=%d" % qms, "+W%d" % size[0], "+H%d" % size[1], "-D", "+WT1",
+def render(exe, qms, size, out, extra=(), scene=SCENE, declares=None):
+    """One linear PPM render of scene (the wall's, with Declare=QMS=qms, unless declares are
+    given); its trace time in seconds."""
+    declares = declares if declares is not None else ["Declare=QMS=%d" % qms]
+    args = [exe, "+I" + scene] + list(declares) + ["+W%d" % size[0], "+H%d" % size[1], "-D", "+WT1",
             "-V", "+GS", "+GR", "-GW", "-GD", "+FP", "File_Gamma=1.0", "-A", "+O" + out] + list(extra)
     p = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=os.path.dirname(out))
     if p.returncode != 0 or "POV-Ray finished" not in p.stdout:
@@ -230,11 +233,18 @@ def _dot(a, b):
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
 
-def wall_point(cam, size, px, py):
-    """The point of the wall x = 1 under pixel (px, py) (0, 0 the top left pixel's centre)."""
+def camera_ray(cam, size, px, py):
+    """The ray of cam through pixel (px, py) (0, 0 the top left pixel's centre), at
+    CreateCameraRay's scale."""
     o, d, r, u = cam
     x0, y0 = (px + 0.5) / size[0] - 0.5, 0.5 - (py + 0.5) / size[1]
-    ray = tuple(d[i] + r[i] * x0 + u[i] * y0 for i in range(3))
+    return tuple(d[i] + r[i] * x0 + u[i] * y0 for i in range(3))
+
+
+def wall_point(cam, size, px, py):
+    """The point of the wall x = 1 under pixel (px, py)."""
+    o = cam[0]
+    ray = camera_ray(cam, size, px, py)
     s = (1.0 - o[0]) / ray[0]
     return tuple(o[i] + ray[i] * s for i in range(3))
 
@@ -294,11 +304,8 @@ CROWD_FULL, CROWD_GREY = 4.0, 2.0  # qmap::kScreenCrowdFull, kScreenCrowdGrey
 
 
 def render_plane(exe, declares, size, out, extra=()):
-    args = [exe, "+I" + PLANE, "+W%d" % size[0], "+H%d" % size[1], "-D", "+WT1", "-V", "+GS", "+GR", "-GW", "-GD",
-            "+FP", "File_Gamma=1.0", "-A", "Declare=Ink=1", "+O" + out] + list(declares) + list(extra)
-    p = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=os.path.dirname(out))
-    if p.returncode != 0 or "POV-Ray finished" not in p.stdout:
-        raise RuntimeError("render failed: %s\n%s" % (" ".join(args), p.stdout[-2000:]))
+    """The plane in black and white (Declare=Ink=1), linear PPM."""
+    render(exe, 0, size, out, extra, PLANE, ["Declare=Ink=1"] + list(declares))
 
 
 def plane_camera(size, t):
@@ -313,9 +320,8 @@ def plane_camera(size, t):
 
 def ground_point(cam, size, px, py):
     """The point of the plane y = 0 under pixel (px, py), or None above the horizon."""
-    o, d, r, u = cam
-    x0, y0 = (px + 0.5) / size[0] - 0.5, 0.5 - (py + 0.5) / size[1]
-    ray = tuple(d[i] + r[i] * x0 + u[i] * y0 for i in range(3))
+    o = cam[0]
+    ray = camera_ray(cam, size, px, py)
     if not ray[1] < 0.0:
         return None
     s = -o[1] / ray[1]
@@ -342,31 +348,32 @@ def plane_octaves(cam, size, p, target):
     return lam, [smooth_contrast(target / math.sqrt(1.0 + (v[k] / v[1]) ** 2)) for k in (0, 2)]
 
 
-def render_swimming_plane(frames, size, target, tols=TOLS):
-    """render_swimming's measure on the plane dolly (0.24 a frame along z), for
-    screen_foreshortening on: a pair is in a fading octave when lambda passes a fade window
-    between the frames, and in the clamp (when not fading) when some set's beta differs.
-    From 2 rows below the horizon down."""
+def follow_swimming(frames, size, camera, point, x0, y0, windows, tols=TOLS):
+    """The swimming counts over every consecutive pair of frames: each pixel of frame t + 1
+    from column x0 and row y0 on is paired with the place where frame t shows the same
+    surface point (camera(t + 1)'s point under it, projected by camera(t)), when that lies in
+    the same region, and frame t is read there bilinearly. Pairs of which either side is ink
+    count ("ink"); windows(t, ca, cb, p) says whether an octave fades there between the frames
+    ("fading") and, when not, whether the clamp's contrast changes ("clamp"). Per margin in
+    tols: how many changed ("changed"), of them while fading or in the clamp, and the shares
+    share_all and share_not_fading (neither fading nor in the clamp)."""
     w, h = size
     r = {"ink": 0, "fading": 0, "clamp": 0, "changed": [0] * len(tols), "fading_changed": [0] * len(tols),
          "clamp_changed": [0] * len(tols)}
-    top = int(math.ceil(h / 3)) + 2
     for t in range(len(frames) - 1):
         a, b = frames[t], frames[t + 1]
-        ca, cb = plane_camera(size, t), plane_camera(size, t + 1)
-        for y in range(top, h):
-            for x in range(w):
-                p = ground_point(cb, size, x, y)
+        ca, cb = camera(size, t), camera(size, t + 1)
+        for y in range(y0, h):
+            for x in range(x0, w):
+                p = point(cb, size, x, y)
                 ax, ay = project(ca, size, p)
-                if ax < 0 or ax > w - 1 or ay < top or ay > h - 1:
+                if ax < x0 or ax > w - 1 or ay < y0 or ay > h - 1:
                     continue
                 vb, va = b[y][x], bilinear(a, ax, ay)
                 if not (vb < INK or va < INK):
                     continue
-                la, ba = plane_octaves(ca, size, p, target)
-                lb, bb = plane_octaves(cb, size, p, target)
-                fade = fading_between(la, lb)
-                clamp = not fade and ba != bb
+                fade, clamp = windows(t, ca, cb, p)
+                clamp = clamp and not fade
                 lo, hi = min(va, vb), max(va, vb)
                 r["ink"] += 1
                 r["fading"] += fade
@@ -380,6 +387,19 @@ def render_swimming_plane(frames, size, target, tols=TOLS):
     r["share_all"] = [c / n for c in r["changed"]]
     r["share_not_fading"] = [(c - f - k) / n for c, f, k in zip(r["changed"], r["fading_changed"], r["clamp_changed"])]
     return r
+
+
+def render_swimming_plane(frames, size, target, tols=TOLS):
+    """follow_swimming on the plane dolly (0.24 a frame along z), for screen_foreshortening
+    on: a pair is in a fading octave when lambda passes a fade window between the frames, and
+    in the clamp (when not fading) when some set's beta differs. From 2 rows below the horizon
+    down."""
+    def windows(t, ca, cb, p):
+        la, ba = plane_octaves(ca, size, p, target)
+        lb, bb = plane_octaves(cb, size, p, target)
+        return fading_between(la, lb), ba != bb
+    return follow_swimming(frames, size, plane_camera, ground_point, 0, int(math.ceil(size[1] / 3)) + 2, windows,
+                           tols)
 
 
 def plane_bands(h):
@@ -399,40 +419,16 @@ def plane_depth(size, r):
 
 
 def render_swimming(frames, size, x_first, target, octaves, scales=None, tols=TOLS):
-    """Of the wall pixels that are ink in frame t + 1 or (reprojected) in frame t, over every
-    consecutive pair: how many ("ink"), how many fade ("fading"), and per margin in tols how
-    many changed ("changed", "fading_changed": lists in the order of tols; share_all,
-    share_not_fading the same). octaves: whether the marks have octaves (screen_gap) at all;
+    """follow_swimming on the wall dolly, from column x_first: a pair fades when the wall
+    point's lambda passes a fade window between the frames (no clamp: the wall is drawn with
+    screen_foreshortening off). octaves: whether the marks have octaves (screen_gap) at all;
     scales: each frame's Q-map scale along z (the swimming control), all 1 when None."""
-    w, h = size
-    r = {"ink": 0, "fading": 0, "changed": [0] * len(tols), "fading_changed": [0] * len(tols)}
-    for t in range(len(frames) - 1):
-        a, b = frames[t], frames[t + 1]
-        ca, cb = wall_camera(size, t), wall_camera(size, t + 1)
+    def windows(t, ca, cb, p):
         sa = scales[t] if scales else 1.0
         sb = scales[t + 1] if scales else 1.0
-        for y in range(h):
-            for x in range(x_first, w):
-                p = wall_point(cb, size, x, y)
-                ax, ay = project(ca, size, p)
-                if ax < x_first or ax > w - 1 or ay < 0 or ay > h - 1:
-                    continue
-                vb, va = b[y][x], bilinear(a, ax, ay)
-                if not (vb < INK or va < INK):
-                    continue
-                fade = octaves and fading_between(wall_lambda(ca, size, p, target, sa),
-                                                  wall_lambda(cb, size, p, target, sb))
-                lo, hi = min(va, vb), max(va, vb)
-                r["ink"] += 1
-                r["fading"] += fade
-                for i, tol in enumerate(tols):
-                    if lo < INK - tol and hi > INK + tol:
-                        r["changed"][i] += 1
-                        r["fading_changed"][i] += fade
-    n = max(1, r["ink"])
-    r["share_all"] = [c / n for c in r["changed"]]
-    r["share_not_fading"] = [(c - f) / n for c, f in zip(r["changed"], r["fading_changed"])]
-    return r
+        return octaves and fading_between(wall_lambda(ca, size, p, target, sa),
+                                          wall_lambda(cb, size, p, target, sb)), False
+    return follow_swimming(frames, size, wall_camera, wall_point, x_first, 0, windows, tols)
 
 
 def aa_flicker(exe, qcmp, size, frames, work):
