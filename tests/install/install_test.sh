@@ -25,6 +25,7 @@ cmake --install "$build" --prefix "$work/first" > "$work/install.log" 2>&1 ||
   { cat "$work/install.log" >&2; fail "cmake --install failed"; }
 
 p=$work/first
+lib=lib/$(gcc -print-multiarch)  # libqmap's multi-arch directory (libqmap/CMakeLists.txt)
 for f in bin/povray-qmap bin/qmap-compare bin/qmap-mesh bin/qmap-video bin/qmap-farm \
          share/povray-qmap/include/qmap.inc share/povray-qmap/include/qmap_styles.inc \
          share/povray-qmap/include/qmap_objects.inc share/povray-qmap/include/qmap_image.inc \
@@ -38,8 +39,7 @@ for f in bin/povray-qmap bin/qmap-compare bin/qmap-mesh bin/qmap-video bin/qmap-
          share/doc/povray-qmap/docs/styles.md share/doc/povray-qmap/tools/README.md \
          share/doc/povray-qmap/tools/qmap-farm/README.md \
          share/doc/povray-qmap/examples/demo_still_life.pov \
-         include/qmap/qmap.h "lib/$(gcc -print-multiarch)/libqmap.a" "lib/$(gcc -print-multiarch)/pkgconfig/qmap.pc" \
-         etc/povray-qmap/3.7/povray.conf; do
+         include/qmap/qmap.h "$lib/libqmap.a" "$lib/pkgconfig/qmap.pc" etc/povray-qmap/3.7/povray.conf; do
   [ -e "$p/$f" ] || fail "cmake --install did not install $f"
 done
 [ ! -e "$p/bin/qmap_farm" ] || fail "bin/qmap_farm: the package belongs in share/povray-qmap/python"
