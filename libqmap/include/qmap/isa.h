@@ -5,9 +5,10 @@
 // is fused into a sum), and the same operations in the same order, whatever
 // the lanes.
 //
-// The choice is made once, at the first shading point: the environment
-// variable QMAP_ISA (auto, baseline or avx2; unset means auto) or, for auto,
-// the best that this build and CPU support. forceIsa() overrides it.
+// The choice is made once, at start-up (a static initialiser in
+// src/stack.cpp): the environment variable QMAP_ISA (auto, baseline or avx2;
+// unset means auto) or, for auto, the best that this build and CPU support.
+// forceIsa() overrides it.
 #pragma once
 
 namespace qmap {
@@ -16,7 +17,7 @@ enum class Isa { Baseline, Avx2 };
 
 const char* isaName(Isa isa);  // "baseline", "avx2"
 bool isaSupported(Isa isa);    // by this build and this CPU
-Isa activeIsa();               // the path Stack::shade takes (choosing it, if not yet chosen)
+Isa activeIsa();               // the path Stack::shade takes
 // Makes Stack::shade take `isa` from now on (tests, benchmarks); false, and
 // nothing changed, if it is not supported. Not while other threads shade.
 bool forceIsa(Isa isa);
