@@ -138,6 +138,8 @@ inline bool allLanes(Mask2 m) {
 
 inline Double2 positive(Double2 x) { return select(x > splat(0.0), x, splat(0.0)); }
 inline Double2 absLanes(Double2 x) { return abs(x); }
+// x[0] and x[1] as the lanes (per-set arrays: sets 0 and 1).
+inline Double2 lanes01(const double* x) { return Double2{x[0], x[1]}; }
 // std::copysign of each lane: |x| with the sign bit of y.
 inline Double2 copySign(Double2 x, Double2 y) {
     return (Double2)(((Mask2)x & Mask2{INT64_MAX, INT64_MAX}) | ((Mask2)y & Mask2{INT64_MIN, INT64_MIN}));
@@ -196,6 +198,8 @@ typedef std::int64_t Mask4 __attribute__((vector_size(32)));
 typedef std::int32_t Int4 __attribute__((vector_size(16)));
 
 inline Double4 splat4(double c) { return Double4{c, c, c, c}; }
+// x[0], x[1] and x[2] as lanes 0 to 2, lane 3 idle (per-set arrays: the three sets).
+inline Double4 lanes012(const double* x) { return Double4{x[0], x[1], x[2], 0.0}; }
 inline Double4 select(Mask4 m, Double4 a, Double4 b) { return (Double4)(((Mask4)a & m) | ((Mask4)b & ~m)); }
 inline Double4 abs(Double4 a) { return (Double4)((Mask4)a & INT64_MAX); }
 inline bool allLanes(Mask4 m) { return __builtin_ia32_movmskpd256((Double4)m) == 15; }

@@ -102,11 +102,9 @@ QMAP_NOINLINE inline bool filteredFolded(int count, const SlabSets::Adapted& a, 
         return laneBits(half < absLanes(e - hw)) & laneBits(half < absLanes(e - (g - hw)));
     };
 #if defined(__GNUC__) && defined(__AVX2__)  // the AVX2 copy: the three sets as lanes (lane 3 idle)
-    auto four = [](const double* x) { return Double4{x[0], x[1], x[2], 0.0}; };
-    unsigned near = ~cleared(four(e), four(a.g), four(halfW), reach * four(f.gradientLength));
+    unsigned near = ~cleared(lanes012(e), lanes012(a.g), lanes012(halfW), reach * lanes012(f.gradientLength));
 #elif defined(__GNUC__)
-    auto two = [](const double* x) { return Double2{x[0], x[1]}; };  // sets 0 and 1 as lanes
-    unsigned near = ~(cleared(two(e), two(a.g), two(halfW), reach * two(f.gradientLength)) |
+    unsigned near = ~(cleared(lanes01(e), lanes01(a.g), lanes01(halfW), reach * lanes01(f.gradientLength)) |
                       cleared(e[2], a.g[2], halfW[2], reach * f.gradientLength[2]) << 2);
 #else
     unsigned near = 0;
@@ -129,10 +127,9 @@ QMAP_NOINLINE inline bool filteredFolded(int count, const SlabSets::Adapted& a, 
 // |n_q|^2 = glm::dot(n, Q n) for the fold's normal metric Q, with (Q n).x
 // and .y as lanes (glm's order of operations).
 inline double normalLength2(const Mat3& Q, const Vec3& n) {
-    auto two = [](const double* x) { return Double2{x[0], x[1]}; };
-    const Double2 qxy = two(&Q[0][0]) * n.x + two(&Q[1][0]) * n.y + two(&Q[2][0]) * n.z;
+    const Double2 qxy = lanes01(&Q[0][0]) * n.x + lanes01(&Q[1][0]) * n.y + lanes01(&Q[2][0]) * n.z;
     const double qz = Q[0][2] * n.x + Q[1][2] * n.y + Q[2][2] * n.z;
-    const Double2 t = two(&n.x) * qxy;
+    const Double2 t = lanes01(&n.x) * qxy;
     return t[0] + t[1] + n.z * qz;
 }
 #endif
@@ -164,35 +161,33 @@ inline bool foldedCoverage(const SlabSets& sets, const SlabSets::Adapted& a, con
 #if defined(__GNUC__) && defined(__AVX2__)
     // The AVX2 copy: the three sets as lanes 0 to 2 of a Double4 (lane 3
     // idle, its bit dropped).
-    auto four = [](const double* x) { return Double4{x[0], x[1], x[2], 0.0}; };
     Double4 hw;
     if (adjust) {
         const double nq2 = normalLength2(f.normalMetric, n);  // |n_q|^2
         if (!(nq2 > 1e-280 && nq2 < 1e280)) return false;
-        hw = halfWidth(cosine(four(f.objectNormalX), four(f.objectNormalY), four(f.objectNormalZ)), four(a.w), 1.0 / nq2);
+        hw = halfWidth(cosine(lanes012(f.objectNormalX), lanes012(f.objectNormalY), lanes012(f.objectNormalZ)), lanes012(a.w), 1.0 / nq2);
     } else {
-        hw = 0.5 * four(a.w);
+        hw = 0.5 * lanes012(a.w);
     }
-    const Double4 g = four(a.g);
-    const Double4 e4 = residue(distance(four(f.gradientX), four(f.gradientY), four(f.gradientZ), four(f.offset)), g, four(a.invG));
+    const Double4 g = lanes012(a.g);
+    const Double4 e4 = residue(distance(lanes012(f.gradientX), lanes012(f.gradientY), lanes012(f.gradientZ), lanes012(f.offset)), g, lanes012(a.invG));
     r = in(e4, g, hw) & 7u;
 #elif defined(__GNUC__)
     // Sets 0 and 1 as the two lanes of a Double2, set 2 alone.
-    auto two = [](const double* x) { return Double2{x[0], x[1]}; };  // x[0], x[1] as lanes
     Double2 hw01;
     double hw2;
     if (adjust) {
         const double nq2 = normalLength2(f.normalMetric, n);  // |n_q|^2
         if (!(nq2 > 1e-280 && nq2 < 1e280)) return false;
         const double inv = 1.0 / nq2;
-        hw01 = halfWidth(cosine(two(f.objectNormalX), two(f.objectNormalY), two(f.objectNormalZ)), two(a.w), inv);
+        hw01 = halfWidth(cosine(lanes01(f.objectNormalX), lanes01(f.objectNormalY), lanes01(f.objectNormalZ)), lanes01(a.w), inv);
         hw2 = halfWidth(cosine(f.objectNormalX[2], f.objectNormalY[2], f.objectNormalZ[2]), a.w[2], inv);
     } else {
-        hw01 = 0.5 * two(a.w);
+        hw01 = 0.5 * lanes01(a.w);
         hw2 = 0.5 * a.w[2];
     }
-    const Double2 g01 = two(a.g);
-    const Double2 e01 = residue(distance(two(f.gradientX), two(f.gradientY), two(f.gradientZ), two(f.offset)), g01, two(a.invG));
+    const Double2 g01 = lanes01(a.g);
+    const Double2 e01 = residue(distance(lanes01(f.gradientX), lanes01(f.gradientY), lanes01(f.gradientZ), lanes01(f.offset)), g01, lanes01(a.invG));
     const double e2 = residue(distance(f.gradientX[2], f.gradientY[2], f.gradientZ[2], f.offset[2]), a.g[2], a.invG[2]);
     r = in(e01, g01, hw01) | in(e2, a.g[2], hw2) << 2;
 #else

@@ -103,18 +103,17 @@ unsigned SlabSets::index(const Adapted& a, const Vec3& x, const Vec3& n, bool ad
     // The AVX2 copy: halfWidths, Eq. 13 and indexOf with the three sets as
     // lanes 0 to 2 (lane 3 idle, its bit dropped), the same operations.
     using detail::Double4;
-    auto four = [](const double* v) { return Double4{v[0], v[1], v[2], 0.0}; };
-    const Double4 mx = four(normalX_), my = four(normalY_), mz = four(normalZ_), w = four(a.w);
+    const Double4 mx = detail::lanes012(normalX_), my = detail::lanes012(normalY_), mz = detail::lanes012(normalZ_), w = detail::lanes012(a.w);
     Double4 hw = 0.5 * w;
     if (adjust) {
         const Double4 c = n.x * mx + n.y * my + n.z * mz;  // n . m
         Double4 sine = detail::sqrtLanes(detail::positive(1.0 - c * c));  // |n x m|
-        if (widthChange) sine = detail::positive(sine + four(widthChange));  // through R
+        if (widthChange) sine = detail::positive(sine + detail::lanes012(widthChange));  // through R
         hw = 0.5 * (w * sine);                                               // Eq. 10
     }
-    const Double4 d = (x.x * mx + x.y * my + x.z * mz) - four(originDotNormal_);  // Eq. 13
-    const Double4 g = four(a.g);
-    const Double4 e = d - g * detail::fastFloor(d * four(a.invG));  // Eq. 12
+    const Double4 d = (x.x * mx + x.y * my + x.z * mz) - detail::lanes012(originDotNormal_);  // Eq. 13
+    const Double4 g = detail::lanes012(a.g);
+    const Double4 e = d - g * detail::fastFloor(d * detail::lanes012(a.invG));  // Eq. 12
     return detail::laneBits((e < hw) | (e > g - hw)) & ((1u << count_) - 1u);  // Eq. 11, 14
 #else
     double halfW[kMaxSets], d[kMaxSets];
