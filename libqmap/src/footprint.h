@@ -54,17 +54,23 @@ struct Footprint {
     // f = W |H| for the gradient G = (gx, gy, gz); 0 when not finite. The
     // arithmetic of glm's dot and vector operators, in the same order.
     double extent(double gx, double gy, double gz) const {
-        if (faceOn) return tangentialExtent(gx, gy, gz);
         double hx = gx, hy = gy, hz = gz;
-        const double q = (gx * v.x + gy * v.y + gz * v.z) / nv;
-        hx -= n.x * q, hy -= n.y * q, hz -= n.z * q;
+        if (!faceOn) {
+            const double q = (gx * v.x + gy * v.y + gz * v.z) / nv;
+            hx -= n.x * q, hy -= n.y * q, hz -= n.z * q;
+        } else if (nn > 0.0 && std::isfinite(nn)) {
+            const double q = (gx * n.x + gy * n.y + gz * n.z) / nn;
+            hx -= n.x * q, hy -= n.y * q, hz -= n.z * q;
+        }
         const double f = W * std::sqrt(hx * hx + hy * hy + hz * hz);
         return std::isfinite(f) ? f : 0.0;
     }
 
     // W |G_t|, G_t = G - n (G . n) / (n . n) the gradient of d within the
     // surface: the extent a footprint of width W would have with the
-    // surface facing the ray (extent() face-on); 0 when not finite.
+    // surface facing the ray; 0 when not finite. extent()'s face-on branch
+    // computes the same, written out there: extent() calling this cost the
+    // filtered full model 52 instructions a point (qmap_points fullf).
     double tangentialExtent(double gx, double gy, double gz) const {
         double hx = gx, hy = gy, hz = gz;
         if (nn > 0.0 && std::isfinite(nn)) {
