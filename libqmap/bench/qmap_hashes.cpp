@@ -1,9 +1,11 @@
 // Bit-identity check for optimisations: hashes Stack::shade, QMap::coverage
 // and QMap::inside over random Q-maps and stacks (plain, squiggled,
 // fractured; random transforms, sets, bands, marks, operators, colour maps,
-// filter and width_adjust on and off) and random inputs, degenerate ones
-// included (zero, tiny, huge, Inf and NaN positions, normals, directions,
-// footprints and lights). One line per group of points, then the total:
+// filter and width_adjust on and off; then, as kinds 3 and 4, frames and
+// fracture angles that adapt to I, and screen_gap with foreshortening on and
+// off) and random inputs, degenerate ones included (zero, tiny, huge, Inf
+// and NaN positions, normals, directions, footprints and lights). One line
+// per group of points (kinds 0-2 first, then 3 and 4), then the total:
 //   qmap_hashes [groups]  > before.txt   (old libqmap)
 //   qmap_hashes [groups]  > after.txt    (new libqmap); diff the two
 // The count of fractional coverages goes to stderr.
@@ -144,19 +146,37 @@ QMapParams params(Rng& r, int kind) {
     if (kind >= 2) p.fracture = FractureParams{r.u(0, 60), r.u(1, 5), 1.0 + r.i(4), 3};
     return p;
 }
+// Kind 3: a frame that adapts to I (scale, rotate or both) and, on some, a
+// fracture whose angle adapts; kind 4: screen_gap (section 5.9). Each over
+// a plain, squiggled or fractured Q-map of params().
+QMapParams extraParams(Rng& r, int kind) {
+    QMapParams p = params(r, r.i(3));
+    if (kind == 3) {
+        FrameAdaptation& a = p.frameAdaptation;
+        const int form = r.i(3);
+        if (form != 1) a.scaleBase = Vec3(r.u(0.5, 2), r.u(0.5, 2), r.u(0.5, 2)), a.scaleBands = 2 + r.i(4);
+        if (form != 0) a.rotateBase = r.vec(-60, 60), a.rotateBands = 2 + r.i(4);
+        if (p.fracture && r.i(2)) p.fracture->angleBase = r.u(1.1, 1.4), p.fracture->angleBands = 2 + r.i(3);
+    } else {
+        p.screenGap = r.i(8) == 0 ? 1.0 : r.u(0.005, 0.1);
+        p.screenForeshortening = r.i(2) != 0;
+        p.imageWidth = r.i(2) ? 640.0 : r.u(16, 2000);
+    }
+    return p;
+}
 int main(int argc, char** argv) {
-    int groups = argc > 1 ? atoi(argv[1]) : 300;
+    int groups = argc > 1 ? atoi(argv[1]) : 300;  // of kinds 0-2; then groups / 5 of kinds 3 and 4
     std::uint64_t total = 1469598103934665603ull;
     long partial = 0, allpts = 0;
-    for (int g = 0; g < groups; ++g) {
+    for (int g = 0; g < groups + groups / 5; ++g) {
         Rng r{{static_cast<std::uint64_t>(g) * 7919 + 1}};
-        int kind = g % 10 < 7 ? 0 : g % 10 < 9 ? 1 : 2;
+        int kind = g >= groups ? 3 + g % 2 : g % 10 < 7 ? 0 : g % 10 < 9 ? 1 : 2;
         std::vector<QMap> maps;
         int nmaps = r.i(5) == 0 ? 2 + r.i(3) : 1;
-        for (int k = 0; k < nmaps; ++k) maps.push_back(QMap(params(r, kind)));
+        for (int k = 0; k < nmaps; ++k) maps.push_back(QMap(kind < 3 ? params(r, kind) : extraParams(r, kind)));
         Stack st(maps);
         std::uint64_t h = 1469598103934665603ull;
-        int npts = kind == 0 ? 3000 : 600;
+        int npts = kind == 0 ? 3000 : kind < 3 ? 600 : 1500;
         for (int i = 0; i < npts; ++i) {
             ShadeInput in;
             in.position = weirdVec(r, r.vec(-4, 4));
@@ -176,6 +196,7 @@ int main(int argc, char** argv) {
                 in.direction = weirdVec(r, d * r.u(0.5, 2));
                 in.footprint = fk < 8 ? r.u(0.0, 0.05) : fk == 8 ? r.u(0.05, 3) : weird(r, r.u(0, 1e-9));
                 if (r.i(20) == 0) in.footprint = weird(r, in.footprint);
+                if (kind == 4 && r.i(3) == 0) in.pixelFootprint = in.footprint * (r.i(10) ? r.u(1, 4) : weird(r, 2.0));
             }
             ShadeResult c = st.shade(in);
             double v[4] = {c.r, c.g, c.b, c.a};
