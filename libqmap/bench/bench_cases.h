@@ -84,18 +84,30 @@ inline QMapParams full(double fractureSamples, double seed) { return test::fullM
 // The cases, by name: plain (slabs only), full (squiggle + fracture + three
 // marks), stack4 (four full models), photoreal (in and out alike: G skipped);
 // plainf and fullf: plain and full shading filteredPoints() (filter on, the
-// default, with a footprint).
+// default, with a footprint); plainframe, plainframef, fullframe and
+// fullframef: the same four with a frame that rotates over three bands of I
+// (the adaptive path, section 5.1.1 of the reference).
 inline bool isCase(const std::string& name) {
     return name == "plain" || name == "plainf" || name == "full" || name == "fullf" || name == "stack4" ||
-           name == "photoreal";
+           name == "photoreal" || name == "plainframe" || name == "plainframef" || name == "fullframe" ||
+           name == "fullframef";
 }
-inline bool filteredCase(const std::string& name) { return name == "plainf" || name == "fullf"; }
+inline bool filteredCase(const std::string& name) {
+    return name == "plainf" || name == "fullf" || name == "plainframef" || name == "fullframef";
+}
+inline QMapParams withRotatingFrame(QMapParams p) {
+    p.frameAdaptation.rotateBase = Vec3(0.0, 15.0, 30.0);
+    p.frameAdaptation.rotateBands = 3.0;
+    return p;
+}
 inline const std::vector<ShadeInput>& pointsOf(const std::string& name) {
     return filteredCase(name) ? filteredPoints() : points();
 }
 inline Stack makeCase(const std::string& name, double fractureSamples = 4) {
     if (name == "plain" || name == "plainf") return Stack({QMap(plain())});
     if (name == "full" || name == "fullf") return Stack({QMap(full(fractureSamples, 1))});
+    if (name == "plainframe" || name == "plainframef") return Stack({QMap(withRotatingFrame(plain()))});
+    if (name == "fullframe" || name == "fullframef") return Stack({QMap(withRotatingFrame(full(fractureSamples, 1)))});
     if (name == "stack4") return Stack({QMap(full(4, 1)), QMap(full(4, 11)), QMap(full(4, 21)), QMap(full(4, 31))});
     QMapParams p = full(4, 1);  // photoreal
     p.in.operator1 = p.out.operator1 = static_cast<double>(Op::BAlone);

@@ -2,7 +2,8 @@
 //   valgrind --tool=callgrind --toggle-collect='qmap_bench_shade*' qmap_points full 40960
 // gives the instructions per point as Ir / count (repeatable on a loaded
 // machine, unlike ns). Cases (bench_cases.h): plain, plainf, full, fullf,
-// stack4, photoreal (plainf and fullf shade points with a footprint).
+// stack4, photoreal (plainf and fullf shade points with a footprint), and
+// plainframe, plainframef, fullframe, fullframef (a frame that adapts to I).
 // Prints a checksum so the work cannot be optimised away.
 #include "bench_cases.h"
 
@@ -26,7 +27,7 @@ extern "C" __attribute__((noinline)) double qmap_bench_shade(const Stack& stack,
 
 int main(int argc, char** argv) {
     if (argc < 2) {
-        std::fprintf(stderr, "usage: qmap_points plain|plainf|full|fullf|stack4|photoreal [count]\n");
+        std::fprintf(stderr, "usage: qmap_points plain|plainf|full|fullf|stack4|photoreal|plainframe|plainframef|fullframe|fullframef [count]\n");
         return 2;
     }
     const std::string name = argv[1];

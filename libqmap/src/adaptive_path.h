@@ -21,11 +21,10 @@
 
 namespace qmap::detail {
 
-// insideImages with this band's A^-1 after M (and A^T on the normal) and
-// this band's fracture.
+// insideImages (general_path.h) with this band's A^-1 after M (and A^T on
+// the normal) and this band's fracture.
 bool adaptiveInside(const QMap& m, const Tables& t, const Band& b, const Vec3& p, const Vec3& n, bool allIn);
-// coverageImages likewise (filtered), or adaptiveInside as 0 or 1.
-double adaptiveCoverage(const QMap& m, const Tables& t, const Band& b, const ShadeInput& in, bool allIn,
-                        bool filtered);
+// coverageImages likewise (filtered).
+double adaptiveCoverage(const QMap& m, const Tables& t, const Band& b, const ShadeInput& in, bool allIn);
 
 }  // namespace qmap::detail

@@ -136,7 +136,7 @@ TEST(FrameAdaptation, MarksFollowTheBandsFrame) {
 
 // The darkest band is the fixed Q-map, bit for bit, on every path (squiggle,
 // fracture, Eq. 10 through R, filtered and not): the adaptive general path
-// (qmap_adaptive.cpp) mirrors the fixed one.
+// (qmap_adaptive.cpp: general_path.h with Adapts) is the fixed one in band 0.
 TEST(FrameAdaptation, DarkestBandIsTheFixedQMap) {
     const QMapParams fixed = test::fullModel();
     QMapParams p = fixed;

@@ -4,6 +4,7 @@
 
 #include "adaptive_path.h"
 #include "footprint.h"
+#include "general_path.h"
 #include "screen.h"
 #include "slab_fold.h"
 #include "squiggled.h"
@@ -78,152 +79,10 @@ using detail::Band;
 using detail::Tables;
 
 using detail::bendsSlabs;
-using detail::squiggled;
+using detail::coverageImages;
+using detail::generalImages;
+using detail::insideImages;
 using detail::widthChanges;
-
-// The binary textures' bits of Eq. 14's r at the Q-map-space point x (after
-// M, R, N): set slabs.count() + j is in where pattern j's value is below its
-// threshold t_j(I).
-unsigned patternBits(const Tables& t, const Vec3& x, double I, void* context) {
-    unsigned r = 0;
-    const int first = t.slabs.count();
-    for (std::size_t j = 0; j < t.patterns.size(); ++j) {
-        const detail::PatternSlot& s = t.patterns[j];
-        r |= static_cast<unsigned>(s.pattern->value(x, context) < s.threshold.at(I)) << (first + static_cast<int>(j));
-    }
-    return r;
-}
-
-// The same, filtered (filter on): the fraction of the footprint where v < t,
-// with v taken as linear across it. Its object-space gradient comes from
-// forward differences one footprint W apart along `steps` unit directions
-// (two tangents of the surface, or the object's three axes when there is no
-// normal; the footprint's extent does not depend on the gradient's normal
-// part), carried to the image x through M as `offsets` (as for the slabs,
-// R's and N's own derivatives are left out); Footprint::extent gives v's
-// spread f over the pixel. A pattern's values lie in [0, 1], so the spread
-// is the interval [lo, hi] = [v - f/2, v + f/2] clipped to [0, 1], and the
-// coverage is the fraction of it below t: clamp((t - lo) / (hi - lo), 0, 1),
-// the box filter of the step for a small spread, and t itself (the mean of a
-// uniform pattern) for one far larger than the pattern's range.
-void patternCoverages(const Tables& t, const Vec3& x, const Vec3* directions, const Vec3* offsets, int steps,
-                      const detail::Footprint& fp, double I, void* context, double* c) {
-    for (std::size_t j = 0; j < t.patterns.size(); ++j) {
-        const detail::PatternSlot& s = t.patterns[j];
-        const double threshold = s.threshold.at(I);
-        const double v = s.pattern->value(x, context);
-        Vec3 G(0.0);
-        for (int k = 0; k < steps; ++k) G += directions[k] * ((s.pattern->value(x + offsets[k], context) - v) / fp.W);
-        const double f = fp.extent(G.x, G.y, G.z);
-        double cj = v < threshold ? 1.0 : 0.0;
-        const double lo = std::fmax(v - 0.5 * f, 0.0), hi = std::fmin(v + 0.5 * f, 1.0);
-        if (f > 0.0 && hi > lo) {  // (not for NaN, nor for a v outside [0, 1] by more than f/2)
-            cj = (threshold - lo) / (hi - lo);
-            cj = cj > 0.0 ? (cj < 1.0 ? cj : 1.0) : 0.0;
-        }
-        c[j] = cj;
-    }
-}
-
-// M, R and N of the general path (Eq. 1, 4, 5, 7) for y = M p with normal n:
-// the images of R(y) and, where Eq. 10 applies (adjust: width_adjust on, not
-// all in, a normal), their normals and R's change of each set's width factor
-// (widthChange, into change; null where R does not bend the slabs). Returns
-// the number of images.
-QMAP_ALWAYS_INLINE int generalImages(const QMap& m, const Tables& t, const Band& b, const Vec3& y, const Vec3& n,
-                                     bool allIn, bool& adjust, double* change, const double*& widthChange,
-                                     Vec3* images, Vec3* normals) {
-    Vec3 ny(0.0);
-    adjust = t.widthAdjust && !allIn;  // all in: the normal is not needed
-    if (adjust) {
-        ny = m.normalToQMapSpace(n);                         // Eq. 4
-        adjust = ny.x != 0.0 || ny.y != 0.0 || ny.z != 0.0;  // no normal: no Eq. 10
-    }
-    const Vec3 z = squiggled(t, b, y, ny, adjust, change, widthChange);  // Eq. 1, 5
-    return t.fracture(z, ny, images, adjust ? normals : nullptr);        // Eq. 7
-}
-
-// G on the general path (Eq. 1, 4, 5, 7, 10-14): M, R and N, then the sets
-// of each image; the band's early outs are taken. Patterns: the Q-map has
-// binary textures (a separate instance, so that slabs alone run the code
-// they ran before).
-template <bool Patterns>
-bool insideImages(const QMap& m, const Tables& t, const Band& b, const Vec3& p, const Vec3& n, bool allIn,
-                  double I, void* context) {
-    bool adjust;
-    double change[SlabSets::kMaxSets];
-    const double* widthChange;  // Eq. 10 through R
-    Vec3 images[QMap::kMaxImages], normals[QMap::kMaxImages];
-    const int count = generalImages(m, t, b, m.toQMapSpace(p), n, allIn, adjust, change, widthChange, images, normals);
-    if (count == 0) return false;                // blank region: out
-    if (allIn) return true;                      // every r is in
-
-    for (int i = 0; i < count; ++i) {            // in if any image is in
-        unsigned r = t.slabs.index(b.slabs, images[i], normals[i], adjust, widthChange);
-        if constexpr (Patterns) r |= patternBits(t, images[i], I, context);
-        if (Marks::classify(b.mask, r)) return true;
-    }
-    return false;
-}
-
-// The same, filtered (detail::imageCoverage for each image). Inlined in its
-// one caller each, as the compiler did before it had two instances.
-#if defined(__GNUC__)
-#define QMAP_INLINE_ONCE __attribute__((always_inline)) inline
-#else
-#define QMAP_INLINE_ONCE inline
-#endif
-template <bool Patterns>
-QMAP_INLINE_ONCE double coverageImages(const QMap& m, const Tables& t, const Band& b, const ShadeInput& in, bool allIn,
-                      const detail::FoldedSlabs& folded, double I) {
-    bool adjust;
-    double change[SlabSets::kMaxSets];
-    const double* widthChange;  // Eq. 10 through R
-    const Vec3 y = m.toQMapSpace(in.position);
-    Vec3 images[QMap::kMaxImages], normals[QMap::kMaxImages];
-    const int count = generalImages(m, t, b, y, in.normal, allIn, adjust, change, widthChange, images, normals);
-    if (count == 0) return 0.0;
-    if (allIn) return 1.0;
-    // Binary textures: the Q-map-space steps of one footprint along two
-    // tangents of the surface (the three axes without a normal), for their
-    // gradients (patternCoverages).
-    Vec3 directions[3], offsets[3];
-    int steps = 0;
-    double pc[SlabSets::kMaxSets];
-    const int patterns = Patterns ? static_cast<int>(t.patterns.size()) : 0;
-    if constexpr (Patterns) {
-        const Vec3& n = in.normal;
-        const double nn = glm::dot(n, n);
-        directions[0] = Vec3(1.0, 0.0, 0.0), directions[1] = Vec3(0.0, 1.0, 0.0), directions[2] = Vec3(0.0, 0.0, 1.0);
-        steps = 3;
-        if (nn > 1e-100 && nn < 1e100) {
-            const Vec3 u = n / std::sqrt(nn);
-            const Vec3 a = std::fabs(u.x) < 0.6 ? Vec3(1.0, 0.0, 0.0) : Vec3(0.0, 1.0, 0.0);  // not along u
-            directions[0] = glm::normalize(glm::cross(u, a));
-            directions[1] = glm::cross(u, directions[0]);
-            steps = 2;
-        }
-        for (int k = 0; k < steps; ++k) offsets[k] = m.toQMapSpace(in.position + directions[k] * in.footprint) - y;
-    }
-    const SlabSets::Adapted& a = b.slabs;
-    const double* mark = b.markPolynomial;
-    const detail::Footprint fp(in);
-    const double reach = fp.reach();
-    double f[SlabSets::kMaxSets] = {-1.0, -1.0, -1.0};  // each set's extent, when needed
-    auto image = [&](int i) {
-        if constexpr (Patterns) {
-            patternCoverages(t, images[i], directions, offsets, steps, fp, I, in.context, pc);
-            return detail::imageCoverage(t.slabs, a, images[i], normals[i], adjust, fp, reach, folded, f, mark,
-                                         widthChange, pc, patterns);
-        }
-        return detail::imageCoverage(t.slabs, a, images[i], normals[i], adjust, fp, reach, folded, f, mark,
-                                     widthChange);
-    };
-    if (count == 1) return image(0);
-    double missed = 1.0;  // any image in: 1 - prod_i (1 - P_i)
-    for (int i = 0; i < count && missed > 0.0; ++i) missed *= 1.0 - image(i);
-    return 1.0 - missed;
-}
 
 // Screen-stable marks (qmap/screen.h): each set's octave from its
 // footprint extent f_s = W |H_s| (screen_foreshortening off) or its
@@ -312,7 +171,7 @@ QMAP_NOINLINE double screenCoverage(const QMap& m, const Tables& t, const Band& 
     const double* widthChange;  // Eq. 10 through R
     Vec3 images[QMap::kMaxImages], normals[QMap::kMaxImages];
     const int count =
-        generalImages(m, t, b, m.toQMapSpace(in.position), in.normal, allIn, adjust, change, widthChange, images, normals);
+        generalImages<false>(m, t, b, m.toQMapSpace(in.position), in.normal, allIn, adjust, change, widthChange, images, normals);
     if (count == 0) return 0.0;
     if (allIn) return 1.0;
     const int sets = t.slabs.count();
@@ -349,12 +208,12 @@ QMAP_NOINLINE double screenCoverage(const QMap& m, const Tables& t, const Band& 
 // stay inlined in QMap::inside and QMap::coverage.
 QMAP_NOINLINE bool insideWithPatterns(const QMap& m, const Tables& t, const Band& b, const Vec3& p, const Vec3& n,
                                       bool allIn, double I, void* context) {
-    return insideImages<true>(m, t, b, p, n, allIn, I, context);
+    return insideImages<true, false>(m, t, b, p, n, allIn, I, context);
 }
 QMAP_NOINLINE double coverageWithPatterns(const QMap& m, const Tables& t, const Band& b, const ShadeInput& in,
                                           bool allIn, const detail::FoldedSlabs& folded, double I, bool filtered) {
-    if (!filtered) return insideImages<true>(m, t, b, in.position, in.normal, allIn, I, in.context) ? 1.0 : 0.0;
-    return coverageImages<true>(m, t, b, in, allIn, folded, I);
+    if (!filtered) return insideImages<true, false>(m, t, b, in.position, in.normal, allIn, I, in.context) ? 1.0 : 0.0;
+    return coverageImages<true, false>(m, t, b, in, allIn, folded, I);
 }
 }  // namespace
 
@@ -388,7 +247,7 @@ bool QMap::inside(const Vec3& p, const Vec3& n, double I) const {
         return P != 0.0;
     if (QMAP_ADAPTS(t.adaptive)) return detail::adaptiveInside(*this, t, b, p, n, allIn);  // M or N adapts to I
     if (!t.patterns.empty()) return insideWithPatterns(*this, t, b, p, n, allIn, I, nullptr);
-    return insideImages<false>(*this, t, b, p, n, allIn, I, nullptr);
+    return insideImages<false, false>(*this, t, b, p, n, allIn, I, nullptr);
 }
 
 // G averaged over the footprint (see detail::Footprint for each set's extent).
@@ -408,11 +267,11 @@ double QMap::coverage(const ShadeInput& in, double I) const {
                                           b.markPolynomial, filtered ? &in : nullptr, &P))
         return P;
     if (QMAP_ADAPTS(t.adaptive))  // M or N adapts to I (qmap_adaptive.cpp)
-        return filtered ? detail::adaptiveCoverage(*this, t, b, in, allIn, true)
+        return filtered ? detail::adaptiveCoverage(*this, t, b, in, allIn)
                         : (detail::adaptiveInside(*this, t, b, in.position, in.normal, allIn) ? 1.0 : 0.0);
     if (!t.patterns.empty()) return coverageWithPatterns(*this, t, b, in, allIn, folded_, I, filtered);
-    if (!filtered) return insideImages<false>(*this, t, b, in.position, in.normal, allIn, I, nullptr) ? 1.0 : 0.0;
-    return coverageImages<false>(*this, t, b, in, allIn, folded_, I);
+    if (!filtered) return insideImages<false, false>(*this, t, b, in.position, in.normal, allIn, I, nullptr) ? 1.0 : 0.0;
+    return coverageImages<false, false>(*this, t, b, in, allIn, folded_, I);
 }
 
 bool QMap::usesFootprint() const { return (params_.filter || params_.screenGap > 0.0) && !caseIndependent_; }

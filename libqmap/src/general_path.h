@@ -1,0 +1,200 @@
+// G's general path (Eq. 1, 4, 5, 7, 10-14): M, R and N, then the slab sets
+// (and binary textures) of each image, point-sampled (insideImages) or
+// filtered (coverageImages). qmap.cpp instantiates it for Q-maps whose frame
+// is fixed, qmap_adaptive.cpp for those whose frame or fracture angle adapts
+// to I (Adapts; docs/qmap-reference.md, section 5.1.1), each in its own
+// translation unit so that the fixed Q-maps' code is compiled as it was.
+#pragma once
+
+#include <qmap/qmap.h>
+
+#include "band_table.h"
+#include "fastmath.h"
+#include "footprint.h"
+#include "slab_fold.h"
+#include "squiggled.h"
+#include "tables.h"
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+#include <cmath>
+
+namespace qmap::detail {
+
+// The binary textures' bits of Eq. 14's r at the Q-map-space point x (after
+// M, R, N): set slabs.count() + j is in where pattern j's value is below its
+// threshold t_j(I).
+static unsigned patternBits(const Tables& t, const Vec3& x, double I, void* context) {
+    unsigned r = 0;
+    const int first = t.slabs.count();
+    for (std::size_t j = 0; j < t.patterns.size(); ++j) {
+        const PatternSlot& s = t.patterns[j];
+        r |= static_cast<unsigned>(s.pattern->value(x, context) < s.threshold.at(I)) << (first + static_cast<int>(j));
+    }
+    return r;
+}
+
+// The same, filtered (filter on): the fraction of the footprint where v < t,
+// with v taken as linear across it. Its object-space gradient comes from
+// forward differences one footprint W apart along `steps` unit directions
+// (two tangents of the surface, or the object's three axes when there is no
+// normal; the footprint's extent does not depend on the gradient's normal
+// part), carried to the image x through M as `offsets` (as for the slabs,
+// R's and N's own derivatives are left out); Footprint::extent gives v's
+// spread f over the pixel. A pattern's values lie in [0, 1], so the spread
+// is the interval [lo, hi] = [v - f/2, v + f/2] clipped to [0, 1], and the
+// coverage is the fraction of it below t: clamp((t - lo) / (hi - lo), 0, 1),
+// the box filter of the step for a small spread, and t itself (the mean of a
+// uniform pattern) for one far larger than the pattern's range.
+static void patternCoverages(const Tables& t, const Vec3& x, const Vec3* directions, const Vec3* offsets, int steps,
+                      const Footprint& fp, double I, void* context, double* c) {
+    for (std::size_t j = 0; j < t.patterns.size(); ++j) {
+        const PatternSlot& s = t.patterns[j];
+        const double threshold = s.threshold.at(I);
+        const double v = s.pattern->value(x, context);
+        Vec3 G(0.0);
+        for (int k = 0; k < steps; ++k) G += directions[k] * ((s.pattern->value(x + offsets[k], context) - v) / fp.W);
+        const double f = fp.extent(G.x, G.y, G.z);
+        double cj = v < threshold ? 1.0 : 0.0;
+        const double lo = std::fmax(v - 0.5 * f, 0.0), hi = std::fmin(v + 0.5 * f, 1.0);
+        if (f > 0.0 && hi > lo) {  // (not for NaN, nor for a v outside [0, 1] by more than f/2)
+            cj = (threshold - lo) / (hi - lo);
+            cj = cj > 0.0 ? (cj < 1.0 ? cj : 1.0) : 0.0;
+        }
+        c[j] = cj;
+    }
+}
+
+// The Q-map-space normal carried by a 3x3 map and normalised, as
+// QMap::normalToQMapSpace normalises (zero and non-finite normals give zero):
+// a band's A^T after M^-T (FrameAdaptation).
+static Vec3 carriedNormal(const Mat3& map, const Vec3& n) {
+    const Vec3 m = map * n;
+    const double len2 = glm::dot(m, m);
+    if (len2 > 1e-280 && len2 < 1e280) return m * (1.0 / std::sqrt(len2));
+    if (m.x == 0.0 && m.y == 0.0 && m.z == 0.0) return m;
+    if (!std::isfinite(m.x) || !std::isfinite(m.y) || !std::isfinite(m.z)) return Vec3(0.0);
+    return unitNormal(m);
+}
+
+// Eq. 1: y = M p, or, where the Q-map's frame adapts to I (Adapts, section
+// 5.1.1 of the reference), y = A^-1 M p with this band's A.
+template <bool Adapts>
+static QMAP_ALWAYS_INLINE Vec3 frameOf(const QMap& m, const Band& b, const Vec3& p) {
+    const Vec3 y = m.toQMapSpace(p);
+    if constexpr (Adapts) return b.frameAdapts ? b.framePoint * y : y;
+    return y;
+}
+
+// M, R and N of the general path (Eq. 1, 4, 5, 7) for y = frameOf(p) with
+// normal n: the images of R(y) and, where Eq. 10 applies (adjust: width_adjust
+// on, not all in, a normal), their normals and R's change of each set's width
+// factor (widthChange, into change; null where R does not bend the slabs).
+// Adapts: the normal is carried by this band's A^T too, and N is this band's
+// fracture. Returns the number of images.
+template <bool Adapts>
+static QMAP_ALWAYS_INLINE int generalImages(const QMap& m, const Tables& t, const Band& b, const Vec3& y,
+                                            const Vec3& n, bool allIn, bool& adjust, double* change,
+                                            const double*& widthChange, Vec3* images, Vec3* normals) {
+    Vec3 ny(0.0);
+    adjust = t.widthAdjust && !allIn;  // all in: the normal is not needed
+    if (adjust) {
+        ny = m.normalToQMapSpace(n);  // Eq. 4
+        if constexpr (Adapts) {
+            if (b.frameAdapts) ny = carriedNormal(b.frameNormal, ny);  // and A^T
+        }
+        adjust = ny.x != 0.0 || ny.y != 0.0 || ny.z != 0.0;  // no normal: no Eq. 10
+    }
+    const Vec3 z = squiggled(t, b, y, ny, adjust, change, widthChange);  // Eq. 1, 5
+    const Fracture& N = Adapts ? *b.fracture : t.fracture;               // at this band's angle
+    return N(z, ny, images, adjust ? normals : nullptr);                 // Eq. 7
+}
+
+// G on the general path (Eq. 1, 4, 5, 7, 10-14): M, R and N, then the sets
+// of each image; the band's early outs are taken. Patterns: the Q-map has
+// binary textures (a separate instance, so that slabs alone run the code
+// they ran before). Adapts: its frame or fracture adapts to I (instantiated
+// in qmap_adaptive.cpp only; never with patterns, validate refuses them).
+template <bool Patterns, bool Adapts>
+static bool insideImages(const QMap& m, const Tables& t, const Band& b, const Vec3& p, const Vec3& n, bool allIn,
+                         double I, void* context) {
+    bool adjust;
+    double change[SlabSets::kMaxSets];
+    const double* widthChange;  // Eq. 10 through R
+    Vec3 images[QMap::kMaxImages], normals[QMap::kMaxImages];
+    const int count =
+        generalImages<Adapts>(m, t, b, frameOf<Adapts>(m, b, p), n, allIn, adjust, change, widthChange, images, normals);
+    if (count == 0) return false;      // blank region: out
+    if (allIn) return true;            // every r is in
+    for (int i = 0; i < count; ++i) {  // in if any image is in
+        unsigned r = t.slabs.index(b.slabs, images[i], normals[i], adjust, widthChange);
+        if constexpr (Patterns) r |= patternBits(t, images[i], I, context);
+        if (Marks::classify(b.mask, r)) return true;
+    }
+    return false;
+}
+
+// The sets folded through the frame, for the footprint: the Q-map's own
+// (a FoldedSlabs), or what foldedOf(fold) computes for a band's A^-1 M
+// (qmap_adaptive.cpp), only once a point needs them.
+inline const FoldedSlabs& foldedOf(const FoldedSlabs& folded) { return folded; }
+
+// The same, filtered (detail::imageCoverage for each image), with the sets
+// folded through the frame (fold, through foldedOf). Inlined in its one
+// caller each; static, so that its lambda is local and inlined too.
+template <bool Patterns, bool Adapts, class Fold>
+static QMAP_ALWAYS_INLINE double coverageImages(const QMap& m, const Tables& t, const Band& b, const ShadeInput& in,
+                                                bool allIn, const Fold& fold, double I) {
+    bool adjust;
+    double change[SlabSets::kMaxSets];
+    const double* widthChange;  // Eq. 10 through R
+    static_assert(!(Patterns && Adapts), "the pattern offsets below are taken through M alone");
+    const Vec3 y = frameOf<Adapts>(m, b, in.position);
+    Vec3 images[QMap::kMaxImages], normals[QMap::kMaxImages];
+    const int count = generalImages<Adapts>(m, t, b, y, in.normal, allIn, adjust, change, widthChange, images, normals);
+    if (count == 0) return 0.0;
+    if (allIn) return 1.0;
+    // Binary textures: the Q-map-space steps of one footprint along two
+    // tangents of the surface (the three axes without a normal), for their
+    // gradients (patternCoverages).
+    Vec3 directions[3], offsets[3];
+    int steps = 0;
+    double pc[SlabSets::kMaxSets];
+    const int patterns = Patterns ? static_cast<int>(t.patterns.size()) : 0;
+    if constexpr (Patterns) {
+        const Vec3& n = in.normal;
+        const double nn = glm::dot(n, n);
+        directions[0] = Vec3(1.0, 0.0, 0.0), directions[1] = Vec3(0.0, 1.0, 0.0), directions[2] = Vec3(0.0, 0.0, 1.0);
+        steps = 3;
+        if (nn > 1e-100 && nn < 1e100) {
+            const Vec3 u = n / std::sqrt(nn);
+            const Vec3 a = std::fabs(u.x) < 0.6 ? Vec3(1.0, 0.0, 0.0) : Vec3(0.0, 1.0, 0.0);  // not along u
+            directions[0] = glm::normalize(glm::cross(u, a));
+            directions[1] = glm::cross(u, directions[0]);
+            steps = 2;
+        }
+        for (int k = 0; k < steps; ++k) offsets[k] = m.toQMapSpace(in.position + directions[k] * in.footprint) - y;
+    }
+    const FoldedSlabs& folded = foldedOf(fold);
+    const SlabSets::Adapted& a = b.slabs;
+    const double* mark = b.markPolynomial;
+    const Footprint fp(in);
+    const double reach = fp.reach();
+    double f[SlabSets::kMaxSets] = {-1.0, -1.0, -1.0};  // each set's extent, when needed
+    auto image = [&](int i) {
+        if constexpr (Patterns) {
+            patternCoverages(t, images[i], directions, offsets, steps, fp, I, in.context, pc);
+            return imageCoverage(t.slabs, a, images[i], normals[i], adjust, fp, reach, folded, f, mark,
+                                         widthChange, pc, patterns);
+        }
+        return imageCoverage(t.slabs, a, images[i], normals[i], adjust, fp, reach, folded, f, mark,
+                                     widthChange);
+    };
+    if (count == 1) return image(0);
+    double missed = 1.0;  // any image in: 1 - prod_i (1 - P_i)
+    for (int i = 0; i < count && missed > 0.0; ++i) missed *= 1.0 - image(i);
+    return 1.0 - missed;
+}
+
+}  // namespace qmap::detail
