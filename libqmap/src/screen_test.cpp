@@ -437,8 +437,12 @@ TEST(ScreenMarks, CrowdedLinesFadeToTheirToneContinuously) {
             before[i] = c;
         }
         worstTone = std::fmax(worstTone, std::fabs(mean - kWidth / kGap));
-        if (q <= kScreenCrowdGrey) EXPECT_LT(hi - lo, 1e-12) << "slant " << slant;
-        if (q >= kScreenCrowdFull) EXPECT_GT(hi - lo, 0.5) << "slant " << slant;
+        if (q <= kScreenCrowdGrey) {
+            EXPECT_LT(hi - lo, 1e-12) << "slant " << slant;
+        }
+        if (q >= kScreenCrowdFull) {
+            EXPECT_GT(hi - lo, 0.5) << "slant " << slant;
+        }
         if (contrastAt3 < 0.0 && q < 3.0) contrastAt3 = hi - lo;
     }
     RecordProperty("worst_tone_error", std::to_string(worstTone));
@@ -492,7 +496,9 @@ TEST(ScreenMarks, NoSwimmingInADolly) {
         RecordProperty("changed_in_clamp" + tag, std::to_string(s.ink ? double(s.clampChanged) / s.ink : 0.0));
         EXPECT_GT(s.ink, 10000);
         EXPECT_GT(s.fadingChanged, 0);  // the fade does change ink (it is where lines appear)
-        if (!foreshortening) EXPECT_EQ(s.clamped, 0);
+        if (!foreshortening) {
+            EXPECT_EQ(s.clamped, 0);
+        }
         EXPECT_LT(s.share(), 0.01) << s.changed << " changed, " << s.fadingChanged << " fading, " << s.clampChanged
                                    << " in the clamp, of " << s.ink << ", foreshortening " << foreshortening;
     }
