@@ -147,7 +147,7 @@ QMapParams params(Rng& r, int kind) {
     return p;
 }
 // Kind 3: a frame that adapts to I (scale, rotate or both) and, on some, a
-// fracture whose angle adapts; kind 4: screen_gap (section 5.9). Each over
+// fracture whose angle adapts and screen_gap; kind 4: screen_gap (section 5.9). Each over
 // a plain, squiggled or fractured Q-map of params().
 QMapParams extraParams(Rng& r, int kind) {
     QMapParams p = params(r, r.i(3));
@@ -157,6 +157,7 @@ QMapParams extraParams(Rng& r, int kind) {
         if (form != 1) a.scaleBase = Vec3(r.u(0.5, 2), r.u(0.5, 2), r.u(0.5, 2)), a.scaleBands = 2 + r.i(4);
         if (form != 0) a.rotateBase = r.vec(-60, 60), a.rotateBands = 2 + r.i(4);
         if (p.fracture && r.i(2)) p.fracture->angleBase = r.u(1.1, 1.4), p.fracture->angleBands = 2 + r.i(3);
+        if (r.i(3) == 0) p.screenGap = r.u(0.005, 0.1), p.screenForeshortening = r.i(2) != 0;  // both (5.9)
     } else {
         p.screenGap = r.i(8) == 0 ? 1.0 : r.u(0.005, 0.1);
         p.screenForeshortening = r.i(2) != 0;

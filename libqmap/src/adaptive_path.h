@@ -26,5 +26,8 @@ namespace qmap::detail {
 bool adaptiveInside(const QMap& m, const Tables& t, const Band& b, const Vec3& p, const Vec3& n, bool allIn);
 // coverageImages likewise (filtered).
 double adaptiveCoverage(const QMap& m, const Tables& t, const Band& b, const ShadeInput& in, bool allIn);
+// screenImages likewise (screen_gap), the octaves through the band's frame
+// without its scale.
+double adaptiveScreenCoverage(const QMap& m, const Tables& t, const Band& b, const ShadeInput& in, bool allIn);
 
 }  // namespace qmap::detail

@@ -36,8 +36,9 @@ void Adaptations::fill(Band& b, double I) const {
     const Mat3 R = rotationXYZ(frame.rotateBase * kr);
     Mat3 S(1.0), invS(1.0);
     for (int a = 0; a < 3; ++a) S[a][a] = s[a], invS[a][a] = 1.0 / s[a];
-    b.framePoint = invS * glm::transpose(R);
-    b.frameNormal = S * glm::transpose(R);
+    b.frameRotation = glm::transpose(R);
+    b.framePoint = invS * b.frameRotation;
+    b.frameNormal = S * b.frameRotation;
 }
 
 std::size_t Adaptations::bytes() const {

@@ -30,6 +30,7 @@ struct Band {
     bool frameAdapts;                                // A is not the identity here: the two below are set
     Mat3 framePoint;                                 // A^-1: y -> A^-1 y (FrameAdaptation)
     Mat3 frameNormal;                                // A^T, its inverse transpose (normals; A for the footprint)
+    Mat3 frameRotation;                              // R^T: A^-1 without its scale (screen_gap's octaves)
 };
 
 // What adapts beside G and R: the adaptive part A of M (FrameAdaptation) and

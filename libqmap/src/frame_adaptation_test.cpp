@@ -259,21 +259,166 @@ public:
     double value(const Vec3&, void*) const override { return 0.5; }
 };
 
-TEST(FrameAdaptation, NotWithPatternsOrScreenGap) {
-    QMapParams p;
-    p.frameAdaptation.rotateBase = Vec3(0.0, 0.0, 40.0);
-    p.frameAdaptation.rotateBands = 2.0;
-    p.screenGap = 0.02;
-    p.imageWidth = 640.0;
-    EXPECT_EQ(sentences(validate(p)), "scale_bands and rotate_bands cannot be used with screen_gap");
-    EXPECT_THROW(QMap{p}, InvalidParams);
+TEST(FrameAdaptation, NotWithPatterns) {
     QMapParams q;
     q.fracture = FractureParams{10.0, 2.0, 4.0, 3.0, 2.0, 3.0};  // the angle adapts
     q.patterns.push_back(PatternParams{std::make_shared<Flat>(), Adaptive{0.5, 1.0, 0.0}});
     q.marks = {"01"};  // one set: the pattern
     EXPECT_EQ(sentences(validate(q)), "the fracture's angle_bands cannot be used with a pattern");
+    EXPECT_THROW(QMap{q}, InvalidParams);
     q.fracture->angleBands = 0.0;  // one angle: allowed
     EXPECT_TRUE(validate(q).empty()) << sentences(validate(q));
+    QMapParams p;  // screen_gap: allowed (ScreenGap* below)
+    p.frameAdaptation.rotateBase = Vec3(0.0, 0.0, 40.0);
+    p.frameAdaptation.rotateBands = 2.0;
+    p.screenGap = 0.02;
+    p.imageWidth = 640.0;
+    EXPECT_TRUE(validate(p).empty()) << sentences(validate(p));
+}
+
+// screen_gap (section 5.9) with an adaptive frame: in band 0 the marks are
+// the fixed Q-map's screen-stable marks, bit for bit, on the squiggled,
+// fractured, filtered model with its angle bands, and on the plain one with
+// filter off.
+TEST(FrameAdaptation, ScreenGapDarkestBandIsTheFixedQMap) {
+    for (bool full : {true, false}) {
+        QMapParams fixed = full ? test::fullModel() : QMapParams{};
+        fixed.screenGap = 0.03;
+        fixed.imageWidth = 320.0;
+        fixed.filter = full;
+        QMapParams p = fixed;
+        p.frameAdaptation.rotateBase = Vec3(0.0, 15.0, 30.0);
+        p.frameAdaptation.rotateBands = 2.0;
+        p.frameAdaptation.scaleBase = Vec3(0.7);
+        p.frameAdaptation.scaleBands = 2.0;
+        if (full) p.fracture->angleBase = 1.5, p.fracture->angleBands = 2.0;
+        const QMap a(p), b(fixed);
+        test::Random rng(17);
+        long same = 0, total = 0;
+        for (int i = 0; i < 4000; ++i) {
+            ShadeInput in{rng.vec(-3.0, 3.0), rng.unit(), Rgb{}, Rgb{0.5, 0.5, 0.5}, 1.0, rng.unit(),
+                          rng.uniform(0.001, 0.1)};
+            const double I0 = rng.uniform(0.34, 0.4999);  // band 0 of 2
+            ASSERT_EQ(a.coverage(in, I0), b.coverage(in, I0)) << full << " " << i;
+            const double I1 = rng.uniform(0.5, 0.66);  // band 1 of 2
+            same += a.coverage(in, I1) == b.coverage(in, I1);
+            ++total;
+        }
+        EXPECT_LT(same, total * 85 / 100) << full;  // a lighter band differs
+    }
+}
+
+// One set of lines (normal x, gap 1, width 0.3) seen face-on on the plane
+// z = 0, a footprint of W a pixel, with screen_gap's target T = 5 pixels.
+QMapParams screenLines() {
+    QMapParams p;
+    SlabSetParams s;
+    s.normal = Vec3(1.0, 0.0, 0.0);
+    p.slabSets = {s};
+    p.marks = {"01"};
+    p.width.value = 0.3;
+    p.screenGap = 0.05;
+    p.imageWidth = 100.0;
+    return p;
+}
+
+// Along the line from `from` in the unit direction `along`, over `length`:
+// the mean distance between the starts of ink runs (coverage >= 1/2) and
+// the mean coverage, sampled every W / 8.
+struct Sweep {
+    double period = 0.0, tone = 0.0;
+};
+Sweep runAlong(const QMap& q, double I, double W, const Vec3& from, const Vec3& along, double length) {
+    ShadeInput in{from, Vec3(0.0, 0.0, 1.0), Rgb{}, Rgb{1.0, 1.0, 1.0}, 1.0, Vec3(0.0, 0.0, -1.0), W};
+    const double step = W / 8.0;
+    const int n = static_cast<int>(length / step);
+    double first = -1.0, last = -1.0, sum = 0.0;
+    int starts = 0;
+    bool was = true;
+    for (int i = 0; i < n; ++i) {
+        in.position = from + along * (i * step);
+        const double c = q.coverage(in, I);
+        sum += c;
+        const bool inked = c >= 0.5;
+        if (inked && !was) {
+            if (first < 0.0) first = i * step;
+            last = i * step;
+            ++starts;
+        }
+        was = inked;
+    }
+    Sweep r;
+    r.period = starts > 1 ? (last - first) / (starts - 1) : 0.0;
+    r.tone = sum / n;
+    return r;
+}
+
+// A scale band keeps its ratio to band 0 with screen_gap, as Eq. 8's gap
+// bands do: the octave is chosen through the band's frame without its scale
+// (W = 1: lambda = log2(2 T W / g0) = 3.32, octave 3 with its in-between
+// lines in, so 4 units apart in band 0 and 8 in band 1 of scale_base 2).
+// Taken through the whole frame, the octave would undo the scale (4 and 4).
+// The tone stays the object-space w / g = 0.3 in both.
+TEST(FrameAdaptation, ScreenGapKeepsTheScaleBandsRatio) {
+    QMapParams p = screenLines();
+    p.frameAdaptation.scaleBase = Vec3(2.0);
+    p.frameAdaptation.scaleBands = 2.0;
+    const QMap q(p);
+    const Sweep dark = runAlong(q, 0.25, 1.0, Vec3(0.3, 0.0, 0.0), Vec3(1.0, 0.0, 0.0), 400.0);
+    const Sweep light = runAlong(q, 0.75, 1.0, Vec3(0.3, 0.0, 0.0), Vec3(1.0, 0.0, 0.0), 400.0);
+    EXPECT_NEAR(dark.period, 4.0, 0.05);
+    EXPECT_NEAR(light.period, 8.0, 0.05);
+    EXPECT_NEAR(dark.tone, 0.3, 0.02);
+    EXPECT_NEAR(light.tone, 0.3, 0.02);
+    // Without screen_gap the same frame gives 1 and 2 units (a finer
+    // footprint, so that the 0.3 wide lines still reach 1/2).
+    p.screenGap = 0.0;
+    const QMap object(p);
+    EXPECT_NEAR(runAlong(object, 0.25, 0.1, Vec3(0.3, 0.0, 0.0), Vec3(1.0, 0.0, 0.0), 40.0).period, 1.0, 0.02);
+    EXPECT_NEAR(runAlong(object, 0.75, 0.1, Vec3(0.3, 0.0, 0.0), Vec3(1.0, 0.0, 0.0), 40.0).period, 2.0, 0.02);
+}
+
+// A rotation band turns the lines and their octave with them: on a plane
+// seen at a slant, foreshortened along x by 4 (the footprint's extent along x
+// is 4 W, along y W), with screen_foreshortening off each set keeps the
+// target in its own direction, so the lines across x (band 0) are spaced
+// like the lines across y (band 1, rotated 90 degrees about z) on screen.
+TEST(FrameAdaptation, ScreenGapTakesTheOctaveThroughTheRotatedFrame) {
+    QMapParams p = screenLines();
+    p.screenForeshortening = false;
+    p.frameAdaptation.rotateBase = Vec3(0.0, 0.0, 90.0);
+    p.frameAdaptation.rotateBands = 2.0;
+    const QMap q(p);
+    // The plane z = 0 seen along (-sqrt(15), 0, -1) / 4: 4 W along x per pixel.
+    const double W = 0.5;
+    ShadeInput probe{Vec3(0.0), Vec3(0.0, 0.0, 1.0), Rgb{}, Rgb{1.0, 1.0, 1.0}, 1.0,
+                     Vec3(-std::sqrt(15.0), 0.0, -1.0) / 4.0, W};
+    auto period = [&](double I, const Vec3& along) {
+        ShadeInput in = probe;
+        const double step = W / 8.0;
+        double first = -1.0, last = -1.0;
+        int starts = 0;
+        bool was = true;
+        for (int i = 0; i < 4000; ++i) {
+            in.position = Vec3(0.3, 0.3, 0.0) + along * (i * step);
+            const bool inked = q.coverage(in, I) >= 0.5;
+            if (inked && !was) {
+                if (first < 0.0) first = i * step;
+                last = i * step, ++starts;
+            }
+            was = inked;
+        }
+        return starts > 1 ? (last - first) / (starts - 1) : 0.0;
+    };
+    const double across = period(0.25, Vec3(1.0, 0.0, 0.0));  // band 0: lines across x, 4 W a pixel
+    const double turned = period(0.75, Vec3(0.0, 1.0, 0.0));  // band 1: lines across y, W a pixel
+    // On screen: across / (4 W) and turned / W pixels, each near the target
+    // (within an octave), and equal: the octave followed the turned normal.
+    EXPECT_GT(across / (4.0 * W), 2.5);
+    EXPECT_LT(across / (4.0 * W), 10.0);
+    EXPECT_NEAR(across / (4.0 * W), turned / W, 0.05 * turned / W);
+    // (Through the fixed frame instead, band 1's octave would be the one of
+    // x, 4 times too coarse for y: 16 pixels against 4.)
 }
 
 TEST(FrameAdaptation, ReaderItems) {

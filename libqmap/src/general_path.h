@@ -1,6 +1,6 @@
 // G's general path (Eq. 1, 4, 5, 7, 10-14): M, R and N, then the slab sets
-// (and binary textures) of each image, point-sampled (insideImages) or
-// filtered (coverageImages). qmap.cpp instantiates it for Q-maps whose frame
+// (and binary textures) of each image, point-sampled (insideImages),
+// filtered (coverageImages) or screen-stable (screenImages). qmap.cpp instantiates it for Q-maps whose frame
 // is fixed, qmap_adaptive.cpp for those whose frame or fracture angle adapts
 // to I (Adapts; docs/qmap-reference.md, section 5.1.1), each in its own
 // translation unit so that the fixed Q-maps' code is compiled as it was.
@@ -11,6 +11,7 @@
 #include "band_table.h"
 #include "fastmath.h"
 #include "footprint.h"
+#include "screen.h"
 #include "slab_fold.h"
 #include "squiggled.h"
 #include "tables.h"
@@ -194,6 +195,104 @@ static QMAP_ALWAYS_INLINE double coverageImages(const QMap& m, const Tables& t, 
     if (count == 1) return image(0);
     double missed = 1.0;  // any image in: 1 - prod_i (1 - P_i)
     for (int i = 0; i < count && missed > 0.0; ++i) missed *= 1.0 - image(i);
+    return 1.0 - missed;
+}
+
+// Screen-stable marks (qmap/screen.h): each set's octave from its
+// footprint extent f_s = W |H_s| (screen_foreshortening off) or its
+// tangential extent W |G_t| (on) (Footprint, G_s of the fold: R's and N's
+// own derivatives are left out, as for the filter), its extent for the
+// filter (0 with filter off: point tests) and, with foreshortening and the
+// filter, its crowding for the frequency clamp.
+// The reference gap is the set's own unadapted gap g0 (its slab_set gap, or
+// the block's), so every band's gap keeps its ratio to it (Eq. 8). Adapts:
+// the octave is taken through the band's frame without its scale
+// (octaveFolded, R^T M), the extents through the whole frame (folded,
+// A^-1 M), so that a scale band keeps its ratio too; otherwise the two are
+// the same fold and octaveFolded is not read.
+template <bool Adapts>
+static void screenSets(const QMapParams& p, const SlabSets& sets, const FoldedSlabs& folded,
+                       const FoldedSlabs& octaveFolded, const ShadeInput& in, ScreenOctave* octave, double* f,
+                       bool phase = false) {
+    const FoldedSlabs& o = *(Adapts ? &octaveFolded : &folded);
+    const int count = sets.count();
+    const double W = in.footprint;
+    const bool footprint = W > 0.0 && std::isfinite(W);
+    const double target = p.screenGap * p.imageWidth;  // T, pixels
+    for (int s = 0; s < count; ++s) {
+        f[s] = 0.0;
+        octave[s] = ScreenOctave{};
+    }
+    if (!footprint) return;  // octave 0, no fade: the object-space marks
+    const Footprint fp(in);
+    // The octave follows the whole pixel (a supersample's cone is a share of it).
+    const double P = in.pixelFootprint;
+    const double pixel = P > 0.0 && std::isfinite(P) ? target * (P / W) : target;
+    for (int s = 0; s < count; ++s) {
+        const double gx = folded.gradientX[s], gy = folded.gradientY[s], gz = folded.gradientZ[s];
+        const double ox = o.gradientX[s], oy = o.gradientY[s], oz = o.gradientZ[s];
+        const double extent = fp.extent(gx, gy, gz);
+        const double g0 = sets[s].gap.value();
+        if (p.screenForeshortening) {
+            const double tangential = fp.tangentialExtent(ox, oy, oz);
+            octave[s] = octaveOf(2.0 * pixel * tangential / g0, phase);  // 2 T f_t / g0
+            if (p.filter && extent > 0.0) octave[s].crowding = target * tangential / (g0 * extent);  // q / g_s
+        } else {
+            const double octaveExtent = Adapts ? fp.extent(ox, oy, oz) : extent;
+            octave[s] = octaveOf(2.0 * pixel * octaveExtent / g0, phase);  // 2 T f / g0
+        }
+        f[s] = p.filter ? extent : 0.0;
+    }
+}
+
+// G with screen-stable marks (Eq. 1, 4, 5, 7, 10-14): M, R and N as on the
+// general path, then each image's sets in their octaves, combined by the
+// mark's polynomial (the sets independent, as filter on does; with filter
+// off every c_s is 0 or 1 and the polynomial is the mark itself). fold and
+// octaveFold: the sets folded through the frame, and through it without its
+// scale (foldedOf; the same for a fixed frame).
+template <bool Adapts, class Fold>
+static QMAP_ALWAYS_INLINE double screenImages(const QMap& m, const Tables& t, const Band& b, const ShadeInput& in,
+                                              bool allIn, const Fold& fold, const Fold& octaveFold) {
+    bool adjust;
+    double change[SlabSets::kMaxSets];
+    const double* widthChange;  // Eq. 10 through R
+    Vec3 images[QMap::kMaxImages], normals[QMap::kMaxImages];
+    const int count = generalImages<Adapts>(m, t, b, frameOf<Adapts>(m, b, in.position), in.normal, allIn, adjust,
+                                            change, widthChange, images, normals);
+    if (count == 0) return 0.0;
+    if (allIn) return 1.0;
+    const int sets = t.slabs.count();
+    ScreenOctave octave[SlabSets::kMaxSets];
+    double f[SlabSets::kMaxSets];
+    if constexpr (Adapts) {
+        screenSets<true>(m.params(), t.slabs, foldedOf(fold), foldedOf(octaveFold), in, octave, f);
+    } else {
+        screenSets<false>(m.params(), t.slabs, foldedOf(fold), foldedOf(fold), in, octave, f);
+    }
+    const SlabSets::Adapted& a = b.slabs;
+    double missed = 1.0;  // any image in: 1 - prod_i (1 - P_i)
+    for (int i = 0; i < count && missed > 0.0; ++i) {
+        const Vec3& x = images[i];
+        const Vec3& n = normals[i];
+        double c[SlabSets::kMaxSets] = {};  // unused sets: 0, so the polynomial drops them
+        for (int s = 0; s < sets; ++s) {
+            const SlabSet& set = t.slabs[s];
+            const Vec3& ms = set.normal;
+            double w = a.w[s];
+            if (adjust) {
+                const double cosine = n.x * ms.x + n.y * ms.y + n.z * ms.z;        // n . m
+                double sine = std::sqrt(positive(1.0 - cosine * cosine));          // |n x m|
+                if (widthChange) sine = positive(sine + widthChange[s]);           // through R
+                w = a.w[s] * sine;                                                 // Eq. 10
+            }
+            const double d = (x.x * ms.x + x.y * ms.y + x.z * ms.z) - set.originDotNormal;  // Eq. 13
+            c[s] = screenSlab(d, a.g[s], w, octave[s], f[s]);  // Eq. 11, 12 in the octave
+        }
+        double P = Marks::evaluate(b.markPolynomial, c);  // Eq. 14
+        P = P > 0.0 ? (P < 1.0 ? P : 1.0) : 0.0;
+        missed *= 1.0 - P;
+    }
     return 1.0 - missed;
 }
 

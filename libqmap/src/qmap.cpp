@@ -82,45 +82,9 @@ using detail::bendsSlabs;
 using detail::coverageImages;
 using detail::generalImages;
 using detail::insideImages;
+using detail::screenImages;
+using detail::screenSets;
 using detail::widthChanges;
-
-// Screen-stable marks (qmap/screen.h): each set's octave from its
-// footprint extent f_s = W |H_s| (screen_foreshortening off) or its
-// tangential extent W |G_t| (on) (detail::Footprint, G_s of the fold: R's
-// and N's own derivatives are left out, as for the filter), its extent for
-// the filter (0 with filter off: point tests) and, with foreshortening and
-// the filter, its crowding for the frequency clamp.
-// The reference gap is the set's own unadapted gap g0 (its slab_set gap, or
-// the block's), so every band's gap keeps its ratio to it (Eq. 8).
-void screenSets(const QMapParams& p, const SlabSets& sets, const detail::FoldedSlabs& folded, const ShadeInput& in,
-                ScreenOctave* octave, double* f, bool phase = false) {
-    const int count = sets.count();
-    const double W = in.footprint;
-    const bool footprint = W > 0.0 && std::isfinite(W);
-    const double target = p.screenGap * p.imageWidth;  // T, pixels
-    for (int s = 0; s < count; ++s) {
-        f[s] = 0.0;
-        octave[s] = ScreenOctave{};
-    }
-    if (!footprint) return;  // octave 0, no fade: the object-space marks
-    const detail::Footprint fp(in);
-    // The octave follows the whole pixel (a supersample's cone is a share of it).
-    const double P = in.pixelFootprint;
-    const double pixel = P > 0.0 && std::isfinite(P) ? target * (P / W) : target;
-    for (int s = 0; s < count; ++s) {
-        const double gx = folded.gradientX[s], gy = folded.gradientY[s], gz = folded.gradientZ[s];
-        const double extent = fp.extent(gx, gy, gz);
-        const double g0 = sets[s].gap.value();
-        if (p.screenForeshortening) {
-            const double tangential = fp.tangentialExtent(gx, gy, gz);
-            octave[s] = detail::octaveOf(2.0 * pixel * tangential / g0, phase);  // 2 T f_t / g0
-            if (p.filter && extent > 0.0) octave[s].crowding = target * tangential / (g0 * extent);  // q / g_s
-        } else {
-            octave[s] = detail::octaveOf(2.0 * pixel * extent / g0, phase);  // 2 T f / g0
-        }
-        f[s] = p.filter ? extent : 0.0;
-    }
-}
 
 // G with screen-stable marks for a plain Q-map (no squiggle, no fracture): the sets folded
 // into object space, as detail::foldedCoverage evaluates them (d_s = p . G_s
@@ -139,7 +103,7 @@ bool screenFolded(const QMapParams& p, const Tables& t, const Band& b, const Sha
     const int sets = t.slabs.count();
     ScreenOctave octave[SlabSets::kMaxSets];
     double fs[SlabSets::kMaxSets];
-    screenSets(p, t.slabs, f, in, octave, fs);
+    screenSets<false>(p, t.slabs, f, f, in, octave, fs);
     const SlabSets::Adapted& a = b.slabs;
     const Vec3& x = in.position;
     double c[SlabSets::kMaxSets] = {};  // unused sets: 0, so the polynomial drops them
@@ -157,51 +121,15 @@ bool screenFolded(const QMapParams& p, const Tables& t, const Band& b, const Sha
     return true;
 }
 
-// G with screen-stable marks (Eq. 1, 4, 5, 7, 10-14): M, R and N as on the
-// general path, then each image's sets in their octaves, combined by the
-// mark's polynomial (the sets independent, as filter on does; with filter
-// off every c_s is 0 or 1 and the polynomial is the mark itself).
+// G with screen-stable marks (general_path.h's screenImages; the plain
+// Q-maps' sets folded into object space where they can be, and the adaptive
+// frames' in qmap_adaptive.cpp).
 QMAP_NOINLINE double screenCoverage(const QMap& m, const Tables& t, const Band& b, const ShadeInput& in, bool allIn,
-                      const detail::FoldedSlabs& folded) {
-    const QMapParams& p = m.params();
+                                    const detail::FoldedSlabs& folded) {
+    if (QMAP_ADAPTS(t.adaptive)) return detail::adaptiveScreenCoverage(m, t, b, in, allIn);  // M or N adapts to I
     double folded1;
-    if (t.plain && !allIn && screenFolded(p, t, b, in, folded, &folded1)) return folded1;
-    bool adjust;
-    double change[SlabSets::kMaxSets];
-    const double* widthChange;  // Eq. 10 through R
-    Vec3 images[QMap::kMaxImages], normals[QMap::kMaxImages];
-    const int count =
-        generalImages<false>(m, t, b, m.toQMapSpace(in.position), in.normal, allIn, adjust, change, widthChange, images, normals);
-    if (count == 0) return 0.0;
-    if (allIn) return 1.0;
-    const int sets = t.slabs.count();
-    ScreenOctave octave[SlabSets::kMaxSets];
-    double f[SlabSets::kMaxSets];
-    screenSets(p, t.slabs, folded, in, octave, f);
-    const SlabSets::Adapted& a = b.slabs;
-    double missed = 1.0;  // any image in: 1 - prod_i (1 - P_i)
-    for (int i = 0; i < count && missed > 0.0; ++i) {
-        const Vec3& x = images[i];
-        const Vec3& n = normals[i];
-        double c[SlabSets::kMaxSets] = {};  // unused sets: 0, so the polynomial drops them
-        for (int s = 0; s < sets; ++s) {
-            const SlabSet& set = t.slabs[s];
-            const Vec3& ms = set.normal;
-            double w = a.w[s];
-            if (adjust) {
-                const double cosine = n.x * ms.x + n.y * ms.y + n.z * ms.z;               // n . m
-                double sine = std::sqrt(detail::positive(1.0 - cosine * cosine));         // |n x m|
-                if (widthChange) sine = detail::positive(sine + widthChange[s]);          // through R
-                w = a.w[s] * sine;                                                        // Eq. 10
-            }
-            const double d = (x.x * ms.x + x.y * ms.y + x.z * ms.z) - set.originDotNormal;  // Eq. 13
-            c[s] = detail::screenSlab(d, a.g[s], w, octave[s], f[s]);  // Eq. 11, 12 in the octave
-        }
-        double P = Marks::evaluate(b.markPolynomial, c);  // Eq. 14
-        P = P > 0.0 ? (P < 1.0 ? P : 1.0) : 0.0;
-        missed *= 1.0 - P;
-    }
-    return 1.0 - missed;
+    if (t.plain && !allIn && screenFolded(m.params(), t, b, in, folded, &folded1)) return folded1;
+    return screenImages<false>(m, t, b, in, allIn, folded, folded);
 }
 
 // The instances with binary textures, out of line: the slab-only instances
@@ -220,7 +148,7 @@ QMAP_NOINLINE double coverageWithPatterns(const QMap& m, const Tables& t, const 
 bool QMap::screenOctaves(const ShadeInput& in, ScreenOctave* perSet) const {
     if (!(params_.screenGap > 0.0)) return false;
     double f[SlabSets::kMaxSets];
-    screenSets(params_, tables_->slabs, folded_, in, perSet, f, true);
+    screenSets<false>(params_, tables_->slabs, folded_, folded_, in, perSet, f, true);
     return true;
 }
 
@@ -259,7 +187,7 @@ double QMap::coverage(const ShadeInput& in, double I) const {
     if (mask == 0) return 0.0;                        // nothing is ever in
     const bool allIn = mask == t.marks.allIn();
     if (allIn && t.fracture.identity()) return 1.0;  // one image, and every r is in
-    if (params_.screenGap > 0.0) return screenCoverage(*this, t, b, in, allIn, folded_);  // screen-stable marks
+    if (params_.screenGap > 0.0) return screenCoverage(*this, t, b, in, allIn, folded_);
     const double W = in.footprint;
     const bool filtered = params_.filter && W > 0.0 && std::isfinite(W);
     double P;  // plain: one image, the sets folded into object space

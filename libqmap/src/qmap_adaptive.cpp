@@ -18,11 +18,14 @@
 namespace qmap::detail {
 
 namespace {
-// The sets folded through a band's frame A^-1 M, for coverageImages.
+// The sets folded through a band's frame A^-1 M (or, for screen_gap's
+// octaves, through R^T M: the frame without its scale), for coverageImages
+// and screenImages.
 struct BandFold {
     const QMap& m;
     const Tables& t;
     const Band& b;
+    bool withoutScale = false;
 };
 
 // What the footprint reads of them (SlabSets::fold): each set's gradient
@@ -31,7 +34,7 @@ struct BandFold {
 FoldedSlabs foldedOf(const BandFold& fold) {
     const Mat3 M(fold.m.params().objectFromQMap.inverse);
     const Band& b = fold.b;
-    const Mat3 L = b.frameAdapts ? b.framePoint * M : M;
+    const Mat3 L = b.frameAdapts ? (fold.withoutScale ? b.frameRotation : b.framePoint) * M : M;
     FoldedSlabs f;
     for (int s = 0; s < fold.t.slabs.count(); ++s) {
         const Vec3 G = glm::transpose(L) * fold.t.slabs[s].normal;
@@ -49,6 +52,10 @@ bool adaptiveInside(const QMap& m, const Tables& t, const Band& b, const Vec3& p
 
 double adaptiveCoverage(const QMap& m, const Tables& t, const Band& b, const ShadeInput& in, bool allIn) {
     return coverageImages<false, true>(m, t, b, in, allIn, BandFold{m, t, b}, 0.0);
+}
+
+double adaptiveScreenCoverage(const QMap& m, const Tables& t, const Band& b, const ShadeInput& in, bool allIn) {
+    return screenImages<true>(m, t, b, in, allIn, BandFold{m, t, b, false}, BandFold{m, t, b, true});
 }
 
 }  // namespace qmap::detail

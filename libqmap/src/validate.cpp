@@ -451,13 +451,12 @@ std::vector<Problem> validate(const QMapParams& p) {
     if (p.screenGap > 0.0 && !p.patterns.empty())  // octaves nest slab planes; a pattern has none
         c.add("screen_gap", "screen_gap applies to slab sets only and cannot be used with a pattern");
     // The adaptive frame and fracture angle (section 5.1.1) have their own path, which draws slab
-    // sets at fixed octaves: it takes neither patterns nor screen_gap.
+    // sets only: it takes no pattern.
     const bool anglesAdapt = p.fracture && p.fracture->angle != 0.0 && p.fracture->angleBands >= 2.0 &&
                              p.fracture->angleBase != 1.0;
-    if (p.frameAdaptation.adapts() || anglesAdapt) {
+    if ((p.frameAdaptation.adapts() || anglesAdapt) && !p.patterns.empty()) {
         const char* what = p.frameAdaptation.adapts() ? "scale_bands and rotate_bands" : "the fracture's angle_bands";
-        if (!p.patterns.empty()) c.add("pattern", std::string(what) + " cannot be used with a pattern");
-        if (p.screenGap > 0.0) c.add("screen_gap", std::string(what) + " cannot be used with screen_gap");
+        c.add("pattern", std::string(what) + " cannot be used with a pattern");
     }
     return problems;
 }

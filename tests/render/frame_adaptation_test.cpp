@@ -18,6 +18,10 @@
 // (turned by 0.00 degrees); the scale left out (s = 1): Scale fails (9.50
 // and 9.62 pixels, ratio 1.01); the block's fracture at every I (no angle
 // bands): FractureAngle fails (coherence 0.826 and 0.822).
+// With screen_gap (section 5.9): ScaleWithScreenGapKeepsItsRatio and
+// RotateWithScreenGapTurnsTheHatch; with the octave taken through the whole
+// frame (qmap_adaptive.cpp's BandFold without its withoutScale), the first
+// fails (ratio 1.00).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -43,10 +47,11 @@ box { <-1.9, -1.4, 0>, <1.9, 1.4, 0.1>
 #ifdef (Rotate) rotate_base <0, 0, Rotate> rotate_bands 2 #end
 #ifdef (Scale) scale_base Scale scale_bands 2 #end
 #ifdef (Fracture) fracture { angle 2 angle_base Fracture angle_bands 2 samples 6 period 1.5 seed 4 } #end
+#ifdef (Screen) screen_gap Screen #end
     } } }
 )";
 
-Image render_panel(const std::string& name, const std::string& declare) {
+Image render_panel(const std::string& name, const std::string& declare, const std::string& declare2 = "") {
   const fs::path dir = fresh_dir("frame_adaptation", name);
   const fs::path scene = dir / "panel.pov";
   write_text(scene, kScene);
@@ -54,6 +59,7 @@ Image render_panel(const std::string& name, const std::string& declare) {
   o.width = 240;
   o.height = 180;
   o.extra = {"File_Gamma=1.0", declare};
+  if (!declare2.empty()) o.extra.push_back(declare2);
   const RunResult r = render(config().patched, scene, dir / "panel.png", o);
   EXPECT_TRUE(r.ok()) << r.status() << "\n" << tail(r.out + r.err);
   Image img = read_image(dir / "panel.png");
@@ -148,6 +154,41 @@ TEST(FrameAdaptation, ScaleWidensTheHatchWithTheLight) {
   ASSERT_GT(dark, 0.0);
   EXPECT_NEAR(dark, 0.16 * 240 / 4.0, 0.5);  // gap 0.16 of a 4-unit-wide view: 9.6 pixels
   EXPECT_NEAR(light / dark, 2.0, 0.12);
+}
+
+// With screen_gap 0.1 (24 pixels of the 240): lambda = log2(2 T f / g0) =
+// log2(2 * 24 * (4 / 240) / 0.16) = 2.32, so octave 2 with its in-between
+// lines in: 0.32 units, 19.2 pixels apart in the dark half. The scale band
+// keeps its ratio (the octave is taken through the frame without its scale),
+// so 38.4 in the light half; taken through the whole frame it would be 19.2
+// there too. The rotation still turns the lines by 40 degrees.
+TEST(FrameAdaptation, ScaleWithScreenGapKeepsItsRatio) {
+  const Image img = render_panel("scale_screen", "Declare=Scale=2", "Declare=Screen=0.1");
+  ASSERT_TRUE(img.valid());
+  const Halves h;
+  const double dark = line_spacing(img, h.dark0, h.dark1, h.y0, h.y1);
+  const double light = line_spacing(img, h.light0, h.light1, h.y0, h.y1);
+  std::printf("frame_adaptation: with screen_gap, line spacing %.2f (dark) and %.2f (light) pixels: ratio %.3f\n",
+              dark, light, dark > 0 ? light / dark : 0.0);
+  ASSERT_GT(dark, 0.0);
+  EXPECT_NEAR(dark, 19.2, 0.6);  // screen_gap's octave, not the object-space 9.6
+  EXPECT_NEAR(light / dark, 2.0, 0.12);
+}
+
+TEST(FrameAdaptation, RotateWithScreenGapTurnsTheHatch) {
+  const Image img = render_panel("rotate_screen", "Declare=Rotate=40", "Declare=Screen=0.1");
+  ASSERT_TRUE(img.valid());
+  const Halves h;
+  const double dark = line_normal_degrees(img, h.dark0, h.dark1, h.y0, h.y1);
+  const double light = line_normal_degrees(img, h.light0, h.light1, h.y0, h.y1);
+  double turn = light - dark;
+  if (turn < -90) turn += 180;
+  if (turn > 90) turn -= 180;
+  const double spacing = line_spacing(img, h.dark0, h.dark1, h.y0, h.y1);
+  std::printf("frame_adaptation: with screen_gap, turned by %.2f degrees, dark spacing %.2f pixels\n", turn,
+              spacing);
+  EXPECT_NEAR(turn, 40.0, 1.0);
+  EXPECT_NEAR(spacing, 19.2, 0.6);
 }
 
 // The fracture's angle adapting to I: angle 2 in the dark band, 2 * 15 = 30

@@ -166,9 +166,7 @@ const ErrorCase kCases[] = {
      "fracture { angle 90 angle_base 2 angle_bands 2 }", "angle_bands", true},
     {"angle_bands_boxes", "fracture { angle 10 samples 26 angle_base 1.1 angle_bands 16 }",
      "fracture { angle 10 samples 25 angle_base 1.1 angle_bands 16 }", "angle_bands", true},
-    // the adaptive frame and angle have their own path: no screen_gap, no pattern with them
-    {"rotate_bands_with_screen_gap", "rotate_base z*30 rotate_bands 2 screen_gap 0.02",
-     "rotate_base z*30 rotate_bands 2 screen_gap 0", "screen_gap", true},
+    // the adaptive frame and angle have their own path: no pattern with them
     {"angle_bands_with_pattern", "fracture { angle 10 angle_base 2 angle_bands 2 } pattern { bozo }",
      "fracture { angle 10 } pattern { bozo }", "pattern", true},
     {"screen_gap_with_pattern", "screen_gap 0.02 pattern { bozo }", "screen_gap 0 pattern { bozo }",

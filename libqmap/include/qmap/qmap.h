@@ -103,9 +103,9 @@ public:
     // only trace ray cones then.
     bool usesFootprint() const;
     // Screen-stable marks (screen_gap > 0, qmap/screen.h): each slab set's
-    // octave at a shading point, from its footprint. False (nothing
-    // written) when the option is off; with no footprint every set is in
-    // octave 0 without fade.
+    // octave at a shading point, from its footprint, in the block's own
+    // frame (an adaptive frame's band 0). False (nothing written) when the
+    // option is off; with no footprint every set is in octave 0 without fade.
     bool screenOctaves(const ShadeInput& in, ScreenOctave* perSet) const;
 
     // Fig. 12: this Q-map's compositing block for its coverage P (in when
