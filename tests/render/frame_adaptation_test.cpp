@@ -128,32 +128,53 @@ struct Halves {
   int dark0 = 20, dark1 = 105, light0 = 135, light1 = 220, y0 = 25, y1 = 155;
 };
 
+// The lines' normal in each half (degrees) and the turn from the dark half
+// to the light one, in [-90, 90]; printed.
+struct Turn {
+  double dark = 0, light = 0, turn = 0;
+};
+Turn turn_of(const Image& img, const char* what) {
+  const Halves h;
+  Turn t;
+  t.dark = line_normal_degrees(img, h.dark0, h.dark1, h.y0, h.y1);
+  t.light = line_normal_degrees(img, h.light0, h.light1, h.y0, h.y1);
+  t.turn = t.light - t.dark;
+  if (t.turn < -90) t.turn += 180;
+  if (t.turn > 90) t.turn -= 180;
+  std::printf("frame_adaptation%s: line normal %.2f (dark) and %.2f (light) degrees: turned by %.2f\n", what, t.dark,
+              t.light, t.turn);
+  return t;
+}
+
+// The line spacing in each half (pixels); printed.
+struct Spacing {
+  double dark = 0, light = 0;
+};
+Spacing spacing_of(const Image& img, const char* what) {
+  const Halves h;
+  Spacing s;
+  s.dark = line_spacing(img, h.dark0, h.dark1, h.y0, h.y1);
+  s.light = line_spacing(img, h.light0, h.light1, h.y0, h.y1);
+  std::printf("frame_adaptation%s: line spacing %.2f (dark) and %.2f (light) pixels: ratio %.3f\n", what, s.dark,
+              s.light, s.dark > 0 ? s.light / s.dark : 0.0);
+  return s;
+}
+
 TEST(FrameAdaptation, RotateTurnsTheHatchWithTheLight) {
   const Image img = render_panel("rotate", "Declare=Rotate=40");
   ASSERT_TRUE(img.valid());
-  const Halves h;
-  const double dark = line_normal_degrees(img, h.dark0, h.dark1, h.y0, h.y1);
-  const double light = line_normal_degrees(img, h.light0, h.light1, h.y0, h.y1);
-  double turn = light - dark;
-  if (turn < -90) turn += 180;
-  if (turn > 90) turn -= 180;
-  std::printf("frame_adaptation: line normal %.2f (dark) and %.2f (light) degrees: turned by %.2f\n", dark, light,
-              turn);
-  EXPECT_NEAR(dark, 0.0, 2.0);  // the block's own frame: vertical lines, normal x
-  EXPECT_NEAR(turn, 40.0, 1.0);
+  const Turn t = turn_of(img, "");
+  EXPECT_NEAR(t.dark, 0.0, 2.0);  // the block's own frame: vertical lines, normal x
+  EXPECT_NEAR(t.turn, 40.0, 1.0);
 }
 
 TEST(FrameAdaptation, ScaleWidensTheHatchWithTheLight) {
   const Image img = render_panel("scale", "Declare=Scale=2");
   ASSERT_TRUE(img.valid());
-  const Halves h;
-  const double dark = line_spacing(img, h.dark0, h.dark1, h.y0, h.y1);
-  const double light = line_spacing(img, h.light0, h.light1, h.y0, h.y1);
-  std::printf("frame_adaptation: line spacing %.2f (dark) and %.2f (light) pixels: ratio %.3f\n", dark, light,
-              dark > 0 ? light / dark : 0.0);
-  ASSERT_GT(dark, 0.0);
-  EXPECT_NEAR(dark, 0.16 * 240 / 4.0, 0.5);  // gap 0.16 of a 4-unit-wide view: 9.6 pixels
-  EXPECT_NEAR(light / dark, 2.0, 0.12);
+  const Spacing s = spacing_of(img, "");
+  ASSERT_GT(s.dark, 0.0);
+  EXPECT_NEAR(s.dark, 0.16 * 240 / 4.0, 0.5);  // gap 0.16 of a 4-unit-wide view: 9.6 pixels
+  EXPECT_NEAR(s.light / s.dark, 2.0, 0.12);
 }
 
 // With screen_gap 0.1 (24 pixels of the 240): lambda = log2(2 T f / g0) =
@@ -165,30 +186,19 @@ TEST(FrameAdaptation, ScaleWidensTheHatchWithTheLight) {
 TEST(FrameAdaptation, ScaleWithScreenGapKeepsItsRatio) {
   const Image img = render_panel("scale_screen", "Declare=Scale=2", "Declare=Screen=0.1");
   ASSERT_TRUE(img.valid());
-  const Halves h;
-  const double dark = line_spacing(img, h.dark0, h.dark1, h.y0, h.y1);
-  const double light = line_spacing(img, h.light0, h.light1, h.y0, h.y1);
-  std::printf("frame_adaptation: with screen_gap, line spacing %.2f (dark) and %.2f (light) pixels: ratio %.3f\n",
-              dark, light, dark > 0 ? light / dark : 0.0);
-  ASSERT_GT(dark, 0.0);
-  EXPECT_NEAR(dark, 19.2, 0.6);  // screen_gap's octave, not the object-space 9.6
-  EXPECT_NEAR(light / dark, 2.0, 0.12);
+  const Spacing s = spacing_of(img, " with screen_gap");
+  ASSERT_GT(s.dark, 0.0);
+  EXPECT_NEAR(s.dark, 19.2, 0.6);  // screen_gap's octave, not the object-space 9.6
+  EXPECT_NEAR(s.light / s.dark, 2.0, 0.12);
 }
 
 TEST(FrameAdaptation, RotateWithScreenGapTurnsTheHatch) {
   const Image img = render_panel("rotate_screen", "Declare=Rotate=40", "Declare=Screen=0.1");
   ASSERT_TRUE(img.valid());
-  const Halves h;
-  const double dark = line_normal_degrees(img, h.dark0, h.dark1, h.y0, h.y1);
-  const double light = line_normal_degrees(img, h.light0, h.light1, h.y0, h.y1);
-  double turn = light - dark;
-  if (turn < -90) turn += 180;
-  if (turn > 90) turn -= 180;
-  const double spacing = line_spacing(img, h.dark0, h.dark1, h.y0, h.y1);
-  std::printf("frame_adaptation: with screen_gap, turned by %.2f degrees, dark spacing %.2f pixels\n", turn,
-              spacing);
-  EXPECT_NEAR(turn, 40.0, 1.0);
-  EXPECT_NEAR(spacing, 19.2, 0.6);
+  const Turn t = turn_of(img, " with screen_gap");
+  const Spacing s = spacing_of(img, " with screen_gap");
+  EXPECT_NEAR(t.turn, 40.0, 1.0);
+  EXPECT_NEAR(s.dark, 19.2, 0.6);  // the dark half's lines are the block's own, vertical
 }
 
 // The fracture's angle adapting to I: angle 2 in the dark band, 2 * 15 = 30
