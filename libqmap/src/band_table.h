@@ -27,7 +27,7 @@ struct Band {
     SlabSets::Adapted slabs;                         // g, 1/g, w per set (Eq. 8, 9)
     double amplitude, wavelength;                    // a, lambda (Eq. 5)
     const Fracture* fracture;                        // N at this band's angle (Eq. 7)
-    bool frameAdapts;                                // A is not the identity here: the two below are set
+    bool frameAdapts;                                // A is not the identity here: the three below are set
     Mat3 framePoint;                                 // A^-1: y -> A^-1 y (FrameAdaptation)
     Mat3 frameNormal;                                // A^T, its inverse transpose (normals; A for the footprint)
     Mat3 frameRotation;                              // R^T: A^-1 without its scale (screen_gap's octaves)

@@ -80,7 +80,6 @@ using detail::Tables;
 
 using detail::bendsSlabs;
 using detail::coverageImages;
-using detail::generalImages;
 using detail::insideImages;
 using detail::screenImages;
 using detail::screenSets;
