@@ -147,8 +147,8 @@ QMapParams params(Rng& r, int kind) {
     return p;
 }
 // Kind 3: a frame that adapts to I (scale, rotate or both) and, on some, a
-// fracture whose angle adapts and screen_gap; kind 4: screen_gap (section 5.9). Each over
-// a plain, squiggled or fractured Q-map of params().
+// fracture whose angle adapts and screen_gap; kind 4: screen_gap (section
+// 5.9). Each over a plain, squiggled or fractured Q-map of params().
 QMapParams extraParams(Rng& r, int kind) {
     QMapParams p = params(r, r.i(3));
     if (kind == 3) {

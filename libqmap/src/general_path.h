@@ -1,9 +1,10 @@
 // G's general path (Eq. 1, 4, 5, 7, 10-14): M, R and N, then the slab sets
 // (and binary textures) of each image, point-sampled (insideImages),
-// filtered (coverageImages) or screen-stable (screenImages). qmap.cpp instantiates it for Q-maps whose frame
-// is fixed, qmap_adaptive.cpp for those whose frame or fracture angle adapts
-// to I (Adapts; docs/qmap-reference.md, section 5.1.1), each in its own
-// translation unit so that the fixed Q-maps' code is compiled as it was.
+// filtered (coverageImages) or screen-stable (screenImages). qmap.cpp
+// instantiates it for Q-maps whose frame is fixed, qmap_adaptive.cpp for
+// those whose frame or fracture angle adapts to I (Adapts;
+// docs/qmap-reference.md, section 5.1.1), each in its own translation unit
+// so that the fixed Q-maps' code is compiled as it was.
 #pragma once
 
 #include <qmap/qmap.h>
