@@ -74,15 +74,18 @@ pov_under() {  # SANITIZE DIR -> DIR/bin/povray-qmap
   [ "$san" != thread ] && flags="$flags -fsanitize=float-cast-overflow"
   local cc=gcc cxxc=g++
   command -v ccache >/dev/null && { cc="ccache gcc"; cxxc="ccache g++"; }
+  # the compiled-in library path as the main build's (cmake/povray.cmake): the include
+  # files, then the scene meshes, so that mesh scenes render without +L
+  local libpath="$root/include_files:$build/scenes/meshes"
   local sig
-  sig=$(printf '%s\n' "$san" "$flags" "$pcdir" | sha1sum | cut -c1-40)
+  sig=$(printf '%s\n' "$san" "$flags" "$pcdir" "$libpath" | sha1sum | cut -c1-40)
   if [ ! -f "$src/config.status" ] || [ "$(cat "$src/.sanitize.sig" 2>/dev/null)" != "$sig" ]; then
     log "configuring $src ($san)"
     (cd "$src" && PKG_CONFIG_PATH="$pcdir" ./configure \
       --build=x86_64-linux-gnu --prefix=/usr --sysconfdir=/etc --localstatedir=/var \
       --disable-silent-rules --disable-maintainer-mode --disable-optimiz --disable-strip \
       --with-boost-thread=boost_thread \
-      --with-qmap="$dir/stage" --with-qmap-library-path="$root/include_files" \
+      --with-qmap="$dir/stage" --with-qmap-library-path="$libpath" \
       "COMPILED_BY=povray-qmap ($san)" "CC=$cc" "CXX=$cxxc" \
       "CPPFLAGS=-Wdate-time" "CXXFLAGS=$flags" "CFLAGS=$flags" "LDFLAGS=-fsanitize=$san" \
       > "$dir/configure.log" 2>&1) || { tail -n 30 "$dir/configure.log" >&2; exit 1; }
@@ -108,8 +111,9 @@ for w in "${want[@]}"; do
       d=$out/asan-render
       pov_under address,undefined "$d"
       log "render tests with $d/bin/povray-qmap"
+      # the main build's scene meshes (scenes/CMakeLists.txt), for the mesh figures' tests
       cmake -S "$root/tests/render" -B "$d/render-tests" -G Ninja -DCMAKE_CXX_COMPILER="$(command -v "$cxx")" \
-            -DQMAP_POVRAY_EXECUTABLE="$d/bin/povray-qmap" \
+            -DQMAP_POVRAY_EXECUTABLE="$d/bin/povray-qmap" -DQMAP_SCENE_MESH_DIR="$build/scenes/meshes" \
             "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined -fno-omit-frame-pointer -g" >/dev/null
       cmake --build "$d/render-tests" -j "$jobs" >/dev/null
       # libqmap's sanitizer build aborts on its own undefined behaviour
