@@ -89,6 +89,15 @@ static QMAP_ALWAYS_INLINE Vec3 frameOf(const QMap& m, const Band& b, const Vec3&
     return y;
 }
 
+// Eq. 4: the normal's Q-map-space direction, carried by this band's A^T too
+// where the frame adapts to I (Adapts).
+template <bool Adapts>
+static QMAP_ALWAYS_INLINE Vec3 normalFrameOf(const QMap& m, const Band& b, const Vec3& n) {
+    const Vec3 ny = m.normalToQMapSpace(n);
+    if constexpr (Adapts) return b.frameAdapts ? carriedNormal(b.frameNormal, ny) : ny;
+    return ny;
+}
+
 // M, R and N of the general path (Eq. 1, 4, 5, 7) for y = frameOf(p) with
 // normal n: the images of R(y) and, where Eq. 10 applies (adjust: width_adjust
 // on, not all in, a normal), their normals and R's change of each set's width
@@ -102,10 +111,7 @@ static QMAP_ALWAYS_INLINE int generalImages(const QMap& m, const Tables& t, cons
     Vec3 ny(0.0);
     adjust = t.widthAdjust && !allIn;  // all in: the normal is not needed
     if (adjust) {
-        ny = m.normalToQMapSpace(n);  // Eq. 4
-        if constexpr (Adapts) {
-            if (b.frameAdapts) ny = carriedNormal(b.frameNormal, ny);  // and A^T
-        }
+        ny = normalFrameOf<Adapts>(m, b, n);                 // Eq. 4
         adjust = ny.x != 0.0 || ny.y != 0.0 || ny.z != 0.0;  // no normal: no Eq. 10
     }
     const Vec3 z = squiggled(t, b, y, ny, adjust, change, widthChange);  // Eq. 1, 5
@@ -266,11 +272,7 @@ static QMAP_ALWAYS_INLINE double screenImages(const QMap& m, const Tables& t, co
     const int sets = t.slabs.count();
     ScreenOctave octave[SlabSets::kMaxSets];
     double f[SlabSets::kMaxSets];
-    if constexpr (Adapts) {
-        screenSets<true>(m.params(), t.slabs, foldedOf(fold), foldedOf(octaveFold), in, octave, f);
-    } else {
-        screenSets<false>(m.params(), t.slabs, foldedOf(fold), foldedOf(fold), in, octave, f);
-    }
+    screenSets<Adapts>(m.params(), t.slabs, foldedOf(fold), foldedOf(octaveFold), in, octave, f);
     const SlabSets::Adapted& a = b.slabs;
     double missed = 1.0;  // any image in: 1 - prod_i (1 - P_i)
     for (int i = 0; i < count && missed > 0.0; ++i) {

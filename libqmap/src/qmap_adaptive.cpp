@@ -71,9 +71,7 @@ Vec3 QMap::toQMapSpace(const Vec3& p, double I) const {
 
 Vec3 QMap::normalToQMapSpace(const Vec3& n, double I) const {
     Band scratch;
-    const Band& b = tables_->band(I, scratch);
-    const Vec3 ny = normalToQMapSpace(n);
-    return b.frameAdapts ? detail::carriedNormal(b.frameNormal, ny) : ny;
+    return detail::normalFrameOf<true>(*this, tables_->band(I, scratch), n);
 }
 
 int QMap::fracture(const Vec3& z, const Vec3& n, double I, Vec3* images, Vec3* normals) const {
