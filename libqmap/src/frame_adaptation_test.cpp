@@ -322,15 +322,20 @@ QMapParams screenLines() {
     return p;
 }
 
-// Along the line from `from` in the unit direction `along`, over `length`:
-// the mean distance between the starts of ink runs (coverage >= 1/2) and
-// the mean coverage, sampled every W / 8.
+// Along the line from `from` in the unit direction `along`, over `length`,
+// with the view and footprint W of `probe` (the plane z = 0, face-on unless
+// it says otherwise): the mean distance between the starts of ink runs
+// (coverage >= 1/2) and the mean coverage, sampled every W / 8.
 struct Sweep {
     double period = 0.0, tone = 0.0;
 };
-Sweep runAlong(const QMap& q, double I, double W, const Vec3& from, const Vec3& along, double length) {
-    ShadeInput in{from, Vec3(0.0, 0.0, 1.0), Rgb{}, Rgb{1.0, 1.0, 1.0}, 1.0, Vec3(0.0, 0.0, -1.0), W};
-    const double step = W / 8.0;
+ShadeInput faceOnZ(double W) {
+    return ShadeInput{Vec3(0.0), Vec3(0.0, 0.0, 1.0), Rgb{}, Rgb{1.0, 1.0, 1.0}, 1.0, Vec3(0.0, 0.0, -1.0), W};
+}
+Sweep runAlong(const QMap& q, double I, const ShadeInput& probe, const Vec3& from, const Vec3& along,
+               double length) {
+    ShadeInput in = probe;
+    const double step = in.footprint / 8.0;
     const int n = static_cast<int>(length / step);
     double first = -1.0, last = -1.0, sum = 0.0;
     int starts = 0;
@@ -364,8 +369,8 @@ TEST(FrameAdaptation, ScreenGapKeepsTheScaleBandsRatio) {
     p.frameAdaptation.scaleBase = Vec3(2.0);
     p.frameAdaptation.scaleBands = 2.0;
     const QMap q(p);
-    const Sweep dark = runAlong(q, 0.25, 1.0, Vec3(0.3, 0.0, 0.0), Vec3(1.0, 0.0, 0.0), 400.0);
-    const Sweep light = runAlong(q, 0.75, 1.0, Vec3(0.3, 0.0, 0.0), Vec3(1.0, 0.0, 0.0), 400.0);
+    const Sweep dark = runAlong(q, 0.25, faceOnZ(1.0), Vec3(0.3, 0.0, 0.0), Vec3(1.0, 0.0, 0.0), 400.0);
+    const Sweep light = runAlong(q, 0.75, faceOnZ(1.0), Vec3(0.3, 0.0, 0.0), Vec3(1.0, 0.0, 0.0), 400.0);
     EXPECT_NEAR(dark.period, 4.0, 0.05);
     EXPECT_NEAR(light.period, 8.0, 0.05);
     EXPECT_NEAR(dark.tone, 0.3, 0.02);
@@ -374,8 +379,9 @@ TEST(FrameAdaptation, ScreenGapKeepsTheScaleBandsRatio) {
     // footprint, so that the 0.3 wide lines still reach 1/2).
     p.screenGap = 0.0;
     const QMap object(p);
-    EXPECT_NEAR(runAlong(object, 0.25, 0.1, Vec3(0.3, 0.0, 0.0), Vec3(1.0, 0.0, 0.0), 40.0).period, 1.0, 0.02);
-    EXPECT_NEAR(runAlong(object, 0.75, 0.1, Vec3(0.3, 0.0, 0.0), Vec3(1.0, 0.0, 0.0), 40.0).period, 2.0, 0.02);
+    const Vec3 from(0.3, 0.0, 0.0), along(1.0, 0.0, 0.0);
+    EXPECT_NEAR(runAlong(object, 0.25, faceOnZ(0.1), from, along, 40.0).period, 1.0, 0.02);
+    EXPECT_NEAR(runAlong(object, 0.75, faceOnZ(0.1), from, along, 40.0).period, 2.0, 0.02);
 }
 
 // A rotation band turns the lines and their octave with them: on a plane
@@ -393,25 +399,9 @@ TEST(FrameAdaptation, ScreenGapTakesTheOctaveThroughTheRotatedFrame) {
     const double W = 0.5;
     ShadeInput probe{Vec3(0.0), Vec3(0.0, 0.0, 1.0), Rgb{}, Rgb{1.0, 1.0, 1.0}, 1.0,
                      Vec3(-std::sqrt(15.0), 0.0, -1.0) / 4.0, W};
-    auto period = [&](double I, const Vec3& along) {
-        ShadeInput in = probe;
-        const double step = W / 8.0;
-        double first = -1.0, last = -1.0;
-        int starts = 0;
-        bool was = true;
-        for (int i = 0; i < 4000; ++i) {
-            in.position = Vec3(0.3, 0.3, 0.0) + along * (i * step);
-            const bool inked = q.coverage(in, I) >= 0.5;
-            if (inked && !was) {
-                if (first < 0.0) first = i * step;
-                last = i * step, ++starts;
-            }
-            was = inked;
-        }
-        return starts > 1 ? (last - first) / (starts - 1) : 0.0;
-    };
-    const double across = period(0.25, Vec3(1.0, 0.0, 0.0));  // band 0: lines across x, 4 W a pixel
-    const double turned = period(0.75, Vec3(0.0, 1.0, 0.0));  // band 1: lines across y, W a pixel
+    const Vec3 from(0.3, 0.3, 0.0);
+    const double across = runAlong(q, 0.25, probe, from, Vec3(1.0, 0.0, 0.0), 250.0).period;  // band 0: across x
+    const double turned = runAlong(q, 0.75, probe, from, Vec3(0.0, 1.0, 0.0), 250.0).period;  // band 1: across y
     // On screen: across / (4 W) and turned / W pixels, each near the target
     // (within an octave), and equal: the octave followed the turned normal.
     EXPECT_GT(across / (4.0 * W), 2.5);
