@@ -50,6 +50,7 @@ set(QMAP_SOURCES
   src/lines.cpp
   src/lines_reader.cpp
   src/screen.cpp
+  src/tone.cpp
 )
 add_library(qmap STATIC ${QMAP_SOURCES})
 add_library(qmap::qmap ALIAS qmap)
@@ -172,6 +173,7 @@ if(QMAP_BUILD_TESTS)
     src/pattern_test.cpp
     src/frame_adaptation_test.cpp
     src/isa_test.cpp
+    src/tone_test.cpp
   )
   target_link_libraries(qmap_tests PRIVATE qmap::qmap GTest::gtest_main Threads::Threads)
   target_include_directories(qmap_tests PRIVATE src)

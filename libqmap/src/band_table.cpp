@@ -64,6 +64,7 @@ Band bandAt(const Squiggle& squiggle, const SlabSets& slabs, const Marks& marks,
     b.slabs = slabs.adapt(I);
     b.amplitude = squiggle.identity() ? 0.0 : squiggle.amplitudeAt(I);
     b.wavelength = squiggle.identity() ? 1.0 : squiggle.wavelengthAt(I);
+    b.thresholdScale = 1.0;
     return b;
 }
 

@@ -31,6 +31,7 @@ struct Band {
     Mat3 framePoint;                                 // A^-1: y -> A^-1 y (FrameAdaptation)
     Mat3 frameNormal;                                // A^T, its inverse transpose (normals; A for the footprint)
     Mat3 frameRotation;                              // R^T: A^-1 without its scale (screen_gap's octaves)
+    double thresholdScale;                           // the binary textures' thresholds times this (tone-true marks; else 1)
 };
 
 // What adapts beside G and R: the adaptive part A of M (FrameAdaptation) and

@@ -123,6 +123,16 @@ std::string QMapParams::toString() const {
     if (!filter) s += ", filter off";
     if (screenGap != 0.0) s += ", screen_gap " + number(screenGap) + " of " + number(imageWidth) + " pixels";
     if (!screenForeshortening) s += ", screen_foreshortening off";
+    if (tone.on) {
+        s += ", tone";
+        if (tone.gamma != 1.0) s += " gamma " + number(tone.gamma);
+        if (!tone.curve.empty()) {
+            s += " curve {";
+            for (std::size_t i = 0; i < tone.curve.size(); ++i)
+                s += std::string(i ? " [" : "[") + number(tone.curve[i][0]) + ", " + number(tone.curve[i][1]) + "]";
+            s += "}";
+        }
+    }
     s += ", marks {";
     for (std::size_t i = 0; i < marks.size(); ++i) s += (i ? ", \"" : "\"") + marks[i] + "\"";
     s += "}, in " + compositeParams(in) + ", out " + compositeParams(out);

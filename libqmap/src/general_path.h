@@ -26,13 +26,13 @@ namespace qmap::detail {
 
 // The binary textures' bits of Eq. 14's r at the Q-map-space point x (after
 // M, R, N): set slabs.count() + j is in where pattern j's value is below its
-// threshold t_j(I).
-static unsigned patternBits(const Tables& t, const Vec3& x, double I, void* context) {
+// threshold t_j(I) (times `scale`: Band::thresholdScale).
+static unsigned patternBits(const Tables& t, const Vec3& x, double I, double scale, void* context) {
     unsigned r = 0;
     const int first = t.slabs.count();
     for (std::size_t j = 0; j < t.patterns.size(); ++j) {
         const PatternSlot& s = t.patterns[j];
-        r |= static_cast<unsigned>(s.pattern->value(x, context) < s.threshold.at(I)) << (first + static_cast<int>(j));
+        r |= static_cast<unsigned>(s.pattern->value(x, context) < s.threshold.at(I) * scale) << (first + static_cast<int>(j));
     }
     return r;
 }
@@ -50,10 +50,10 @@ static unsigned patternBits(const Tables& t, const Vec3& x, double I, void* cont
 // the box filter of the step for a small spread, and t itself (the mean of a
 // uniform pattern) for one far larger than the pattern's range.
 static void patternCoverages(const Tables& t, const Vec3& x, const Vec3* directions, const Vec3* offsets, int steps,
-                      const Footprint& fp, double I, void* context, double* c) {
+                      const Footprint& fp, double I, double scale, void* context, double* c) {
     for (std::size_t j = 0; j < t.patterns.size(); ++j) {
         const PatternSlot& s = t.patterns[j];
-        const double threshold = s.threshold.at(I);
+        const double threshold = s.threshold.at(I) * scale;
         const double v = s.pattern->value(x, context);
         Vec3 G(0.0);
         for (int k = 0; k < steps; ++k) G += directions[k] * ((s.pattern->value(x + offsets[k], context) - v) / fp.W);
@@ -137,7 +137,7 @@ static bool insideImages(const QMap& m, const Tables& t, const Band& b, const Ve
     if (allIn) return true;            // every r is in
     for (int i = 0; i < count; ++i) {  // in if any image is in
         unsigned r = t.slabs.index(b.slabs, images[i], normals[i], adjust, widthChange);
-        if constexpr (Patterns) r |= patternBits(t, images[i], I, context);
+        if constexpr (Patterns) r |= patternBits(t, images[i], I, b.thresholdScale, context);
         if (Marks::classify(b.mask, r)) return true;
     }
     return false;
@@ -192,7 +192,7 @@ static QMAP_ALWAYS_INLINE double coverageImages(const QMap& m, const Tables& t, 
     double f[SlabSets::kMaxSets] = {-1.0, -1.0, -1.0};  // each set's extent, when needed
     auto image = [&](int i) {
         if constexpr (Patterns) {
-            patternCoverages(t, images[i], directions, offsets, steps, fp, I, in.context, pc);
+            patternCoverages(t, images[i], directions, offsets, steps, fp, I, b.thresholdScale, in.context, pc);
             return imageCoverage(t.slabs, a, images[i], normals[i], adjust, fp, reach, folded, f, mark,
                                          widthChange, pc, patterns);
         }

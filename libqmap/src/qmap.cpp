@@ -9,6 +9,7 @@
 #include "slab_fold.h"
 #include "squiggled.h"
 #include "tables.h"
+#include "tone.h"
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
@@ -30,6 +31,7 @@ QMap::QMap(const QMapParams& params)
     in_ = &tables_->in;
     out_ = &tables_->out;
     caseIndependent_ = tables_->caseIndependent;
+    tone_ = params_.tone.on;
     cacheFrame();
 }
 
@@ -178,10 +180,11 @@ bool QMap::inside(const Vec3& p, const Vec3& n, double I) const {
 }
 
 // G averaged over the footprint (see detail::Footprint for each set's extent).
-double QMap::coverage(const ShadeInput& in, double I) const {
+// With `band`, that band's values in place of I's (tone-true marks).
+double QMap::coverage(const ShadeInput& in, double I, const detail::Band* band) const {
     const detail::Tables& t = *tables_;
     Band scratch;
-    const Band& b = t.band(I, scratch);  // Eq. 8, 9, 14 for I's band
+    const Band& b = band ? *band : t.band(I, scratch);  // Eq. 8, 9, 14 for I's band
     const unsigned mask = b.mask;
     if (mask == 0) return 0.0;                        // nothing is ever in
     const bool allIn = mask == t.marks.allIn();
@@ -199,6 +202,52 @@ double QMap::coverage(const ShadeInput& in, double I) const {
     if (!t.patterns.empty()) return coverageWithPatterns(*this, t, b, in, allIn, folded_, I, filtered);
     if (!filtered) return insideImages<false, false>(*this, t, b, in.position, in.normal, allIn, I, nullptr) ? 1.0 : 0.0;
     return coverageImages<false, false>(*this, t, b, in, allIn, folded_, I);
+}
+
+// Tone-true marks (ToneParams): I's band with every slab set's width scaled
+// by the one factor that gives the in-share S (Eq. 9 solved for the tone,
+// after Eq. 10: each set's duty is w |n x m| / g at this point's normal).
+// A binary texture's threshold is taken as its share (a pattern uniform on
+// [0, 1]) and scaled by the same factor. R's and N's own bending of the slabs is left out of
+// the duties, as the footprint leaves it out (section 5.8).
+void QMap::toneBand(detail::Band& b, const Vec3& n, double I, double S) const {
+    const detail::Tables& t = *tables_;
+    const int slabSets = t.slabs.count();
+    const int sets = t.marks.sets();
+    double u[SlabSets::kMaxSets] = {}, fixed[SlabSets::kMaxSets] = {};
+    Vec3 nq(0.0);
+    if (t.widthAdjust && slabSets > 0) nq = t.frameAdapts ? normalToQMapSpace(n, I) : normalToQMapSpace(n);
+    const bool adjust = t.widthAdjust && (nq.x != 0.0 || nq.y != 0.0 || nq.z != 0.0);
+    for (int s = 0; s < slabSets; ++s) {
+        const double duty = b.slabs.w[s] * b.slabs.invG[s];
+        u[s] = adjust ? adjustedWidth(duty, nq, t.slabs[s].normal) : duty;  // Eq. 10
+    }
+    for (int j = slabSets; j < sets; ++j) u[j] = detail::clamp01(t.patterns[j - slabSets].threshold.at(I));
+    const double k = detail::widthFactor(b.markPolynomial, u, sets, fixed, sets, S);
+    for (int s = 0; s < slabSets; ++s) b.slabs.w[s] *= k;
+    b.thresholdScale = k;
+}
+
+double QMap::toneCoverage(const ShadeInput& in, double I, double S) const {
+    Band scratch;
+    Band b = tables_->band(I, scratch);
+    toneBand(b, in.normal, I, S);
+    return coverage(in, I, &b);
+}
+
+double QMap::toneShare(double I, const Rgb& light, const Colour& yIn, const Colour& yOut) const {
+    using detail::luminance;
+    return tables_->tone.share(I, light, luminance(yIn.r, yIn.g, yIn.b), luminance(yOut.r, yOut.g, yOut.b));
+}
+
+Channels QMap::toneComposite(const ShadeInput& in, double I, const Channels& previous, const Colour& L,
+                             const Colour& D) const {
+    const Channels pin = in_->apply(I, previous, L, D), pout = out_->apply(I, previous, L, D);
+    if (caseIndependent_) return pout;
+    const double P = toneCoverage(in, I, toneShare(I, in.light, pin.y, pout.y));
+    if (P >= 1.0) return pin;
+    if (P <= 0.0) return pout;
+    return Channels{mix(pin.x, pout.x, P), mix(pin.y, pout.y, P)};
 }
 
 bool QMap::usesFootprint() const { return (params_.filter || params_.screenGap > 0.0) && !caseIndependent_; }

@@ -35,6 +35,9 @@ const Entry kItems[] = {
     {Section::Block, "width_adjust", ItemKind::Flag},
     {Section::Block, "filter", ItemKind::Flag},
     {Section::Block, "screen_foreshortening", ItemKind::Flag},
+    {Section::Block, "tone", ItemKind::Flag},
+    {Section::Block, "tone_gamma", N, Keyword::ToneGamma},
+    {Section::Block, "tone_curve", ItemKind::Curve},
     {Section::Block, "squiggle", ItemKind::Nested, Keyword::Gap, Section::Squiggle},
     {Section::Block, "fracture", ItemKind::Nested, Keyword::Gap, Section::Fracture},
     {Section::Block, "slab_set", ItemKind::Nested, Keyword::Gap, Section::SlabSet},
@@ -179,6 +182,7 @@ std::string BlockReader::number(Section section, std::string_view keyword, doubl
         else if (k == Keyword::ScreenGap) params_.screenGap = value;
         else if (k == Keyword::ScaleBands) params_.frameAdaptation.scaleBands = value;
         else if (k == Keyword::RotateBands) params_.frameAdaptation.rotateBands = value;
+        else if (k == Keyword::ToneGamma) params_.tone.gamma = value, params_.tone.on = true;  // a target: tone on
         else part(isGap(k) ? params_.gap : params_.width, k) = value;
         break;
     case Section::SlabSet: override(slabSet(), k) = value; break;
@@ -217,6 +221,7 @@ void BlockReader::flag(Section section, std::string_view keyword, bool on) {
     if (keyword == "width_adjust") params_.widthAdjust = on;
     else if (keyword == "filter") params_.filter = on;
     else if (keyword == "screen_foreshortening") params_.screenForeshortening = on;
+    else if (keyword == "tone") params_.tone.on = on;
     else if (takesColour(section) && keyword == "restore_light") composite(section).restoreLight = on;
     else if (takesColour(section) && keyword == "restore_diffuse") composite(section).restoreDiffuse = on;
 }
@@ -297,6 +302,19 @@ std::string BlockReader::colourMapEntry(Section section, double value, const Rgb
     if (problem.empty()) problem = checkColour(e.premultiplied());
     map.push_back(e);
     return problem;
+}
+
+void BlockReader::clearCurve(Section, std::string_view) {
+    modified_ = true;
+    params_.tone.curve.clear();
+    params_.tone.on = true;  // a curve is a target: tone on
+}
+
+std::string BlockReader::curvePoint(Section section, std::string_view keyword, double x, double y) {
+    if (section != Section::Block || keyword != "tone_curve") return notAnItem(section, keyword);
+    std::vector<std::array<double, 2>>& curve = params_.tone.curve;
+    curve.push_back({x, y});
+    return checkToneCurvePoint(curve, curve.size() - 1);
 }
 
 std::string BlockReader::mark(const std::string& expression) {

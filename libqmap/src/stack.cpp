@@ -58,6 +58,22 @@ QMAP_FLATTEN ShadeResult Stack::shadeHere(const ShadeInput& in) const {
     return p.y;
 }
 
+#if !QMAP_AVX2_COPY
+// A stack with a tone-true Q-map (QMap::toneComposite needs the cases'
+// results before the coverage), on the baseline path.
+ShadeResult Stack::shadeTone(const ShadeInput& in) const {
+    if (maps_.empty()) return premultiply(in.light, 1.0);
+    const double I = intensity(in.light);
+    const QMapParams& first = maps_.front().params();
+    const Colour L = premultiply(in.light, first.lightOpacity);
+    const Colour D = premultiply(in.diffuse, first.diffuseOpacity.value_or(in.diffuseOpacity));
+    Channels p{L, D};
+    for (const QMap& m : maps_)
+        p = m.tone() ? m.toneComposite(in, I, p, L, D) : m.composite(m.caseIndependent() ? 0.0 : m.coverage(in, I), I, p, L, D);
+    return p.y;
+}
+#endif
+
 #if !QMAP_AVX2_COPY  // the dispatch, once (src/avx2_path.cpp compiles this file again)
 namespace {
 bool cpuHasAvx2() {

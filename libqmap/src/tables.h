@@ -10,6 +10,7 @@
 #include <qmap/squiggle.h>
 
 #include "band_table.h"
+#include "tone.h"
 
 #include <memory>
 #include <vector>
@@ -36,6 +37,7 @@ struct Tables {
     bool adaptive = false;          // M or N adapts to I: the general path's adaptive instance
     BandTable bands;                // the per-band values of M, R, N and G
     std::vector<PatternSlot> patterns;  // Eq. 14's sets slabs.count() + j
+    ToneTarget tone;                    // tone-true marks (ToneParams)
 
     explicit Tables(const QMapParams& p)
         : squiggle(p.squiggle),
@@ -50,7 +52,8 @@ struct Tables {
           adapt(p, fracture),
           frameAdapts(adapt.frameAdapts),
           adaptive(adapt.frameAdapts || !adapt.fractures.empty()),
-          bands(squiggle, slabs, marks, adapt) {
+          bands(squiggle, slabs, marks, adapt),
+          tone(p.tone) {
         for (const PatternParams& t : p.patterns)
             patterns.push_back(PatternSlot{t.pattern, AdaptiveTable(t.threshold, AdaptiveTable::Sign::Up)});
     }

@@ -22,7 +22,7 @@ Rule ruleOf(Keyword k) {
     case Keyword::Gap: case Keyword::GapBase: case Keyword::WidthBase: case Keyword::AmplitudeBase:
     case Keyword::Wavelength: case Keyword::WavelengthBase: case Keyword::NoisePeriod:
     case Keyword::FracturePeriod: case Keyword::ImageWidth: case Keyword::ThresholdBase:
-    case Keyword::FractureAngleBase:
+    case Keyword::FractureAngleBase: case Keyword::ToneGamma:
         return Rule::Positive;
     case Keyword::Width: case Keyword::Amplitude: return Rule::NonNegative;
     case Keyword::GapBands: case Keyword::WidthBands: case Keyword::AmplitudeBands:
@@ -201,6 +201,7 @@ const char* keywordName(Keyword k) {
     case Keyword::RotateBands: return "rotate_bands";
     case Keyword::FractureAngleBase: return "angle_base";
     case Keyword::FractureAngleBands: return "angle_bands";
+    case Keyword::ToneGamma: return "tone_gamma";
     }
     return "?";
 }
@@ -450,6 +451,10 @@ std::vector<Problem> validate(const QMapParams& p) {
     if (p.screenGap > 0.0) c.value("", Keyword::ImageWidth, p.imageWidth);
     if (p.screenGap > 0.0 && !p.patterns.empty())  // octaves nest slab planes; a pattern has none
         c.add("screen_gap", "screen_gap applies to slab sets only and cannot be used with a pattern");
+    // Tone-true marks
+    c.value("", Keyword::ToneGamma, p.tone.gamma);
+    c.add("tone_curve", checkToneCurve(p.tone.curve));
+    c.add("tone", checkToneCases(p.tone, p.in, p.out));
     // The adaptive frame and fracture angle (section 5.1.1) have their own path, which draws slab
     // sets only: it takes no pattern.
     const bool anglesAdapt = p.fracture && p.fracture->angle != 0.0 && p.fracture->angleBands >= 2.0 &&
@@ -459,6 +464,53 @@ std::vector<Problem> validate(const QMapParams& p) {
         c.add("pattern", std::string(what) + " cannot be used with a pattern");
     }
     return problems;
+}
+
+std::string checkToneCurvePoint(const std::vector<std::array<double, 2>>& curve, std::size_t index) {
+    const double I = curve[index][0], share = curve[index][1];
+    const std::string point = "tone_curve point " + std::to_string(index + 1) + " [" + number(I) + ", " + number(share) + "]";
+    if (index >= kMaxToneCurvePoints)
+        return "tone_curve may hold at most " + std::to_string(kMaxToneCurvePoints) + " points (got " + std::to_string(index + 1) + ")";
+    if (!(I >= 0.0 && I <= 1.0)) return point + ": I must be in 0..1";
+    if (!(share >= 0.0 && share <= 1.0)) return point + ": the share must be in 0..1";
+    if (index == 0) return "";
+    if (!(I > curve[index - 1][0]))
+        return point + ": I must be greater than the previous point's (" + number(curve[index - 1][0]) + ")";
+    // monotone: the direction of the first change holds throughout
+    double direction = 0.0;
+    for (std::size_t i = 1; i < index && direction == 0.0; ++i) direction = curve[i][1] - curve[i - 1][1];
+    const double step = share - curve[index - 1][1];
+    if ((direction < 0.0 && step > 0.0) || (direction > 0.0 && step < 0.0))
+        return point + ": the shares must be monotone (all falling or all rising with I)";
+    return "";
+}
+
+std::string checkToneCurve(const std::vector<std::array<double, 2>>& curve) {
+    for (std::size_t i = 0; i < curve.size(); ++i) {
+        std::string problem = checkToneCurvePoint(curve, i);
+        if (!problem.empty()) return problem;
+    }
+    return "";
+}
+
+std::string checkToneCases(const ToneParams& tone, const CompositeParams& in, const CompositeParams& out) {
+    if (!tone.on || !tone.curve.empty()) return "";
+    for (const CompositeParams* k : {&in, &out}) {  // a case with a bad value is reported already
+        if (!checkColour(k->colour).empty() || !checkValue(Keyword::Operator, k->operator1).empty() ||
+            !checkValue(Keyword::Operator, k->operator2).empty())
+            return "";
+        for (const std::array<double, 2>& o : k->operatorBands)
+            if (!checkValue(Keyword::Operator, o[0]).empty() || !checkValue(Keyword::Operator, o[1]).empty()) return "";
+        for (const ColourMapEntry& e : k->colourMap)
+            if (!checkColour(e.premultiplied()).empty()) return "";
+    }
+    const CompositeCase a(in), b(out);
+    if (!a.constant() || !b.constant()) return "";
+    const Colour& x = a.result().y;
+    const Colour& y = b.result().y;
+    const double lx = 0.2126 * x.r + 0.7152 * x.g + 0.0722 * x.b, ly = 0.2126 * y.r + 0.7152 * y.g + 0.0722 * y.b;
+    if (std::fabs(lx - ly) > 1e-6) return "";
+    return "tone needs in and out of different luminance to carry a tone (both give " + number(lx) + ")";
 }
 
 std::string sentences(const std::vector<Problem>& problems) {

@@ -111,6 +111,24 @@ struct PatternParams {
     Adaptive threshold{0.5, 1.0, 0.0};
 };
 
+// Tone-true marks (`tone`, docs/qmap-reference.md section 5.10), an
+// extension: off by default, the paper's literal Eq. 9. On, the marks'
+// in-share s at each point is solved so that the composited colour averaged
+// over a mark period has the target tone: with the in and out cases' results
+// Y'_in and Y'_out (Fig. 12), (1 - s) lum(Y'_out) + s lum(Y'_in) = target,
+// target = lum(L)^gamma (linear light, Rec. 709 weights), clamped to what the
+// two cases reach. A non-empty `curve` gives the in-share itself as a
+// function of I instead: (I, share) pairs, I strictly increasing in 0..1,
+// shares in 0..1 and monotone, linear between them and constant beyond the
+// ends. The share is reached by a common factor on every set's width of
+// I's band (Eq. 9, after Eq. 10), so gap still steps (Eq. 8) and the lines
+// still nest.
+struct ToneParams {
+    bool on = false;
+    double gamma = 1.0;                          // > 0
+    std::vector<std::array<double, 2>> curve;    // (I, share); at most kMaxToneCurvePoints
+};
+
 struct QMapParams {
     // M's inverse: the accumulated POV-Ray-style transform that carries Q-map
     // space to object space. A point p is mapped to y = M p = objectFromQMap^-1 p.
@@ -156,6 +174,8 @@ struct QMapParams {
     // The image's width in pixels, which screenGap is a fraction of; the
     // renderer's parser sets it (a footprint is one pixel across). > 0.
     double imageWidth = 160.0;
+
+    ToneParams tone;  // off: Eq. 9 as written
 
     // Read from the first Q-map of a stack only (see Stack).
     double lightOpacity = 1.0;                  // 0..1

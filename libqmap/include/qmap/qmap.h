@@ -27,6 +27,7 @@ namespace qmap {
 
 namespace detail {
 struct Tables;
+struct Band;
 }
 
 // What the renderer knows about one shading point.
@@ -97,7 +98,7 @@ public:
     //   P = sum_r b_r prod_s (c_s or 1 - c_s)     (Eq. 14, sets independent),
     // images of the fracture combine as 1 - prod_i (1 - P_i). With filter
     // off, or footprint <= 0, it is exactly inside(): 0 or 1.
-    double coverage(const ShadeInput& in, double I) const;
+    double coverage(const ShadeInput& in, double I) const { return coverage(in, I, nullptr); }
     // True when this Q-map's result can depend on a footprint (filter on, or
     // screen_gap > 0, and its in and out cases differ): the renderer need
     // only trace ray cones then.
@@ -117,6 +118,19 @@ public:
         const Channels pin = in_->apply(I, previous, L, D), pout = out_->apply(I, previous, L, D);
         return Channels{mix(pin.x, pout.x, P), mix(pin.y, pout.y, P)};
     }
+    // Tone-true marks (QMapParams::tone, docs/qmap-reference.md section
+    // 5.10): the in and out cases' results at this point give the in-share
+    // S their target calls for (toneShare), I's band's widths are scaled by
+    // the one factor that reaches S (Eq. 9 solved, after Eq. 10), and the
+    // coverage P of those marks mixes the cases as composite() does.
+    bool tone() const { return tone_; }
+    Channels toneComposite(const ShadeInput& in, double I, const Channels& previous, const Colour& L,
+                           const Colour& D) const;
+    // The steps of toneComposite: the share for the cases' results Y'_in,
+    // Y'_out (premultiplied), and G's coverage with the widths solved for S.
+    double toneShare(double I, const Rgb& light, const Colour& yIn, const Colour& yOut) const;
+    double toneCoverage(const ShadeInput& in, double I, double S) const;
+
     // True when the in and out cases composite alike, whatever the coverage
     // (e.g. photorealism): coverage() need not be computed.
     bool caseIndependent() const { return caseIndependent_; }
@@ -142,12 +156,15 @@ private:
     // footprint it gives the extent along m_s, for every Q-map.
     detail::FoldedSlabs folded_;
     void cacheFrame();
+    double coverage(const ShadeInput& in, double I, const detail::Band* band) const;  // band: in place of I's
+    void toneBand(detail::Band& b, const Vec3& n, double I, double S) const;       // b's widths for share S
     std::shared_ptr<const detail::Tables> tables_;  // precomputed, immutable, shared by copies
     // The in and out cases (K) inside tables_, and whether they composite
     // alike, read on every shading point (inline, so a Stack needs no call).
     const CompositeCase* in_ = nullptr;
     const CompositeCase* out_ = nullptr;
     bool caseIndependent_ = false;
+    bool tone_ = false;
 };
 
 // Intensity used by every adaptation: I = clamp(max(r, g, b), 0, 1).

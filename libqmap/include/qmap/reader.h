@@ -37,6 +37,7 @@ enum class ItemKind {
     Operators,  // two floats, comma-separated   operators 1, 1
                 // or per band, in braces         operators { <1, 1>, <2, 1> }
     ColourMap,  // a colour map over I           color_map { ... }
+    Curve,      // [x, y] pairs in braces         tone_curve { [0, 1] [1, 0] }
     Nested,     // a section in braces           squiggle { ... }
 };
 
@@ -73,6 +74,10 @@ public:
     // A colour map replaces the colour: clearColourMap, then each entry in order.
     void clearColourMap(Section section);
     std::string colourMapEntry(Section section, double value, const Rgb& rgb, double filter, double transmit);
+    // A curve of [x, y] pairs (`tone_curve { [0, 0.9], [1, 0] }`): clearCurve,
+    // then each point in order; each point's problem names it.
+    void clearCurve(Section section, std::string_view keyword);
+    std::string curvePoint(Section section, std::string_view keyword, double x, double y);
     // One mark expression of `marks { }`: the characters 0 and 1 only (the
     // length is checked by build(), once the number of slab sets is known).
     std::string mark(const std::string& expression);

@@ -37,13 +37,18 @@ class LineStyle;  // lines.h
 class Stack {
 public:
     Stack() = default;
-    explicit Stack(std::vector<QMap> maps) : maps_(std::move(maps)) {}
+    explicit Stack(std::vector<QMap> maps) : maps_(std::move(maps)) {
+        for (const QMap& m : maps_) tone_ = tone_ || m.tone();
+    }
 
-    void push_back(const QMap& m) { maps_.push_back(m); }
+    void push_back(const QMap& m) {
+        maps_.push_back(m);
+        tone_ = tone_ || m.tone();
+    }
     std::size_t size() const { return maps_.size(); }
     bool empty() const { return maps_.empty(); }
     const QMap& operator[](std::size_t i) const { return maps_[i]; }
-    QMap& operator[](std::size_t i) { return maps_[i]; }
+    QMap& operator[](std::size_t i) { return maps_[i]; }  // to transform it (not to replace it)
 
     void transform(const Transform& t);  // every Q-map's frame, and the line style's Q-map
     bool usesFootprint() const;          // any Q-map's does, or there is a line style
@@ -55,6 +60,7 @@ public:
     // Fig. 12 for one point, on the path activeIsa() names (qmap/isa.h):
     // inline, so that the caller calls the path's code directly.
     ShadeResult shade(const ShadeInput& in) const {
+        if (tone_) return shadeTone(in);  // a tone-true Q-map (QMap::toneComposite), out of line
         if (detail::shadePath.load(std::memory_order_relaxed) == detail::kAvx2Path) return qmap_shade_avx2(*this, in);
         return shadeHere(in);
     }
@@ -64,7 +70,9 @@ public:
 
     std::string toString() const;
 private:
+    ShadeResult shadeTone(const ShadeInput& in) const;  // some Q-map is tone-true
     std::vector<QMap> maps_;
+    bool tone_ = false;  // some Q-map is tone-true (a QMap's mode is fixed when it is built)
     std::shared_ptr<const LineStyle> lines_;
 };
 

@@ -6,6 +6,7 @@
 #include <qmap/params.h>
 #include <qmap/vec.h>
 
+#include <array>
 #include <cstddef>
 #include <stdexcept>
 #include <string>
@@ -38,6 +39,7 @@ constexpr std::size_t kMaxMarks = 256;
 constexpr std::size_t kMaxColourMapEntries = 256;
 constexpr double kMaxAngleBands = 16.0;
 constexpr double kMaxFractureBoxes = 64.0 * 64.0 * 64.0;
+constexpr std::size_t kMaxToneCurvePoints = 256;
 
 enum class Keyword {
     Gap, GapBase, GapBands, Width, WidthBase, WidthBands,
@@ -50,6 +52,7 @@ enum class Keyword {
     Threshold, ThresholdBase, ThresholdBands,  // pattern { } (binary textures)
     ScaleBands, RotateBands,                    // the adaptive frame (FrameAdaptation)
     FractureAngleBase, FractureAngleBands,      // the fracture's adaptive angle
+    ToneGamma,                                  // tone_gamma (> 0)
 };
 const char* keywordName(Keyword k);  // the scene keyword, e.g. "gap_base"
 std::string checkValue(Keyword k, double v);
@@ -83,6 +86,14 @@ std::string checkSetCount(std::size_t slabSets, std::size_t patterns);  // slab 
 std::string checkMark(const std::string& mark, std::size_t slabSets);  // length 2^S, 0/1 only
 std::string checkMarkCharacters(const std::string& mark);  // 0/1 only, whatever the length
 std::string checkMarksCount(std::size_t count);            // 1..kMaxMarks
+// tone_curve: point `index` (I, share) after the points before it: I and
+// share in 0..1, I strictly increasing, the shares monotone (all
+// non-increasing or all non-decreasing), at most kMaxToneCurvePoints.
+std::string checkToneCurvePoint(const std::vector<std::array<double, 2>>& curve, std::size_t index);
+std::string checkToneCurve(const std::vector<std::array<double, 2>>& curve);  // every point, and not empty
+// tone on with in and out that are constant (they read neither L, D nor the
+// previous Q-map) and of the same luminance: no share can carry a tone.
+std::string checkToneCases(const ToneParams& tone, const CompositeParams& in, const CompositeParams& out);
 
 struct Problem {
     std::string keyword;  // e.g. "gap", "slab_set.normal", "marks[1]"

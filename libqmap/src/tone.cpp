@@ -1,0 +1,117 @@
+// Tone-true marks: the target share and Eq. 9 solved for it.
+#include "tone.h"
+
+#include <cmath>
+
+namespace qmap::detail {
+
+ToneTarget::ToneTarget(const ToneParams& p) : on_(p.on), gamma_(p.gamma), curve_(p.curve) {}
+
+double ToneTarget::curveAt(double I) const {
+    const std::size_t n = curve_.size();
+    if (n == 0) return 0.0;
+    if (!(I > curve_[0][0])) return curve_[0][1];  // NaN: the first point
+    for (std::size_t i = 1; i < n; ++i) {
+        if (I <= curve_[i][0]) {
+            const double x0 = curve_[i - 1][0], x1 = curve_[i][0];
+            const double f = (I - x0) / (x1 - x0);  // x1 > x0: validate()
+            return curve_[i - 1][1] + f * (curve_[i][1] - curve_[i - 1][1]);
+        }
+    }
+    return curve_[n - 1][1];
+}
+
+double ToneTarget::share(double I, const Rgb& light, double lumIn, double lumOut) const {
+    if (!curve_.empty()) return curveAt(I);
+    const double y = luminance(light.r, light.g, light.b);
+    double target = y > 0.0 ? (y < 1.0 ? y : 1.0) : 0.0;  // NaN -> 0
+    if (gamma_ != 1.0 && target > 0.0) target = std::pow(target, gamma_);
+    const double span = lumOut - lumIn;
+    if (!(std::fabs(span) > 1e-9)) return 0.0;  // the cases look alike: no share carries a tone
+    const double s = (lumOut - target) / span;
+    return s > 0.0 ? (s < 1.0 ? s : 1.0) : 0.0;
+}
+
+namespace {
+
+// The mark polynomial (Marks::evaluate) and its partial derivatives.
+double value(const double* a, const double* c) { return Marks::evaluate(a, c); }
+void gradient(const double* a, const double* c, double* d) {
+    d[0] = (a[1] + a[3] * c[1]) + c[2] * (a[5] + a[7] * c[1]);
+    d[1] = (a[2] + a[3] * c[0]) + c[2] * (a[6] + a[7] * c[0]);
+    d[2] = (a[4] + a[5] * c[0]) + c[1] * (a[6] + a[7] * c[0]);
+}
+
+void coverages(double k, const double* u, int slabSets, const double* fixed, int sets, double* c) {
+    for (int s = 0; s < 3; ++s) {
+        if (s < slabSets) {
+            const double v = k * u[s];
+            c[s] = v < 1.0 ? v : 1.0;
+        } else {
+            c[s] = s < sets ? fixed[s] : 0.0;
+        }
+    }
+}
+
+// The mark is "any set in" (every non-empty subset T has a[T] = (-1)^(|T|+1))
+// or "all sets in" (a[T] = 1 for the full set only), over n sets.
+bool isAny(const double* a, int n) {
+    for (int T = 0; T < (1 << n); ++T) {
+        const int bits = (T & 1) + ((T >> 1) & 1) + ((T >> 2) & 1);
+        if (a[T] != (T == 0 ? 0.0 : (bits % 2 ? 1.0 : -1.0))) return false;
+    }
+    return true;
+}
+bool isAll(const double* a, int n) {
+    for (int T = 0; T < (1 << n); ++T)
+        if (a[T] != (T == (1 << n) - 1 ? 1.0 : 0.0)) return false;
+    return true;
+}
+
+}  // namespace
+
+double widthFactor(const double* a, const double* u, int slabSets, const double* fixed, int sets, double S) {
+    double umin = 0.0, umax = 0.0;
+    bool equal = true;
+    for (int s = 0; s < slabSets; ++s) {
+        if (u[s] > 0.0 && (umin == 0.0 || u[s] < umin)) umin = u[s];
+        if (u[s] > umax) umax = u[s];
+        equal = equal && u[s] == u[0];
+    }
+    if (!(umax > 0.0) || !std::isfinite(umax)) return 1.0;  // no set to widen
+    double c[3];
+    double lo = 0.0, hi = 1.0 / umin;  // k = hi fills every set with a duty
+    coverages(lo, u, slabSets, fixed, sets, c);
+    const double flo = value(a, c);
+    coverages(hi, u, slabSets, fixed, sets, c);
+    const double fhi = value(a, c);
+    const bool rising = fhi >= flo;
+    if (rising ? S <= flo : S >= flo) return lo;
+    if (rising ? S >= fhi : S <= fhi) return hi;
+    // Closed forms: equal duties of sets that are all the mark's, any or all in.
+    if (equal && sets == slabSets) {
+        const double n = static_cast<double>(slabSets);
+        if (isAny(a, slabSets)) return (slabSets == 1 ? S : 1.0 - std::pow(1.0 - S, 1.0 / n)) / u[0];
+        if (isAll(a, slabSets)) return (slabSets == 1 ? S : std::pow(S, 1.0 / n)) / u[0];
+    }
+    // Newton's method, kept inside the bracket [lo, hi] by bisection.
+    double k = 1.0 > lo && 1.0 < hi ? 1.0 : 0.5 * (lo + hi);
+    for (int i = 0; i < 40; ++i) {
+        coverages(k, u, slabSets, fixed, sets, c);
+        const double f = value(a, c) - S;
+        if (std::fabs(f) < 1e-9) break;
+        if ((f < 0.0) == rising) lo = k; else hi = k;
+        double d[3];
+        gradient(a, c, d);
+        double slope = 0.0;
+        for (int s = 0; s < slabSets; ++s)
+            if (k * u[s] < 1.0) slope += u[s] * d[s];
+        double next = slope != 0.0 ? k - f / slope : 0.5 * (lo + hi);
+        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+        if (hi - lo <= 1e-12 * hi) break;
+        k = next;
+    }
+    return k;
+}
+
+}  // namespace qmap::detail
