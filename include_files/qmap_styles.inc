@@ -40,6 +40,32 @@
 #include "qmap.inc"
 
 // --------------------------------------------------------------------------------------------
+// Tone: the ink-on-paper styles (Cross_Hatch, Parallel_Hatch, Half_Tone, Pen_And_Ink,
+// Copperplate, Scribble, Stipple, Charcoal, Line_Engraving, Tonal_Art_Map, Crackle_Stipple) are
+// tone-true (`tone`, docs/qmap-reference.md section 5.10): their marks' in-share is solved so
+// that, seen from afar, the drawing has the luminance of the light L (linear light); their
+// widths then only weigh the slab sets against each other. Declare before including this file
+//    #declare QMap_Style_Tone = off;
+// for the paper's Eq. 9, the widths as written.
+// --------------------------------------------------------------------------------------------
+#ifndef (QMap_Style_Tone)
+   #declare QMap_Style_Tone = on;
+#end
+// Size: the slab-drawn ink styles (Cross_Hatch, Parallel_Hatch, Half_Tone, Pen_And_Ink,
+// Copperplate, Scribble, Stipple, Charcoal) keep their marks' size on the image, whatever the
+// object's size, and the marks stay fixed on the object (`screen_gap`, docs/qmap-reference.md
+// section 5.9: nested octaves of the object-space marks): the darkest band's lines are
+// QMap_Style_Screen_Gap of the image width apart (0.02: 12.8 pixels at 640 across). Their
+// Scale then sets only where the octaves fall. Declare before including this file
+//    #declare QMap_Style_Screen_Gap = 0;
+// for marks fixed to the object alone, Scale units apart (and so sized with the object). The
+// pattern styles (Line_Engraving, Tonal_Art_Map, Crackle_Stipple) are sized by Scale alone:
+// screen_gap applies to slab sets only.
+#ifndef (QMap_Style_Screen_Gap)
+   #declare QMap_Style_Screen_Gap = 0.02;
+#end
+
+// --------------------------------------------------------------------------------------------
 // Argument checks shared by the macros (internal).
 // --------------------------------------------------------------------------------------------
 #macro QMap_Styles_Check_Scale(Macro_Name, Scale)
@@ -83,6 +109,8 @@
          gap 1  gap_base 1.5  gap_bands 4
          width Density
          marks { QM_MARK_CROSS_HATCH }
+         tone QMap_Style_Tone
+         screen_gap QMap_Style_Screen_Gap
          in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
          out { color rgb 1  operators QM_A_ALONE, QM_A_ALONE }
       }
@@ -109,6 +137,8 @@
          gap 1
          width Width  width_base 1.6  width_bands 5
          marks { QM_MARK1_SET0 }
+         tone QMap_Style_Tone
+         screen_gap QMap_Style_Screen_Gap
          in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
          out { color rgb 1  operators QM_A_ALONE, QM_A_ALONE }
       }
@@ -138,6 +168,8 @@
          gap 1
          width Dot  width_base 1.45  width_bands 5
          marks { QM_MARK2_AND }
+         tone QMap_Style_Tone
+         screen_gap QMap_Style_Screen_Gap
          in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
          out { color rgb 1  operators QM_A_ALONE, QM_A_ALONE }
       }
@@ -164,7 +196,13 @@
                     amplitude_noise { range <0.3, 1.5> samples 6 period 40 seed 11 } }
          gap 1  gap_base 1.2  gap_bands 5
          width 0.25
-         marks { "01111111", "00111111", "00111111", "00001111", "00001111", "00000000" }
+         #if (QMap_Style_Tone)  // the lightest band too carries the tone: one direction
+            marks { "01111111", "00111111", "00111111", "00001111", "00001111", "00001111" }
+         #else
+            marks { "01111111", "00111111", "00111111", "00001111", "00001111", "00000000" }
+         #end
+         tone QMap_Style_Tone
+         screen_gap QMap_Style_Screen_Gap
          in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
          out { color Paper  operators QM_A_ALONE, QM_A_ALONE }
       }
@@ -259,6 +297,8 @@
          gap 1
          width 0.75  width_base 1.45  width_bands 6
          marks { "0111", "0111", "0101", "0101", "0101", "0101" }
+         tone QMap_Style_Tone
+         screen_gap QMap_Style_Screen_Gap
          in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
          out { color Paper  operators QM_A_ALONE, QM_A_ALONE }
       }
@@ -289,6 +329,8 @@
          gap 1  gap_base 1.6  gap_bands 4
          width 0.22
          marks { QM_MARK_CROSS_HATCH, QM_MARK_CROSS_HATCH, "00111111", "00001111" }
+         tone QMap_Style_Tone
+         screen_gap QMap_Style_Screen_Gap
          in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
          out { color rgb 1  operators QM_A_ALONE, QM_A_ALONE }
       }
@@ -317,6 +359,8 @@
          gap 1  gap_base 1.3  gap_bands 4
          width 0.45
          marks { "01111111", "00010111", "00010111", "00000001" }
+         tone QMap_Style_Tone
+         screen_gap QMap_Style_Screen_Gap
          in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
          out { color rgb 1  operators QM_A_ALONE, QM_A_ALONE }
       }
@@ -676,6 +720,8 @@
          gap 1
          width 0.9  width_base 1.5  width_bands 4
          marks { "0111", "0101", "0101", "0000" }
+         tone QMap_Style_Tone
+         screen_gap QMap_Style_Screen_Gap
          in  { color rgb 0.12  operators QM_A_ALONE, QM_A_ALONE }
          out { color Paper     operators QM_A_ALONE, QM_A_ALONE }
       }
@@ -685,6 +731,7 @@
          slab_set { normal <1, 1, 0> }
          gap 1  width 0.6
          marks { "00", "00", "00", "00", "01" }
+         screen_gap QMap_Style_Screen_Gap
          in  { color rgb 0.97  operators QM_A_ALONE, QM_A_ALONE }
          out { operators QM_B_ALONE, QM_B_ALONE }
       }
@@ -726,9 +773,14 @@
          scale Scale
          rotate <0, 0, 18>
          pattern {
-            function { QMap_Tone_Ramp(QMap_Engraving_Screen(x, y, z), 0.75, 8) }
-            threshold 0.75 threshold_base 0.75 threshold_bands 8
+            #if (QMap_Style_Tone)  // uniform on [0, 1]: the tone solve sets its threshold
+               function { QMap_Engraving_Screen(x, y, z) }
+            #else
+               function { QMap_Tone_Ramp(QMap_Engraving_Screen(x, y, z), 0.75, 8) }
+               threshold 0.75 threshold_base 0.75 threshold_bands 8
+            #end
          }
+         tone QMap_Style_Tone
          in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
          out { color Paper  operators QM_A_ALONE, QM_A_ALONE }
       }
@@ -755,9 +807,14 @@
       qmap {
          scale Scale
          pattern {
-            function { QMap_Tone_Ramp(QMap_Strokes_Fn(x, y, z), 0.7, 6) }
-            threshold 0.7 threshold_base 0.7 threshold_bands 6
+            #if (QMap_Style_Tone)  // uniform on [0, 1]: the tone solve sets its threshold
+               function { QMap_Strokes_Fn(x, y, z) }
+            #else
+               function { QMap_Tone_Ramp(QMap_Strokes_Fn(x, y, z), 0.7, 6) }
+               threshold 0.7 threshold_base 0.7 threshold_bands 6
+            #end
          }
+         tone QMap_Style_Tone
          in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
          out { color rgb 1  operators QM_A_ALONE, QM_A_ALONE }
       }
@@ -773,6 +830,11 @@
 // Usage: QMap_Crackle_Stipple(Ink, Scale)
 //    Ink         colour of the dots
 //    Scale       distance between the dots, world units, > 0
+// The crackle's value (form <1, 0, 0>, turbulence 0.15: the distance to the nearest feature
+// point) and the map that makes it uniform on [0, 1]: its distribution, sampled over 30,000
+// points, is 1 - exp(-6.3 v^3.4) within 0.01.
+#declare QMap_Crackle_Fn = function { pattern { crackle form <1, 0, 0> turbulence 0.15 } }
+#declare QMap_Crackle_Uniform = function(V) { 1 - exp(-6.3 * pow(V, 3.4)) }
 #macro QMap_Crackle_Stipple(Ink, Scale)
    QMap_Styles_Check_Scale("QMap_Crackle_Stipple", Scale)
    finish {
@@ -780,9 +842,14 @@
       qmap {
          scale Scale
          pattern {
-            crackle form <1, 0, 0> turbulence 0.15
-            threshold 0.95 threshold_base 0.82 threshold_bands 6
+            #if (QMap_Style_Tone)  // made uniform on [0, 1]: the tone solve sets its threshold
+               function { QMap_Crackle_Uniform(QMap_Crackle_Fn(x, y, z)) }
+            #else
+               crackle form <1, 0, 0> turbulence 0.15
+               threshold 0.95 threshold_base 0.82 threshold_bands 6
+            #end
          }
+         tone QMap_Style_Tone
          in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
          out { color rgb 1  operators QM_A_ALONE, QM_A_ALONE }
       }

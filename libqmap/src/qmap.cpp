@@ -207,10 +207,14 @@ double QMap::coverage(const ShadeInput& in, double I, const detail::Band* band) 
 // Tone-true marks (ToneParams): I's band with every slab set's width scaled
 // by the one factor that gives the in-share S (Eq. 9 solved for the tone,
 // after Eq. 10: each set's duty is w |n x m| / g at this point's normal).
-// A binary texture's threshold is taken as its share (a pattern uniform on
-// [0, 1]) and scaled by the same factor. R's and N's own bending of the slabs is left out of
-// the duties, as the footprint leaves it out (section 5.8).
-void QMap::toneBand(detail::Band& b, const Vec3& n, double I, double S) const {
+// R's bending of the slabs enters each duty as it enters Eq. 10 (the slab is
+// w |((I + J_R)^T m) x n| wide where the planes are |(I + J_R)^T m| closer);
+// N's rotations are left out, as the footprint leaves them out (section
+// 5.8). A binary texture's threshold is taken as its share (a pattern
+// uniform on [0, 1]) and scaled by the same factor. Through a fracture the
+// share of one image is solved from how the fracture covers space
+// (detail::ImageCounts), so the cracks and the overlaps keep the mean.
+void QMap::toneBand(detail::Band& b, const Vec3& p, const Vec3& n, double I, double S) const {
     const detail::Tables& t = *tables_;
     const int slabSets = t.slabs.count();
     const int sets = t.marks.sets();
@@ -218,11 +222,24 @@ void QMap::toneBand(detail::Band& b, const Vec3& n, double I, double S) const {
     Vec3 nq(0.0);
     if (t.widthAdjust && slabSets > 0) nq = t.frameAdapts ? normalToQMapSpace(n, I) : normalToQMapSpace(n);
     const bool adjust = t.widthAdjust && (nq.x != 0.0 || nq.y != 0.0 || nq.z != 0.0);
+    double change[SlabSets::kMaxSets] = {};  // Eq. 10 through R: the bent slabs' width factors
+    if (adjust && bendsSlabs(t, b, true)) {
+        const Vec3 y = t.frameAdapts ? toQMapSpace(p, I) : toQMapSpace(p);
+        widthChanges(t, t.squiggle.jacobian(y, b.amplitude, b.wavelength), nq, change);
+    }
     for (int s = 0; s < slabSets; ++s) {
         const double duty = b.slabs.w[s] * b.slabs.invG[s];
-        u[s] = adjust ? adjustedWidth(duty, nq, t.slabs[s].normal) : duty;  // Eq. 10
+        if (!adjust) {
+            u[s] = duty;
+            continue;
+        }
+        const double factor = adjustedWidth(1.0, nq, t.slabs[s].normal) + change[s];  // Eq. 10
+        u[s] = duty * (factor > 0.0 ? factor : 0.0);
     }
     for (int j = slabSets; j < sets; ++j) u[j] = detail::clamp01(t.patterns[j - slabSets].threshold.at(I));
+    // N: the images of a point combine as 1 - prod (1 - P_i), and the cracks have none.
+    const detail::ImageCounts* counts = b.fracture ? t.imageCountsOf(b.fracture) : nullptr;
+    if (counts) S = counts->perImage(S);
     const double k = detail::widthFactor(b.markPolynomial, u, sets, fixed, sets, S);
     for (int s = 0; s < slabSets; ++s) b.slabs.w[s] *= k;
     b.thresholdScale = k;
@@ -231,7 +248,7 @@ void QMap::toneBand(detail::Band& b, const Vec3& n, double I, double S) const {
 double QMap::toneCoverage(const ShadeInput& in, double I, double S) const {
     Band scratch;
     Band b = tables_->band(I, scratch);
-    toneBand(b, in.normal, I, S);
+    toneBand(b, in.position, in.normal, I, S);
     return coverage(in, I, &b);
 }
 

@@ -38,6 +38,7 @@ struct Tables {
     BandTable bands;                // the per-band values of M, R, N and G
     std::vector<PatternSlot> patterns;  // Eq. 14's sets slabs.count() + j
     ToneTarget tone;                    // tone-true marks (ToneParams)
+    std::vector<ImageCounts> imageCounts;  // tone-true marks: how each fracture covers space
 
     explicit Tables(const QMapParams& p)
         : squiggle(p.squiggle),
@@ -56,6 +57,16 @@ struct Tables {
           tone(p.tone) {
         for (const PatternParams& t : p.patterns)
             patterns.push_back(PatternSlot{t.pattern, AdaptiveTable(t.threshold, AdaptiveTable::Sign::Up)});
+        if (p.tone.on && !fracture.identity()) imageCounts.emplace_back(fracture);
+        if (p.tone.on)
+            for (const Fracture& f : adapt.fractures)
+                if (!f.identity()) imageCounts.emplace_back(f);
+    }
+    // The image counts of fracture f (tone-true marks), or null.
+    const ImageCounts* imageCountsOf(const Fracture* f) const {
+        for (const ImageCounts& c : imageCounts)
+            if (c.fracture == f) return &c;
+        return nullptr;
     }
 
     // Bands and `adapt` point into the tables (the fractures): never copied.

@@ -2,6 +2,7 @@
 #include "tone.h"
 
 #include <cmath>
+#include <cstdint>
 
 namespace qmap::detail {
 
@@ -30,6 +31,43 @@ double ToneTarget::share(double I, const Rgb& light, double lumIn, double lumOut
     if (!(std::fabs(span) > 1e-9)) return 0.0;  // the cases look alike: no share carries a tone
     const double s = (lumOut - target) / span;
     return s > 0.0 ? (s < 1.0 ? s : 1.0) : 0.0;
+}
+
+ImageCounts::ImageCounts(const Fracture& f) : fracture(&f), share(Fracture::kMaxImages + 1, 0.0) {
+    // 8^3 jittered points (a fixed hash) over the cube of edge D_N = N_N h.
+    const double D = f.boxEdge() * f.samples();
+    const int k = 8;
+    Vec3 images[Fracture::kMaxImages];
+    std::uint64_t state = 0x9E3779B97F4A7C15ull;
+    auto next = [&state]() {  // splitmix64
+        std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+        return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+    };
+    for (int i = 0; i < k; ++i)
+        for (int j = 0; j < k; ++j)
+            for (int l = 0; l < k; ++l) {
+                const Vec3 z((i + next()) * D / k, (j + next()) * D / k, (l + next()) * D / k);
+                share[static_cast<std::size_t>(f(z, Vec3(0.0, 0.0, 1.0), images, nullptr))] += 1.0;
+            }
+    for (double& s : share) s /= static_cast<double>(k * k * k);
+}
+
+double ImageCounts::perImage(double S) const {
+    auto mean = [&](double x) {
+        double m = 0.0, miss = 1.0;  // miss = (1 - x)^n
+        for (std::size_t n = 0; n < share.size(); ++n, miss *= 1.0 - x) m += share[n] * (1.0 - miss);
+        return m;
+    };
+    if (!(S > 0.0)) return 0.0;
+    if (S >= mean(1.0)) return 1.0;
+    double lo = 0.0, hi = 1.0;
+    for (int i = 0; i < 40; ++i) {  // mean is increasing in x
+        const double mid = 0.5 * (lo + hi);
+        (mean(mid) < S ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
 }
 
 namespace {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <qmap/colour.h>
+#include <qmap/fracture.h>
 #include <qmap/marks.h>
 #include <qmap/params.h>
 
@@ -34,6 +35,20 @@ private:
     bool on_ = false;
     double gamma_ = 1.0;
     std::vector<std::array<double, 2>> curve_;
+};
+
+// How a fracture (Eq. 7) covers space: share[n] is the fraction of its
+// periodic cube whose points have n images (n = 0: the blank cracks), from
+// a fixed set of sample points, so the same tables give the same shares.
+struct ImageCounts {
+    const Fracture* fracture = nullptr;
+    std::vector<double> share;
+    ImageCounts() = default;
+    explicit ImageCounts(const Fracture& f);
+    // The in-share x of one image whose images combine to S on average,
+    // sum_n share[n] (1 - (1 - x)^n) = S (filter on: 1 - prod (1 - P_i));
+    // 1 where S is beyond the reach of the cracks (1 - share[0]).
+    double perImage(double S) const;
 };
 
 // Eq. 9 solved for the tone: the factor k >= 0 on the sets' duties u_s

@@ -157,7 +157,7 @@ private:
     detail::FoldedSlabs folded_;
     void cacheFrame();
     double coverage(const ShadeInput& in, double I, const detail::Band* band) const;  // band: in place of I's
-    void toneBand(detail::Band& b, const Vec3& n, double I, double S) const;       // b's widths for share S
+    void toneBand(detail::Band& b, const Vec3& p, const Vec3& n, double I, double S) const;  // b for share S
     std::shared_ptr<const detail::Tables> tables_;  // precomputed, immutable, shared by copies
     // The in and out cases (K) inside tables_, and whether they composite
     // alike, read on every shading point (inline, so a Stack needs no call).

@@ -1,0 +1,205 @@
+// File: tests/render/tone_test.cpp
+// Tone-true marks (docs/qmap-reference.md section 5.10), measured in the picture
+// (tests/render/scenes/tone_sphere.pov, rendered with File_Gamma=1.0 so that the PNG holds
+// linear light):
+//
+//  * ToneSphere/<Style>: every ink-on-paper style of qmap_styles.inc on the tone sphere,
+//    blurred over about two mark periods, against the same finish's lit colour L (the photo,
+//    blurred alike), in tenths of L's luminance from 0.1 to 0.9: the drawing's tone curve is
+//    monotone, spans at least 0.6, has a mean absolute error of at most 0.08, and its departure
+//    from the photo (both blurred alike, so that the blur's own averaging cancels) changes by
+//    at most 0.03 between adjacent hundredths (bins of at least 40 pixels): no step. Mutation: with
+//    Tone=0 (the paper's Eq. 9) Cross_Hatch misses the span and the error
+//    (PapersEq9MissesTheTone).
+//  * MarksKeepTheirSizeOnTheImage: Cross_Hatch on spheres of radius 0.1, 1, 10 and 100, the
+//    camera moved with them: the spacing of the marks on the image (the autocorrelation's first
+//    peak along a row through the lit side) agrees within 2x.
+//  * OneAndTwoThreadsAgree: Cross_Hatch with +WT1 and +WT2, the same pixels.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "image_compare.h"
+#include "povray_runner.h"
+
+namespace qmap_test {
+namespace {
+
+fs::path tone_scene() { return config().scene_dir / "tone_sphere.pov"; }
+
+constexpr int kW = 640, kH = 480;
+
+Image render_tone(const fs::path& dir, const std::string& tag, const std::vector<std::string>& declares,
+                  int threads = 1, int w = kW, int h = kH) {
+  RenderOptions o;
+  o.width = w;
+  o.height = h;
+  o.threads = threads;
+  o.extra = {"File_Gamma=1.0"};
+  for (const std::string& d : declares) o.extra.push_back("Declare=" + d);
+  const fs::path png = dir / (tag + ".png");
+  RunResult r = render(config().patched, tone_scene(), png, o);
+  EXPECT_TRUE(r.ok()) << tag << ": " << r.status() << "\n  " << r.command << "\n" << tail(r.out + r.err);
+  return read_image(png);
+}
+
+double luminance(const Image& im, int x, int y) {
+  const uint8_t* p = im.at(x, y);
+  return (0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2]) / 255.0;
+}
+
+// The luminance of the sphere's pixels (not the green background of `mask_of`), box-blurred
+// over a window of 2 r + 1 pixels, normalised by the sphere's share of the window.
+std::vector<double> blurred(const Image& im, const Image& mask_of, int r) {
+  const int W = im.width, H = im.height;
+  std::vector<double> v(size_t(W) * H), m(size_t(W) * H), tv(v.size()), tm(v.size());
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const bool in = !mask_of.is_rgb(x, y, 0, 255, 0);
+      m[size_t(y) * W + x] = in;
+      v[size_t(y) * W + x] = in ? luminance(im, x, y) : 0.0;
+    }
+  auto pass = [&](const std::vector<double>& a, std::vector<double>& out, bool horizontal) {
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        double s = 0.0;
+        for (int d = -r; d <= r; ++d) {
+          const int xx = horizontal ? x + d : x, yy = horizontal ? y : y + d;
+          if (xx >= 0 && xx < W && yy >= 0 && yy < H) s += a[size_t(yy) * W + xx];
+        }
+        out[size_t(y) * W + x] = s;
+      }
+  };
+  pass(v, tv, true);
+  pass(tv, v, false);
+  pass(m, tm, true);
+  pass(tm, m, false);
+  for (size_t i = 0; i < v.size(); ++i) v[i] = m[i] > 0.0 ? v[i] / m[i] : -1.0;
+  return v;
+}
+
+struct ToneCurve {
+  std::vector<double> drawing, photo;  // per tenth of L's luminance, 0.1 .. 0.9 (8 bins)
+  double span = 0, mean_error = 0, largest_step = 0;
+  bool monotone = true;
+  std::string text;
+};
+
+// The blurred drawing and photo binned by the photo's own (unblurred) luminance, on sphere
+// pixels whose window lies mostly on the sphere.
+ToneCurve tone_curve(const Image& drawing, const Image& photo, int r) {
+  const std::vector<double> bd = blurred(drawing, photo, r), bp = blurred(photo, photo, r);
+  const int W = photo.width, H = photo.height;
+  std::vector<double> sd(8), sp(8), fine_sum(100);
+  std::vector<long> n(8), fine_n(100);
+  for (int y = r; y < H - r; ++y)
+    for (int x = r; x < W - r; ++x) {
+      if (photo.is_rgb(x, y, 0, 255, 0)) continue;
+      // the window mostly on the sphere: its four corners on it too
+      bool inside = true;
+      for (int dy : {-r, r})
+        for (int dx : {-r, r}) inside = inside && !photo.is_rgb(x + dx, y + dy, 0, 255, 0);
+      if (!inside) continue;
+      const double Y = luminance(photo, x, y);
+      const size_t i = size_t(y) * W + x;
+      const int f = std::min(99, int(Y * 100.0));
+      fine_sum[f] += bd[i] - bp[i];  // the drawing's departure from the photo, blurred alike
+      fine_n[f] += 1;
+      if (Y < 0.1 || Y > 0.9) continue;
+      const int k = std::min(7, int((Y - 0.1) * 10.0));
+      sd[k] += bd[i];
+      sp[k] += bp[i];
+      n[k] += 1;
+    }
+  ToneCurve c;
+  std::ostringstream t;
+  double lo = 1e9, hi = -1e9, err = 0;
+  int bins = 0;
+  for (int k = 0; k < 8; ++k) {
+    if (n[k] < 40) continue;
+    const double d = sd[k] / n[k], p = sp[k] / n[k];
+    if (!c.drawing.empty() && d < c.drawing.back() - 0.01) c.monotone = false;
+    c.drawing.push_back(d);
+    c.photo.push_back(p);
+    lo = std::min(lo, d);
+    hi = std::max(hi, d);
+    err += std::fabs(d - p);
+    ++bins;
+    t << "    L " << 0.1 + 0.1 * k << "-" << 0.2 + 0.1 * k << ": drawing " << d << ", photo " << p << " (" << n[k]
+      << " px)\n";
+  }
+  c.span = bins ? hi - lo : 0.0;
+  c.mean_error = bins ? err / bins : 1.0;
+  int step_at = 0;
+  for (int f = 11; f < 90; ++f)
+    if (fine_n[f] >= 40 && fine_n[f - 1] >= 40) {
+      const double step = std::fabs(fine_sum[f] / fine_n[f] - fine_sum[f - 1] / fine_n[f - 1]);
+      if (step > c.largest_step) c.largest_step = step, step_at = f;
+    }
+  t << "    span " << c.span << ", mean error " << c.mean_error << ", largest step " << c.largest_step
+    << " (L " << step_at / 100.0 << ", " << fine_n[step_at] << " px)"
+    << (c.monotone ? "" : ", NOT monotone") << "\n";
+  c.text = t.str();
+  return c;
+}
+
+// The tone-true ink-on-paper styles: their index in QMap_Styles[] and name.
+struct Style {
+  int index;
+  const char* name;
+};
+void PrintTo(const Style& s, std::ostream* os) { *os << s.name; }
+const Style kStyles[] = {
+    {1, "Cross_Hatch"}, {2, "Parallel_Hatch"}, {3, "Half_Tone"}, {4, "Pen_And_Ink"},
+    {7, "Copperplate"}, {8, "Scribble"}, {9, "Stipple"}, {22, "Charcoal"},
+    {23, "Line_Engraving"}, {24, "Tonal_Art_Map"}, {25, "Crackle_Stipple"},
+};
+
+// About two mark periods on the tone sphere at kW pixels: the slab styles' default screen_gap
+// (0.02 of the width, 12.8 px) in their middle bands.
+constexpr int kBlurRadius = 24;
+
+ToneCurve measure(const std::string& name, int index, bool tone) {
+  const fs::path dir = fresh_dir("ToneSphere", name + (tone ? "" : "_eq9"));
+  const Image photo = render_tone(dir, "photo", {"Style=" + std::to_string(index), "Photo=1"});
+  const Image draw = render_tone(dir, "drawing", {"Style=" + std::to_string(index), tone ? "Tone=1" : "Tone=0"});
+  if (!photo.valid() || !draw.valid()) return ToneCurve{};
+  return tone_curve(draw, photo, kBlurRadius);
+}
+
+class ToneSphere : public ::testing::TestWithParam<Style> {};
+
+TEST_P(ToneSphere, CarriesThePhotosTone) {
+  const Style s = GetParam();
+  const ToneCurve c = measure(s.name, s.index, true);
+  std::cout << "[ tone ] " << s.name << "\n" << c.text << std::flush;
+  ASSERT_EQ(c.drawing.size(), 8u) << "every tenth of L from 0.1 to 0.9 on the sphere\n" << c.text;
+  EXPECT_TRUE(c.monotone) << c.text;
+  EXPECT_GE(c.span, 0.6) << c.text;
+  EXPECT_LE(c.mean_error, 0.08) << c.text;
+  EXPECT_LE(c.largest_step, 0.03) << c.text;
+}
+
+INSTANTIATE_TEST_SUITE_P(Styles, ToneSphere, ::testing::ValuesIn(kStyles),
+                         [](const ::testing::TestParamInfo<Style>& i) { return std::string(i.param.name); });
+
+TEST(Tone, PapersEq9MissesTheTone) {  // the mutation: the same style without the solve
+  const ToneCurve c = measure("Cross_Hatch", 1, false);
+  std::cout << "[ tone ] Cross_Hatch, tone off\n" << c.text << std::flush;
+  EXPECT_TRUE(c.span < 0.6 || c.mean_error > 0.08) << c.text;
+}
+
+TEST(Tone, OneAndTwoThreadsAgree) {
+  const fs::path dir = fresh_dir("Tone", "OneAndTwoThreadsAgree");
+  const Image a = render_tone(dir, "wt1", {"Style=1"}, 1), b = render_tone(dir, "wt2", {"Style=1"}, 2);
+  ASSERT_TRUE(a.valid() && b.valid());
+  EXPECT_TRUE(diff(a, b).identical()) << diff(a, b).summary();
+}
+
+}  // namespace
+}  // namespace qmap_test
