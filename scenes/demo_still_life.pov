@@ -15,12 +15,15 @@ light_source { <6, 4, -8> color rgb 0.25 shadowless }
 background { color rgb 1 }
 
 // Ink on paper: black marks, white paper, no trace of the photographic colour.
+// Declare=Tone=0: the paper's Eq. 9 (the widths as written) in place of tone-true marks.
+#ifndef (Tone) #declare Tone = 1; #end
 #declare Ink = qmap {
   scale 0.06
   gap 1  gap_base 1.5  gap_bands 5
   width 0.22
   marks { "01111111", "00111111", "00110011", "00110011", "00000000" }
                  // darkest: three sets; then two; then one; the highlights stay paper
+  tone Tone      // as much ink as the light's tone asks for (docs/qmap-reference.md 5.10)
   in  { color rgb <0.08, 0.07, 0.06>  operators QM_A_ALONE, QM_A_ALONE }
   out { color rgb <1, 0.99, 0.96>     operators QM_A_ALONE, QM_A_ALONE }
 }
@@ -28,7 +31,11 @@ background { color rgb 1 }
 // Lines (docs/qmap-reference.md section 14): profiles heavier than creases,
 // as on the paper's crate, and where the objects stand on the table.
 // Declare=Lines=0 leaves them out (bench/lines.sh).
+// Declare=Photo=1 draws the same finish's lit colour L instead, without lines, for the tone
+// test (tests/docs/still_life_tone_test.sh).
 #ifndef (Lines) #declare Lines = 1; #end
+#ifndef (Photo) #declare Photo = 0; #end
+#if (Photo) #declare Lines = 0; #declare Ink = qmap { QMap_Photoreal } #end
 #declare Paper = finish {
   ambient 0.08 diffuse 0.85 qmap { Ink }
   #if (Lines) lines {

@@ -10,7 +10,8 @@
     "origin" "width_adjust" "marks" "in" "out" "operators" "restore_light"
     "restore_diffuse" "light_opacity" "diffuse_opacity" "lines" "profile" "inner"
     "boundary" "screen_gap" "threshold_base" "threshold_bands" "scale_base" "scale_bands"
-    "rotate_base" "rotate_bands" "angle_base" "angle_bands" "screen_foreshortening")
+    "rotate_base" "rotate_bands" "angle_base" "angle_bands" "screen_foreshortening"
+    "tone" "tone_gamma" "tone_curve")
   "Reserved words that povray-qmap adds to POV-Ray 3.7.")
 
 (defconst pov-qmap-constants

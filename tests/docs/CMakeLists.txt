@@ -4,3 +4,8 @@ add_test(NAME docs.first_scenes
                  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work)
 set_tests_properties(docs.first_scenes PROPERTIES LABELS render TIMEOUT 120)
 qmap_povray_home_tests()  # cmake/QMapPovrayHome.cmake: the build's HOME and povray.conf
+# The demo still life carries the tone of its light (tests/docs/still_life_tone_test.sh).
+add_test(NAME docs.still_life_tone
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/still_life_tone_test.sh ${QMAP_POVRAY_EXECUTABLE}
+                 $<TARGET_FILE:qmap-compare> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/still_life)
+set_tests_properties(docs.still_life_tone PROPERTIES LABELS render TIMEOUT 180)

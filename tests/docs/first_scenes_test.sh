@@ -38,6 +38,23 @@ check() {
   fi
   echo "ok   $name: $dir/first.png has ink ($min) and paper ($max)"
 }
+# mean NAME CROP: the mean of the first channel of $work/NAME/first.png over CROP (WxH+X+Y)
+mean() { oiiotool "$work/$1/first.png" --crop "$2" --printstats 2>/dev/null | awk '/Stats Avg:/ { print $3 }'; }
+# The README's comment says "cross-hatch in the dark, dots in the light": at 400x300 the lit
+# upper left of the sphere holds ink (dots: not blank paper) and the shadowed lower right more.
+readme_marks() {
+  local dir="$work/readme" lit dark
+  if ! (cd "$work/elsewhere" && "$pov" +I"$dir/first.pov" +W400 +H300 -D -GA > "$dir/log" 2>&1); then
+    echo "FAIL readme at 400x300:"; tail -n 8 "$dir/log"; fail=1; return
+  fi
+  lit=$(mean readme 40x40+140+80) dark=$(mean readme 40x40+250+200)
+  if ! awk -v l="$lit" -v d="$dark" 'BEGIN { exit !(l > 0.4 && l < 0.95 && d < l - 0.2) }'; then
+    echo "FAIL readme: the lit side's mean $lit (want 0.4..0.95: dots on paper), the dark side's $dark (want 0.2 below)"
+    fail=1; return
+  fi
+  echo "ok   readme at 400x300: the lit side $lit (dots), the dark side $dark (cross-hatch)"
+}
 check readme "$root/README.md" '^## Using it'
 check reference "$root/docs/qmap-reference.md" '^## 1\. Quick start'
+readme_marks
 exit $fail

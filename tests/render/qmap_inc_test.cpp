@@ -223,7 +223,8 @@ TEST(QMapStylesInc, DeprecatedHatchNamesAreParallelHatch) {
       for (int x = 0; x < img[1].width; ++x) {
         if (img[1].is_rgb(x, y, 0, 255, 0)) continue;
         ++sphere;
-        paper += img[1].is_rgb(x, y, 255, 255, 255);
+        const uint8_t* c = img[1].at(x, y);  // near-white: a tone-true style's filtered lines
+        paper += c[0] >= 220 && c[1] >= 220 && c[2] >= 220;  // leave few pixels quite white
       }
     EXPECT_GT(sphere, 3000) << "no sphere";
     EXPECT_GT(sphere - paper, sphere / 10)

@@ -12,8 +12,9 @@
 //    Tone=0 (the paper's Eq. 9) Cross_Hatch misses the span and the error
 //    (PapersEq9MissesTheTone).
 //  * MarksKeepTheirSizeOnTheImage: Cross_Hatch on spheres of radius 0.1, 1, 10 and 100, the
-//    camera moved with them: the spacing of the marks on the image (the autocorrelation's first
-//    peak along a row through the lit side) agrees within 2x.
+//    camera moved with them: the spacing of the marks on the image (twice the mean run between
+//    ink-paper edges along the rows of the sphere's middle) agrees within 2x. Mutation: with
+//    QMap_Style_Screen_Gap = 0 (object-space marks) it does not.
 //  * OneAndTwoThreadsAgree: Cross_Hatch with +WT1 and +WT2, the same pixels.
 #include <gtest/gtest.h>
 
@@ -192,6 +193,62 @@ TEST(Tone, PapersEq9MissesTheTone) {  // the mutation: the same style without th
   const ToneCurve c = measure("Cross_Hatch", 1, false);
   std::cout << "[ tone ] Cross_Hatch, tone off\n" << c.text << std::flush;
   EXPECT_TRUE(c.span < 0.6 || c.mean_error > 0.08) << c.text;
+}
+
+// The styles' curves under the paper's Eq. 9, for the table in docs/styles.md (not run by
+// ctest: qmap_render_test --gtest_also_run_disabled_tests --gtest_filter='*Eq9Table').
+TEST(Tone, DISABLED_PapersEq9Table) {
+  for (const Style& s : kStyles) {
+    const ToneCurve c = measure(s.name, s.index, false);
+    std::cout << "[ tone ] " << s.name << ", tone off\n" << c.text << std::flush;
+  }
+}
+
+// The mean spacing of the marks along the rows of the sphere's middle (a third of the image
+// each way): the run length between ink-paper edges, doubled, in pixels; 0 without edges.
+double mark_spacing(const Image& im) {
+  long edges = 0, length = 0;
+  for (int y = im.height / 3; y < 2 * im.height / 3; ++y) {
+    bool last = luminance(im, im.width / 3, y) < 0.5;
+    for (int x = im.width / 3 + 1; x < 2 * im.width / 3; ++x) {
+      const bool ink = luminance(im, x, y) < 0.5;
+      edges += ink != last;
+      last = ink;
+      ++length;
+    }
+  }
+  return edges ? 2.0 * length / edges : 0.0;
+}
+
+std::string spacing_table(const std::vector<double>& sizes, const std::vector<double>& spacing) {
+  std::ostringstream t;
+  for (size_t i = 0; i < sizes.size(); ++i) t << "    radius " << sizes[i] << ": " << spacing[i] << " px\n";
+  return t.str();
+}
+
+TEST(Tone, MarksKeepTheirSizeOnTheImage) {
+  const fs::path dir = fresh_dir("Tone", "MarksKeepTheirSizeOnTheImage");
+  const std::vector<double> sizes = {0.1, 1, 10, 100};
+  for (const char* screen : {"", "0"}) {  // the styles' default, then the mutation: object space
+    std::vector<double> spacing;
+    for (double r : sizes) {
+      std::vector<std::string> d = {"Style=1", "Size=" + std::to_string(r)};
+      if (*screen) d.push_back(std::string("Screen_Gap=") + screen);
+      const Image im = render_tone(dir, "size" + std::to_string(r) + (*screen ? "_object" : ""), d, 1, 320, 240);
+      ASSERT_TRUE(im.valid());
+      spacing.push_back(mark_spacing(im));
+    }
+    const double lo = *std::min_element(spacing.begin(), spacing.end());
+    const double hi = *std::max_element(spacing.begin(), spacing.end());
+    std::cout << "[ size ] Cross_Hatch" << (*screen ? ", screen_gap 0" : "") << "\n" << spacing_table(sizes, spacing);
+    if (*screen) {
+      EXPECT_TRUE(lo == 0.0 || hi > 2.0 * lo) << "object-space marks should scale with the object\n"
+                                              << spacing_table(sizes, spacing);
+    } else {
+      EXPECT_GT(lo, 3.0) << spacing_table(sizes, spacing);
+      EXPECT_LE(hi, 2.0 * lo) << spacing_table(sizes, spacing);
+    }
+  }
 }
 
 TEST(Tone, OneAndTwoThreadsAgree) {

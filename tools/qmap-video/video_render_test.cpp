@@ -80,14 +80,16 @@ float luminance(const OIIO::ImageBuf& b, int x, int y) {
 }
 
 // Number of pixels differing (any channel) in columns [x0, x1).
-int differing(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b, int x0, int x1) {
+int differing(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b, int x0, int x1, float tolerance = 0.0f) {
   int n = 0;
   for (int y = 0; y < a.spec().height; ++y)
     for (int x = x0; x < x1; ++x) {
       float ca[4] = {0, 0, 0, 0}, cb[4] = {0, 0, 0, 0};
       a.getpixel(x, y, ca, 4);
       b.getpixel(x, y, cb, 4);
-      if (ca[0] != cb[0] || ca[1] != cb[1] || ca[2] != cb[2]) ++n;
+      if (std::fabs(ca[0] - cb[0]) > tolerance || std::fabs(ca[1] - cb[1]) > tolerance ||
+          std::fabs(ca[2] - cb[2]) > tolerance)
+        ++n;
     }
   return n;
 }
@@ -235,8 +237,12 @@ TEST(QMapVideo, OtherFormatsAndSize) {
                            "Cross_Hatch"});
   ASSERT_EQ(r.status, 0) << r.output;
   const OIIO::ImageBuf png = read_image(d / "out/frame_0001.png");
-  EXPECT_EQ(differing(png, read_image(d / "out/frame_0002.png"), 0, kW), 0);
-  EXPECT_EQ(differing(png, read_image(d / "out/frame_0003.png"), 0, kW), 0);
+  // The same picture in three formats: the same drawing, within one 8-bit level (a tone-true
+  // style's coverage follows L continuously, and 51/255 and 13107/65535 differ in the last bit).
+  EXPECT_EQ(differing(png, read_image(d / "out/frame_0002.png"), 0, kW, 1.5f / 255), 0);
+  // The grey-and-alpha PNG: POV-Ray reads its levels a little differently (0.600 against 0.631
+  // of the RGB file's at the most), which a tone-true style draws as a slightly other share.
+  EXPECT_EQ(differing(png, read_image(d / "out/frame_0003.png"), 0, kW, 10.5f / 255), 0);
 
   const ToolRun s = run_video({(d / "a.png").string(), "-o", (d / "small").string(), "--style",
                            "QMap_F_Cross_Hatch", "--size", "64x0"});
