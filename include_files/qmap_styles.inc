@@ -52,18 +52,17 @@
    #declare QMap_Style_Tone = on;
 #end
 // Size: the slab-drawn ink styles (Cross_Hatch, Parallel_Hatch, Half_Tone, Pen_And_Ink,
-// Copperplate, Scribble, Stipple, Charcoal) keep their marks' size on the image, whatever the
-// object's size, and the marks stay fixed on the object (`screen_gap`, docs/qmap-reference.md
-// section 5.9: nested octaves of the object-space marks): the darkest band's lines are
-// QMap_Style_Screen_Gap of the image width apart (by default 0.02, 12.8 pixels at 640 across,
-// and never under 6 pixels: 0.0375 at 160 across, where 0.02 would crowd them into grey). Their
+// Copperplate, Scribble, Stipple, Charcoal) keep their marks' size on the image whatever the
+// object's size, with the marks fixed on the object (`screen_gap`, docs/qmap-reference.md
+// section 5.9: nested octaves of the object-space marks): their darkest lines are
+// QMap_Style_Screen_Gap of the image width apart, by default 0.01 (6.4 pixels at 640 across)
+// and never under 6 pixels (0.0375 at 160 across, where 0.01 would crowd them into grey);
 // Scale then sets only where the octaves fall. Declare before including this file
 //    #declare QMap_Style_Screen_Gap = 0;
 // for marks fixed to the object alone, Scale units apart (and so sized with the object). The
-// pattern styles (Line_Engraving, Tonal_Art_Map, Crackle_Stipple) are sized by Scale alone:
-// screen_gap applies to slab sets only.
-#ifndef (QMap_Style_Screen_Gap)  // and at least 6 pixels, so that small renders keep lines
-   #declare QMap_Style_Screen_Gap = max(0.02, 6 / image_width);
+// pattern styles are sized by Scale alone (screen_gap applies to slab sets only).
+#ifndef (QMap_Style_Screen_Gap)  // 0.01 of the width, and at least 6 pixels
+   #declare QMap_Style_Screen_Gap = max(0.01, 6 / image_width);
 #end
 
 // --------------------------------------------------------------------------------------------

@@ -209,6 +209,8 @@ TEST(QMapStylesInc, DeprecatedHatchNamesAreParallelHatch) {
                      (k ? new_name : old_name) + " }\n");
       RenderOptions o;
       o.quiet = false;
+      o.width = 480;  // lines 0.04 units apart resolved (4.5 px): a tone-true style's finer ones
+      o.height = 360; // would filter to their grey at 160 across
       RunResult r = render(config().patched, dir / (stem + ".pov"), dir / (stem + ".png"), o);
       ASSERT_TRUE(r.ok()) << r.status() << "\n" << tail(r.out + r.err);
       if (!k) messages = std::regex_replace(r.out + r.err, std::regex("\\s+"), " ");
@@ -226,7 +228,7 @@ TEST(QMapStylesInc, DeprecatedHatchNamesAreParallelHatch) {
         const uint8_t* c = img[1].at(x, y);  // near-white: a tone-true style's filtered lines
         paper += c[0] >= 220 && c[1] >= 220 && c[2] >= 220;  // leave few pixels quite white
       }
-    EXPECT_GT(sphere, 3000) << "no sphere";
+    EXPECT_GT(sphere, 27000) << "no sphere";
     EXPECT_GT(sphere - paper, sphere / 10)
         << new_name << " drew too few lines: " << sphere - paper << " of " << sphere;
     EXPECT_GT(paper, sphere / 10)

@@ -11,7 +11,8 @@
 //    at most 0.03 between adjacent hundredths (bins of at least 40 pixels): no step. Mutation: with
 //    Tone=0 (the paper's Eq. 9) Cross_Hatch misses the span and the error
 //    (PapersEq9MissesTheTone).
-//  * MarksKeepTheirSizeOnTheImage: Cross_Hatch on spheres of radius 0.1, 1, 10 and 100, the
+//  * MarksKeepTheirSizeOnTheImage: Cross_Hatch (the styles' default screen_gap) on spheres of
+//    radius 0.1, 1, 10 and 100, the
 //    camera moved with them: the spacing of the marks on the image (twice the mean run between
 //    ink-paper edges along the rows of the sphere's middle) agrees within 2x. Mutation: with
 //    QMap_Style_Screen_Gap = 0 (object-space marks) it does not.
@@ -162,7 +163,7 @@ const Style kStyles[] = {
 };
 
 // About two mark periods on the tone sphere at kW pixels: the slab styles' default screen_gap
-// (0.02 of the width, 12.8 px) in their middle bands.
+// (0.01 of the width, 6.4 px) in their lightest bands, and the pattern styles' marks.
 constexpr int kBlurRadius = 24;
 
 ToneCurve measure(const std::string& name, int index, bool tone) {
@@ -234,14 +235,15 @@ TEST(Tone, MarksKeepTheirSizeOnTheImage) {
     for (double r : sizes) {
       std::vector<std::string> d = {"Style=1", "Size=" + std::to_string(r)};
       if (*screen) d.push_back(std::string("Screen_Gap=") + screen);
-      const Image im = render_tone(dir, "size" + std::to_string(r) + (*screen ? "_object" : ""), d, 1, 320, 240);
+      const Image im = render_tone(dir, "size" + std::to_string(r) + "_" + (*screen ? "object" : "default"), d, 1, 320, 240);
       ASSERT_TRUE(im.valid());
       spacing.push_back(mark_spacing(im));
     }
     const double lo = *std::min_element(spacing.begin(), spacing.end());
     const double hi = *std::max_element(spacing.begin(), spacing.end());
-    std::cout << "[ size ] Cross_Hatch" << (*screen ? ", screen_gap 0" : "") << "\n" << spacing_table(sizes, spacing);
-    if (*screen) {
+    std::cout << "[ size ] Cross_Hatch, QMap_Style_Screen_Gap " << (*screen ? screen : "default") << "\n"
+              << spacing_table(sizes, spacing);
+    if (std::string(screen) == "0") {
       EXPECT_TRUE(lo == 0.0 || hi > 2.0 * lo) << "object-space marks should scale with the object\n"
                                               << spacing_table(sizes, spacing);
     } else {
