@@ -96,9 +96,11 @@
 //    the gap doubles in each of 4 intensity bands, so bright regions keep few lines.
 // ============================================================================================
 // Usage: QMap_Cross_Hatch(Density, Ink, Scale)
-//    Density   fraction of the gap each line covers (line width / gap), in (0, 1]
+//    Density   fraction of the gap each line covers (line width / gap), in (0, 1], with
+//              QMap_Style_Tone off; tone-true (the default), the tone sets the widths
 //    Ink       colour of the lines, e.g. rgb 0
-//    Scale     distance between the lines in the darkest band, world units, > 0
+//    Scale     distance between the lines in the darkest band, world units, > 0 (with
+//              QMap_Style_Screen_Gap = 0; by default the marks keep their size on the image)
 #macro QMap_Cross_Hatch(Density, Ink, Scale)
    QMap_Styles_Check_Unit("QMap_Cross_Hatch", "Density", Density)
    QMap_Styles_Check_Scale("QMap_Cross_Hatch", Scale)
@@ -106,7 +108,11 @@
       ambient 0.1 diffuse 0.8
       qmap {
          scale Scale
-         gap 1  gap_base 1.5  gap_bands 4
+         #if (QMap_Style_Tone)  // the tone is carried by the widths: the gap spreads less
+            gap 1  gap_base 1.25  gap_bands 4
+         #else
+            gap 1  gap_base 1.5  gap_bands 4
+         #end
          width Density
          marks { QM_MARK_CROSS_HATCH }
          tone QMap_Style_Tone
