@@ -21,7 +21,7 @@ ir() {  # ir ISA SCENE DECLARES... -> the render phase's instructions
   (cd "$work" && QMAP_ISA=$isa valgrind --tool=callgrind --callgrind-out-file="$cg" "$pov" +I"$scene" \
      +O"$work/out.png" +W$W +H$H -D -GA +WT1 "$@" > /dev/null 2>&1)
   callgrind_annotate --inclusive=yes --threshold=100 "$cg" 2>/dev/null |
-    awk '/pov::TraceTask::Run/ { gsub(",", "", $1); print $1; exit }'
+    awk '/pov::TraceTask::Run/ && !done { gsub(",", "", $1); print $1; done = 1 }'
 }
 {
   echo "# Tone-true marks: cost (bench/tone.sh, $(date -u +%Y-%m-%d), ${W}x${H}, +WT1)"

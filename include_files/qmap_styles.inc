@@ -836,11 +836,6 @@
 // Usage: QMap_Crackle_Stipple(Ink, Scale)
 //    Ink         colour of the dots
 //    Scale       distance between the dots, world units, > 0
-// The crackle's value (form <1, 0, 0>, turbulence 0.15: the distance to the nearest feature
-// point) and the map that makes it uniform on [0, 1]: its distribution, sampled over 30,000
-// points, is 1 - exp(-6.3 v^3.4) within 0.01.
-#declare QMap_Crackle_Fn = function { pattern { crackle form <1, 0, 0> turbulence 0.15 } }
-#declare QMap_Crackle_Uniform = function(V) { 1 - exp(-6.3 * pow(V, 3.4)) }
 #macro QMap_Crackle_Stipple(Ink, Scale)
    QMap_Styles_Check_Scale("QMap_Crackle_Stipple", Scale)
    finish {
@@ -848,12 +843,8 @@
       qmap {
          scale Scale
          pattern {
-            #if (QMap_Style_Tone)  // made uniform on [0, 1]: the tone solve sets its threshold
-               function { QMap_Crackle_Uniform(QMap_Crackle_Fn(x, y, z)) }
-            #else
-               crackle form <1, 0, 0> turbulence 0.15
-               threshold 0.95 threshold_base 0.82 threshold_bands 6
-            #end
+            crackle form <1, 0, 0> turbulence 0.15
+            threshold 0.95 threshold_base 0.82 threshold_bands 6
          }
          tone QMap_Style_Tone
          in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }

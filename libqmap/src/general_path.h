@@ -32,7 +32,7 @@ static unsigned patternBits(const Tables& t, const Vec3& x, double I, double sca
     const int first = t.slabs.count();
     for (std::size_t j = 0; j < t.patterns.size(); ++j) {
         const PatternSlot& s = t.patterns[j];
-        r |= static_cast<unsigned>(s.pattern->value(x, context) < s.threshold.at(I) * scale) << (first + static_cast<int>(j));
+        r |= static_cast<unsigned>(s.value(x, context) < s.threshold.at(I) * scale) << (first + static_cast<int>(j));
     }
     return r;
 }
@@ -54,9 +54,9 @@ static void patternCoverages(const Tables& t, const Vec3& x, const Vec3* directi
     for (std::size_t j = 0; j < t.patterns.size(); ++j) {
         const PatternSlot& s = t.patterns[j];
         const double threshold = s.threshold.at(I) * scale;
-        const double v = s.pattern->value(x, context);
+        const double v = s.value(x, context);
         Vec3 G(0.0);
-        for (int k = 0; k < steps; ++k) G += directions[k] * ((s.pattern->value(x + offsets[k], context) - v) / fp.W);
+        for (int k = 0; k < steps; ++k) G += directions[k] * ((s.value(x + offsets[k], context) - v) / fp.W);
         const double f = fp.extent(G.x, G.y, G.z);
         double cj = v < threshold ? 1.0 : 0.0;
         const double lo = std::fmax(v - 0.5 * f, 0.0), hi = std::fmin(v + 0.5 * f, 1.0);

@@ -26,8 +26,8 @@ const QMapParams& checked(const QMapParams& p) {
 }
 }  // namespace
 
-QMap::QMap(const QMapParams& params)
-    : params_(checked(params)), tables_(std::make_shared<const detail::Tables>(params_)) {
+QMap::QMap(const QMapParams& params, void* sampleContext)
+    : params_(checked(params)), tables_(std::make_shared<const detail::Tables>(params_, sampleContext)) {
     in_ = &tables_->in;
     out_ = &tables_->out;
     caseIndependent_ = tables_->caseIndependent;
@@ -210,8 +210,9 @@ double QMap::coverage(const ShadeInput& in, double I, const detail::Band* band) 
 // R's bending of the slabs enters each duty as it enters Eq. 10 (the slab is
 // w |((I + J_R)^T m) x n| wide where the planes are |(I + J_R)^T m| closer);
 // N's rotations are left out, as the footprint leaves them out (section
-// 5.8). A binary texture's threshold is taken as its share (a pattern
-// uniform on [0, 1]) and scaled by the same factor. Through a fracture the
+// 5.8). A binary texture's value is read through its own distribution
+// (PatternSlot::distribution), so its threshold is its share, scaled by the
+// same factor. Through a fracture the
 // share of one image is solved from how the fracture covers space
 // (detail::ImageCounts), so the cracks and the overlaps keep the mean.
 void QMap::toneBand(detail::Band& b, const Vec3& p, const Vec3& n, double I, double S) const {

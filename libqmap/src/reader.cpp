@@ -382,7 +382,7 @@ QMap BlockReader::build() const {
     QMapParams p = params_;
     p.objectFromQMap = p.objectFromQMap.followedBy(moved_);
     if (!marksGiven_ && (slabSetsGiven_ || patternsGiven_)) keepDefaultMarks(p.marks, p.setCount());
-    return QMap(p);
+    return QMap(p, sampleContext_);
 }
 
 }  // namespace qmap

@@ -21,6 +21,16 @@ namespace qmap::detail {
 struct PatternSlot {
     std::shared_ptr<const PatternEvaluator> pattern;
     AdaptiveTable threshold;  // Eq. 8: threshold * threshold_base^k
+    // Tone-true marks: the pattern's values at kToneSamples fixed points, sorted, so that its
+    // value v is read as its share CDF(v) (value()), uniform on [0, 1]; empty: v as it is.
+    std::vector<double> distribution;
+    static constexpr int kToneSamples = 4096;
+    void sampleDistribution(void* context);
+    double value(const Vec3& x, void* context) const {
+        const double v = pattern->value(x, context);
+        return distribution.empty() ? v : share(v);
+    }
+    double share(double v) const;  // the fraction of the samples below v
 };
 
 struct Tables {
@@ -40,7 +50,9 @@ struct Tables {
     ToneTarget tone;                    // tone-true marks (ToneParams)
     std::vector<ImageCounts> imageCounts;  // tone-true marks: how each fracture covers space
 
-    explicit Tables(const QMapParams& p)
+    // sampleContext: what a pattern evaluator needs to be read while the Q-map is built
+    // (PatternEvaluator::value), for tone-true marks' pattern distributions; may be null.
+    explicit Tables(const QMapParams& p, void* sampleContext = nullptr)
         : squiggle(p.squiggle),
           fracture(p.fracture ? Fracture(*p.fracture) : Fracture()),
           slabs(p),
@@ -55,8 +67,10 @@ struct Tables {
           adaptive(adapt.frameAdapts || !adapt.fractures.empty()),
           bands(squiggle, slabs, marks, adapt),
           tone(p.tone) {
-        for (const PatternParams& t : p.patterns)
-            patterns.push_back(PatternSlot{t.pattern, AdaptiveTable(t.threshold, AdaptiveTable::Sign::Up)});
+        for (const PatternParams& t : p.patterns) {
+            patterns.push_back(PatternSlot{t.pattern, AdaptiveTable(t.threshold, AdaptiveTable::Sign::Up), {}});
+            if (p.tone.on) patterns.back().sampleDistribution(sampleContext);
+        }
         if (p.tone.on && !fracture.identity()) imageCounts.emplace_back(fracture);
         if (p.tone.on)
             for (const Fracture& f : adapt.fractures)

@@ -1,6 +1,10 @@
 // Tone-true marks: the target share and Eq. 9 solved for it.
 #include "tone.h"
 
+#include "tables.h"
+
+#include <algorithm>
+
 #include <cmath>
 #include <cstdint>
 
@@ -68,6 +72,41 @@ double ImageCounts::perImage(double S) const {
         (mean(mid) < S ? lo : hi) = mid;
     }
     return 0.5 * (lo + hi);
+}
+
+// The pattern's values at a fixed lattice of jittered points over a cube of edge 16 in Q-map
+// space (its own modifiers apply on top), sorted. Values that are all alike (an evaluator that
+// cannot be read here, such as a renderer's without its thread) leave it empty: v as it is.
+void PatternSlot::sampleDistribution(void* context) {
+    distribution.clear();
+    std::uint64_t state = 0xD1B54A32D192ED03ull;
+    auto next = [&state]() {  // splitmix64
+        std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+        return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+    };
+    const int k = 16;  // 16^3 = kToneSamples cells of edge 1
+    std::vector<double> v;
+    v.reserve(kToneSamples);
+    for (int i = 0; i < k; ++i)
+        for (int j = 0; j < k; ++j)
+            for (int l = 0; l < k; ++l) {
+                const double x = pattern->value(Vec3(i + next(), j + next(), l + next()), context);
+                if (std::isfinite(x)) v.push_back(x);
+            }
+    std::sort(v.begin(), v.end());
+    if (v.size() < 2 || v.front() == v.back()) return;
+    distribution = std::move(v);
+}
+
+double PatternSlot::share(double v) const {
+    // (below + half of the equal ones) / n: a value inside a run of equal samples falls mid-run
+    const auto lo = std::lower_bound(distribution.begin(), distribution.end(), v);
+    const auto hi = std::upper_bound(lo, distribution.end(), v);
+    const double below = static_cast<double>(lo - distribution.begin());
+    const double equal = static_cast<double>(hi - lo);
+    return (below + 0.5 * equal) / static_cast<double>(distribution.size());
 }
 
 namespace {

@@ -223,6 +223,32 @@ TEST(ToneMarks, UniformPatternsInkTheShare) {
     }
 }
 
+// A pattern far from uniform: the ramp cubed (its share below t is t^(1/3)).
+class CubedRamp : public PatternEvaluator {
+public:
+    double value(const Vec3& x, void* context) const override {
+        const double v = ramp.value(x, context);
+        return v * v * v;
+    }
+    Ramp ramp;
+};
+
+TEST(ToneMarks, PatternsAreReadThroughTheirOwnDistribution) {
+    QMapParams p;
+    p.patterns.push_back(PatternParams{std::make_shared<CubedRamp>(), Adaptive{0.5, 1.0, 0.0}});
+    p.marks = {"01"};
+    p.filter = false;
+    p.tone.on = true;
+    const QMap m(p);
+    for (double S : {0.1, 0.4, 0.7}) EXPECT_NEAR(meanShare(m, 0.6, S, 0.0), S, 0.02) << "S " << S;
+    p.tone.on = false;  // Eq. 9: in where v < 0.5, a share of 0.5^(1/3)
+    const QMap eq9(p);
+    test::Random rng(4);
+    int in = 0;
+    for (int i = 0; i < 20000; ++i) in += eq9.inside(rng.vec(-20.0, 20.0), Vec3(0, 0, 1), 0.6);
+    EXPECT_NEAR(in / 20000.0, std::cbrt(0.5), 0.02);
+}
+
 std::string problemOf(const QMapParams& p) {
     const std::vector<Problem> problems = validate(p);
     return problems.empty() ? "" : sentences(problems);

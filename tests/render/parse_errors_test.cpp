@@ -90,6 +90,19 @@ const ErrorCase kCases[] = {
     // screen_gap outside 0..1 (0 is valid: off)
     {"screen_gap_over", "screen_gap 1.5 gap 1", "screen_gap 1 gap 1", "screen_gap", false},
     {"screen_gap_negative", "screen_gap -0.02 gap 1", "screen_gap 0 gap 1", "screen_gap", false},
+    // tone-true marks (section 5.10): tone_gamma > 0; tone_curve points in 0..1, I rising, the
+    // shares monotone, [I, share] points only; in and out of different luminance
+    {"tone_gamma_zero", "tone_gamma 0 gap 1", "tone_gamma 1.5 gap 1", "tone_gamma", false},
+    {"tone_curve_share_over", "tone_curve { [0, 1] [1, 1.5] }", "tone_curve { [0, 1] [1, 0.5] }",
+     "tone_curve point 2", false},
+    {"tone_curve_not_monotone", "tone_curve { [0, 1] [0.5, 0.2] [1, 0.4] }",
+     "tone_curve { [0, 1] [0.5, 0.4] [1, 0.2] }", "monotone", false},
+    {"tone_curve_i_not_rising", "tone_curve { [0.5, 1] [0.5, 0] }", "tone_curve { [0.4, 1] [0.5, 0] }",
+     "greater than the previous", false},
+    {"tone_curve_unknown_form", "tone_curve { gamma 2 }", "tone_curve { [0, 0.8] }", "tone_curve",
+     false},
+    {"tone_same_luminance", "tone in { color rgb 0.5 } out { color rgb 0.5 }",
+     "tone in { color rgb 0.2 } out { color rgb 0.5 }", "tone", true},
     // mark expressions: wrong length or alphabet, empty marks
     {"marks_wrong_length", "marks { \"0111\" } gap 1", "marks { \"01111111\" } gap 1", "mark",
      true},

@@ -58,7 +58,10 @@ using ShadeResult = Colour;
 
 class QMap {
 public:
-    explicit QMap(const QMapParams& params);  // throws InvalidParams
+    // throws InvalidParams. sampleContext: handed to the patterns' evaluators
+    // (PatternEvaluator::value) while the Q-map is built, when tone-true
+    // marks sample a pattern's distribution; null when the caller has none.
+    explicit QMap(const QMapParams& params, void* sampleContext = nullptr);
 
     const QMapParams& params() const { return params_; }
 

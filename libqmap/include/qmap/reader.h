@@ -110,6 +110,10 @@ public:
     // shared tables. Throws InvalidParams; sentences(e.problems()) is the
     // message a parser reports.
     QMap build() const;
+    // What the patterns' evaluators need to be read while build() makes the
+    // Q-map (tone-true marks sample each pattern's distribution; QMap's
+    // sampleContext): the parser's own thread data, say. Null by default.
+    void sampleContext(void* context) { sampleContext_ = context; }
 
     const QMapParams& params() const { return params_; }
 
@@ -125,6 +129,7 @@ private:
     bool slabSetsGiven_ = false;    // the first slab_set replaces the inherited ones
     bool marksGiven_ = false;       // the block wrote its own marks
     bool patternsGiven_ = false;    // the first pattern replaces the inherited ones
+    void* sampleContext_ = nullptr; // for build(): QMap's sampleContext
 };
 
 }  // namespace qmap
