@@ -86,14 +86,15 @@ inline QMapParams full(double fractureSamples, double seed) { return test::fullM
 // plainf and fullf: plain and full shading filteredPoints() (filter on, the
 // default, with a footprint); plainframe, plainframef, fullframe and
 // fullframef: the same four with a frame that rotates over three bands of I
-// (the adaptive path, section 5.1.1 of the reference).
+// (the adaptive path, section 5.1.1 of the reference); plaintone and
+// plainftone: plain and plainf with tone-true marks (section 5.10).
 inline bool isCase(const std::string& name) {
     return name == "plain" || name == "plainf" || name == "full" || name == "fullf" || name == "stack4" ||
            name == "photoreal" || name == "plainframe" || name == "plainframef" || name == "fullframe" ||
-           name == "fullframef";
+           name == "fullframef" || name == "plaintone" || name == "plainftone";
 }
 inline bool filteredCase(const std::string& name) {
-    return name == "plainf" || name == "fullf" || name == "plainframef" || name == "fullframef";
+    return name == "plainf" || name == "fullf" || name == "plainframef" || name == "fullframef" || name == "plainftone";
 }
 inline QMapParams withRotatingFrame(QMapParams p) {
     p.frameAdaptation.rotateBase = Vec3(0.0, 15.0, 30.0);
@@ -105,6 +106,11 @@ inline const std::vector<ShadeInput>& pointsOf(const std::string& name) {
 }
 inline Stack makeCase(const std::string& name, double fractureSamples = 4) {
     if (name == "plain" || name == "plainf") return Stack({QMap(plain())});
+    if (name == "plaintone" || name == "plainftone") {
+        QMapParams p = plain();
+        p.tone.on = true;
+        return Stack({QMap(p)});
+    }
     if (name == "full" || name == "fullf") return Stack({QMap(full(fractureSamples, 1))});
     if (name == "plainframe" || name == "plainframef") return Stack({QMap(withRotatingFrame(plain()))});
     if (name == "fullframe" || name == "fullframef") return Stack({QMap(withRotatingFrame(full(fractureSamples, 1)))});

@@ -27,7 +27,7 @@ extern "C" __attribute__((noinline)) double qmap_bench_shade(const Stack& stack,
 
 int main(int argc, char** argv) {
     if (argc < 2) {
-        std::fprintf(stderr, "usage: qmap_points plain|plainf|full|fullf|stack4|photoreal|plainframe|plainframef|fullframe|fullframef [count]\n");
+        std::fprintf(stderr, "usage: qmap_points plain|plainf|full|fullf|stack4|photoreal|plainframe|plainframef|fullframe|fullframef|plaintone|plainftone [count]\n");
         return 2;
     }
     const std::string name = argv[1];

@@ -128,7 +128,14 @@ std::string LinesReader::colour(LinesSection kind, const Rgb& rgb, double filter
     return checkLineColour(lineKindOf(kind), c);
 }
 
-std::string LinesReader::close() const { return sentences(validate(params_)); }
+std::string LinesReader::close() const {
+    std::string problems = sentences(validate(params_));
+    if (qmap_ && qmap_->tone()) {  // its coverage masks the lines: there is no in and out colour to solve
+        if (!problems.empty()) problems += "; ";
+        problems += "the qmap of a lines block masks the lines and cannot be tone-true: leave out tone, tone_gamma and tone_curve";
+    }
+    return problems;
+}
 
 std::shared_ptr<const LineStyle> LinesReader::build(double imageWidth) const {
     auto style = std::make_shared<LineStyle>(params_, imageWidth);

@@ -212,9 +212,9 @@ double QMap::coverage(const ShadeInput& in, double I, const detail::Band* band) 
 // N's rotations are left out, as the footprint leaves them out (section
 // 5.8). A binary texture's value is read through its own distribution
 // (PatternSlot::distribution), so its threshold is its share, scaled by the
-// same factor. Through a fracture the
-// share of one image is solved from how the fracture covers space
-// (detail::ImageCounts), so the cracks and the overlaps keep the mean.
+// same factor. Through a fracture the share of one image is solved from how
+// the fracture covers space (detail::ImageCounts), so that the cracks and
+// the overlaps keep the mean.
 void QMap::toneBand(detail::Band& b, const Vec3& p, const Vec3& n, double I, double S) const {
     const detail::Tables& t = *tables_;
     const int slabSets = t.slabs.count();

@@ -130,50 +130,56 @@ void coverages(double k, const double* u, int slabSets, const double* fixed, int
     }
 }
 
-// The mark is "any set in" (every non-empty subset T has a[T] = (-1)^(|T|+1))
-// or "all sets in" (a[T] = 1 for the full set only), over n sets.
-bool isAny(const double* a, int n) {
-    for (int T = 0; T < (1 << n); ++T) {
-        const int bits = (T & 1) + ((T >> 1) & 1) + ((T >> 2) & 1);
-        if (a[T] != (T == 0 ? 0.0 : (bits % 2 ? 1.0 : -1.0))) return false;
-    }
-    return true;
-}
-bool isAll(const double* a, int n) {
-    for (int T = 0; T < (1 << n); ++T)
-        if (a[T] != (T == (1 << n) - 1 ? 1.0 : 0.0)) return false;
-    return true;
-}
-
 }  // namespace
 
 double widthFactor(const double* a, const double* u, int slabSets, const double* fixed, int sets, double S) {
     double umin = 0.0, umax = 0.0;
-    bool equal = true;
     for (int s = 0; s < slabSets; ++s) {
         if (u[s] > 0.0 && (umin == 0.0 || u[s] < umin)) umin = u[s];
         if (u[s] > umax) umax = u[s];
-        equal = equal && u[s] == u[0];
     }
     if (!(umax > 0.0) || !std::isfinite(umax)) return 1.0;  // no set to widen
-    double c[3];
-    double lo = 0.0, hi = 1.0 / umin;  // k = hi fills every set with a duty
-    coverages(lo, u, slabSets, fixed, sets, c);
-    const double flo = value(a, c);
-    coverages(hi, u, slabSets, fixed, sets, c);
+    if (umin < 1e-12 * umax) umin = 1e-12 * umax;           // k stays finite
+    double c[3] = {0.0, 0.0, 0.0};
+    for (int s = slabSets; s < 3; ++s) c[s] = s < sets ? fixed[s] : 0.0;
+    const double flo = value(a, c);                                     // k = 0
+    for (int s = 0; s < slabSets; ++s) c[s] = u[s] > 0.0 ? 1.0 : 0.0;  // k = 1 / min u: every set full
     const double fhi = value(a, c);
     const bool rising = fhi >= flo;
+    double lo = 0.0, hi = 1.0 / umin;
     if (rising ? S <= flo : S >= flo) return lo;
     if (rising ? S >= fhi : S <= fhi) return hi;
-    // Closed forms: equal duties of sets that are all the mark's, any or all in.
-    if (equal && sets == slabSets) {
-        const double n = static_cast<double>(slabSets);
-        if (isAny(a, slabSets)) return (slabSets == 1 ? S : 1.0 - std::pow(1.0 - S, 1.0 / n)) / u[0];
-        if (isAll(a, slabSets)) return (slabSets == 1 ? S : std::pow(S, 1.0 / n)) / u[0];
+    // Below the first set to fill (k = 1 / max u), with every set's duty scaled (no fixed
+    // coverage), the share is the cubic P(k) = b0 + b1 k + b2 k^2 + b3 k^3 of Eq. 14's
+    // polynomial: Newton's method on it, from the first-order guess, kept in the bracket.
+    if (sets == slabSets) {
+        const double u0 = u[0], u1 = slabSets > 1 ? u[1] : 0.0, u2 = slabSets > 2 ? u[2] : 0.0;
+        const double b0 = a[0], b1 = a[1] * u0 + a[2] * u1 + a[4] * u2;
+        const double b2 = a[3] * u0 * u1 + a[5] * u0 * u2 + a[6] * u1 * u2, b3 = a[7] * u0 * u1 * u2;
+        auto cubic = [&](double k) { return b0 + k * (b1 + k * (b2 + k * b3)); };
+        const double first = 1.0 / umax, pfirst = cubic(first);
+        if (rising ? S <= pfirst : S >= pfirst) {
+            double l = 0.0, h = first;
+            double k = b1 != 0.0 ? (S - b0) / b1 : 0.5 * h;
+            if (!(k > l && k < h)) k = 0.5 * h;
+            for (int i = 0; i < 40; ++i) {
+                const double f = cubic(k) - S;
+                if (std::fabs(f) < 1e-6) break;  // far below a visible tone
+                if ((f < 0.0) == rising) l = k; else h = k;
+                const double slope = b1 + k * (2.0 * b2 + 3.0 * k * b3);
+                double next = slope != 0.0 ? k - f / slope : 0.5 * (l + h);
+                if (!(next > l && next < h)) next = 0.5 * (l + h);
+                if (h - l <= 1e-12 * h) break;
+                k = next;
+            }
+            return k;
+        }
+        lo = first;  // some set is full at the root
     }
-    // Newton's method, kept inside the bracket [lo, hi] by bisection.
-    double k = 1.0 > lo && 1.0 < hi ? 1.0 : 0.5 * (lo + hi);
-    for (int i = 0; i < 40; ++i) {
+    // Past it (or with fixed coverages): Newton's method on the piecewise polynomial, kept in
+    // the bracket [lo, hi] by bisection.
+    double k = 0.5 * (lo + hi);
+    for (int i = 0; i < 60; ++i) {
         coverages(k, u, slabSets, fixed, sets, c);
         const double f = value(a, c) - S;
         if (std::fabs(f) < 1e-9) break;

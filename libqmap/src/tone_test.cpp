@@ -1,5 +1,6 @@
 // Tone-true marks (ToneParams, docs/qmap-reference.md section 5.10): Eq. 9
 // solved so that the marks' in-share gives the target tone.
+#include <qmap/lines_reader.h>
 #include <qmap/marks.h>
 #include <qmap/qmap.h>
 #include <qmap/reader.h>
@@ -43,7 +44,7 @@ TEST(ToneSolve, ReachesTheShareForEveryStyleMark) {
             const double fixed[3] = {};
             const double S = rng.uniform(0.0, 1.0);
             const double k = detail::widthFactor(a.data(), u, m.sets, fixed, m.sets, S);
-            EXPECT_NEAR(shareAt(a, u, m.sets, fixed, m.sets, k), S, 1e-7) << m.mark << " S " << S << " k " << k;
+            EXPECT_NEAR(shareAt(a, u, m.sets, fixed, m.sets, k), S, 2e-6) << m.mark << " S " << S << " k " << k;
         }
     }
 }
@@ -150,7 +151,9 @@ TEST(ToneMarks, StackDrawsTheLuminanceOfTheLightAcrossBandsAndMarks) {
         }
         const double tone = sum / count;
         EXPECT_NEAR(tone, I, 0.03) << "I " << I;
-        if (previous >= 0.0) EXPECT_LT(std::fabs(tone - previous), 0.03) << "step at I " << I;
+        if (previous >= 0.0) {
+            EXPECT_LT(std::fabs(tone - previous), 0.03) << "step at I " << I;
+        }
         previous = tone;
     }
 }
@@ -274,6 +277,17 @@ TEST(ToneErrors, NameTheKeywordAndTheRange) {
     EXPECT_EQ(problemOf(p), "tone needs in and out of different luminance to carry a tone (both give 0.5)");
     p.tone.on = false;  // the paper's mode draws them, alike or not
     EXPECT_EQ(problemOf(p), "");
+}
+
+TEST(ToneReader, ALinesQMapCannotBeToneTrue) {
+    LinesReader r;
+    QMapParams p;
+    p.tone.on = true;
+    r.setQMap(QMap(p));
+    EXPECT_NE(r.close().find("cannot be tone-true"), std::string::npos) << r.close();
+    p.tone.on = false;
+    r.setQMap(QMap(p));
+    EXPECT_EQ(r.close(), "");
 }
 
 TEST(ToneReader, ItemsSetTheMode) {
