@@ -151,7 +151,7 @@ double widthFactor(const double* a, const double* u, int slabSets, const double*
     if (rising ? S >= fhi : S <= fhi) return hi;
     // Below the first set to fill (k = 1 / max u), with every set's duty scaled (no fixed
     // coverage), the share is the cubic P(k) = b0 + b1 k + b2 k^2 + b3 k^3 of Eq. 14's
-    // polynomial: Newton's method on it, from the first-order guess, kept in the bracket.
+    // polynomial: Newton's method on it, kept in the bracket.
     if (sets == slabSets) {
         const double u0 = u[0], u1 = slabSets > 1 ? u[1] : 0.0, u2 = slabSets > 2 ? u[2] : 0.0;
         const double b0 = a[0], b1 = a[1] * u0 + a[2] * u1 + a[4] * u2;
@@ -160,7 +160,11 @@ double widthFactor(const double* a, const double* u, int slabSets, const double*
         const double first = 1.0 / umax, pfirst = cubic(first);
         if (rising ? S <= pfirst : S >= pfirst) {
             double l = 0.0, h = first;
+            // the guess: the root of the quadratic b0 + b1 k + b2 k^2 = S nearest 0 (the linear one
+            // where there is none), so that Newton's method needs a step or two
             double k = b1 != 0.0 ? (S - b0) / b1 : 0.5 * h;
+            const double disc = b1 * b1 + 4.0 * b2 * (S - b0);
+            if (b2 != 0.0 && disc >= 0.0) k = 2.0 * (S - b0) / (b1 + std::sqrt(disc));
             if (!(k > l && k < h)) k = 0.5 * h;
             for (int i = 0; i < 40; ++i) {
                 const double f = cubic(k) - S;
