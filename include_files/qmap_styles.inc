@@ -51,6 +51,11 @@
 #ifndef (QMap_Style_Tone)
    #declare QMap_Style_Tone = on;
 #end
+// Their target is lum(L)^QMap_Style_Tone_Gamma (tone_gamma): above 1 darker drawings, below 1
+// lighter ones, as an illustrator who leaves more paper draws; 1, the default, is the photo's.
+#ifndef (QMap_Style_Tone_Gamma)
+   #declare QMap_Style_Tone_Gamma = 1;
+#end
 // Size: the slab-drawn ink styles (Cross_Hatch, Parallel_Hatch, Half_Tone, Pen_And_Ink,
 // Copperplate, Scribble, Stipple, Charcoal) keep their marks' size on the image whatever the
 // object's size, with the marks fixed on the object (`screen_gap`, docs/qmap-reference.md
@@ -115,7 +120,7 @@
          #end
          width Density
          marks { QM_MARK_CROSS_HATCH }
-         tone QMap_Style_Tone
+         tone_gamma QMap_Style_Tone_Gamma tone QMap_Style_Tone
          screen_gap QMap_Style_Screen_Gap
          in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
          out { color rgb 1  operators QM_A_ALONE, QM_A_ALONE }
@@ -143,7 +148,7 @@
          gap 1
          width Width  width_base 1.6  width_bands 5
          marks { QM_MARK1_SET0 }
-         tone QMap_Style_Tone
+         tone_gamma QMap_Style_Tone_Gamma tone QMap_Style_Tone
          screen_gap QMap_Style_Screen_Gap
          in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
          out { color rgb 1  operators QM_A_ALONE, QM_A_ALONE }
@@ -174,7 +179,7 @@
          gap 1
          width Dot  width_base 1.45  width_bands 5
          marks { QM_MARK2_AND }
-         tone QMap_Style_Tone
+         tone_gamma QMap_Style_Tone_Gamma tone QMap_Style_Tone
          screen_gap QMap_Style_Screen_Gap
          in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
          out { color rgb 1  operators QM_A_ALONE, QM_A_ALONE }
@@ -207,7 +212,7 @@
          #else
             marks { "01111111", "00111111", "00111111", "00001111", "00001111", "00000000" }
          #end
-         tone QMap_Style_Tone
+         tone_gamma QMap_Style_Tone_Gamma tone QMap_Style_Tone
          screen_gap QMap_Style_Screen_Gap
          in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
          out { color Paper  operators QM_A_ALONE, QM_A_ALONE }
@@ -303,7 +308,7 @@
          gap 1
          width 0.75  width_base 1.45  width_bands 6
          marks { "0111", "0111", "0101", "0101", "0101", "0101" }
-         tone QMap_Style_Tone
+         tone_gamma QMap_Style_Tone_Gamma tone QMap_Style_Tone
          screen_gap QMap_Style_Screen_Gap
          in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
          out { color Paper  operators QM_A_ALONE, QM_A_ALONE }
@@ -335,7 +340,7 @@
          gap 1  gap_base 1.6  gap_bands 4
          width 0.22
          marks { QM_MARK_CROSS_HATCH, QM_MARK_CROSS_HATCH, "00111111", "00001111" }
-         tone QMap_Style_Tone
+         tone_gamma QMap_Style_Tone_Gamma tone QMap_Style_Tone
          screen_gap QMap_Style_Screen_Gap
          in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
          out { color rgb 1  operators QM_A_ALONE, QM_A_ALONE }
@@ -365,7 +370,7 @@
          gap 1  gap_base 1.3  gap_bands 4
          width 0.45
          marks { "01111111", "00010111", "00010111", "00000001" }
-         tone QMap_Style_Tone
+         tone_gamma QMap_Style_Tone_Gamma tone QMap_Style_Tone
          screen_gap QMap_Style_Screen_Gap
          in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
          out { color rgb 1  operators QM_A_ALONE, QM_A_ALONE }
@@ -726,7 +731,7 @@
          gap 1
          width 0.9  width_base 1.5  width_bands 4
          marks { "0111", "0101", "0101", "0000" }
-         tone QMap_Style_Tone
+         tone_gamma QMap_Style_Tone_Gamma tone QMap_Style_Tone
          screen_gap QMap_Style_Screen_Gap
          in  { color rgb 0.12  operators QM_A_ALONE, QM_A_ALONE }
          out { color Paper     operators QM_A_ALONE, QM_A_ALONE }
@@ -786,7 +791,7 @@
                threshold 0.75 threshold_base 0.75 threshold_bands 8
             #end
          }
-         tone QMap_Style_Tone
+         tone_gamma QMap_Style_Tone_Gamma tone QMap_Style_Tone
          in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
          out { color Paper  operators QM_A_ALONE, QM_A_ALONE }
       }
@@ -820,7 +825,7 @@
                threshold 0.7 threshold_base 0.7 threshold_bands 6
             #end
          }
-         tone QMap_Style_Tone
+         tone_gamma QMap_Style_Tone_Gamma tone QMap_Style_Tone
          in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
          out { color rgb 1  operators QM_A_ALONE, QM_A_ALONE }
       }
@@ -846,7 +851,7 @@
             crackle form <1, 0, 0> turbulence 0.15
             threshold 0.95 threshold_base 0.82 threshold_bands 6
          }
-         tone QMap_Style_Tone
+         tone_gamma QMap_Style_Tone_Gamma tone QMap_Style_Tone
          in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
          out { color rgb 1  operators QM_A_ALONE, QM_A_ALONE }
       }

@@ -16,6 +16,8 @@
 //    camera moved with them: the spacing of the marks on the image (twice the mean run between
 //    ink-paper edges along the rows of the sphere's middle) agrees within 2x. Mutation: with
 //    QMap_Style_Screen_Gap = 0 (object-space marks) it does not.
+//  * StyleGammaLightensTheDrawing: with QMap_Style_Tone_Gamma = 0.5 Cross_Hatch draws
+//    sqrt(lum(L)) (within 0.08 per tenth), lighter than the photo.
 //  * OneAndTwoThreadsAgree: Cross_Hatch with +WT1 and +WT2, the same pixels.
 #include <gtest/gtest.h>
 
@@ -250,6 +252,22 @@ TEST(Tone, MarksKeepTheirSizeOnTheImage) {
       EXPECT_GT(lo, 3.0) << spacing_table(sizes, spacing);
       EXPECT_LE(hi, 2.0 * lo) << spacing_table(sizes, spacing);
     }
+  }
+}
+
+// QMap_Style_Tone_Gamma 0.5: Cross_Hatch's target is sqrt(lum(L)): in every tenth of L the
+// drawing comes within 0.08 of the photo's square root, far above the photo itself.
+TEST(Tone, StyleGammaLightensTheDrawing) {
+  const fs::path dir = fresh_dir("Tone", "StyleGammaLightensTheDrawing");
+  const Image photo = render_tone(dir, "photo", {"Style=1", "Photo=1"});
+  const Image draw = render_tone(dir, "drawing", {"Style=1", "Tone_Gamma=0.5"});
+  ASSERT_TRUE(photo.valid() && draw.valid());
+  const ToneCurve c = tone_curve(draw, photo, kBlurRadius);
+  std::cout << "[ tone ] Cross_Hatch, QMap_Style_Tone_Gamma 0.5\n" << c.text << std::flush;
+  ASSERT_EQ(c.drawing.size(), 8u) << c.text;
+  for (size_t k = 0; k < c.drawing.size(); ++k) {
+    EXPECT_NEAR(c.drawing[k], std::sqrt(c.photo[k]), 0.08) << "tenth " << k << "\n" << c.text;
+    EXPECT_GT(c.drawing[k], c.photo[k] + 0.04) << "tenth " << k << "\n" << c.text;
   }
 }
 

@@ -8,6 +8,7 @@
 //   Declare=Photo=0|1   1: the style's finish with its lit colour L restored [0]
 //   Declare=Size=R      the sphere's radius, in units (the camera keeps it in frame) [1]
 //   Declare=Tone=0|1    0: every Q-map of the style with `tone off` (the paper's Eq. 9) [1]
+//   Declare=Tone_Gamma=G  the styles' QMap_Style_Tone_Gamma (their target lum(L)^G) [1]
 //   Declare=Screen_Gap=G  the styles' QMap_Style_Screen_Gap (0: marks fixed to the object
 //                       alone) [the library's default]
 #version 3.7;
@@ -17,6 +18,7 @@
 #ifndef (Tone)  #declare Tone = 1;  #end
 #if (!Tone) #declare QMap_Style_Tone = off; #end
 #ifdef (Screen_Gap) #declare QMap_Style_Screen_Gap = Screen_Gap; #end
+#ifdef (Tone_Gamma) #declare QMap_Style_Tone_Gamma = Tone_Gamma; #end
 #include "qmap_styles.inc"
 global_settings { assumed_gamma 1.0 }
 camera { location <0, 0, -4 * Size> look_at 0 angle 35 right x * image_width / image_height }
