@@ -21,6 +21,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "figure_render.h"
 #include "image_compare.h"
 #include "povray_runner.h"
 
@@ -30,18 +31,8 @@ namespace {
 fs::path pattern_scene() { return config().scene_dir / "pattern.pov"; }
 
 Image render_pattern(const fs::path& dir, const std::string& tag, int w, int h,
-                     const std::vector<std::string>& declares, int threads = 1) {
-  RenderOptions o;
-  o.width = w;
-  o.height = h;
-  o.threads = threads;
-  o.extra = {"File_Gamma=1.0"};
-  for (const std::string& d : declares) o.extra.push_back("Declare=" + d);
-  const fs::path png = dir / (tag + ".png");
-  RunResult r = render(config().patched, pattern_scene(), png, o);
-  EXPECT_TRUE(r.ok()) << tag << ": " << r.status() << "\n  " << r.command << "\n"
-                      << tail(r.out + r.err);
-  return read_image(png);
+                     const std::vector<std::string>& names, int threads = 1) {
+  return render_linear(pattern_scene(), dir, tag, w, h, declares(names), threads);
 }
 
 TEST(Pattern, ToneFollowsTheThresholdCurve) {

@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "figure_render.h"
 #include "image_compare.h"
 #include "povray_runner.h"
 
@@ -38,18 +39,9 @@ fs::path tone_scene() { return config().scene_dir / "tone_sphere.pov"; }
 
 constexpr int kW = 640, kH = 480;
 
-Image render_tone(const fs::path& dir, const std::string& tag, const std::vector<std::string>& declares,
+Image render_tone(const fs::path& dir, const std::string& tag, const std::vector<std::string>& names,
                   int threads = 1, int w = kW, int h = kH) {
-  RenderOptions o;
-  o.width = w;
-  o.height = h;
-  o.threads = threads;
-  o.extra = {"File_Gamma=1.0"};
-  for (const std::string& d : declares) o.extra.push_back("Declare=" + d);
-  const fs::path png = dir / (tag + ".png");
-  RunResult r = render(config().patched, tone_scene(), png, o);
-  EXPECT_TRUE(r.ok()) << tag << ": " << r.status() << "\n  " << r.command << "\n" << tail(r.out + r.err);
-  return read_image(png);
+  return render_linear(tone_scene(), dir, tag, w, h, declares(names), threads);
 }
 
 double luminance(const Image& im, int x, int y) {
