@@ -31,7 +31,6 @@ QMap::QMap(const QMapParams& params, void* sampleContext)
     in_ = &tables_->in;
     out_ = &tables_->out;
     caseIndependent_ = tables_->caseIndependent;
-    tone_ = params_.tone.on;
     cacheFrame();
 }
 

@@ -1,6 +1,7 @@
 // Tone-true marks: the target share and Eq. 9 solved for it.
 #include "tone.h"
 
+#include "hash.h"
 #include "tables.h"
 
 #include <algorithm>
@@ -10,7 +11,23 @@
 
 namespace qmap::detail {
 
-ToneTarget::ToneTarget(const ToneParams& p) : on_(p.on), gamma_(p.gamma), curve_(p.curve) {}
+ToneTarget::ToneTarget(const ToneParams& p) : gamma_(p.gamma), curve_(p.curve) {}
+
+namespace {
+// Jitter for the fixed sample points below: the project's hash (hash.h) of consecutive states
+// from a seed, uniform in [0, 1).
+class Jitter {
+public:
+    explicit Jitter(std::uint64_t seed) : state_(seed) {}
+    double next() {
+        const double u = uniform01(splitmix64(state_));
+        state_ += 0x9E3779B97F4A7C15ull;
+        return u;
+    }
+private:
+    std::uint64_t state_;
+};
+}  // namespace
 
 double ToneTarget::curveAt(double I) const {
     const std::size_t n = curve_.size();
@@ -42,17 +59,12 @@ ImageCounts::ImageCounts(const Fracture& f) : fracture(&f), share(Fracture::kMax
     const double D = f.boxEdge() * f.samples();
     const int k = 8;
     Vec3 images[Fracture::kMaxImages];
-    std::uint64_t state = 0x9E3779B97F4A7C15ull;
-    auto next = [&state]() {  // splitmix64
-        std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-        return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
-    };
+    Jitter jitter(0x9E3779B97F4A7C15ull);
     for (int i = 0; i < k; ++i)
         for (int j = 0; j < k; ++j)
             for (int l = 0; l < k; ++l) {
-                const Vec3 z((i + next()) * D / k, (j + next()) * D / k, (l + next()) * D / k);
+                const double x = i + jitter.next(), y = j + jitter.next(), zz = l + jitter.next();
+                const Vec3 z(x * D / k, y * D / k, zz * D / k);
                 share[static_cast<std::size_t>(f(z, Vec3(0.0, 0.0, 1.0), images, nullptr))] += 1.0;
             }
     for (double& s : share) s /= static_cast<double>(k * k * k);
@@ -79,20 +91,15 @@ double ImageCounts::perImage(double S) const {
 // cannot be read here, such as a renderer's without its thread) leave it empty: v as it is.
 void PatternSlot::sampleDistribution(void* context) {
     distribution.clear();
-    std::uint64_t state = 0xD1B54A32D192ED03ull;
-    auto next = [&state]() {  // splitmix64
-        std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-        return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
-    };
+    Jitter jitter(0xD1B54A32D192ED03ull);
     const int k = 16;  // 16^3 = kToneSamples cells of edge 1
     std::vector<double> v;
     v.reserve(kToneSamples);
     for (int i = 0; i < k; ++i)
         for (int j = 0; j < k; ++j)
             for (int l = 0; l < k; ++l) {
-                const double x = pattern->value(Vec3(i + next(), j + next(), l + next()), context);
+                const double px = i + jitter.next(), py = j + jitter.next(), pz = l + jitter.next();
+                const double x = pattern->value(Vec3(px, py, pz), context);
                 if (std::isfinite(x)) v.push_back(x);
             }
     std::sort(v.begin(), v.end());

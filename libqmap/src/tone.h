@@ -21,7 +21,6 @@ public:
     ToneTarget() = default;
     explicit ToneTarget(const ToneParams& p);
 
-    bool on() const { return on_; }
     // The in-share s in [0, 1] at intensity I for the light L (straight rgb)
     // when the in case gives luminance lumIn and the out case lumOut:
     // the curve's share at I, or s solving (1 - s) lumOut + s lumIn =
@@ -32,7 +31,6 @@ public:
     double curveAt(double I) const;
 
 private:
-    bool on_ = false;
     double gamma_ = 1.0;
     std::vector<std::array<double, 2>> curve_;
 };

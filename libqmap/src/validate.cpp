@@ -5,6 +5,7 @@
 #include <qmap/composite.h>
 
 #include "format.h"
+#include "tone.h"
 
 #include <cmath>
 #include <limits>
@@ -442,8 +443,10 @@ std::vector<Problem> validate(const QMapParams& p) {
         c.add("marks[" + std::to_string(i) + "]", checkMark(p.marks[i], sets));
     }
     // K
+    const std::size_t beforeCases = problems.size();
     c.composite("in", p.in);
     c.composite("out", p.out);
+    const bool casesValid = problems.size() == beforeCases;  // (checkToneCases composites them)
     c.value("", Keyword::LightOpacity, p.lightOpacity);
     if (p.diffuseOpacity) c.value("", Keyword::DiffuseOpacity, *p.diffuseOpacity);
     // Screen-stable marks
@@ -454,7 +457,7 @@ std::vector<Problem> validate(const QMapParams& p) {
     // Tone-true marks
     c.value("", Keyword::ToneGamma, p.tone.gamma);
     c.add("tone_curve", checkToneCurve(p.tone.curve));
-    c.add("tone", checkToneCases(p.tone, p.in, p.out));
+    if (casesValid) c.add("tone", checkToneCases(p.tone, p.in, p.out));
     // The adaptive frame and fracture angle (section 5.1.1) have their own path, which draws slab
     // sets only: it takes no pattern.
     const bool anglesAdapt = p.fracture && p.fracture->angle != 0.0 && p.fracture->angleBands >= 2.0 &&
@@ -495,20 +498,11 @@ std::string checkToneCurve(const std::vector<std::array<double, 2>>& curve) {
 
 std::string checkToneCases(const ToneParams& tone, const CompositeParams& in, const CompositeParams& out) {
     if (!tone.on || !tone.curve.empty()) return "";
-    for (const CompositeParams* k : {&in, &out}) {  // a case with a bad value is reported already
-        if (!checkColour(k->colour).empty() || !checkValue(Keyword::Operator, k->operator1).empty() ||
-            !checkValue(Keyword::Operator, k->operator2).empty())
-            return "";
-        for (const std::array<double, 2>& o : k->operatorBands)
-            if (!checkValue(Keyword::Operator, o[0]).empty() || !checkValue(Keyword::Operator, o[1]).empty()) return "";
-        for (const ColourMapEntry& e : k->colourMap)
-            if (!checkColour(e.premultiplied()).empty()) return "";
-    }
     const CompositeCase a(in), b(out);
     if (!a.constant() || !b.constant()) return "";
     const Colour& x = a.result().y;
     const Colour& y = b.result().y;
-    const double lx = 0.2126 * x.r + 0.7152 * x.g + 0.0722 * x.b, ly = 0.2126 * y.r + 0.7152 * y.g + 0.0722 * y.b;
+    const double lx = detail::luminance(x.r, x.g, x.b), ly = detail::luminance(y.r, y.g, y.b);
     if (std::fabs(lx - ly) > 1e-6) return "";
     return "tone needs in and out of different luminance to carry a tone (both give " + number(lx) + ")";
 }

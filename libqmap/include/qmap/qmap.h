@@ -126,7 +126,7 @@ public:
     // S their target calls for (toneShare), I's band's widths are scaled by
     // the one factor that reaches S (Eq. 9 solved, after Eq. 10), and the
     // coverage P of those marks mixes the cases as composite() does.
-    bool tone() const { return tone_; }
+    bool tone() const { return params_.tone.on; }
     Channels toneComposite(const ShadeInput& in, double I, const Channels& previous, const Colour& L,
                            const Colour& D) const;
     // The steps of toneComposite: the share for the cases' results Y'_in,
@@ -167,7 +167,6 @@ private:
     const CompositeCase* in_ = nullptr;
     const CompositeCase* out_ = nullptr;
     bool caseIndependent_ = false;
-    bool tone_ = false;
 };
 
 // Intensity used by every adaptation: I = clamp(max(r, g, b), 0, 1).

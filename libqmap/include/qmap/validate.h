@@ -92,7 +92,8 @@ std::string checkMarksCount(std::size_t count);            // 1..kMaxMarks
 std::string checkToneCurvePoint(const std::vector<std::array<double, 2>>& curve, std::size_t index);
 std::string checkToneCurve(const std::vector<std::array<double, 2>>& curve);  // every point, and not empty
 // tone on with in and out that are constant (they read neither L, D nor the
-// previous Q-map) and of the same luminance: no share can carry a tone.
+// previous Q-map) and of the same luminance: no share can carry a tone. The
+// two cases' own values must be allowed (validate() checks them first).
 std::string checkToneCases(const ToneParams& tone, const CompositeParams& in, const CompositeParams& out);
 
 struct Problem {
