@@ -40,9 +40,16 @@ if [ "$which" != parser ]; then
   cxx=${CXX_FUZZ:-clang++}
   fuzzer=$out/qmap_params_fuzz
   unity=$out/qmap_unity.cpp
-  srcs=(format transform adaptation noise_box squiggle fracture slab_set marks composite validate qmap)
+  # libqmap's own source list (QMAP_SOURCES in libqmap/CMakeLists.txt), never a copy of it; as
+  # in the library, qmap_adaptive.cpp is a translation unit of its own
+  mapfile -t srcs < <(sed -n '/^set(QMAP_SOURCES/,/^)/p' "$root/libqmap/CMakeLists.txt" | grep -o 'src/[A-Za-z0-9_]*\.cpp')
+  [ "${#srcs[@]}" -gt 0 ] || { echo "fuzz: no QMAP_SOURCES in libqmap/CMakeLists.txt" >&2; exit 1; }
+  separate=()
   : > "$unity.new"
-  for s in "${srcs[@]}"; do echo "#include \"$root/libqmap/src/$s.cpp\"" >> "$unity.new"; done
+  for s in "${srcs[@]}"; do
+    if [ "$s" = src/qmap_adaptive.cpp ]; then separate+=("$root/libqmap/$s"); continue; fi
+    echo "#include \"$root/libqmap/$s\"" >> "$unity.new"
+  done
   cmp -s "$unity.new" "$unity" || mv "$unity.new" "$unity"
   rm -f "$unity.new"
   newest=$(find "$root/libqmap/src" "$root/libqmap/include" "$root/fuzz/qmap_params_fuzz.cpp" -newer "$fuzzer" \
@@ -52,7 +59,7 @@ if [ "$which" != parser ]; then
     "$cxx" -std=c++17 -O1 -g -fno-omit-frame-pointer \
       -fsanitize=fuzzer,address,undefined,float-divide-by-zero -fno-sanitize-recover=all \
       -I"$root/libqmap/include" -I"$root/libqmap/src" \
-      "$root/fuzz/qmap_params_fuzz.cpp" "$unity" -o "$fuzzer"
+      "$root/fuzz/qmap_params_fuzz.cpp" "$unity" "${separate[@]}" -o "$fuzzer"
   fi
   work=$out/params-corpus findings=$out/params-findings
   mkdir -p "$work" "$findings"
