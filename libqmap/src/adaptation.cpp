@@ -1,5 +1,6 @@
 // Eq. 8, 9: intensity bands and the adapted gap, width, amplitude, wavelength.
 #include <qmap/adaptation.h>
+#include <qmap/detail/clamp.h>
 
 #include "format.h"
 
@@ -9,7 +10,7 @@ namespace qmap {
 
 double band(double bands, double I) {
     if (!(bands > 0.0)) return 0.0;
-    const double x = I > 0.0 ? (I < 1.0 ? I : 1.0) : 0.0;  // NaN -> 0
+    const double x = detail::clamp01(I);  // NaN -> 0
     return std::fmin(std::floor(bands * x), bands - 1.0);
 }
 

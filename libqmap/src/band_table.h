@@ -5,6 +5,7 @@
 // six to eight tables.
 #pragma once
 
+#include <qmap/detail/clamp.h>
 #include <qmap/fracture.h>
 #include <qmap/marks.h>
 #include <qmap/params.h>
@@ -16,9 +17,6 @@
 #include <vector>
 
 namespace qmap::detail {
-
-// I clamped to [0, 1] (NaN -> 0), as every table lookup clamps it.
-inline double clamp01(double I) { return I > 0.0 ? (I < 1.0 ? I : 1.0) : 0.0; }
 
 // One interval's values. Plain data: a scratch Band costs nothing to declare.
 struct Band {

@@ -25,6 +25,20 @@
 #define QMAP_ALWAYS_INLINE inline
 #endif
 
+// A shading path's entry point that inlines the whole data path below it
+// (M, R, N, G, the compositing), except the far paths marked QMAP_NOINLINE.
+#if defined(__GNUC__)
+#define QMAP_FLATTEN __attribute__((flatten))
+#else
+#define QMAP_FLATTEN
+#endif
+// The same as QMAP_ALWAYS_INLINE for a lambda of the hot path: [&](auto x) QMAP_LAMBDA_INLINE { ... }.
+#if defined(__GNUC__)
+#define QMAP_LAMBDA_INLINE __attribute__((always_inline))
+#else
+#define QMAP_LAMBDA_INLINE
+#endif
+
 namespace qmap::detail {
 
 // floor(x), exactly, without a library call: truncation is exact below 2^52,

@@ -69,8 +69,8 @@ struct Footprint {
     // W |G_t|, G_t = G - n (G . n) / (n . n) the gradient of d within the
     // surface: the extent a footprint of width W would have with the
     // surface facing the ray; 0 when not finite. extent()'s face-on branch
-    // computes the same, written out there: extent() calling this cost the
-    // filtered full model 52 instructions a point (qmap_points fullf).
+    // computes the same, written out there, so that extent() stays one
+    // function without a call.
     double tangentialExtent(double gx, double gy, double gz) const {
         double hx = gx, hy = gy, hz = gz;
         if (nn > 0.0 && std::isfinite(nn)) {

@@ -14,6 +14,7 @@
 #include "footprint.h"
 #include "screen.h"
 #include "slab_fold.h"
+#include "slab_kernel.h"
 #include "squiggled.h"
 #include "tables.h"
 
@@ -61,23 +62,10 @@ static void patternCoverages(const Tables& t, const Vec3& x, const Vec3* directi
         double cj = v < threshold ? 1.0 : 0.0;
         const double lo = std::fmax(v - 0.5 * f, 0.0), hi = std::fmin(v + 0.5 * f, 1.0);
         if (f > 0.0 && hi > lo) {  // (not for NaN, nor for a v outside [0, 1] by more than f/2)
-            cj = (threshold - lo) / (hi - lo);
-            cj = cj > 0.0 ? (cj < 1.0 ? cj : 1.0) : 0.0;
+            cj = clamp01((threshold - lo) / (hi - lo));
         }
         c[j] = cj;
     }
-}
-
-// The Q-map-space normal carried by a 3x3 map and normalised, as
-// QMap::normalToQMapSpace normalises (zero and non-finite normals give zero):
-// a band's A^T after M^-T (FrameAdaptation).
-static Vec3 carriedNormal(const Mat3& map, const Vec3& n) {
-    const Vec3 m = map * n;
-    const double len2 = glm::dot(m, m);
-    if (len2 > 1e-280 && len2 < 1e280) return m * (1.0 / std::sqrt(len2));
-    if (m.x == 0.0 && m.y == 0.0 && m.z == 0.0) return m;
-    if (!std::isfinite(m.x) || !std::isfinite(m.y) || !std::isfinite(m.z)) return Vec3(0.0);
-    return unitNormal(m);
 }
 
 // Eq. 1: y = M p, or, where the Q-map's frame adapts to I (Adapts, section
@@ -278,22 +266,12 @@ static QMAP_ALWAYS_INLINE double screenImages(const QMap& m, const Tables& t, co
     for (int i = 0; i < count && missed > 0.0; ++i) {
         const Vec3& x = images[i];
         const Vec3& n = normals[i];
+        SlabLanes l;
+        const SetFrame frame = t.slabs.frameAt(x, n, widthChange);
+        slabBits<SlabOut::Distances>(frame, a, slabWidths(frame, a, adjust), &l);  // Eq. 10, 13
         double c[SlabSets::kMaxSets] = {};  // unused sets: 0, so the polynomial drops them
-        for (int s = 0; s < sets; ++s) {
-            const SlabSet& set = t.slabs[s];
-            const Vec3& ms = set.normal;
-            double w = a.w[s];
-            if (adjust) {
-                const double cosine = n.x * ms.x + n.y * ms.y + n.z * ms.z;        // n . m
-                double sine = std::sqrt(positive(1.0 - cosine * cosine));          // |n x m|
-                if (widthChange) sine = positive(sine + widthChange[s]);           // through R
-                w = a.w[s] * sine;                                                 // Eq. 10
-            }
-            const double d = (x.x * ms.x + x.y * ms.y + x.z * ms.z) - set.originDotNormal;  // Eq. 13
-            c[s] = screenSlab(d, a.g[s], w, octave[s], f[s]);  // Eq. 11, 12 in the octave
-        }
-        double P = Marks::evaluate(b.markPolynomial, c);  // Eq. 14
-        P = P > 0.0 ? (P < 1.0 ? P : 1.0) : 0.0;
+        for (int s = 0; s < sets; ++s) c[s] = screenSlab(l.d[s], a.g[s], l.w[s], octave[s], f[s]);  // Eq. 11, 12 in the octave
+        const double P = clamp01(Marks::evaluate(b.markPolynomial, c));  // Eq. 14
         missed *= 1.0 - P;
     }
     return 1.0 - missed;

@@ -7,6 +7,7 @@
 #include "general_path.h"
 #include "screen.h"
 #include "slab_fold.h"
+#include "slab_kernel.h"
 #include "squiggled.h"
 #include "tables.h"
 #include "tone.h"
@@ -50,18 +51,9 @@ Vec3 QMap::toQMapSpace(const Vec3& p) const {
     return Vec3(qmapFromObject_ * glm::dvec4(p, 1.0));
 }
 
-// Eq. 4: the inverse transpose of M is the transpose of M^-1's linear part.
-// A zero normal stays zero, and so does a non-finite one (no Eq. 10). A
-// normal so short or long that |m|^2 leaves the normal double range takes
-// the scaled path (1 / sqrt(len2) would be Inf or 0 there).
-Vec3 QMap::normalToQMapSpace(const Vec3& n) const {
-    const Vec3 m = normalToQMap_ * n;
-    const double len2 = glm::dot(m, m);
-    if (len2 > 1e-280 && len2 < 1e280) return m * (1.0 / std::sqrt(len2));
-    if (m.x == 0.0 && m.y == 0.0 && m.z == 0.0) return m;
-    if (!std::isfinite(m.x) || !std::isfinite(m.y) || !std::isfinite(m.z)) return Vec3(0.0);
-    return unitNormal(m);  // |m|^2 under- or overflowed
-}
+// Eq. 4: the inverse transpose of M is the transpose of M^-1's linear part
+// (a zero or non-finite normal gives zero: no Eq. 10).
+Vec3 QMap::normalToQMapSpace(const Vec3& n) const { return detail::carriedNormal(normalToQMap_, n); }
 
 Vec3 QMap::squiggle(const Vec3& y, double I) const { return tables_->squiggle(y, I); }
 
@@ -92,32 +84,18 @@ using detail::widthChanges;
 // normal's Q-map length leaves the normal range: the general path then.
 bool screenFolded(const QMapParams& p, const Tables& t, const Band& b, const ShadeInput& in,
                   const detail::FoldedSlabs& f, double* P) {
-    const Vec3& n = in.normal;
-    double inv = 0.0;
-    if (t.widthAdjust) {
-        const Vec3 q = f.normalMetric * n;
-        const double nq2 = n.x * q.x + n.y * q.y + n.z * q.z;  // |n_q|^2
-        if (!(nq2 > 1e-280 && nq2 < 1e280)) return false;
-        inv = 1.0 / nq2;
-    }
+    detail::FoldedFrame frame(f, in.position, in.normal);  // Eq. 1, 4, 13
+    if (t.widthAdjust && !frame.valid()) return false;
     const int sets = t.slabs.count();
     ScreenOctave octave[SlabSets::kMaxSets];
     double fs[SlabSets::kMaxSets];
     screenSets<false>(p, t.slabs, f, f, in, octave, fs);
     const SlabSets::Adapted& a = b.slabs;
-    const Vec3& x = in.position;
+    detail::SlabLanes l;
+    detail::slabBits<detail::SlabOut::Distances>(frame, a, detail::slabWidths(frame, a, t.widthAdjust), &l);  // Eq. 10, 13
     double c[SlabSets::kMaxSets] = {};  // unused sets: 0, so the polynomial drops them
-    for (int s = 0; s < sets; ++s) {
-        double w = a.w[s];
-        if (t.widthAdjust) {
-            const double cosine = n.x * f.objectNormalX[s] + n.y * f.objectNormalY[s] + n.z * f.objectNormalZ[s];
-            w = a.w[s] * std::sqrt(detail::positive(1.0 - cosine * cosine * inv));  // Eq. 10
-        }
-        const double d = x.x * f.gradientX[s] + x.y * f.gradientY[s] + x.z * f.gradientZ[s] + f.offset[s];  // Eq. 1, 13
-        c[s] = detail::screenSlab(d, a.g[s], w, octave[s], fs[s]);  // Eq. 11, 12 in the octave
-    }
-    const double v = Marks::evaluate(b.markPolynomial, c);  // Eq. 14
-    *P = v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0;
+    for (int s = 0; s < sets; ++s) c[s] = detail::screenSlab(l.d[s], a.g[s], l.w[s], octave[s], fs[s]);  // Eq. 11, 12 in the octave
+    *P = detail::clamp01(Marks::evaluate(b.markPolynomial, c));  // Eq. 14
     return true;
 }
 
@@ -233,8 +211,7 @@ void QMap::toneBand(detail::Band& b, const Vec3& p, const Vec3& n, double I, dou
             u[s] = duty;
             continue;
         }
-        const double factor = adjustedWidth(1.0, nq, t.slabs[s].normal) + change[s];  // Eq. 10
-        u[s] = duty * (factor > 0.0 ? factor : 0.0);
+        u[s] = duty * detail::bentSine(detail::slabSine(glm::dot(nq, t.slabs[s].normal)), change[s]);  // Eq. 10
     }
     for (int j = slabSets; j < sets; ++j) u[j] = detail::clamp01(t.patterns[j - slabSets].threshold.at(I));
     // N: the images of a point combine as 1 - prod (1 - P_i), and the cracks have none.

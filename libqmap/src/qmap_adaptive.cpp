@@ -29,32 +29,27 @@ struct BandFold {
 };
 
 // What the footprint reads of them (SlabSets::fold): each set's gradient
-// G_s = (A^-1 M)^T m_s and its length, computed as fold computes them; the
+// G_s = (A^-1 M)^T m_s and its length, as fold computes them; the
 // rest of the fold is unused. Found by general_path.h through BandFold.
 FoldedSlabs foldedOf(const BandFold& fold) {
     const Mat3 M(fold.m.params().objectFromQMap.inverse);
     const Band& b = fold.b;
     const Mat3 L = b.frameAdapts ? (fold.withoutScale ? b.frameRotation : b.framePoint) * M : M;
     FoldedSlabs f;
-    for (int s = 0; s < fold.t.slabs.count(); ++s) {
-        const Vec3 G = glm::transpose(L) * fold.t.slabs[s].normal;
-        f.gradientX[s] = G.x, f.gradientY[s] = G.y, f.gradientZ[s] = G.z;
-        const double length = std::sqrt(glm::dot(G, G));
-        f.gradientLength[s] = length > 1e-50 && length < 1e50 ? length : HUGE_VAL;
-    }
+    for (int s = 0; s < fold.t.slabs.count(); ++s) foldGradient(f, s, L, fold.t.slabs[s].normal);
     return f;
 }
 }  // namespace
 
-bool adaptiveInside(const QMap& m, const Tables& t, const Band& b, const Vec3& p, const Vec3& n, bool allIn) {
+QMAP_FLATTEN bool adaptiveInside(const QMap& m, const Tables& t, const Band& b, const Vec3& p, const Vec3& n, bool allIn) {
     return insideImages<false, true>(m, t, b, p, n, allIn, 0.0, nullptr);
 }
 
-double adaptiveCoverage(const QMap& m, const Tables& t, const Band& b, const ShadeInput& in, bool allIn) {
+QMAP_FLATTEN double adaptiveCoverage(const QMap& m, const Tables& t, const Band& b, const ShadeInput& in, bool allIn) {
     return coverageImages<false, true>(m, t, b, in, allIn, BandFold{m, t, b}, 0.0);
 }
 
-double adaptiveScreenCoverage(const QMap& m, const Tables& t, const Band& b, const ShadeInput& in, bool allIn) {
+QMAP_FLATTEN double adaptiveScreenCoverage(const QMap& m, const Tables& t, const Band& b, const ShadeInput& in, bool allIn) {
     return screenImages<true>(m, t, b, in, allIn, BandFold{m, t, b, false}, BandFold{m, t, b, true});
 }
 

@@ -5,7 +5,7 @@
 #include <qmap/screen.h>
 
 #include "fastmath.h"
-#include "slab_fold.h"  // filteredSlab
+#include "slab_kernel.h"  // filteredSlab
 
 #include <cmath>
 #include <cstdint>
@@ -69,7 +69,7 @@ inline double screenSlab(double d, double g, double w, const ScreenOctave& o, do
     }
     const double G = g * o.scale, invG = 1.0 / G;                // exact: scale is a power of 2
     const double wide = w * o.scale;                              // w 2^o: the octave's width
-    const double e = d - G * fastFloor(d * invG);                 // Eq. 12 at gap G
+    const double e = slabResidue(d, G, invG);                     // Eq. 12 at gap G
     double c = filteredSlab(e, G, invG, 0.5 * wide * (1.0 - 0.5 * o.fade), f);
     if (o.fade > 0.0) {
         const double half = 0.5 * G;

@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace qmap {
@@ -149,6 +150,56 @@ TEST(SlabSets, WidthAdjustNarrowsSlabsOnGrazingSurfaces) {  // Eq. 10
     EXPECT_EQ(sets.index(a, x, across, true), 1u);
     EXPECT_EQ(sets.index(a, x, tilted, true), 0u);
     EXPECT_EQ(sets.index(a, x, tilted, false), 1u);  // width_adjust off
+}
+
+// The reference functions are the kernel that ships (src/slab_kernel.h):
+// per set, inSlab at the distance d_s with the width adjustedWidth gives
+// index()'s bit s, bit for bit, on the build's own lanes.
+TEST(SlabSets, IndexIsInSlabOfTheAdjustedWidthPerSet) {  // Eq. 10-14
+    std::uint64_t state = 12345;
+    auto uniform = [&state](double lo, double hi) {
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        return lo + (hi - lo) * static_cast<double>(state >> 11) * 0x1.0p-53;
+    };
+    auto unit = [&]() {
+        const Vec3 v(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
+        return glm::normalize(v);
+    };
+    int ins = 0, outs = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+        QMapParams p;
+        p.gap = Adaptive{uniform(0.05, 2.0), 1.0, 0.0};
+        p.width = Adaptive{uniform(0.0, 1.0), 1.0, 0.0};
+        p.slabSets.resize(1 + trial % 3);
+        for (SlabSetParams& q : p.slabSets) q.normal = unit(), q.origin = Vec3(uniform(-3, 3), uniform(-3, 3), 0.0);
+        const SlabSets sets(p);
+        const SlabSets::Adapted a = sets.adapt(0.5);
+        for (int k = 0; k < 50; ++k) {
+            const Vec3 x(uniform(-20, 20), uniform(-20, 20), uniform(-20, 20));
+            const Vec3 n = unit();
+            const bool adjust = k % 4 != 0;
+            unsigned expected = 0;
+            for (int s = 0; s < sets.count(); ++s) {
+                const Vec3& m = sets[s].normal;
+                const double d = glm::dot(x, m) - sets[s].originDotNormal;
+                const double w = adjust ? adjustedWidth(a.w[s], n, m) : a.w[s];
+                expected |= static_cast<unsigned>(inSlab(d, a.g[s], w)) << s;
+            }
+            ASSERT_EQ(sets.index(a, x, n, adjust), expected) << "trial " << trial << " point " << k;
+            (expected ? ins : outs) += 1;
+            // Just inside and just outside set 0's slab edge at this normal's width.
+            const Vec3& m = sets[0].normal;
+            const double edge = 0.5 * adjustedWidth(a.w[0], n, m), g = a.g[0];
+            if (!(edge > 1e-6 && edge < 0.5 * g - 1e-6)) continue;
+            const Vec3 base = x - m * (glm::dot(x, m) - sets[0].originDotNormal);  // d = 0 there
+            for (double side : {1.0 - 1e-9, 1.0 + 1e-9}) {
+                const Vec3 y = base + m * (std::floor(uniform(-5, 5)) * g + edge * side);
+                ASSERT_EQ(sets.index(a, y, n, true) & 1u, side < 1.0 ? 1u : 0u) << "trial " << trial << " point " << k;
+            }
+        }
+    }
+    EXPECT_GT(ins, 1000);  // both verdicts are exercised
+    EXPECT_GT(outs, 1000);
 }
 
 // ---- Hardening -----------------------------------------------------------------

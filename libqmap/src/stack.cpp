@@ -5,18 +5,13 @@
 #include <qmap/isa.h>
 #include <qmap/lines.h>
 
+#include "fastmath.h"  // QMAP_FLATTEN
+
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
-// Stack::shadeHere inlines the whole data path below it (M, R, N, G, the
-// compositing), except the far paths marked QMAP_NOINLINE.
-#if defined(__GNUC__)
-#define QMAP_FLATTEN __attribute__((flatten))
-#else
-#define QMAP_FLATTEN
-#endif
 #ifndef QMAP_AVX2_COPY
 #define QMAP_AVX2_COPY 0
 #endif

@@ -1,5 +1,6 @@
 // Tone-true marks: the target share and Eq. 9 solved for it.
 #include "tone.h"
+#include <qmap/detail/clamp.h>
 
 #include "hash.h"
 #include "tables.h"
@@ -46,12 +47,12 @@ double ToneTarget::curveAt(double I) const {
 double ToneTarget::share(double I, const Rgb& light, double lumIn, double lumOut) const {
     if (!curve_.empty()) return curveAt(I);
     const double y = luminance(light.r, light.g, light.b);
-    double target = y > 0.0 ? (y < 1.0 ? y : 1.0) : 0.0;  // NaN -> 0
+    double target = detail::clamp01(y);  // NaN -> 0
     if (gamma_ != 1.0 && target > 0.0) target = std::pow(target, gamma_);
     const double span = lumOut - lumIn;
     if (!(std::fabs(span) > 1e-9)) return 0.0;  // the cases look alike: no share carries a tone
     const double s = (lumOut - target) / span;
-    return s > 0.0 ? (s < 1.0 ? s : 1.0) : 0.0;
+    return detail::clamp01(s);
 }
 
 ImageCounts::ImageCounts(const Fracture& f) : fracture(&f), share(Fracture::kMaxImages + 1, 0.0) {

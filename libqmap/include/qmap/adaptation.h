@@ -1,6 +1,7 @@
 // Intensity adaptation (Eq. 8, 9): a quantity that steps with the light.
 #pragma once
 
+#include <qmap/detail/clamp.h>
 #include <qmap/params.h>
 
 #include <string>
@@ -31,7 +32,7 @@ public:
 
     double at(double I) const {
         if (values_.empty()) return power(band(bands_, I));
-        const double x = I > 0.0 ? (I < 1.0 ? I : 1.0) : 0.0;  // NaN -> 0
+        const double x = detail::clamp01(I);  // NaN -> 0
         std::size_t k = static_cast<std::size_t>(static_cast<double>(values_.size()) * x);
         if (k >= values_.size()) k = values_.size() - 1;  // I = 1: the top band
         return values_[k];

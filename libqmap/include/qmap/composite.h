@@ -1,6 +1,7 @@
 // K: colour and compositing (Eq. 3, Fig. 12).
 #pragma once
 
+#include <qmap/detail/clamp.h>
 #include <qmap/colour.h>
 #include <qmap/params.h>
 
@@ -83,7 +84,7 @@ private:
     Operators compile(Op o1, Op o2) const;
     std::size_t bandOf(double I) const {
         const std::size_t n = bands_.size();
-        const double x = I > 0.0 ? (I < 1.0 ? I : 1.0) : 0.0;  // NaN -> 0
+        const double x = detail::clamp01(I);  // NaN -> 0
         const std::size_t k = static_cast<std::size_t>(static_cast<double>(n) * x);
         return k < n ? k : n - 1;
     }

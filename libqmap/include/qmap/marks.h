@@ -1,6 +1,7 @@
 // G's mark expressions and the table H (Eq. 14, Fig. 9).
 #pragma once
 
+#include <qmap/detail/clamp.h>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -30,7 +31,7 @@ public:
     // min(floor(|H| I), |H| - 1), darkest first.
     unsigned select(double I) const {
         const std::size_t n = masks_.size();
-        const double x = I > 0.0 ? (I < 1.0 ? I : 1.0) : 0.0;
+        const double x = detail::clamp01(I);
         std::size_t k = static_cast<std::size_t>(static_cast<double>(n) * x);
         if (k > n - 1) k = n - 1;
         return masks_[k];

@@ -11,6 +11,7 @@
 // allocation-free and deterministic.
 #pragma once
 
+#include <qmap/detail/clamp.h>
 #include <qmap/colour.h>
 #include <qmap/composite.h>
 #include <qmap/detail/folded_slabs.h>
@@ -173,7 +174,7 @@ private:
 inline double intensity(const Rgb& light) {
     const double gb = light.g < light.b ? light.b : light.g;  // std::max(r, std::max(g, b))
     const double m = light.r < gb ? gb : light.r;
-    return m > 0.0 ? (m < 1.0 ? m : 1.0) : 0.0;  // clamp to [0, 1]; NaN -> 0
+    return detail::clamp01(m);  // clamp to [0, 1]; NaN -> 0
 }
 
 }  // namespace qmap

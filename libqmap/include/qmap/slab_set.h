@@ -10,6 +10,9 @@
 #include <vector>
 
 namespace qmap {
+namespace detail {
+struct SetFrame;  // src/slab_kernel.h
+}  // namespace detail
 
 // Eq. 11-13 per the contract's Interpretation: a slab of total width w is
 // centred on each plane d = k g, so with e = d - g floor(d/g) the point is in
@@ -84,15 +87,14 @@ public:
     // sets' per-point evaluation is internal to the library.
     detail::FoldedSlabs fold(const Mat4& qmapFromObject, const Mat3& objectFromQMap) const;
 
-private:
-    // index() from the sets' distances d_s (Eq. 13) and half widths.
-    unsigned indexOf(const Adapted& a, const double* d, const double* halfW) const;
-    // Half of each set's Eq. 10 width (0.5 w when !adjust); unused sets 0.
-    void halfWidths(const Adapted& a, const Vec3& n, bool adjust, const double* widthChange, double* halfW) const;
+    // Not part of the API: the frame stage of the slab kernel
+    // (src/slab_kernel.h) for the Q-map-space point x with unit normal n.
+    detail::SetFrame frameAt(const Vec3& x, const Vec3& n, const double* widthChange) const;
 
+private:
     int count_ = 0;
     SlabSet sets_[kMaxSets];
-    // The normals m_s and q . m_s as structure of arrays for index(); zero
+    // The normals m_s and q . m_s as structure of arrays for the kernel; zero
     // for unused sets.
     double normalX_[kMaxSets] = {}, normalY_[kMaxSets] = {}, normalZ_[kMaxSets] = {};
     double originDotNormal_[kMaxSets] = {};
