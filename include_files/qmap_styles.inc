@@ -4,11 +4,11 @@
 
 //    Persistence of Vision Ray Tracer version 3.7 Include File (povray-qmap)
 //    File: qmap_styles.inc
-//    Last updated: 2026.12.17
+//    Last updated: 2026.12.24
 //    Description: a library of Q-map drawing styles for povray-qmap, after the styles of
 //                 P. Hall, "Nonphotorealistic Rendering by Q-mapping", CGF 18(1), 1999
 //                 (Figs. 2, 10, 11, 13, 14): hatching, half-tone, pen-and-ink, ink wash,
-//                 pastel, engraving, wood, marble, fur, toon bands, cut-aways, ...
+//                 pastel, copperplate engraving, wood, marble, fur, toon bands, cut-aways, ...
 //
 //    Usage: #include "qmap_styles.inc" (it includes qmap.inc), then use a style finish
 //    identifier QMap_F_<Name> or a style macro QMap_<Name>(...), which expands to a whole
@@ -292,12 +292,12 @@
 //    dark (width adaptation, 6 bands); the second set only crosses in the darker half.
 //    A long, low squiggle bends the lines like a burin. Brown-black on warm paper.
 // ============================================================================================
-// Usage: QMap_Engraving(Ink, Paper, Scale)
+// Usage: QMap_Copperplate(Ink, Paper, Scale)
 //    Ink       colour of the engraved lines
 //    Paper     colour of the paper
 //    Scale     line spacing, world units, > 0
-#macro QMap_Engraving(Ink, Paper, Scale)
-   QMap_Styles_Check_Scale("QMap_Engraving", Scale)
+#macro QMap_Copperplate(Ink, Paper, Scale)
+   QMap_Styles_Check_Scale("QMap_Copperplate", Scale)
    finish {
       ambient 0.1 diffuse 0.85
       qmap {
@@ -315,7 +315,7 @@
       }
    }
 #end
-#declare QMap_F_Copperplate = QMap_Engraving(rgb <0.12, 0.07, 0.04>, rgb <0.95, 0.9, 0.78>, 0.045)
+#declare QMap_F_Copperplate = QMap_Copperplate(rgb <0.12, 0.07, 0.04>, rgb <0.95, 0.9, 0.78>, 0.045)
 
 // ============================================================================================
 // 9. Scribble (squiggle, Eq. 5-6, Fig. 7): ballpoint-blue cross-hatching bent by a strong,
@@ -958,16 +958,30 @@
 // `#declare QMap_F_` at the start of a line for a style (qmap-video's --style, which accepts
 // indented ones too, still takes QMap_F_Hatch).
 //    QMap_F_Hatch      -> QMap_F_Parallel_Hatch  (parallel lines; cross-hatching is
-//                         QMap_F_Cross_Hatch)
-//    QMap_Hatch_Lines  -> QMap_Parallel_Hatch    (warns when used)
+//                         QMap_F_Cross_Hatch; an identifier cannot warn)
+//    QMap_Hatch_Lines  -> QMap_Parallel_Hatch    (warns the first time it is used)
+//    QMap_Engraving    -> QMap_Copperplate       (the macro of QMap_F_Copperplate; warns the
+//                         first time it is used)
 // --------------------------------------------------------------------------------------------
    #declare QMap_F_Hatch = QMap_F_Parallel_Hatch;
 
 #macro QMap_Hatch_Lines(Width, Ink, Scale)
-   #warning "QMap_Hatch_Lines is deprecated: use QMap_Parallel_Hatch, the same style\n"
+   #ifndef (QMap_Styles_Warned_Hatch_Lines)  // once per parse, not once per object
+      #declare QMap_Styles_Warned_Hatch_Lines = true;
+      #warning "QMap_Hatch_Lines is deprecated: use QMap_Parallel_Hatch, the same style\n"
+   #end
    QMap_Styles_Check_Unit("QMap_Hatch_Lines", "Width", Width)
    QMap_Styles_Check_Scale("QMap_Hatch_Lines", Scale)
    QMap_Parallel_Hatch(Width, Ink, Scale)
+#end
+
+#macro QMap_Engraving(Ink, Paper, Scale)
+   #ifndef (QMap_Styles_Warned_Engraving)  // once per parse, not once per object
+      #declare QMap_Styles_Warned_Engraving = true;
+      #warning "QMap_Engraving is deprecated: use QMap_Copperplate, the same style\n"
+   #end
+   QMap_Styles_Check_Scale("QMap_Engraving", Scale)
+   QMap_Copperplate(Ink, Paper, Scale)
 #end
 
 #version QMap_Styles_Inc_Temp;

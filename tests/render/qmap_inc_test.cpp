@@ -4,8 +4,9 @@
 // #version, QMap_Photoreal reproduces stock, the macros build working Q-maps
 // and stop with #error on invalid arguments; the deprecated QMap_Hatch is
 // QMap_Cross_Hatch_Block with a warning, and qmap_styles.inc's deprecated
-// QMap_F_Hatch / QMap_Hatch_Lines are its parallel-hatch style. include_files/qmap_image.inc: its
-// guard, that qmap.inc still provides it, and its argument checks.
+// QMap_F_Hatch / QMap_Hatch_Lines are its parallel-hatch style, QMap_Engraving its
+// QMap_Copperplate (the macros warn once). include_files/qmap_image.inc: its guard, that
+// qmap.inc still provides it, and its argument checks.
 #include <gtest/gtest.h>
 
 #include <regex>
@@ -239,6 +240,60 @@ TEST(QMapStylesInc, DeprecatedHatchNamesAreParallelHatch) {
                 std::string::npos)
           << "no deprecation warning";
     ++n;
+  }
+}
+
+// qmap_styles.inc's deprecated macros, each used on two spheres, draw exactly what their new
+// names do and warn once in the parse, however often they are used; the new names do not
+// warn. QMap_Engraving is the copperplate style's macro before it took the name of its
+// identifier QMap_F_Copperplate.
+TEST(QMapStylesInc, DeprecatedMacrosWarnOnceAndDrawTheirNewNames) {
+  const fs::path dir = fresh_dir("QMapStylesInc", "DeprecatedMacrosWarnOnceAndDrawTheirNewNames");
+  struct Case {
+    const char* old_name;
+    const char* new_name;
+    const char* arguments;
+  };
+  const Case cases[] = {
+      {"QMap_Engraving", "QMap_Copperplate", "(rgb <0.12, 0.07, 0.04>, rgb <0.95, 0.9, 0.78>, 0.045)"},
+      {"QMap_Hatch_Lines", "QMap_Parallel_Hatch", "(0.3, rgb <0.3, 0, 0>, 0.04)"}};
+  auto scene = [](const std::string& finish) {
+    return std::string(kSceneHead) + "#include \"qmap_styles.inc\"\n"
+           "background { color rgb <0, 1, 0> }\n"
+           "sphere { <-1.1, 0, 0>, 1 pigment { color rgb <1, 0.6, 0.3> } " + finish + " }\n"
+           "sphere { <1.1, 0, 0>, 1 pigment { color rgb <1, 0.6, 0.3> } " + finish + " }\n";
+  };
+  RenderOptions o;
+  o.quiet = false;
+  o.width = 320;
+  o.height = 240;
+  auto draw = [&](const std::string& stem, const std::string& finish, std::string& messages) {
+    write_text(dir / (stem + ".pov"), scene(finish));
+    const RunResult r = render(config().patched, dir / (stem + ".pov"), dir / (stem + ".png"), o);
+    EXPECT_TRUE(r.ok()) << stem << ": " << r.status() << "\n" << tail(r.out + r.err);
+    // POV-Ray wraps long messages: compare with the white space collapsed
+    messages = std::regex_replace(r.out + r.err, std::regex("\\s+"), " ");
+    return read_image(dir / (stem + ".png"));
+  };
+  std::string photo_messages;
+  const Image photo = draw("photoreal", "finish { QMap_F_Photoreal }", photo_messages);
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.old_name);
+    std::string old_messages, new_messages;
+    const Image old_img = draw(c.old_name, c.old_name + std::string(c.arguments), old_messages);
+    const Image new_img = draw(c.new_name, c.new_name + std::string(c.arguments), new_messages);
+    ASSERT_TRUE(old_img.valid() && new_img.valid()) << old_img.error << new_img.error;
+    const ImageDiff d = diff(old_img, new_img);
+    EXPECT_TRUE(d.identical()) << c.old_name << " vs " << c.new_name << ": " << d.summary();
+    EXPECT_GT(diff(new_img, photo).differing_pixels, 5000) << c.new_name << " drew nothing";
+    const std::string warning = std::string("Parse Warning: ") + c.old_name +
+                                " is deprecated: use " + c.new_name + ", the same style";
+    size_t warnings = 0;
+    for (size_t at = old_messages.find(warning); at != std::string::npos;
+         at = old_messages.find(warning, at + 1))
+      ++warnings;
+    EXPECT_EQ(warnings, 1u) << "the deprecation warning, for two uses:\n" << old_messages;
+    EXPECT_EQ(new_messages.find("deprecated"), std::string::npos) << c.new_name << " warns";
   }
 }
 
