@@ -28,6 +28,64 @@
 //    Every style is described, with its parameters, in docs/styles.md, and shown in
 //    scenes/gallery/contact_sheet.pov. Line styles QMap_Lines*(...) expand to a `lines { }`
 //    block for a finish: finish { QMap_F_Cross_Hatch QMap_Lines_Ink() }.
+//
+//    Index. Every style, line style and identifier of this file, with the section it is in
+//    ("1." to "26." are the styles' sections, the others are named by their headings). Each
+//    style has a finish identifier QMap_F_<Name> and a macro QMap_<Name>(...) of one name,
+//    whose parameters its section gives (and docs/styles.md); ctest docs.styles_index checks
+//    this index against the file.
+//
+//    Sec. Identifier              Macro                  Draws
+//     1.  QMap_F_Photoreal        -                      the stock render, the start of a stack
+//     2.  QMap_F_Cross_Hatch      QMap_Cross_Hatch       black cross-hatching, sparse in the light
+//     3.  QMap_F_Parallel_Hatch   QMap_Parallel_Hatch    parallel lines that swell in the dark
+//     4.  QMap_F_Half_Tone        QMap_Half_Tone         dots on a 45 degree screen
+//     5.  QMap_F_Pen_And_Ink      QMap_Pen_And_Ink       sepia pen drawing on cream (Fig. 11)
+//     6.  QMap_F_Ink_Wash         QMap_Ink_Wash          the flat colour under wobbly ink washes
+//     7.  QMap_F_Pastel           QMap_Pastel            pale, chalky broken strokes
+//     8.  QMap_F_Copperplate      QMap_Copperplate       engraved lines swelling in the dark
+//     9.  QMap_F_Scribble         QMap_Scribble          blue ballpoint scribble (squiggle)
+//    10.  QMap_F_Stipple          QMap_Stipple           hatching fractured into dots and fragments
+//    11.  QMap_F_Wood             QMap_Wood              wood grain over the photoreal surface
+//    12.  QMap_F_Marble           QMap_Marble            white veins, figure and ground reversed
+//    13.  QMap_F_Fur              QMap_Fur               brown fur with glinting hairs (Fig. 13)
+//    14.  QMap_F_Toon             QMap_Toon              flat cartoon bands
+//    15.  QMap_F_Highlight        QMap_Highlight         photoreal, white hatching in the light
+//    16.  QMap_F_Reversed_Shadow  QMap_Reversed_Shadow   white lines on black, dense in the shadow
+//    17.  QMap_F_Tinted_Shadow    QMap_Tinted_Shadow     photoreal, a green hatched shadow
+//    18.  QMap_F_Cut_Away         QMap_Cut_Away          a photoreal cage whose holes show behind
+//    19.  QMap_F_Sci_Vis          QMap_Sci_Vis           flat colour, hatching as the shape cue
+//    20.  QMap_F_Pop_Art          QMap_Pop_Art           Ben-Day dots of the flat colour
+//    21.  QMap_F_Weave            QMap_Weave             a basket-weave checker of the colour
+//    22.  QMap_F_Blueprint        QMap_Blueprint         white construction lines on blue
+//    23.  QMap_F_Charcoal         QMap_Charcoal          soft broken strokes on grey paper
+//    24.  QMap_F_Line_Engraving   QMap_Line_Engraving    an engraving screen thresholded by tone
+//    25.  QMap_F_Tonal_Art_Map    QMap_Tonal_Art_Map     hand-drawn strokes (qmap_strokes.png)
+//    26.  QMap_F_Crackle_Stipple  QMap_Crackle_Stipple   round dots at crackle's feature points
+//
+//    Section          Identifier or macro            What it is
+//    Tone             QMap_Style_Tone                on (default): the ink styles carry the tone
+//                     QMap_Style_Tone_Gamma          their target lum(L)^gamma, 1 by default
+//    Size             QMap_Style_Screen_Gap          their marks' spacing on the image (0.01)
+//    Argument checks  QMap_Styles_Check_Scale()      internal: Scale > 0, else #error
+//                     QMap_Styles_Check_Unit()       internal: a value in (0, 1], else #error
+//    Binary textures  QMap_Engraving_Screen(x,y,z)   an engraving's line screen, uniform on [0, 1]
+//    from patterns    QMap_Tone_Ramp(U,Base,Bands)   U mapped to Base^((Bands + 1)(1 - U))
+//    25. (in it)      QMap_Strokes_Fn(x,y,z)         the stroke texture qmap_strokes.png
+//    Line styles      QMap_Lines()                   profile, inner, boundary lines in one ink
+//                     QMap_Lines_Ink()               black, the profile twice the creases
+//                     QMap_Lines_Heavy()             a bold outline, light creases
+//                     QMap_Lines_Shadow()            lines that thicken in shadow
+//                     QMap_Lines_Dashed()            dashes that stay on the object
+//                     QMap_Styles_Check_Line_Width() internal: a width in 0..0.1, else #error
+//    The list         QMap_Styles_Count              the number of styles
+//                     QMap_Styles[]                  their finishes, in the order above
+//                     QMap_Style_Names[]             their names ("Cross_Hatch", ...)
+//                     QMap_Styles_List()             the one list both arrays are made from
+//                     QMap_Styles_Entry()            internal: one line of that list
+//    Deprecated       QMap_F_Hatch                   QMap_F_Parallel_Hatch (an identifier)
+//                     QMap_Hatch_Lines()             QMap_Parallel_Hatch (warns once)
+//                     QMap_Engraving()               QMap_Copperplate (warns once)
 
 #ifndef(QMap_Styles_Inc_Temp)
 #declare QMap_Styles_Inc_Temp = version;
@@ -931,26 +989,54 @@
 
 // --------------------------------------------------------------------------------------------
 // The list of every style, for galleries and loops: QMap_Styles_Count finishes in
-// QMap_Styles[] and their display names in QMap_Style_Names[], in the order above.
+// QMap_Styles[] and their display names in QMap_Style_Names[], in the order above. Both
+// arrays, and the count, come from the one list in QMap_Styles_List() below, one
+// QMap_Styles_Entry(Name, QMap_F_<Name>) a style, so they cannot drift apart; a new style is
+// one line here. ctest docs.styles_index checks that the list names every QMap_F_ identifier
+// declared above, in their order, each with its own name, and every style of docs/styles.md.
 // --------------------------------------------------------------------------------------------
-#declare QMap_Styles_Count = 26;
-#declare QMap_Styles = array[QMap_Styles_Count] {
-   QMap_F_Photoreal, QMap_F_Cross_Hatch, QMap_F_Parallel_Hatch, QMap_F_Half_Tone,
-   QMap_F_Pen_And_Ink, QMap_F_Ink_Wash, QMap_F_Pastel, QMap_F_Copperplate, QMap_F_Scribble,
-   QMap_F_Stipple,
-   QMap_F_Wood, QMap_F_Marble, QMap_F_Fur, QMap_F_Toon, QMap_F_Highlight,
-   QMap_F_Reversed_Shadow, QMap_F_Tinted_Shadow, QMap_F_Cut_Away, QMap_F_Sci_Vis,
-   QMap_F_Pop_Art, QMap_F_Weave, QMap_F_Blueprint, QMap_F_Charcoal,
-   QMap_F_Line_Engraving, QMap_F_Tonal_Art_Map, QMap_F_Crackle_Stipple
-}
-#declare QMap_Style_Names = array[QMap_Styles_Count] {
-   "Photoreal", "Cross_Hatch", "Parallel_Hatch", "Half_Tone", "Pen_And_Ink",
-   "Ink_Wash", "Pastel", "Copperplate", "Scribble", "Stipple",
-   "Wood", "Marble", "Fur", "Toon", "Highlight",
-   "Reversed_Shadow", "Tinted_Shadow", "Cut_Away", "Sci_Vis",
-   "Pop_Art", "Weave", "Blueprint", "Charcoal",
-   "Line_Engraving", "Tonal_Art_Map", "Crackle_Stipple"
-}
+#macro QMap_Styles_List()
+   QMap_Styles_Entry("Photoreal",       QMap_F_Photoreal)
+   QMap_Styles_Entry("Cross_Hatch",     QMap_F_Cross_Hatch)
+   QMap_Styles_Entry("Parallel_Hatch",  QMap_F_Parallel_Hatch)
+   QMap_Styles_Entry("Half_Tone",       QMap_F_Half_Tone)
+   QMap_Styles_Entry("Pen_And_Ink",     QMap_F_Pen_And_Ink)
+   QMap_Styles_Entry("Ink_Wash",        QMap_F_Ink_Wash)
+   QMap_Styles_Entry("Pastel",          QMap_F_Pastel)
+   QMap_Styles_Entry("Copperplate",     QMap_F_Copperplate)
+   QMap_Styles_Entry("Scribble",        QMap_F_Scribble)
+   QMap_Styles_Entry("Stipple",         QMap_F_Stipple)
+   QMap_Styles_Entry("Wood",            QMap_F_Wood)
+   QMap_Styles_Entry("Marble",          QMap_F_Marble)
+   QMap_Styles_Entry("Fur",             QMap_F_Fur)
+   QMap_Styles_Entry("Toon",            QMap_F_Toon)
+   QMap_Styles_Entry("Highlight",       QMap_F_Highlight)
+   QMap_Styles_Entry("Reversed_Shadow", QMap_F_Reversed_Shadow)
+   QMap_Styles_Entry("Tinted_Shadow",   QMap_F_Tinted_Shadow)
+   QMap_Styles_Entry("Cut_Away",        QMap_F_Cut_Away)
+   QMap_Styles_Entry("Sci_Vis",         QMap_F_Sci_Vis)
+   QMap_Styles_Entry("Pop_Art",         QMap_F_Pop_Art)
+   QMap_Styles_Entry("Weave",           QMap_F_Weave)
+   QMap_Styles_Entry("Blueprint",       QMap_F_Blueprint)
+   QMap_Styles_Entry("Charcoal",        QMap_F_Charcoal)
+   QMap_Styles_Entry("Line_Engraving",  QMap_F_Line_Engraving)
+   QMap_Styles_Entry("Tonal_Art_Map",   QMap_F_Tonal_Art_Map)
+   QMap_Styles_Entry("Crackle_Stipple", QMap_F_Crackle_Stipple)
+#end
+// QMap_Styles_Entry (internal): the list's first pass only counts, the second fills the arrays.
+#macro QMap_Styles_Entry(Name, Finish)
+   #ifdef (QMap_Style_Names)
+      #declare QMap_Style_Names[QMap_Styles_Count] = Name;
+      #declare QMap_Styles[QMap_Styles_Count] = Finish;
+   #end
+   #declare QMap_Styles_Count = QMap_Styles_Count + 1;
+#end
+#declare QMap_Styles_Count = 0;
+QMap_Styles_List()
+#declare QMap_Styles = array[QMap_Styles_Count];
+#declare QMap_Style_Names = array[QMap_Styles_Count];
+#declare QMap_Styles_Count = 0;
+QMap_Styles_List()
 
 // --------------------------------------------------------------------------------------------
 // Deprecated names, kept so older scenes keep working; they give the same Q-maps. They are

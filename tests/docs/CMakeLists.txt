@@ -9,3 +9,9 @@ add_test(NAME docs.still_life_tone
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/still_life_tone_test.sh ${QMAP_POVRAY_EXECUTABLE}
                  $<TARGET_FILE:qmap-compare> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/still_life)
 set_tests_properties(docs.still_life_tone PROPERTIES LABELS render TIMEOUT 180)
+# qmap_styles.inc's index, its one list of styles (QMap_Styles_List(), from which QMap_Styles[]
+# and QMap_Style_Names[] are made) and docs/styles.md's table name the same styles, each with
+# one name for its identifier and its macro (tests/docs/styles_index_test.py; no POV-Ray).
+add_test(NAME docs.styles_index
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/styles_index_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.styles_index PROPERTIES LABELS unit)
