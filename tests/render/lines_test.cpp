@@ -27,14 +27,16 @@
 //  * CylinderOnBoxBoundary: a boundary line where the cylinder stands on the box.
 //  * RefractedLines: the cube behind a glass sphere keeps its lines inside the
 //    sphere's disc, moved by the refraction, and the glass alone draws none.
-//  * DashesMoveWithTheObject: a Q-map inside the line style dashes the profile;
-//    moving the sphere with its texture moves the dashes with it.
+//  * DashesMoveWithTheObject, PatternDashesMoveWithTheObject: a Q-map inside
+//    the line style dashes the profile (from slabs; from a pattern); moving the
+//    sphere with its texture moves the dashes with it.
 //  * ResolutionPair: 320x240 against 1280x960 box-filtered to 320x240: the
 //    ink maps agree (the width follows the image).
 //  * AntialiasingKeepsTheWidth: +A0.05 +R3 draws as much ink in the same places
 //    as one sample per pixel (the supersamples' cones are 1/3 of a pixel).
-//  * ThreadsAndStock: +WT1 and +WT2 give the same pixels with lines; without
-//    lines the scene renders exactly as stock POV-Ray.
+//  * OneAndTwoThreadsAgree: +WT1 and +WT2 give the same pixels with lines.
+//  * WithoutLinesRendersAsStock: without lines the scene renders exactly as
+//    stock POV-Ray.
 //  * BadInputIsAParseError: a negative width, an angle outside 0..180, too few
 //    samples and an unknown kind are parse errors naming file, line and range.
 #include <gtest/gtest.h>
@@ -119,6 +121,21 @@ double seg_distance(double px, double py, double ax, double ay, double bx, doubl
   return std::hypot(px - (ax + t * dx), py - (ay + t * dy));
 }
 
+// The scenes of scenes/lines.pov (its Declare=Scene=N), and the round objects of its
+// Scene::Round (Declare=Shape=N); the values are the scene's numbers.
+enum class Scene {
+  Round = 0,            // a round object of radius 1 at the origin (Shape)
+  CsgCube = 1,          // a cube of two CSG halves, seen from <3, 4, -5>
+  Cylinder = 2,         // a cylinder seen from <0, 3, -6>
+  CylinderOnBox = 3,    // a cylinder standing on a box: two objects
+  CubeBehindGlass = 4,  // the cube behind a glass sphere (Glass=0: without the sphere)
+  DashedSphere = 5,     // a sphere's profile dashed by a Q-map (Shift moves it, Pattern)
+};
+enum class Shape { Sphere = 0, Isosurface = 1, Blob = 2, SmoothMesh = 3, FlatMesh = 4 };
+std::string declare(Shape s) { return "Shape=" + std::to_string(int(s)); }
+// Where DashedSphere's dashes come from: a slab set's Q-map, or a pattern's (Pattern=1).
+enum class Dashes { FromSlabs = 0, FromPattern = 1 };
+
 // A render of scenes/lines.pov other than the default one.
 struct Render {
   int width = W, height = H;
@@ -132,16 +149,16 @@ class Lines : public ::testing::Test {
  protected:
   void SetUp() override { dir = fresh_dir("Lines", ::testing::UnitTest::GetInstance()->current_test_info()->name()); }
 
-  // dir/<tag>.png: scene number `scene` of lines.pov with the declares (e.g.
-  // "Shape=1"). A render that fails is a test failure; an image that cannot be
+  // dir/<tag>.png: the scene `scene` of lines.pov with the declares (e.g.
+  // "Glass=0"). A render that fails is a test failure; an image that cannot be
   // read stops the test (an exception).
-  Image render_lines(const std::string& tag, int scene, const std::vector<std::string>& declares = {},
+  Image render_lines(const std::string& tag, Scene scene, const std::vector<std::string>& declares = {},
                      const Render& run = Render()) const {
     RenderOptions o;
     o.width = run.width;
     o.height = run.height;
     o.threads = run.threads;
-    o.extra = {"Declare=Scene=" + std::to_string(scene)};
+    o.extra = {"Declare=Scene=" + std::to_string(int(scene))};
     for (const auto& d : declares) o.extra.push_back("Declare=" + d);
     for (const auto& x : run.options) o.extra.push_back(x);
     const fs::path png = dir / (tag + ".png");
@@ -155,8 +172,8 @@ class Lines : public ::testing::Test {
   // The scene's camera (angle 40) from `eye` to `look_at`, for a W x H image.
   static Camera camera(V3 eye, V3 look_at) { return Camera(eye, look_at, 40, W, H); }
 
-  void expect_round_profile(int shape) const;
-  void expect_dashes_move_with_the_object(int pattern) const;
+  void expect_round_profile(Shape shape) const;
+  void expect_dashes_move_with_the_object(Dashes dashes) const;
   void expect_same_ink(const Image& reference, int reference_factor, const Image& test, int test_factor,
                        const std::string& what) const;
 
@@ -165,8 +182,8 @@ class Lines : public ::testing::Test {
 
 // ---- round objects: the profile against the projected circle ----------------
 
-void Lines::expect_round_profile(int shape) const {
-  const Image img = render_lines("round", 0, {"Shape=" + std::to_string(shape)});
+void Lines::expect_round_profile(Shape shape) const {
+  const Image img = render_lines("round", Scene::Round, {declare(shape)});
   // A unit sphere 5 away on the axis: its silhouette is a circle of angular
   // radius asin(1/5) around the image centre.
   const Camera cam = camera({0, 0, -5}, {0, 0, 0});
@@ -197,15 +214,15 @@ void Lines::expect_round_profile(int shape) const {
   EXPECT_EQ(other_kinds, 0) << "inner or boundary pixels on a smooth round object; in " << dir;
 }
 
-TEST_F(Lines, SphereProfile) { expect_round_profile(0); }
-TEST_F(Lines, IsosurfaceProfile) { expect_round_profile(1); }
-TEST_F(Lines, BlobProfile) { expect_round_profile(2); }
+TEST_F(Lines, SphereProfile) { expect_round_profile(Shape::Sphere); }
+TEST_F(Lines, IsosurfaceProfile) { expect_round_profile(Shape::Isosurface); }
+TEST_F(Lines, BlobProfile) { expect_round_profile(Shape::Blob); }
 
 // A no_image sphere just around the sphere: the camera rays pass through it,
 // and so must the stencil rays (no boundary lines against it, the same picture).
 TEST_F(Lines, StencilSeesWhatTheRaySees) {
-  const Image plain = render_lines("plain", 0);
-  const Image shell = render_lines("shell", 0, {"Shell=1"});
+  const Image plain = render_lines("plain", Scene::Round);
+  const Image shell = render_lines("shell", Scene::Round, {"Shell=1"});
   const ImageDiff d = diff(plain, shell);
   EXPECT_TRUE(d.identical()) << "a no_image object changes the lines: " << d.summary() << "\n  in " << dir;
 }
@@ -214,8 +231,8 @@ TEST_F(Lines, StencilSeesWhatTheRaySees) {
 // is drawn even at a crease angle of 10 degrees; without them (flat facets)
 // the facet edges are inner lines.
 TEST_F(Lines, SmoothMeshHasNoFalseCreases) {
-  auto inner_pixels = [&](int shape, const std::string& tag) {
-    const Image img = render_lines(tag, 0, {"Shape=" + std::to_string(shape), "Angle=10"});
+  auto inner_pixels = [&](Shape shape, const std::string& tag) {
+    const Image img = render_lines(tag, Scene::Round, {declare(shape), "Angle=10"});
     long n = 0, ink = 0;
     for (int y = 0; y < img.height; ++y)
       for (int x = 0; x < img.width; ++x) {
@@ -225,8 +242,8 @@ TEST_F(Lines, SmoothMeshHasNoFalseCreases) {
     EXPECT_GT(ink, 800) << tag << ": no profile; in " << dir;
     return n;
   };
-  EXPECT_EQ(inner_pixels(3, "smooth"), 0) << "facet edges drawn on a smooth mesh; in " << dir;
-  EXPECT_GT(inner_pixels(4, "flat"), 1000) << "the flat mesh's facet edges are missing; in " << dir;
+  EXPECT_EQ(inner_pixels(Shape::SmoothMesh, "smooth"), 0) << "facet edges drawn on a smooth mesh; in " << dir;
+  EXPECT_GT(inner_pixels(Shape::FlatMesh, "flat"), 1000) << "the flat mesh's facet edges are missing; in " << dir;
 }
 
 // ---- the CSG cube from <3, 4, -5> ---------------------------------------------
@@ -254,7 +271,7 @@ std::vector<Edge> visible_cube_edges(V3 eye) {
 }
 
 TEST_F(Lines, CsgCubeEdges) {
-  const Image img = render_lines("cube", 1);
+  const Image img = render_lines("cube", Scene::CsgCube);
   const V3 eye{3, 4, -5};
   const Camera cam = camera(eye, {0, 0, 0});
   const std::vector<Edge> edges = visible_cube_edges(eye);
@@ -332,7 +349,7 @@ TEST_F(Lines, CubeAgreesWithQmapMeshEdges) {
   const RunResult r = render(config().patched, dir / "mesh.pov", dir / "mesh.png", o);
   ASSERT_TRUE(r.ok()) << r.status() << "\n" << tail(r.out + r.err);
   const Image mesh = read_image(dir / "mesh.png");
-  const Image ours = render_lines("ours", 1);
+  const Image ours = render_lines("ours", Scene::CsgCube);
   ASSERT_TRUE(mesh.valid()) << mesh.error;
   long lines = 0, agree = 0, mesh_edge = 0;
   for (int y = 0; y < ours.height; ++y)
@@ -352,7 +369,7 @@ TEST_F(Lines, CubeAgreesWithQmapMeshEdges) {
 // ---- cylinders -------------------------------------------------------------------
 
 TEST_F(Lines, CylinderCrease) {
-  const Image img = render_lines("cylinder", 2);
+  const Image img = render_lines("cylinder", Scene::Cylinder);
   const V3 eye{0, 3, -6};
   const Camera cam = camera(eye, {0, 0, 0});
   // The side, away from its rims and its profile: white, no inner line.
@@ -403,7 +420,7 @@ TEST_F(Lines, CylinderCrease) {
 }
 
 TEST_F(Lines, CylinderOnBoxBoundary) {
-  const Image img = render_lines("stand", 3);
+  const Image img = render_lines("stand", Scene::CylinderOnBox);
   const V3 eye{0, 3, -6};
   const Camera cam = camera(eye, {0, 0.5, 0});
   int n = 0, h = 0;
@@ -428,9 +445,9 @@ TEST_F(Lines, CylinderOnBoxBoundary) {
 // ---- refraction -------------------------------------------------------------------
 
 TEST_F(Lines, RefractedLines) {
-  const Image glass = render_lines("glass", 4);
-  const Image bare = render_lines("bare", 4, {"Glass=0"});
-  const Image plain = render_lines("glass_nolines", 4, {"Lines=0"});
+  const Image glass = render_lines("glass", Scene::CubeBehindGlass);
+  const Image bare = render_lines("bare", Scene::CubeBehindGlass, {"Glass=0"});
+  const Image plain = render_lines("glass_nolines", Scene::CubeBehindGlass, {"Lines=0"});
   const Camera cam = camera({0, 0, -6}, {0, 0, 0});
   // The glass sphere <0, 0, -1>, 1.2 is 5 away on the axis: a disc.
   const double rho = std::tan(std::asin(1.2 / 5.0)) * cam.dirLen / cam.rightLen * W;
@@ -454,11 +471,11 @@ TEST_F(Lines, RefractedLines) {
 // (6 pixels, a quarter of the dashes' period) with its texture, the sphere's
 // dashed profile is the first picture moved by 6 pixels, and not the same
 // picture (the dashes are not fixed to the screen).
-void Lines::expect_dashes_move_with_the_object(int pattern) const {
+void Lines::expect_dashes_move_with_the_object(Dashes dashes) const {
   constexpr int kShift = 6;  // 60 pixels per unit
-  const std::string p = "Pattern=" + std::to_string(pattern);
-  const Image a = render_lines("at0_p" + std::to_string(pattern), 5, {p});
-  const Image b = render_lines("moved_p" + std::to_string(pattern), 5, {"Shift=0.1", p});
+  const std::string pattern = std::to_string(int(dashes)), p = "Pattern=" + pattern;
+  const Image a = render_lines("at0_p" + pattern, Scene::DashedSphere, {p});
+  const Image b = render_lines("moved_p" + pattern, Scene::DashedSphere, {"Shift=0.1", p});
   long ink = 0, moved_same = 0, fixed_same = 0, surface = 0;
   for (int y = kShift; y < H; ++y)
     for (int x = 0; x < W; ++x) {
@@ -477,11 +494,11 @@ void Lines::expect_dashes_move_with_the_object(int pattern) const {
   EXPECT_GT(surface, 20000);
 }
 
-TEST_F(Lines, DashesMoveWithTheObject) { expect_dashes_move_with_the_object(0); }
+TEST_F(Lines, DashesMoveWithTheObject) { expect_dashes_move_with_the_object(Dashes::FromSlabs); }
 
 // The same dashes from a pattern (gradient y) in the line style's Q-map: it is
 // evaluated with the rendering thread's data there too.
-TEST_F(Lines, PatternDashesMoveWithTheObject) { expect_dashes_move_with_the_object(1); }
+TEST_F(Lines, PatternDashesMoveWithTheObject) { expect_dashes_move_with_the_object(Dashes::FromPattern); }
 
 // ---- resolution, threads, stock ---------------------------------------------------------
 
@@ -526,10 +543,10 @@ void Lines::expect_same_ink(const Image& reference, int reference_factor, const 
 // The widths scale with the image: 1280x960, box-filtered to 320x240, has the
 // same ink as 320x240.
 TEST_F(Lines, ResolutionPair) {
-  const Image small = render_lines("small", 1);
-  expect_same_ink(small, 1, render_lines("large", 1, {}, Render{1280, 960}), 4, "1280x960 / 320x240");
+  const Image small = render_lines("small", Scene::CsgCube);
+  expect_same_ink(small, 1, render_lines("large", Scene::CsgCube, {}, Render{1280, 960}), 4, "1280x960 / 320x240");
   // And a thin-line control: half the width gives clearly less ink.
-  const Image thin = render_lines("thin", 1, {"Width=0.005"});
+  const Image thin = render_lines("thin", Scene::CsgCube, {"Width=0.005"});
   EXPECT_LT(total_ink(ink_map(thin, 1)), 0.75 * total_ink(ink_map(small, 1)))
       << "halving the width should thin the lines; in " << dir;
 }
@@ -537,21 +554,28 @@ TEST_F(Lines, ResolutionPair) {
 // +A (method 1, 3x3 supersamples at the edges): the supersamples' ray cones
 // are a third of a pixel, and the lines keep their width (same ink as 1 spp).
 TEST_F(Lines, AntialiasingKeepsTheWidth) {
-  const Image one = render_lines("spp1", 1);
-  const Image aa = render_lines("aa", 1, {}, Render{W, H, 1, nullptr, {"+A0.05", "+AM1", "+R3"}});
+  const Image one = render_lines("spp1", Scene::CsgCube);
+  const Image aa = render_lines("aa", Scene::CsgCube, {}, Render{W, H, 1, nullptr, {"+A0.05", "+AM1", "+R3"}});
   expect_same_ink(one, 1, aa, 1, "+A / 1 spp");
 }
 
-TEST_F(Lines, ThreadsAndStock) {
-  const Image one = render_lines("wt1", 1);
-  const Image two = render_lines("wt2", 1, {}, Render{W, H, 2});
+// +WT1 and +WT2 give the same pixels with lines; the pixels compared do hold lines (the
+// same scene without them differs).
+TEST_F(Lines, OneAndTwoThreadsAgree) {
+  const Image one = render_lines("wt1", Scene::CsgCube);
+  const Image two = render_lines("wt2", Scene::CsgCube, {}, Render{W, H, 2});
   const ImageDiff d = diff(one, two);
   EXPECT_TRUE(d.identical()) << "+WT1 vs +WT2: " << d.summary() << "\n  in " << dir;
-  const Image plain = render_lines("nolines", 1, {"Lines=0"});
-  const Image stock = render_lines("stock", 1, {"Lines=0"}, Render{W, H, 1, &config().stock});
+  const Image plain = render_lines("nolines", Scene::CsgCube, {"Lines=0"});
+  EXPECT_GT(diff(one, plain).differing_pixels, 500) << "the lines are not drawn; in " << dir;
+}
+
+// Without lines the scene renders exactly as stock POV-Ray renders it.
+TEST_F(Lines, WithoutLinesRendersAsStock) {
+  const Image plain = render_lines("nolines", Scene::CsgCube, {"Lines=0"});
+  const Image stock = render_lines("stock", Scene::CsgCube, {"Lines=0"}, Render{W, H, 1, &config().stock});
   const ImageDiff s = diff(plain, stock);
   EXPECT_TRUE(s.identical()) << "without lines vs stock: " << s.summary() << "\n  in " << dir;
-  EXPECT_GT(diff(one, plain).differing_pixels, 500) << "the lines are not drawn; in " << dir;
 }
 
 // ---- parse errors -----------------------------------------------------------------------
