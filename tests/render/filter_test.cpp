@@ -7,6 +7,7 @@
 // (the control) draws only ink and paper.
 #include <gtest/gtest.h>
 
+#include <ostream>
 #include <string>
 
 #include "image_compare.h"
@@ -45,19 +46,31 @@ Counts render_path(const std::string& tag, int path, int filter) {
   return c;
 }
 
-class FilterPaths : public ::testing::TestWithParam<int> {};
+// The paths of scenes/filter_paths.pov (its Declare=Path=N), each named for the ctest name.
+struct FilterPath {
+  int path;
+  const char* name;
+};
+void PrintTo(const FilterPath& p, std::ostream* os) { *os << p.name; }
+const FilterPath kPaths[] = {
+    {0, "PlainTexture"},     {1, "TextureMapEntry"}, {2, "Mesh2TextureList"},
+    {3, "DefaultFinish"},    {4, "CsgChildTexture"}, {5, "LayeredTextureTopLayer"},
+};
+
+class FilterPaths : public ::testing::TestWithParam<FilterPath> {};
 
 TEST_P(FilterPaths, FilteredMarksHaveGreyEdgesAndUnfilteredDoNot) {
-  const int path = GetParam();
-  const Counts on = render_path("path" + std::to_string(path) + "_on", path, 1);
-  const Counts off = render_path("path" + std::to_string(path) + "_off", path, 0);
+  const FilterPath p = GetParam();
+  const Counts on = render_path(std::string(p.name) + "_on", p.path, 1);
+  const Counts off = render_path(std::string(p.name) + "_off", p.path, 0);
   ASSERT_GT(on.object, kWidth * kHeight / 2) << "the quad should fill the picture";
   EXPECT_EQ(on.object, off.object);
-  EXPECT_GT(on.grey, on.object / 10) << "path " << path << ": no anti-aliased edges with filter on";
-  EXPECT_EQ(off.grey, 0) << "path " << path << ": filter off must stay binary";
+  EXPECT_GT(on.grey, on.object / 10) << p.name << ": no anti-aliased edges with filter on";
+  EXPECT_EQ(off.grey, 0) << p.name << ": filter off must stay binary";
 }
 
-INSTANTIATE_TEST_SUITE_P(Paths, FilterPaths, ::testing::Values(0, 1, 2, 3, 4, 5));
+INSTANTIATE_TEST_SUITE_P(Paths, FilterPaths, ::testing::ValuesIn(kPaths),
+                         [](const ::testing::TestParamInfo<FilterPath>& i) { return std::string(i.param.name); });
 
 }  // namespace
 }  // namespace qmap_test
