@@ -15,3 +15,8 @@ set_tests_properties(docs.still_life_tone PROPERTIES LABELS render TIMEOUT 180)
 add_test(NAME docs.styles_index
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/styles_index_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(docs.styles_index PROPERTIES LABELS unit)
+# tests/render/README.md has a row for every test of tests/render/*.cpp, by its ctest name,
+# and no row for a test that is gone (tests/docs/render_readme_test.py; no POV-Ray).
+add_test(NAME docs.render_readme
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/render_readme_test.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.render_readme PROPERTIES LABELS unit)
