@@ -16,7 +16,6 @@
 
 #include <cmath>
 #include <memory>
-#include <thread>
 #include <vector>
 
 namespace qmap {
@@ -134,18 +133,27 @@ TEST(FrameAdaptation, MarksFollowTheBandsFrame) {
     EXPECT_GT(filtered, 1000);  // the footprint reaches a slab edge often
 }
 
+// The full model (squiggle, fracture, three sets) with its frame rotating by
+// `rotate` and scaling by `scale` per band, and its fracture angle growing by
+// angleBase per band.
+QMapParams adaptingFullModel(const Vec3& rotate, double rotateBands, double scale, double scaleBands, double angleBase,
+                             double angleBands) {
+    QMapParams p = test::fullModel();
+    p.frameAdaptation.rotateBase = rotate;
+    p.frameAdaptation.rotateBands = rotateBands;
+    p.frameAdaptation.scaleBase = Vec3(scale);
+    p.frameAdaptation.scaleBands = scaleBands;
+    p.fracture->angleBase = angleBase;
+    p.fracture->angleBands = angleBands;
+    return p;
+}
+
 // The darkest band is the fixed Q-map, bit for bit, on every path (squiggle,
 // fracture, Eq. 10 through R, filtered and not): the adaptive general path
 // (qmap_adaptive.cpp: general_path.h with Adapts) is the fixed one in band 0.
 TEST(FrameAdaptation, DarkestBandIsTheFixedQMap) {
     const QMapParams fixed = test::fullModel();
-    QMapParams p = fixed;
-    p.frameAdaptation.rotateBase = Vec3(0.0, 15.0, 30.0);
-    p.frameAdaptation.rotateBands = 2.0;
-    p.frameAdaptation.scaleBase = Vec3(0.7);
-    p.frameAdaptation.scaleBands = 2.0;
-    p.fracture->angleBase = 1.5;
-    p.fracture->angleBands = 2.0;
+    const QMapParams p = adaptingFullModel(Vec3(0.0, 15.0, 30.0), 2.0, 0.7, 2.0, 1.5, 2.0);
     const QMap a(p), b(fixed);
     test::Random rng(11);
     long same = 0, total = 0;
@@ -204,31 +212,25 @@ TEST(FractureAngle, TablesStayWithinTheBound) {
     EXPECT_GE(m.tableBytes(), 16u * 25u * 25u * 25u * sizeof(Mat3));  // one table per band is counted
     // Over the bound: 16 bands of 26^3 boxes, or 17 bands.
     p.fracture->samples = 26.0;
-    std::vector<Problem> problems = validate(p);
+    const std::vector<Problem> problems = validate(p);
     ASSERT_EQ(problems.size(), 1u);
     EXPECT_EQ(problems[0].keyword, "fracture.angle_bands");
     EXPECT_EQ(problems[0].message,
               "angle_bands * samples^3 must be <= 262144 (one table of samples^3 boxes per band; got 16 * 26^3 = 281216)");
     p.fracture->samples = 4.0;
     p.fracture->angleBands = 17.0;
-    problems = validate(p);
-    ASSERT_EQ(problems.size(), 1u);
-    EXPECT_EQ(problems[0].message, "angle_bands must be a whole number in 0..16 (got 17)");
+    EXPECT_EQ(test::onlyProblem(p), "angle_bands must be a whole number in 0..16 (got 17)");
 }
 
 TEST(FractureAngle, EveryBandsAngleIsInRange) {
     QMapParams p;
     p.fracture = FractureParams{100.0, 1.0, 2.0, 0.0, 2.0, 2.0};  // 100, 200 degrees
-    std::vector<Problem> problems = validate(p);
-    ASSERT_EQ(problems.size(), 1u);
-    EXPECT_EQ(problems[0].message,
+    EXPECT_EQ(test::onlyProblem(p),
               "angle adapted over angle_bands must stay in 0..180 (got angle * angle_base^(angle_bands - 1) = 100 * 2^1 = 200)");
     p.fracture->angle = 90.0;  // 90, 180: allowed
     EXPECT_TRUE(validate(p).empty());
     p.fracture->angleBase = 0.0;
-    problems = validate(p);
-    ASSERT_EQ(problems.size(), 1u);
-    EXPECT_EQ(problems[0].message, "angle_base must be > 0 (got 0)");
+    EXPECT_EQ(test::onlyProblem(p), "angle_base must be > 0 (got 0)");
 }
 
 TEST(FrameAdaptation, BadValuesAreProblems) {
@@ -455,13 +457,7 @@ TEST(FrameAdaptation, ReaderItems) {
 // Shared tables, const evaluation: two threads shading an adaptive stack
 // give the single-threaded results, and a fresh build gives the same.
 TEST(FrameAdaptation, ThreadsAndRebuildsAgree) {
-    QMapParams p = test::fullModel();
-    p.frameAdaptation.rotateBase = Vec3(0.0, 0.0, 25.0);
-    p.frameAdaptation.rotateBands = 3.0;
-    p.frameAdaptation.scaleBase = Vec3(1.5);
-    p.frameAdaptation.scaleBands = 2.0;
-    p.fracture->angleBase = 2.0;
-    p.fracture->angleBands = 3.0;
+    const QMapParams p = adaptingFullModel(Vec3(0.0, 0.0, 25.0), 3.0, 1.5, 2.0, 2.0, 3.0);
     const Stack s({QMap(p), QMap(test::fullModel(8.0, 5.0))});
     const Stack again({QMap(p), QMap(test::fullModel(8.0, 5.0))});
     test::Random rng(17);
@@ -471,18 +467,8 @@ TEST(FrameAdaptation, ThreadsAndRebuildsAgree) {
                                     Rgb{rng.uniform(), rng.uniform(), rng.uniform()}, rng.uniform(), rng.unit(),
                                     i % 3 == 0 ? 0.02 : 0.0});
     }
-    std::vector<Colour> single(inputs.size()), threaded(inputs.size());
-    for (std::size_t i = 0; i < inputs.size(); ++i) single[i] = s.shade(inputs[i]);
-    auto work = [&](std::size_t first) {
-        for (std::size_t i = first; i < inputs.size(); i += 2) threaded[i] = s.shade(inputs[i]);
-    };
-    std::thread a(work, 0), b(work, 1);
-    a.join();
-    b.join();
-    for (std::size_t i = 0; i < inputs.size(); ++i) {
-        ASSERT_EQ(threaded[i], single[i]) << i;
-        ASSERT_EQ(again.shade(inputs[i]), single[i]) << i;
-    }
+    EXPECT_EQ(test::firstThreadMismatch(s, inputs), -1);
+    for (std::size_t i = 0; i < inputs.size(); ++i) ASSERT_EQ(again.shade(inputs[i]), s.shade(inputs[i])) << i;
 }
 
 }  // namespace

@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <thread>
 #include <vector>
 
 namespace qmap {
@@ -197,15 +196,7 @@ TEST(Stack, TwoThreadsGiveTheSingleThreadedResults) {
         inputs.push_back(ShadeInput{rng.vec(-3.0, 3.0), rng.unit(), Rgb{rng.uniform(), rng.uniform(), rng.uniform()},
                                     Rgb{rng.uniform(), rng.uniform(), rng.uniform()}, rng.uniform()});
     }
-    std::vector<Colour> single(inputs.size()), threaded(inputs.size());
-    for (std::size_t i = 0; i < inputs.size(); ++i) single[i] = s.shade(inputs[i]);
-    auto work = [&](std::size_t first) {
-        for (std::size_t i = first; i < inputs.size(); i += 2) threaded[i] = s.shade(inputs[i]);
-    };
-    std::thread a(work, 0), b(work, 1);
-    a.join();
-    b.join();
-    for (std::size_t i = 0; i < inputs.size(); ++i) ASSERT_EQ(threaded[i], single[i]) << i;
+    EXPECT_EQ(test::firstThreadMismatch(s, inputs), -1);
 }
 
 TEST(Stack, SameSceneSameColours) {  // deterministic: a fresh build of the tables agrees

@@ -2,11 +2,16 @@
 #pragma once
 
 #include <qmap/qmap.h>
+#include <qmap/stack.h>
+#include <qmap/validate.h>
 
 #include "test_models.h"
 
 #include <cstdint>
 #include <random>
+#include <string>
+#include <thread>
+#include <vector>
 
 namespace qmap::test {
 
@@ -34,6 +39,28 @@ private:
 };
 
 inline double op(Op o) { return static_cast<double>(o); }
+
+// Shades `inputs` on one thread, then on two (every other input each), and
+// returns the index of the first point where they differ, or -1.
+inline long firstThreadMismatch(const Stack& s, const std::vector<ShadeInput>& inputs) {
+    std::vector<Colour> single(inputs.size()), threaded(inputs.size());
+    for (std::size_t i = 0; i < inputs.size(); ++i) single[i] = s.shade(inputs[i]);
+    auto work = [&](std::size_t first) {
+        for (std::size_t i = first; i < inputs.size(); i += 2) threaded[i] = s.shade(inputs[i]);
+    };
+    std::thread a(work, 0), b(work, 1);
+    a.join();
+    b.join();
+    for (std::size_t i = 0; i < inputs.size(); ++i)
+        if (!(threaded[i] == single[i])) return static_cast<long>(i);
+    return -1;
+}
+
+// validate(p)'s one problem's message, or how many problems there were.
+inline std::string onlyProblem(const QMapParams& p) {
+    const std::vector<Problem> problems = validate(p);
+    return problems.size() == 1 ? problems[0].message : std::to_string(problems.size()) + " problems";
+}
 
 // The photoreal case: in and out both (B_ALONE, A_ALONE), so X' = L, Y' = L.
 inline void makePhotoreal(QMapParams& p) {

@@ -20,6 +20,7 @@
 set -uo pipefail
 build=$1 work=$2 version=$3
 fail() { echo "install_test: $*" >&2; exit 1; }
+. "$(dirname "$0")/checks.sh"
 rm -rf "$work"; mkdir -p "$work"; work=$(cd "$work" && pwd -P)
 cmake --install "$build" --prefix "$work/first" > "$work/install.log" 2>&1 ||
   { cat "$work/install.log" >&2; fail "cmake --install failed"; }
@@ -75,17 +76,9 @@ sphere { 0, 1
       in  { color rgb 0 operators QM_A_ALONE, QM_A_ALONE }
       out { color rgb 1 operators QM_A_ALONE, QM_A_ALONE } } } }
 POV
-"$p/bin/povray-qmap" +Ihatched.pov +Ohatched.ppm +FP +W96 +H96 -D -V > render.log 2>&1 ||
-  { tail -n 15 render.log >&2; fail "the moved povray-qmap did not render hatched.pov"; }
-stats=$(python3 "$(dirname "$0")/ppm_stats.py" hatched.ppm) || fail "hatched.ppm: unreadable"
-echo "install_test: hatched.ppm: $stats"
-python3 -c "import sys; ink, paper, grey, marked = map(float, sys.argv[2::2]); sys.exit(0 if ink > 0.05 and paper > 0.05 and grey > 0.2 else 1)" $stats ||
-  fail "hatched.ppm is not hatched ($stats)"
+expect_drawn "$p/bin/povray-qmap" hatched.pov hatched.ppm 96 96 'ink > 0.05 and paper > 0.05 and grey > 0.2'
 # the moved tree's own povray.conf is the one in force (not Debian's /etc/povray/3.7)
-out=$("$p/bin/povray-qmap" +Ihatched.pov +O/proc/refused.ppm +FP +W8 +H8 -D -V 2>&1) &&
-  fail "a write to /proc/refused.ppm was permitted"
-grep -q "I/O restrictions of $p/etc/povray-qmap/3.7/povray.conf permit writing" <<<"$out" ||
-  fail "the moved povray-qmap does not read $p/etc/povray-qmap/3.7/povray.conf: $out"
+expect_conf "$p/bin/povray-qmap" hatched.pov "$p/etc/povray-qmap/3.7/povray.conf"
 
 # the scenes' meshes, installed beside the include files, are on the same library path
 cat > mesh.pov <<'POV'

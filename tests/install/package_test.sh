@@ -20,7 +20,7 @@
 set -uo pipefail
 build=$1 work=$2 src=$3
 fail() { echo "package_test: $*" >&2; exit 1; }
-here=$(cd "$(dirname "$0")" && pwd)
+. "$(dirname "$0")/checks.sh"
 rm -rf "$work"; mkdir -p "$work"; work=$(cd "$work" && pwd -P)
 (cd "$work" && cpack -G DEB --config "$build/CPackConfig.cmake" -B "$work/pkg") > "$work/cpack.log" 2>&1 ||
   { tail -n 30 "$work/cpack.log" >&2; fail "cpack -G DEB failed"; }
@@ -84,17 +84,9 @@ export HOME=$work/home PATH=/usr/bin:/bin
 mkdir -p "$HOME" "$work/elsewhere"
 cd "$work/elsewhere" || exit 1
 cp "$src/scenes/demo_still_life.pov" .
-"$root/usr/bin/povray-qmap" +Idemo_still_life.pov +Odemo.ppm +FP +W160 +H120 -D -V > demo.log 2>&1 ||
-  { tail -n 15 demo.log >&2; fail "the extracted povray-qmap did not render the demo"; }
-stats=$(python3 "$here/ppm_stats.py" demo.ppm) || fail "demo.ppm: unreadable"
-echo "package_test: demo.ppm: $stats"
-python3 -c "import sys; ink, paper, grey, marked = map(float, sys.argv[2::2]); sys.exit(0 if marked > 0.04 and paper > 0.3 else 1)" $stats ||
-  fail "demo.ppm is not hatched ($stats)"
+expect_drawn "$root/usr/bin/povray-qmap" demo_still_life.pov demo.ppm 160 120 'marked > 0.04 and paper > 0.3'
 # its povray.conf is the root's etc/povray-qmap/3.7/povray.conf, not Debian's
-out=$("$root/usr/bin/povray-qmap" +Idemo_still_life.pov +O/proc/refused.ppm +FP +W8 +H8 -D -V 2>&1) &&
-  fail "a write to /proc/refused.ppm was permitted"
-grep -q "I/O restrictions of $root/etc/povray-qmap/3.7/povray.conf permit writing" <<<"$out" ||
-  fail "the extracted povray-qmap does not read $root/etc/povray-qmap/3.7/povray.conf: $out"
+expect_conf "$root/usr/bin/povray-qmap" demo_still_life.pov "$root/etc/povray-qmap/3.7/povray.conf"
 # ... and a scene may not write beside it, though it is below /tmp (read+write*)
 out=$("$root/usr/bin/povray-qmap" +Idemo_still_life.pov +O"$root/etc/povray-qmap/3.7/x.ppm" +FP +W8 +H8 -D -V 2>&1) &&
   fail "a write into $root/etc/povray-qmap/3.7 was permitted"
