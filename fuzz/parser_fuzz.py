@@ -2,9 +2,12 @@
 """Mutation fuzzer for povray-qmap's qmap block parser (and the render behind it).
 
 Each round takes a seed scene (fuzz/corpus/parser/*.pov: small scenes whose qmap
-blocks come from the project's scenes and include files), mutates its qmap
-blocks (numbers replaced by special values, tokens deleted, duplicated or
-swapped, keywords inserted, braces dropped, mark strings rewritten), renders it
+blocks come from the project's scenes and include files, and hand-written
+seeds with lines blocks), mutates its qmap blocks or its lines blocks (numbers
+replaced by special values, tokens deleted, duplicated or swapped, keywords of
+either grammar inserted, braces dropped, mark strings rewritten), or adds a
+random lines block (kinds, widths and bands, angle, samples, a qmap inside) to
+a finish, so that the two grammars meet; renders it
 at 32x24 with one thread and checks that povray-qmap
 
   * never dies by a signal (segfault, abort, sanitizer report under ASan),
@@ -18,7 +21,7 @@ Deterministic for a given --seed.
   fuzz/parser_fuzz.py --seconds 60 [--povray build/bin/povray-qmap]
   fuzz/parser_fuzz.py --replay DIR_OR_FILES...  (regression mode: every file must pass;
                                                  a "// expect: ok|error" line fixes the verdict)
-  fuzz/parser_fuzz.py --make-seeds               (rewrites fuzz/corpus/parser from scenes/)
+  fuzz/parser_fuzz.py --make-seeds               (rewrites fuzz/corpus/parser/seed*.pov from scenes/)
 """
 import argparse
 import glob
@@ -54,14 +57,22 @@ KEYWORDS = ["gap", "gap_base", "gap_bands", "width", "width_base", "width_bands"
             "fracture { angle %s angle_base %s angle_bands %s samples %s }",
             "screen_gap %s", "screen_gap 0.02 screen_foreshortening %s",
             "pattern { bozo scale %s threshold %s threshold_base %s threshold_bands %s }"]
+# Items of a `lines` block (reference section 14), each kind as a switch and as a block.
+LINE_ITEMS = "width %s width_base %s width_bands %s color rgbt <0, 0, 0, %s>"
+LINES_KEYWORDS = ["profile %s", "inner %s", "boundary %s", "angle %s", "samples %s",
+                  "profile { " + LINE_ITEMS + " }", "inner { " + LINE_ITEMS + " angle %s }",
+                  "boundary { off " + LINE_ITEMS + " }", "profile { width %s }", "inner { angle %s }",
+                  "qmap { scale %s marks { \"%s\" } }", "qmap { gap %s gap_base %s gap_bands %s }",
+                  "qmap { pattern { bozo threshold %s } }", "lines { }", "{", "}", "off", "on"]
 NUMBER = re.compile(r"(?<![A-Za-z_0-9.])-?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?|(?<![A-Za-z_0-9])\.\d+")
 TOKEN = re.compile(r"\"[^\"]*\"|[A-Za-z_][A-Za-z_0-9]*|-?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?|\S")
 
 
-def qmap_blocks(text):
-    """(start, end) of every `qmap { ... }` (braces matched), outermost only."""
+def qmap_blocks(text, keyword="qmap"):
+    """(start, end) of every `qmap { ... }` (or `lines { ... }`: keyword), braces matched,
+    outermost only."""
     spans, i = [], 0
-    for m in re.finditer(r"\bqmap\s*\{", text):
+    for m in re.finditer(r"\b%s\s*\{" % keyword, text):
         if m.start() < i:
             continue
         depth, j = 0, m.end() - 1
@@ -82,7 +93,22 @@ def value(rng):
     return rng.choice(SPECIAL) if rng.random() < 0.7 else repr(round(rng.uniform(-5, 70), rng.choice([0, 1, 3])))
 
 
-def mutate_block(block, rng):
+def fill(kw, rng):
+    """A keyword template with values (and, for marks, a mark string)."""
+    n = kw.count("%s")
+    if kw.startswith("marks") or "marks {" in kw:
+        parts = []
+        for k in range(n):
+            if kw.split("%s")[k].rstrip().endswith('"'):
+                parts.append("".join(rng.choice("0110x") for _ in range(rng.choice([1, 2, 4, 8, 9]))))
+            else:
+                parts.append(value(rng))
+        return kw % tuple(parts)
+    return kw % tuple(value(rng) for _ in range(n))
+
+
+def mutate_block(block, rng, keywords=None):
+    keywords = keywords or KEYWORDS
     for _ in range(1 if rng.random() < 0.6 else rng.randint(2, 4)):
         kind = rng.randrange(7)
         if kind <= 1:  # replace a number
@@ -100,14 +126,10 @@ def mutate_block(block, rng):
         elif kind == 3:  # duplicate a token
             block = block[:t.start()] + t.group() + " " + block[t.start():]
         elif kind == 4:  # insert a keyword with values
-            kw = rng.choice(KEYWORDS)
+            kw = rng.choice(keywords)
             if "%s" in kw:
-                n = kw.count("%s")
-                if kw.startswith("marks"):
-                    kw = kw % "".join(rng.choice("0110x") for _ in range(rng.choice([1, 2, 4, 8, 9])))
-                else:
-                    kw = kw % tuple(value(rng) for _ in range(n))
-            elif kw in ("{", "}", ",", "\"0101\"", "qmap { }"):
+                kw = fill(kw, rng)
+            elif kw in ("{", "}", ",", "\"0101\"", "qmap { }", "lines { }", "on", "off"):
                 pass
             else:
                 kw = kw + " " + value(rng)
@@ -125,7 +147,26 @@ def mutate_block(block, rng):
     return block
 
 
+def random_lines(rng):
+    """A lines block of random kinds, widths, bands, angle, samples and, now and then, a qmap."""
+    items = []
+    for _ in range(rng.randint(1, 5)):
+        items.append(fill(rng.choice(LINES_KEYWORDS[:13]), rng))
+    return "lines { " + " ".join(items) + " }"
+
+
 def mutate(text, rng):
+    """Mutates the scene's qmap blocks or its lines blocks; now and then adds a lines block
+    to a finish that has a qmap, so that the two grammars meet."""
+    lines = qmap_blocks(text, "lines")
+    if rng.random() < 0.15:
+        m = re.search(r"finish\s*\{", text)
+        if m:
+            text = text[:m.end()] + " " + random_lines(rng) + " " + text[m.end():]
+        return text
+    if lines and rng.random() < 0.35:
+        start, end = rng.choice(lines)
+        return text[:start] + mutate_block(text[start:end], rng, LINES_KEYWORDS) + text[end:]
     spans = qmap_blocks(text)
     if not spans:
         return text
@@ -217,7 +258,7 @@ plane { y, -1 pigment { color rgb 0.9 } finish { qmap { scale 0.1 marks { "00000
 
 def make_seeds(povray):
     os.makedirs(CORPUS, exist_ok=True)
-    for f in glob.glob(os.path.join(CORPUS, "*.pov")):
+    for f in glob.glob(os.path.join(CORPUS, "seed*.pov")):  # the hand-written seeds stay
         os.remove(f)
     sources = sorted(glob.glob(os.path.join(ROOT, "scenes", "*.pov")) +
                      glob.glob(os.path.join(ROOT, "tests", "render", "scenes", "*.pov")) +
