@@ -11,6 +11,9 @@
 //     channel lies in 0..alpha;
 //   * evaluation is deterministic: a second shade gives the same bits;
 //   * fracture() never reports more than kMaxImages images.
+// The sets cover every part of the model: squiggle and fracture, slab sets,
+// binary textures, M and the fracture angle adapting to I, screen-stable
+// and tone-true marks, stacks, footprints.
 // A violated check calls abort(), which libFuzzer (or the replay main)
 // reports as a crash with the input saved.
 //
@@ -19,6 +22,7 @@
 //     -Ilibqmap/include -Ilibqmap/src fuzz/qmap_params_fuzz.cpp <libqmap sources>
 // The same file also builds without libFuzzer, with fuzz/replay_main.cpp,
 // to replay the corpus under any compiler (tests/hardening).
+#include <qmap/pattern.h>
 #include <qmap/qmap.h>
 #include <qmap/stack.h>
 
@@ -31,6 +35,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -162,6 +167,25 @@ CompositeParams composite(Reader& r, const CompositeParams& base) {
     return c;
 }
 
+// A binary texture's values (section 15): a deterministic function of the
+// point with values in [0, 1], or (kind 3) outside it and NaN, as a
+// user-defined function pattern can give.
+class FuzzPattern : public PatternEvaluator {
+public:
+    explicit FuzzPattern(int kind) : kind_(kind) {}
+    double value(const Vec3& x, void*) const override {
+        switch (kind_) {
+        case 0: return x.x - std::floor(x.x);                           // a ramp along x
+        case 1: return 0.5 + 0.5 * std::sin(3.0 * x.x + 5.0 * x.y + 7.0 * x.z);
+        case 2: return 0.25 * (std::floor(x.y * 4.0) - 4.0 * std::floor(x.y));  // four steps in [0, 1)
+        default: return x.z > 1.0 ? std::numeric_limits<double>::quiet_NaN() : 2.0 * x.z - 0.5;
+        }
+    }
+    std::string describe() const override { return "fuzz" + std::to_string(kind_); }
+private:
+    int kind_;
+};
+
 QMapParams params(Reader& r) {
     QMapParams p;
     p.objectFromQMap = transform(r);
@@ -209,6 +233,34 @@ QMapParams params(Reader& r) {
                 m += b < 4 ? static_cast<char>('2' + b) : ((b & 1u) ? '1' : '0');
             }
             p.marks.push_back(m);
+        }
+    }
+    if (r.flag()) {  // binary textures in the slots after the slab sets (at most 3 together; 4 is invalid)
+        const int n = 1 + r.byte() % 3;
+        for (int j = 0; j < n; ++j)
+            p.patterns.push_back(PatternParams{std::make_shared<FuzzPattern>(r.byte() % 4), adaptive(r, 0.5, 0.0, 1.0)});
+    }
+    if (r.flag()) {  // M adapting to I (reference 5.1.1)
+        if (r.flag()) p.frameAdaptation.scaleBase = vec(r, 0.0, 3.0), p.frameAdaptation.scaleBands = r.in(0.0, 6.0);
+        if (r.flag()) p.frameAdaptation.rotateBase = vec(r, -90.0, 90.0), p.frameAdaptation.rotateBands = r.in(0.0, 6.0);
+    }
+    if (p.fracture && r.flag()) p.fracture->angleBase = r.in(0.0, 4.0), p.fracture->angleBands = r.in(0.0, 17.0);
+    if (r.flag()) {  // screen-stable marks (reference 5.9)
+        p.screenGap = r.in(0.0, 0.2);
+        p.screenForeshortening = r.flag();
+        p.imageWidth = r.in(1.0, 4000.0);
+    }
+    if (r.flag()) {  // tone-true marks (reference 5.10)
+        p.tone.on = true;
+        if (r.flag()) p.tone.gamma = r.in(0.0, 3.0);
+        if (r.flag()) {
+            const int n = r.byte() % 6;
+            double I = 0.0, share = 0.0;
+            for (int k = 0; k < n; ++k) {
+                I = r.flag() ? r.in(0.0, 1.0) : I + r.in(0.0, 0.4);
+                share = r.flag() ? r.in(0.0, 1.0) : share + r.in(0.0, 0.4);
+                p.tone.curve.push_back({I, share});
+            }
         }
     }
     p.in = composite(r, p.in);
@@ -293,6 +345,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         if (r.flag()) {  // a pixel footprint and ray direction (filtered marks), any values
             in.direction = r.flag() ? Vec3(r.any(), r.any(), r.any()) : vec(r, -1.0, 1.0);
             in.footprint = r.flag() ? r.any() : r.in(0.0, 0.1);
+            if (r.flag()) in.pixelFootprint = r.flag() ? r.any() : in.footprint * r.in(1.0, 4.0);  // a supersample's pixel
         }
         const bool finiteIn = std::isfinite(in.light.r) && std::isfinite(in.light.g) &&
                               std::isfinite(in.light.b) && std::isfinite(in.diffuse.r) &&

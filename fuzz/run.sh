@@ -6,6 +6,7 @@
 # build/fuzz/*-findings/; the exit status is 1 when there is any.
 #
 # Usage: fuzz/run.sh [SECONDS] [--params | --parser]
+# Exit 77 with --params where there is no clang++ (nothing was fuzzed).
 # Environment: QMAP_BUILD_DIR [build], QMAP_POVRAY [BUILD/bin/povray-qmap],
 #              CXX_FUZZ [clang++], FUZZ_SEED [time-based]
 set -euo pipefail
@@ -38,6 +39,13 @@ status=0
 if [ "$which" != parser ]; then
   # ---- libqmap: libFuzzer (one translation unit, as the unity build) ------
   cxx=${CXX_FUZZ:-clang++}
+  if ! command -v "$cxx" > /dev/null; then
+    echo "fuzz: no $cxx (Debian package clang; CXX_FUZZ names another): the libqmap fuzzer is not built" >&2
+    [ "$which" = params ] && exit 77  # skipped (ctest hardening.libfuzzer)
+    which=parser
+  fi
+fi
+if [ "$which" != parser ]; then
   fuzzer=$out/qmap_params_fuzz
   unity=$out/qmap_unity.cpp
   # libqmap's own source list (QMAP_SOURCES in libqmap/CMakeLists.txt), never a copy of it; as

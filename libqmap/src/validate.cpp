@@ -267,8 +267,9 @@ std::string checkFrameAdaptation(const FrameAdaptation& f) {
         f.scaleBands >= 2.0) {
         const double k = f.scaleBands - 1.0;
         const Vec3 top(std::pow(f.scaleBase.x, k), std::pow(f.scaleBase.y, k), std::pow(f.scaleBase.z, k));
-        const Vec3 inverse(1.0 / top.x, 1.0 / top.y, 1.0 / top.z);
-        if (!finite(top) || !finite(inverse) || !(top.x > 0.0 && top.y > 0.0 && top.z > 0.0)) {
+        const bool positive = top.x > 0.0 && top.y > 0.0 && top.z > 0.0;  // (no division by a zero below)
+        const Vec3 inverse = positive ? Vec3(1.0 / top.x, 1.0 / top.y, 1.0 / top.z) : Vec3(0.0);
+        if (!finite(top) || !positive || !finite(inverse)) {
             s = "scale adapted over scale_bands must stay finite and > 0, with a finite inverse (got scale_base^(scale_bands - 1) = " +
                 detail::vec(f.scaleBase) + "^" + number(k) + " = " + detail::vec(top) + ")";
         }

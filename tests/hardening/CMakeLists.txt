@@ -4,6 +4,8 @@
 #   hardening.asan_ubsan_unit   libqmap + its unit tests + the fuzz corpus replay, built
 #                               with -fsanitize=address,undefined in a sub-build
 #                               (labels unit;hardening: CI runs it; ~2 min cold, ccache warm ~30 s)
+#   hardening.libfuzzer         fuzz/run.sh --params: the libFuzzer harness built with clang,
+#                               the corpus replayed, 20 s of fuzzing (unit; 77 without clang)
 #   hardening.tsan_verdict      sanitize.sh --tsan-render's verdict on synthetic reports (unit)
 #   hardening.qmap_memory       bytes per Q-map against the paper's 41 + |H| numbers (unit)
 #   hardening.many_qmaps        a 10,000-Q-map scene parses and renders (render)
@@ -29,6 +31,14 @@ add_test(NAME hardening.tsan_verdict
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tsan_verdict_test.sh ${QMAP_HARDENING_ROOT}/scripts/tsan-verdict.sh
           ${CMAKE_CURRENT_BINARY_DIR}/tsan_verdict)
 set_tests_properties(hardening.tsan_verdict PROPERTIES LABELS "unit;hardening")
+
+# The libqmap fuzzer itself (libFuzzer, clang): built from libqmap's own source list by
+# fuzz/run.sh, then run on the corpus (every input replayed) and for 20 s beyond it, with
+# ASan + UBSan. Skipped (77) where clang++ is not installed.
+add_test(NAME hardening.libfuzzer
+  COMMAND ${CMAKE_COMMAND} -E env QMAP_BUILD_DIR=${CMAKE_CURRENT_BINARY_DIR}/libfuzzer FUZZ_SEED=1
+          ${QMAP_HARDENING_ROOT}/fuzz/run.sh 20 --params)
+set_tests_properties(hardening.libfuzzer PROPERTIES LABELS "unit;hardening" TIMEOUT 900 SKIP_RETURN_CODE 77)
 
 add_executable(qmap_memory qmap_memory.cpp)
 target_link_libraries(qmap_memory PRIVATE qmap::qmap)
