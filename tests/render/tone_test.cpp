@@ -23,7 +23,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <iostream>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -144,23 +146,44 @@ ToneCurve tone_curve(const Image& drawing, const Image& photo, int r) {
   return c;
 }
 
-// The tone-true ink-on-paper styles: their index in QMap_Styles[] and name.
+// The tone-true ink-on-paper styles, by name.
 struct Style {
-  int index;
   const char* name;
 };
 void PrintTo(const Style& s, std::ostream* os) { *os << s.name; }
 const Style kStyles[] = {
-    {1, "Cross_Hatch"}, {2, "Parallel_Hatch"}, {3, "Half_Tone"}, {4, "Pen_And_Ink"},
-    {7, "Copperplate"}, {8, "Scribble"}, {9, "Stipple"}, {22, "Charcoal"},
-    {23, "Line_Engraving"}, {24, "Tonal_Art_Map"}, {25, "Crackle_Stipple"},
+    {"Cross_Hatch"}, {"Parallel_Hatch"}, {"Half_Tone"}, {"Pen_And_Ink"}, {"Copperplate"}, {"Scribble"},
+    {"Stipple"}, {"Charcoal"}, {"Line_Engraving"}, {"Tonal_Art_Map"}, {"Crackle_Stipple"},
 };
+
+// A style's index in QMap_Styles[]: its place in qmap_styles.inc's one list,
+// QMap_Styles_List() (a QMap_Styles_Entry("<Name>", ...) line a style, in order); -1 and a
+// failure where the name is not there.
+int style_index(const std::string& name) {
+  std::ifstream in(config().include_dir / "qmap_styles.inc");
+  const std::regex entry(R"re(^\s*QMap_Styles_Entry\("([A-Za-z_0-9]+)")re");
+  std::string line;
+  int index = 0;
+  while (std::getline(in, line)) {
+    std::smatch m;
+    if (!std::regex_search(line, m, entry)) continue;
+    if (m[1] == name) return index;
+    ++index;
+  }
+  ADD_FAILURE() << "no QMap_Styles_Entry(\"" << name << "\", ...) in " << (config().include_dir / "qmap_styles.inc");
+  return -1;
+}
+
+// The Declare of Cross_Hatch, the style the single-style tests draw.
+std::string cross_hatch() { return "Style=" + std::to_string(style_index("Cross_Hatch")); }
 
 // About two mark periods on the tone sphere at kW pixels: the slab styles' default screen_gap
 // (0.01 of the width, 6.4 px) in their lightest bands, and the pattern styles' marks.
 constexpr int kBlurRadius = 24;
 
-ToneCurve measure(const std::string& name, int index, bool tone) {
+ToneCurve measure(const std::string& name, bool tone) {
+  const int index = style_index(name);
+  if (index < 0) return ToneCurve{};
   const fs::path dir = fresh_dir("ToneSphere", name + (tone ? "" : "_eq9"));
   const Image photo = render_tone(dir, "photo", {"Style=" + std::to_string(index), "Photo=1"});
   const Image draw = render_tone(dir, "drawing", {"Style=" + std::to_string(index), tone ? "Tone=1" : "Tone=0"});
@@ -172,7 +195,7 @@ class ToneSphere : public ::testing::TestWithParam<Style> {};
 
 TEST_P(ToneSphere, CarriesThePhotosTone) {
   const Style s = GetParam();
-  const ToneCurve c = measure(s.name, s.index, true);
+  const ToneCurve c = measure(s.name, true);
   std::cout << "[ tone ] " << s.name << "\n" << c.text << std::flush;
   ASSERT_EQ(c.drawing.size(), 8u) << "every tenth of L from 0.1 to 0.9 on the sphere\n" << c.text;
   EXPECT_TRUE(c.monotone) << c.text;
@@ -185,7 +208,7 @@ INSTANTIATE_TEST_SUITE_P(Styles, ToneSphere, ::testing::ValuesIn(kStyles),
                          [](const ::testing::TestParamInfo<Style>& i) { return std::string(i.param.name); });
 
 TEST(Tone, PapersEq9MissesTheTone) {  // the mutation: the same style without the solve
-  const ToneCurve c = measure("Cross_Hatch", 1, false);
+  const ToneCurve c = measure("Cross_Hatch", false);
   std::cout << "[ tone ] Cross_Hatch, tone off\n" << c.text << std::flush;
   EXPECT_TRUE(c.span < 0.6 || c.mean_error > 0.08) << c.text;
 }
@@ -194,7 +217,7 @@ TEST(Tone, PapersEq9MissesTheTone) {  // the mutation: the same style without th
 // ctest: qmap_render_test --gtest_also_run_disabled_tests --gtest_filter='*Eq9Table').
 TEST(Tone, DISABLED_PapersEq9Table) {
   for (const Style& s : kStyles) {
-    const ToneCurve c = measure(s.name, s.index, false);
+    const ToneCurve c = measure(s.name, false);
     std::cout << "[ tone ] " << s.name << ", tone off\n" << c.text << std::flush;
   }
 }
@@ -227,7 +250,7 @@ TEST(Tone, MarksKeepTheirSizeOnTheImage) {
   for (const char* screen : {"", "0"}) {  // the styles' default, then the mutation: object space
     std::vector<double> spacing;
     for (double r : sizes) {
-      std::vector<std::string> d = {"Style=1", "Size=" + std::to_string(r)};
+      std::vector<std::string> d = {cross_hatch(), "Size=" + std::to_string(r)};
       if (*screen) d.push_back(std::string("Screen_Gap=") + screen);
       const Image im = render_tone(dir, "size" + std::to_string(r) + "_" + (*screen ? "object" : "default"), d, 1, 320, 240);
       ASSERT_TRUE(im.valid());
@@ -251,8 +274,8 @@ TEST(Tone, MarksKeepTheirSizeOnTheImage) {
 // drawing comes within 0.08 of the photo's square root, far above the photo itself.
 TEST(Tone, StyleGammaLightensTheDrawing) {
   const fs::path dir = fresh_dir("Tone", "StyleGammaLightensTheDrawing");
-  const Image photo = render_tone(dir, "photo", {"Style=1", "Photo=1"});
-  const Image draw = render_tone(dir, "drawing", {"Style=1", "Tone_Gamma=0.5"});
+  const Image photo = render_tone(dir, "photo", {cross_hatch(), "Photo=1"});
+  const Image draw = render_tone(dir, "drawing", {cross_hatch(), "Tone_Gamma=0.5"});
   ASSERT_TRUE(photo.valid() && draw.valid());
   const ToneCurve c = tone_curve(draw, photo, kBlurRadius);
   std::cout << "[ tone ] Cross_Hatch, QMap_Style_Tone_Gamma 0.5\n" << c.text << std::flush;
@@ -265,7 +288,7 @@ TEST(Tone, StyleGammaLightensTheDrawing) {
 
 TEST(Tone, OneAndTwoThreadsAgree) {
   const fs::path dir = fresh_dir("Tone", "OneAndTwoThreadsAgree");
-  const Image a = render_tone(dir, "wt1", {"Style=1"}, 1), b = render_tone(dir, "wt2", {"Style=1"}, 2);
+  const Image a = render_tone(dir, "wt1", {cross_hatch()}, 1), b = render_tone(dir, "wt2", {cross_hatch()}, 2);
   ASSERT_TRUE(a.valid() && b.valid());
   EXPECT_TRUE(diff(a, b).identical()) << diff(a, b).summary();
 }
