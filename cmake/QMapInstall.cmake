@@ -5,7 +5,8 @@
 #   tools   bin/qmap-compare, qmap-mesh, qmap-video (their own rules), bin/qmap-farm and its
 #           package share/povray-qmap/python/qmap_farm/, their man pages
 #   docs    share/doc/povray-qmap/: README.md, docs/ (reference, styles, images),
-#           tools/README.md, tools/qmap-farm/README.md, examples/demo_still_life.pov
+#           tools/README.md, tools/qmap-farm/README.md, examples/ (scenes/: the demo, the
+#           paper's figures and their .ini files, gallery/)
 #   qmap    libqmap: headers, libqmap.a, CMake package, qmap.pc (libqmap/CMakeLists.txt)
 # The tree is relocatable: povray-qmap finds its include files in ../share/povray-qmap/include
 # from its own directory (pov_patch/unix-qmap-relocatable-library-path.patch), qmap-video
@@ -90,5 +91,9 @@ install(FILES ${PROJECT_SOURCE_DIR}/tools/README.md DESTINATION ${QMAP_INSTALL_D
         COMPONENT docs)
 install(FILES ${PROJECT_SOURCE_DIR}/tools/qmap-farm/README.md
         DESTINATION ${QMAP_INSTALL_DOCDIR}/tools/qmap-farm COMPONENT docs)
-install(FILES ${PROJECT_SOURCE_DIR}/scenes/demo_still_life.pov
-        DESTINATION ${QMAP_INSTALL_DOCDIR}/examples COMPONENT docs)
+# The example scenes: each one's header gives a command line that renders it from any
+# folder (the meshes they include are installed beside the include files).
+file(GLOB QMAP_EXAMPLE_SCENES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*.pov ${PROJECT_SOURCE_DIR}/scenes/*.ini)
+file(GLOB QMAP_EXAMPLE_GALLERY CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/gallery/*.pov)
+install(FILES ${QMAP_EXAMPLE_SCENES} DESTINATION ${QMAP_INSTALL_DOCDIR}/examples COMPONENT docs)
+install(FILES ${QMAP_EXAMPLE_GALLERY} DESTINATION ${QMAP_INSTALL_DOCDIR}/examples/gallery COMPONENT docs)

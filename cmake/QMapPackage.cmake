@@ -47,7 +47,7 @@ cpack_add_component(qmap)
 set(CPACK_DEBIAN_MAIN_PACKAGE_NAME povray-qmap)
 set(CPACK_DEBIAN_MAIN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_MAIN_PACKAGE_DEPENDS "povray (>= 1:3.7.0.10)")
-set(CPACK_DEBIAN_MAIN_PACKAGE_SUGGESTS "povray-qmap-tools")
+set(CPACK_DEBIAN_MAIN_PACKAGE_SUGGESTS "povray-qmap-tools, povray-examples")
 set(CPACK_DEBIAN_MAIN_DESCRIPTION
 "POV-Ray 3.7 with Q-mapping non-photorealistic rendering
 povray-qmap is Debian's POV-Ray 3.7.0.10 with P. Hall's Q-mapping (Computer
@@ -63,8 +63,10 @@ set(CPACK_DEBIAN_MAIN_PACKAGE_CONTROL_EXTRA ${PROJECT_SOURCE_DIR}/packaging/conf
 set(CPACK_DEBIAN_TOOLS_PACKAGE_NAME povray-qmap-tools)
 set(CPACK_DEBIAN_TOOLS_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_TOOLS_PACKAGE_DEPENDS "povray-qmap (= ${QMAP_DEB_VERSION}), python3")
-set(CPACK_DEBIAN_TOOLS_PACKAGE_RECOMMENDS "openimageio-tools, ffmpeg")
-set(CPACK_DEBIAN_TOOLS_PACKAGE_SUGGESTS "slurm-wlm")
+set(CPACK_DEBIAN_TOOLS_PACKAGE_RECOMMENDS "openimageio-tools")
+# ffmpeg only for qmap-video's clips (--mp4, video inputs): 33 packages, 154 MB; qmap-video
+# says how to install it where a step needs it.
+set(CPACK_DEBIAN_TOOLS_PACKAGE_SUGGESTS "ffmpeg, slurm-wlm")
 set(CPACK_DEBIAN_TOOLS_DESCRIPTION
 "tools for povray-qmap: image comparison, meshes, video, render farms
 The command-line tools of povray-qmap (POV-Ray 3.7 with Q-mapping):

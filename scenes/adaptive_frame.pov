@@ -3,6 +3,7 @@
 // from the dark side to the light. Middle: scale_base spaces them 1.8 times wider per
 // band. Right: the fracture's angle grows from 3 to 48 degrees per band (angle_base 4).
 //   povray-qmap +Iscenes/adaptive_frame.pov +W480 +H180
+// From any folder, the installed copy: povray-qmap +I/usr/share/doc/povray-qmap/examples/adaptive_frame.pov +Oadaptive_frame.png +W480 +H180
 #version 3.7;
 global_settings { assumed_gamma 1 }
 camera { location <0, 0, -10> look_at 0 angle 48 right x*image_width/image_height }

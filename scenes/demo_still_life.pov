@@ -1,5 +1,6 @@
 // povray-qmap demo: a cross-hatched CSG still life.
 // Render: scripts/demo.sh   (or povray-qmap +Iscenes/demo_still_life.pov +W640 +H480)
+// From any folder, the installed copy: povray-qmap +I/usr/share/doc/povray-qmap/examples/demo_still_life.pov +Odemo_still_life.png +W640 +H480
 //
 // Every surface carries one Q-map that draws ink where the light is dark:
 // the gap between slabs shrinks in darker bands (gap_base, gap_bands) and the

@@ -6,6 +6,7 @@
 //   povray-qmap fig01_style_animation.ini
 // One still (the middle frame):
 //   povray-qmap +Ifig01_style_animation.pov +K0.5 +W320 +H320
+// From any folder, the installed copy: povray-qmap +I/usr/share/doc/povray-qmap/examples/fig01_style_animation.pov +Ofig01_style_animation.png +K0.5 +W320 +H320
 //
 // How: a stack of two Q-maps on the vase.
 //  1. The drawing: ink and paper are laid over the lit colour L (A_OVER_B) with opacity

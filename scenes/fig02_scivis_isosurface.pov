@@ -5,6 +5,7 @@
 // the light, the denser the lines. The surface is an isosurface (a lumpy "molecule").
 //
 // Render: povray-qmap +Ifig02_scivis_isosurface.pov +W640 +H480
+// From any folder, the installed copy: povray-qmap +I/usr/share/doc/povray-qmap/examples/fig02_scivis_isosurface.pov +Ofig02_scivis_isosurface.png +W640 +H480
 #version 3.7;
 #include "qmap_styles.inc"
 

@@ -4,6 +4,7 @@
 // island, flat toon bands (QMap_Toon) with black ink lines in the darkest band.
 //
 // Render a still:     povray-qmap +Ifig03_cartoon.pov +W640 +H400
+// From any folder, the installed copy: povray-qmap +I/usr/share/doc/povray-qmap/examples/fig03_cartoon.pov +Ofig03_cartoon.png +W640 +H400
 // Render the moving sea (24 frames):
 //   povray-qmap +Ifig03_cartoon.pov +W320 +H200 +KFI1 +KFF24 +KI0 +KF1
 #version 3.7;

@@ -14,6 +14,7 @@
 //
 // Render the still (clock 0.5, the head facing the camera):
 //   povray-qmap +Ifig03_face.pov +W480 +H360
+// From any folder, the installed copy: povray-qmap +I/usr/share/doc/povray-qmap/examples/fig03_face.pov +Ofig03_face.png +W480 +H360
 // Render the turning head (24 frames; the .ini names the scene relative to the working
 // directory, so run it from scenes/, or from anywhere with +IDIR/fig03_face.pov):
 //   povray-qmap fig03_face.ini

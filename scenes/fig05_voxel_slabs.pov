@@ -32,6 +32,7 @@
 // 4 pixels per voxel (render 256 x 256). 0 (default) is the figure.
 //
 // Render (from any folder): povray-qmap +Ifig05_voxel_slabs.pov +W320 +H240
+// From any folder, the installed copy: povray-qmap +I/usr/share/doc/povray-qmap/examples/fig05_voxel_slabs.pov +Ofig05_voxel_slabs.png +W320 +H240
 #version 3.7;
 #include "qmap.inc"
 #if (!file_exists("skull_voxels.inc"))

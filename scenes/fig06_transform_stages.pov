@@ -13,6 +13,7 @@
 // its labels lie below y = -0.95.
 //
 // Render: povray-qmap +Ifig06_transform_stages.pov +W720 +H240
+// From any folder, the installed copy: povray-qmap +I/usr/share/doc/povray-qmap/examples/fig06_transform_stages.pov +Ofig06_transform_stages.png +W720 +H240
 #version 3.7;
 #include "qmap.inc"
 

@@ -5,6 +5,7 @@
 // the wall behind the bottle (broken, rotated blocks of hatching with blank cracks).
 //
 // Render: povray-qmap +Ifig07_squiggle_fracture.pov +W640 +H480
+// From any folder, the installed copy: povray-qmap +I/usr/share/doc/povray-qmap/examples/fig07_squiggle_fracture.pov +Ofig07_squiggle_fracture.png +W640 +H480
 #version 3.7;
 #include "qmap_styles.inc"
 #include "qmap_objects.inc"

@@ -20,6 +20,7 @@
 // rgb 0.92.
 //
 // Render: povray-qmap +Ifig08_slab_sets.pov +W900 +H300
+// From any folder, the installed copy: povray-qmap +I/usr/share/doc/povray-qmap/examples/fig08_slab_sets.pov +Ofig08_slab_sets.png +W900 +H300
 #version 3.7;
 #include "qmap.inc"
 

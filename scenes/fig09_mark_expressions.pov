@@ -21,6 +21,7 @@
 // slab planes through each tile's centre.
 //
 // Render: povray-qmap +Ifig09_mark_expressions.pov +W800 +H600
+// From any folder, the installed copy: povray-qmap +I/usr/share/doc/povray-qmap/examples/fig09_mark_expressions.pov +Ofig09_mark_expressions.png +W800 +H600
 #version 3.7;
 #include "qmap_styles.inc"
 

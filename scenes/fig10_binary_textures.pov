@@ -14,6 +14,7 @@
 //    body, so it supports only three of these regions.
 //
 // Render: povray-qmap +Ifig10_binary_textures.pov +W720 +H480
+// From any folder, the installed copy: povray-qmap +I/usr/share/doc/povray-qmap/examples/fig10_binary_textures.pov +Ofig10_binary_textures.png +W720 +H480
 //
 // For the picture test (tests/render/figures_test.cpp), Declare=Fig10_Ball=N renders the
 // ball's Q-map with other colours but the same texture G: 1 photoreal (L everywhere),

@@ -10,6 +10,7 @@
 // darkest tone under the objects' shadows.
 //
 // Render: povray-qmap +Ifig11_still_life.pov +W640 +H480
+// From any folder, the installed copy: povray-qmap +I/usr/share/doc/povray-qmap/examples/fig11_still_life.pov +Ofig11_still_life.png +W640 +H480
 //
 // For the picture test (tests/render/figures_test.cpp), Declare=Fig11_Variant=N:
 // 1 photoreal (the same scene without the drawing), 2 each object in a flat colour of

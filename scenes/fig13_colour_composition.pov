@@ -10,6 +10,7 @@
 //    in, so small "mirrors" show the reflected light (QMap_Fur).
 //
 // Render: povray-qmap +Ifig13_colour_composition.pov +W640 +H400
+// From any folder, the installed copy: povray-qmap +I/usr/share/doc/povray-qmap/examples/fig13_colour_composition.pov +Ofig13_colour_composition.png +W640 +H400
 //
 // For the picture test (tests/render/figures_test.cpp), Declare=Fig13_Tint=0 gives the
 // table the same finish without the tinting Q-map.

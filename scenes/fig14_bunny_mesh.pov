@@ -7,6 +7,7 @@
 // povray-qmap's library path (an installed povray-qmap has it beside qmap.inc), so from any
 // folder:
 //   povray-qmap +Ifig14_bunny_mesh.pov +W640 +H480
+// From any folder, the installed copy: povray-qmap +I/usr/share/doc/povray-qmap/examples/fig14_bunny_mesh.pov +Ofig14_bunny_mesh.png +W640 +H480
 // The edges were extracted for this camera (qmap-mesh --eye = the camera location).
 #version 3.7;
 #include "qmap_styles.inc"

@@ -5,6 +5,7 @@
 // camera, with no edge extraction.
 //
 // Render: povray-qmap +Ifig14_crate.pov +W400 +H300
+// From any folder, the installed copy: povray-qmap +I/usr/share/doc/povray-qmap/examples/fig14_crate.pov +Ofig14_crate.png +W400 +H300
 //
 // For the picture test (tests/render/figures_test.cpp), Declare=Fig14_Crate_Test=1 draws
 // the profile pure red and the inner lines pure blue over a plain white model, with the

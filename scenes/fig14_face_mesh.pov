@@ -9,6 +9,7 @@
 // povray-qmap's library path (an installed povray-qmap has it beside qmap.inc), so from any
 // folder:
 //   povray-qmap +Ifig14_face_mesh.pov +W400 +H400
+// From any folder, the installed copy: povray-qmap +I/usr/share/doc/povray-qmap/examples/fig14_face_mesh.pov +Ofig14_face_mesh.png +W400 +H400
 //
 // Declare=Face_Crease=DEGREES sets the crease angle [28]; Declare=Face_Test=1 draws the
 // lines alone, black on a white head with no hat (tests/render/figures_test.cpp).

@@ -13,6 +13,7 @@
 //   povray-qmap fig14_falling_bottle.ini
 // A still (clock 0.35, the bottle in mid-air):
 //   povray-qmap +Ifig14_falling_bottle.pov +W480 +H360 +K0.35
+// From any folder, the installed copy: povray-qmap +I/usr/share/doc/povray-qmap/examples/fig14_falling_bottle.pov +Ofig14_falling_bottle.png +W480 +H360 +K0.35
 //
 // Declare= switches for tests/render/figures_motion_test.cpp:
 //   Bottle_Test=1   the highlight Q-map's mask: in black, out white (the light unchanged)

@@ -7,6 +7,7 @@
 // the cut-away figure. Figures are the mesh2 vase of POV-Ray's samples.
 //
 // Render: povray-qmap +Ifig14_gallery.pov +W800 +H450
+// From any folder, the installed copy: povray-qmap +I/usr/share/doc/povray-qmap/examples/fig14_gallery.pov +Ofig14_gallery.png +W800 +H450
 #version 3.7;
 #include "qmap_styles.inc"
 #include "qmap_objects.inc"

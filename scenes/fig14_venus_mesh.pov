@@ -15,6 +15,7 @@
 // povray-qmap's library path (an installed povray-qmap has it beside qmap.inc), so from any
 // folder:
 //   povray-qmap +Ifig14_venus_mesh.pov +W320 +H400
+// From any folder, the installed copy: povray-qmap +I/usr/share/doc/povray-qmap/examples/fig14_venus_mesh.pov +Ofig14_venus_mesh.png +W320 +H400
 //
 // Declare=Venus_Test=N for tests/render/figures_test.cpp (colours only, never the texture G):
 // 1 the mask (in black, out white, the light unchanged), 2 photoreal (L everywhere on the

@@ -2,6 +2,7 @@
 // a cylinder, a sphere and the floor they stand on. Profile lines black and
 // heavier, inner lines (creases) black, boundary lines red.
 //   povray-qmap +Iscenes/lines_kinds.pov +W400 +H300
+// From any folder, the installed copy: povray-qmap +I/usr/share/doc/povray-qmap/examples/lines_kinds.pov +Olines_kinds.png +W400 +H300
 #version 3.7;
 global_settings { assumed_gamma 1 }
 camera { location <3, 4, -5> look_at <0, 0.5, 0> angle 50 right x*image_width/image_height }

@@ -7,6 +7,7 @@
 // Produces docs/images/contact_sheet.png:
 //   cd scenes/gallery && povray-qmap +Icontact_sheet.pov +O../../docs/images/contact_sheet.png \
 //       +W800 +H880 -A
+// From any folder, the installed copy: povray-qmap +I/usr/share/doc/povray-qmap/examples/gallery/contact_sheet.pov +Ocontact_sheet.png +W800 +H880 -A
 // (filtered marks need no anti-aliasing)
 #version 3.7;
 #include "qmap_styles.inc"

@@ -6,6 +6,7 @@
 // Produces docs/images/pattern_styles.png:
 //   cd scenes/gallery && povray-qmap +Ipattern_styles.pov +O../../docs/images/pattern_styles.png \
 //       +W900 +H470 -A
+// From any folder, the installed copy: povray-qmap +I/usr/share/doc/povray-qmap/examples/gallery/pattern_styles.pov +Opattern_styles.png +W900 +H470 -A
 #version 3.7;
 #include "qmap_styles.inc"
 global_settings { assumed_gamma 1.0 ambient_light 1 }

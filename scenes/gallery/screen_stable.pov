@@ -8,6 +8,7 @@
 // Produces docs/images/screen_gallery.png (object-space | screen_gap):
 //   cd scenes/gallery
 //   povray-qmap +Iscreen_stable.pov Declare=QMS=0 +W640 +H360 +Oobject.png
+// From any folder, the installed copy: povray-qmap +I/usr/share/doc/povray-qmap/examples/gallery/screen_stable.pov +Oscreen_stable.png Declare=QMS=0 +W640 +H360
 //   povray-qmap +Iscreen_stable.pov Declare=QMS=1 +W640 +H360 +Oscreen.png
 //   oiiotool object.png screen.png --mosaic:pad=4 2x1 -o ../../docs/images/screen_gallery.png
 // An animation walks down the colonnade (+KFI1 +KFF48: clock 0 to 1, the camera 6 units on):

@@ -40,6 +40,8 @@ for f in bin/povray-qmap bin/qmap-compare bin/qmap-mesh bin/qmap-video bin/qmap-
          share/doc/povray-qmap/docs/styles.md share/doc/povray-qmap/tools/README.md \
          share/doc/povray-qmap/tools/qmap-farm/README.md \
          share/doc/povray-qmap/examples/demo_still_life.pov \
+         share/doc/povray-qmap/examples/fig08_slab_sets.pov share/doc/povray-qmap/examples/fig03_face.ini \
+         share/doc/povray-qmap/examples/gallery/contact_sheet.pov \
          include/qmap/qmap.h "$lib/libqmap.a" "$lib/pkgconfig/qmap.pc" etc/povray-qmap/3.7/povray.conf; do
   [ -e "$p/$f" ] || fail "cmake --install did not install $f"
 done
@@ -91,6 +93,34 @@ object { Nefertiti pigment { color rgb 1 } }
 POV
 "$p/bin/povray-qmap" +Imesh.pov +Omesh.ppm +FP +W48 +H48 -D -V > mesh.log 2>&1 ||
   { tail -n 15 mesh.log >&2; fail "the moved povray-qmap did not find nefertiti.inc in share/povray-qmap/include"; }
+
+# every installed example renders from this unrelated folder by the command line its header
+# gives (at 48 x 36, two frames of an animation), into this folder, and the examples' folder
+# is left as it was
+ex=$p/share/doc/povray-qmap/examples
+before=$(cd "$ex" && find . | sort)
+n=0
+for scene in "$ex"/*.pov "$ex"/*.ini "$ex"/gallery/*.pov; do
+  name=$(basename "$scene"); stem=${name%.*}
+  case $name in *.ini) cmd=$(grep -m1 '^;   e.g. the installed copy: povray-qmap ' "$scene") ;;
+                *) cmd=$(grep -m1 '^// From any folder, the installed copy: povray-qmap ' "$scene") ;; esac
+  [ -n "$cmd" ] || fail "$name: its header gives no command line for the installed copy"
+  args=$(sed -e 's|^.*installed copy: povray-qmap ||' -e "s|/usr/share/doc/povray-qmap/examples|$ex|g" \
+             -e 's/+W[0-9]*/+W48/; s/+H[0-9]*/+H36/' <<<"$cmd")
+  [[ $name == *.pov && $args != *+W48* ]] && args="$args +W48 +H36"
+  [[ $name == *.ini ]] && args="$args +W48 +H36 +KFI1 +KFF2"
+  out=$stem  # the picture's name, or an animation's frames' (the .ini's Output_File_Name)
+  [[ $name == *.ini ]] && out=$(sed -n 's/^Output_File_Name=//p' "$scene")
+  rm -f "$out"*.png
+  # shellcheck disable=SC2086  # the header's options, word by word
+  "$p/bin/povray-qmap" $args -D -V > "example-$stem.log" 2>&1 ||
+    { tail -n 15 "example-$stem.log" >&2; fail "example $name did not render by its header's command: povray-qmap $args"; }
+  ls "$out"*.png > /dev/null 2>&1 || fail "example $name wrote no $out*.png into the working folder"
+  n=$((n + 1))
+done
+[ "$n" -ge 25 ] || fail "only $n examples are installed"
+[ "$(cd "$ex" && find . | sort)" = "$before" ] || fail "rendering the examples wrote into $ex"
+echo "install_test: $n installed examples rendered from $(pwd)"
 
 for t in qmap-compare qmap-mesh qmap-video qmap-farm; do
   out=$("$p/bin/$t" --version 2>&1) || fail "$t --version failed: $out"
