@@ -94,9 +94,21 @@ RunResult render(const fs::path& binary, const fs::path& scene, const fs::path& 
   const fs::path scratch = out_dir / (out_png.stem().string() + ".log");
   std::error_code ec;
   fs::remove(out_png, ec);
-  RunResult r = run_process(argv_for(opts.quiet), cwd, scratch, opts.timeout_seconds);
+  // POV-Ray gives its worker thread three seconds to start (vfe/vfesession.cpp,
+  // vfeSession::Initialize), stock and patched alike; on a loaded machine (ctest -j2 on two
+  // cores) it can miss them and fail with "Timed out waiting for worker thread startup"
+  // before reading the scene. That run says nothing about the scene: it is run again, up to
+  // twice.
+  auto run = [&](bool quiet) {
+    RunResult x = run_process(argv_for(quiet), cwd, scratch, opts.timeout_seconds);
+    for (int again = 0; again < 2 && (x.out + x.err).find("Timed out waiting for worker thread startup") != std::string::npos;
+         ++again)
+      x = run_process(argv_for(quiet), cwd, scratch, opts.timeout_seconds);
+    return x;
+  };
+  RunResult r = run(opts.quiet);
   if (opts.quiet && r.started && !r.ok() && !r.timed_out) {
-    RunResult loud = run_process(argv_for(false), cwd, scratch, opts.timeout_seconds);
+    RunResult loud = run(false);
     loud.command = r.command;  // report the original command, with the loud messages
     if (loud.exited == r.exited && loud.exit_code == r.exit_code && loud.signal == r.signal)
       return loud;
