@@ -85,6 +85,15 @@ const char* LinesReader::expected(LinesSection section) {
     }
 }
 
+std::string LinesReader::unknownItem(LinesSection section, std::string_view word) {
+    std::vector<std::string> items = detail::itemsOf(kLinesItems, section, linesStands);
+    if (isKind(section)) {
+        items.insert(items.begin(), {"on", "off"});
+        items.push_back("color");
+    }
+    return detail::unknownItem(word, linesSectionName(section), items);
+}
+
 std::string LinesReader::misplaced(LinesSection section, std::string_view keyword) {
     if (!isKind(section) || section == LinesSection::Inner || keyword != "angle") return "";
     return std::string("angle belongs to inner { } or to the lines block, not to ") + linesSectionName(section) +

@@ -203,5 +203,19 @@ TEST(LinesReader, BuildChecksTheWholeStyle) {
     EXPECT_THROW(r.build(320), std::invalid_argument);
 }
 
+TEST(LinesReader, UnknownItemsSuggestTheNearestKeyword) {
+    const std::string lines = LinesReader::unknownItem(LinesSection::Lines, "profil");
+    EXPECT_EQ(lines, "'profil' is not an item of lines (did you mean 'profile'?); its items are: profile, inner, "
+                     "boundary, angle, samples, qmap")
+        << lines;
+    const std::string inner = LinesReader::unknownItem(LinesSection::Inner, "widht");
+    EXPECT_EQ(inner, "'widht' is not an item of inner (did you mean 'width'?); its items are: on, off, width, "
+                     "width_base, width_bands, angle, color")
+        << inner;
+    const std::string profile = LinesReader::unknownItem(LinesSection::Profile, "angle");
+    EXPECT_EQ(profile.find("angle, "), std::string::npos) << profile;  // inner's alone
+    EXPECT_EQ(LinesReader::unknownItem(LinesSection::Lines, "zzzz").find("did you mean"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace qmap

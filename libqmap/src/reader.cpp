@@ -150,6 +150,16 @@ std::string notAnItem(Section section, std::string_view keyword) {
 
 }  // namespace
 
+std::string BlockReader::unknownItem(Section section, std::string_view word) {
+    std::vector<std::string> items = detail::itemsOf(kItems, section, [](Section a, Section b) { return a == b; });
+    if (section == Section::Block)
+        for (const char* t : {"translate", "rotate", "scale", "matrix", "transform"}) items.push_back(t);
+    if (takesColour(section)) items.insert(items.begin(), "color");
+    if (section == Section::Marks)
+        return "'" + std::string(word) + "' is not an item of marks: it holds mark strings, such as \"01111111\"";
+    return detail::unknownItem(word, sectionName(section), items);
+}
+
 BlockReader::BlockReader(const QMap& base) : params_(base.params()), base_(base) {}
 
 Item BlockReader::item(Section section, std::string_view keyword) {

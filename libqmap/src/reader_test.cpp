@@ -196,5 +196,31 @@ TEST(BlockReader, OperatorBandsReplaceTheSinglePairAndAreChecked) {
     EXPECT_EQ(problems[0].keyword, "in.operators[1]");
 }
 
+// A typo names the nearest keyword and the section's items; a word far from every
+// keyword names none.
+TEST(BlockReader, UnknownItemsSuggestTheNearestKeyword) {
+    const std::string gab = BlockReader::unknownItem(Section::Block, "gab");
+    EXPECT_EQ(gab.rfind("'gab' is not an item of qmap (did you mean 'gap'?); its items are: gap, gap_base, ", 0), 0u) << gab;
+    EXPECT_NE(gab.find("tone_curve, squiggle, fracture, slab_set, marks, in, out, pattern, translate, rotate, scale, "
+                       "matrix, transform"),
+              std::string::npos)
+        << gab;
+    EXPECT_NE(BlockReader::unknownItem(Section::Block, "widht").find("(did you mean 'width'?)"), std::string::npos);
+    EXPECT_NE(BlockReader::unknownItem(Section::Block, "Screen_Gap").find("(did you mean 'screen_gap'?)"), std::string::npos);
+    EXPECT_NE(BlockReader::unknownItem(Section::Squiggle, "amplitud").find("of squiggle (did you mean 'amplitude'?)"),
+              std::string::npos);
+    EXPECT_NE(BlockReader::unknownItem(Section::Fracture, "angel").find("(did you mean 'angle'?)"), std::string::npos);
+    EXPECT_NE(BlockReader::unknownItem(Section::SlabSet, "orgin").find("(did you mean 'origin'?)"), std::string::npos);
+    EXPECT_NE(BlockReader::unknownItem(Section::Pattern, "treshold").find("(did you mean 'threshold'?)"), std::string::npos);
+    EXPECT_NE(BlockReader::unknownItem(Section::AmplitudeNoise, "sample").find("(did you mean 'samples'?)"),
+              std::string::npos);
+    const std::string in = BlockReader::unknownItem(Section::In, "operator");
+    EXPECT_NE(in.find("of in (did you mean 'operators'?); its items are: color, operators, "), std::string::npos) << in;
+    const std::string far = BlockReader::unknownItem(Section::Block, "banana");
+    EXPECT_EQ(far.find("did you mean"), std::string::npos) << far;
+    EXPECT_EQ(far.rfind("'banana' is not an item of qmap; its items are: gap, ", 0), 0u) << far;
+    EXPECT_NE(BlockReader::unknownItem(Section::Marks, "gap").find("holds mark strings"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace qmap

@@ -54,6 +54,10 @@ public:
     // What may follow in `section`, for the parser's "expected" message,
     // e.g. "lines item: profile, inner, boundary, angle, samples, qmap or }".
     static const char* expected(LinesSection section);
+    // The message for a word that is no item of `section`, with the nearest
+    // keyword where one is close and the section's items (as
+    // BlockReader::unknownItem).
+    static std::string unknownItem(LinesSection section, std::string_view word);
     // The problem of a keyword that is an item of another section only (angle
     // in profile or boundary), or "".
     static std::string misplaced(LinesSection section, std::string_view keyword);

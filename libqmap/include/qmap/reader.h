@@ -57,6 +57,11 @@ public:
     static Item item(Section section, std::string_view keyword);
     // Whether `section` takes a colour (in and out).
     static bool takesColour(Section section) { return section == Section::In || section == Section::Out; }
+    // The message for a word that is no item of `section`: it names the
+    // nearest keyword by edit distance, where one is close ("did you mean
+    // 'gap'?"), and lists the section's items (the parser's transforms in the
+    // block, color in in and out).
+    static std::string unknownItem(Section section, std::string_view word);
 
     std::string number(Section section, std::string_view keyword, double value);
     void flag(Section section, std::string_view keyword, bool on);
