@@ -44,8 +44,8 @@ set(QMAP_SOURCES
   src/validate.cpp
   src/band_table.cpp
   src/qmap.cpp
-  src/qmap_adaptive.cpp
   src/reader.cpp
+  src/shade_path.cpp
   src/stack.cpp
   src/lines.cpp
   src/lines_reader.cpp
@@ -59,14 +59,13 @@ target_include_directories(qmap PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(qmap PUBLIC glm::glm)
-# One translation unit (unity build): the data path crosses several files
-# (M -> R -> N -> slabs -> marks), and compiling them together lets the
-# compiler inline it into QMap::inside and keep vectors in registers.
-set_target_properties(qmap PROPERTIES POSITION_INDEPENDENT_CODE ON UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
-# The adaptive frame's and fracture's general path (qmap_adaptive.cpp) is a
-# translation unit of its own, so that the code of Q-maps without adaptation
-# is inlined and allocated as it was.
-set_source_files_properties(src/qmap_adaptive.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+# Each source its own translation unit: the hot path's inlining does not
+# depend on the build's layout. src/shade_path.cpp holds the whole data path
+# of a shading point (Stack::shade, QMap::coverage, inside and composite,
+# the slab kernel, the squiggle, the noise boxes, the fracture and the
+# compositing) and includes the headers of its inline code, so that each
+# path's entry (flattened) compiles into one function.
+set_target_properties(qmap PROPERTIES POSITION_INDEPENDENT_CODE ON)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set(QMAP_WARNINGS -Wall -Wextra -Wpedantic)
 endif()
@@ -75,44 +74,28 @@ endif()
 # both paths (include/qmap/isa.h) keep the same bits.
 target_compile_options(qmap PRIVATE ${QMAP_WARNINGS} $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno -ffp-contract=off>)
 
-# ---- the AVX2 copy (include/qmap/isa.h, src/avx2_path.cpp) -----------------
-# Every source again, compiled with -mavx2 (FMA off, -ffp-contract=off as for
-# the baseline), then made self-contained with objcopy: -G keeps only
-# qmap_shade_avx2 global (every other symbol it defines turns local) and
-# --remove-section=.group drops its COMDAT groups, so that the linker can
-# neither merge its inline and template code with the baseline's nor let one
-# stand in for the other. x86-64 with GCC or Clang, and an objcopy, only.
-option(QMAP_AVX2_PATH "Build libqmap's AVX2 copy, taken at run time on a CPU with AVX2" ON)
+# ---- the AVX2 path (include/qmap/isa.h, src/isa_path.h) --------------------
+# src/shade_path.cpp once more, with -mavx2 (FMA off, -ffp-contract=off as
+# for the baseline) and QMAP_ISA_NS=avx2: its functions are those of
+# namespace qmap::detail::avx2, and the hot classes' member templates for
+# its tag qmap::detail::avx2::Isa, so that none of them can stand in for
+# the baseline's (tests/isa_paths.sh checks its symbols). stack.cpp takes
+# its entry on a CPU with AVX2. x86-64 with GCC or Clang only.
+option(QMAP_AVX2_PATH "Build libqmap's AVX2 path, taken at run time on a CPU with AVX2" ON)
 set(QMAP_HAS_AVX2 OFF)
-if(QMAP_AVX2_PATH AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang"
-   AND CMAKE_OBJCOPY)
+if(QMAP_AVX2_PATH AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set(QMAP_HAS_AVX2 ON)
 endif()
 if(QMAP_HAS_AVX2)
-  set(includes "")
-  foreach(src IN LISTS QMAP_SOURCES)
-    if(NOT src STREQUAL "src/qmap_adaptive.cpp")  # its own unit in the baseline, too: called, not copied
-      string(APPEND includes "#include \"${CMAKE_CURRENT_SOURCE_DIR}/${src}\"\n")
-    endif()
-  endforeach()
-  file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/avx2/qmap_avx2_sources.inc CONTENT "${includes}")
-  add_library(qmap_avx2_unit OBJECT src/avx2_path.cpp)
-  target_include_directories(qmap_avx2_unit PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src
-                             ${CMAKE_CURRENT_BINARY_DIR}/avx2)
-  target_link_libraries(qmap_avx2_unit PRIVATE glm::glm)
-  target_compile_features(qmap_avx2_unit PRIVATE cxx_std_17)
-  set_target_properties(qmap_avx2_unit PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  target_compile_options(qmap_avx2_unit PRIVATE ${QMAP_WARNINGS} -fno-math-errno -ffp-contract=off -mavx2 -mno-fma -fno-gnu-unique -fno-semantic-interposition)
-  set(QMAP_AVX2_OBJECT ${CMAKE_CURRENT_BINARY_DIR}/avx2/qmap_avx2.o)
-  add_custom_command(OUTPUT ${QMAP_AVX2_OBJECT}
-    COMMAND ${CMAKE_OBJCOPY} -G qmap_shade_avx2 --remove-section=.group $<TARGET_OBJECTS:qmap_avx2_unit> ${QMAP_AVX2_OBJECT}
-    DEPENDS qmap_avx2_unit $<TARGET_OBJECTS:qmap_avx2_unit>
-    COMMENT "libqmap's AVX2 copy: only qmap_shade_avx2 stays global"
-    VERBATIM)
-  set_source_files_properties(${QMAP_AVX2_OBJECT} PROPERTIES EXTERNAL_OBJECT TRUE GENERATED TRUE)
-  target_sources(qmap PRIVATE ${QMAP_AVX2_OBJECT})
+  add_library(qmap_avx2_path OBJECT src/shade_path.cpp)
+  target_include_directories(qmap_avx2_path PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(qmap_avx2_path PRIVATE glm::glm)
+  target_compile_features(qmap_avx2_path PRIVATE cxx_std_17)
+  set_target_properties(qmap_avx2_path PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_definitions(qmap_avx2_path PRIVATE QMAP_ISA_NS=avx2 QMAP_ISA_BASELINE=0 QMAP_HAS_AVX2_PATH=1)
+  target_compile_options(qmap_avx2_path PRIVATE ${QMAP_WARNINGS} -fno-math-errno -ffp-contract=off -mavx2 -mno-fma)
+  target_sources(qmap PRIVATE $<TARGET_OBJECTS:qmap_avx2_path>)
   target_compile_definitions(qmap PRIVATE QMAP_HAS_AVX2_PATH=1)
-  target_compile_definitions(qmap_avx2_unit PRIVATE QMAP_HAS_AVX2_PATH=1)
 endif()
 
 # ---- install: headers, libqmap.a, CMake package, pkg-config -------------------
@@ -221,10 +204,10 @@ endif()
 if(QMAP_BUILD_TESTS AND QMAP_BUILD_BENCH)
   set(QMAP_AVX2_OBJECT_ARG "")
   if(QMAP_HAS_AVX2)
-    set(QMAP_AVX2_OBJECT_ARG ${QMAP_AVX2_OBJECT})
+    set(QMAP_AVX2_OBJECT_ARG $<TARGET_OBJECTS:qmap_avx2_path>)
   endif()
   add_test(NAME libqmap.isa_paths
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/isa_paths.sh $<TARGET_FILE:qmap_hashes> $<TARGET_FILE:qmap_points>
-            ${QMAP_AVX2_OBJECT_ARG})
+            ${CMAKE_CURRENT_SOURCE_DIR}/include $<TARGET_FILE:qmap> ${QMAP_AVX2_OBJECT_ARG})
   set_tests_properties(libqmap.isa_paths PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 endif()

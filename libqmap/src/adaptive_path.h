@@ -1,14 +1,15 @@
 // The general path of G for a Q-map whose M or N adapts to I (M's
 // FrameAdaptation, the fracture's angle bands; docs/qmap-reference.md,
 // section 5.1.1): QMap::inside and QMap::coverage hand such Q-maps, which
-// are never plain, to these functions in their own translation unit
-// (qmap_adaptive.cpp), so that the code of Q-maps without adaptation is
-// compiled as it was.
+// are never plain, to these functions (src/shade_path.cpp, one instance per
+// path), out of line, so that the code of Q-maps without adaptation is
+// compiled as it would be without them.
 #pragma once
 
 #include <qmap/qmap.h>
 
 #include "band_table.h"
+#include "isa_path.h"
 #include "tables.h"
 
 // A branch the Q-maps without adaptation take: the compiler lays the other
@@ -20,6 +21,7 @@
 #endif
 
 namespace qmap::detail {
+QMAP_ISA_BEGIN
 
 // insideImages (general_path.h) with this band's A^-1 after M (and A^T on
 // the normal) and this band's fracture.
@@ -30,4 +32,5 @@ double adaptiveCoverage(const QMap& m, const Tables& t, const Band& b, const Sha
 // without its scale.
 double adaptiveScreenCoverage(const QMap& m, const Tables& t, const Band& b, const ShadeInput& in, bool allIn);
 
+QMAP_ISA_END
 }  // namespace qmap::detail

@@ -7,36 +7,6 @@
 
 namespace qmap {
 
-namespace {
-Colour scaled(const Colour& c, double s) { return Colour{c.r * s, c.g * s, c.b * s, c.a * s}; }
-Colour sum(const Colour& x, const Colour& y) { return Colour{x.r + y.r, x.g + y.g, x.b + y.b, x.a + y.a}; }
-}  // namespace
-
-// The contract's operator table; colours are premultiplied.
-Colour composite(Op op, const Colour& A, const Colour& B) {
-    switch (op) {
-    case Op::Clear: return Colour{0.0, 0.0, 0.0, 0.0};
-    case Op::AAlone: return A;
-    case Op::BAlone: return B;
-    case Op::AOverB: return sum(A, scaled(B, 1.0 - A.a));
-    case Op::BOverA: return sum(B, scaled(A, 1.0 - B.a));
-    case Op::AInB: return scaled(A, B.a);
-    case Op::BInA: return scaled(B, A.a);
-    case Op::AOutB: return scaled(A, 1.0 - B.a);
-    case Op::BOutA: return scaled(B, 1.0 - A.a);
-    case Op::AAtopB: return sum(scaled(A, B.a), scaled(B, 1.0 - A.a));
-    case Op::BAtopA: return sum(scaled(B, A.a), scaled(A, 1.0 - B.a));
-    case Op::AXorB: return sum(scaled(A, 1.0 - B.a), scaled(B, 1.0 - A.a));
-    case Op::APlusB:
-        return Colour{std::min(A.r + B.r, 1.0), std::min(A.g + B.g, 1.0), std::min(A.b + B.b, 1.0),
-                      std::min(A.a + B.a, 1.0)};
-    case Op::AReplB:  // B with A's opacity: B aA / aB, 0 where aB = 0
-        if (B.a == 0.0) return Colour{0.0, 0.0, 0.0, 0.0};
-        return Colour{B.r * A.a / B.a, B.g * A.a / B.a, B.b * A.a / B.a, A.a};
-    }
-    return Colour{0.0, 0.0, 0.0, 0.0};
-}
-
 const char* opName(Op op) {
     static const char* const names[kOperatorCount] = {
         "QM_CLEAR",    "QM_A_ALONE",  "QM_B_ALONE",  "QM_A_OVER_B", "QM_B_OVER_A",
@@ -75,28 +45,7 @@ CompositeCase::CompositeCase(const CompositeParams& p)
     for (const std::array<double, 2>& band : p.operatorBands) bands_.push_back(compile(toOp(band[0]), toOp(band[1])));
 }
 
-Colour CompositeCase::colour(double I) const {
-    if (map_.empty()) return colour_;
-    if (!(I > map_.front().value)) return premultiply(map_.front().rgb, map_.front().alpha);
-    if (!(I < map_.back().value)) return premultiply(map_.back().rgb, map_.back().alpha);
-    std::size_t i = 1;
-    while (map_[i].value <= I) ++i;  // map_[i-1].value <= I < map_[i].value
-    const ColourMapEntry& a = map_[i - 1];
-    const ColourMapEntry& b = map_[i];
-    const double t = (I - a.value) / (b.value - a.value);
-    const Rgb rgb{a.rgb.r + t * (b.rgb.r - a.rgb.r), a.rgb.g + t * (b.rgb.g - a.rgb.g),
-                  a.rgb.b + t * (b.rgb.b - a.rgb.b)};
-    return premultiply(rgb, a.alpha + t * (b.alpha - a.alpha));
-}
 
-Channels CompositeCase::applyBand(double I, const Channels& prev, const Colour& L, const Colour& D) const {
-    const Operators& o = bands_[bandOf(I)];
-    if (o.constant) return o.result;
-    const Colour& X = restoreLight_ ? L : prev.x;
-    const Colour& Y = restoreDiffuse_ ? D : prev.y;
-    const Colour x = composite(o.o1, o.readsZ ? colour(I) : Colour{}, X);
-    return Channels{x, composite(o.o2, x, Y)};
-}
 
 bool CompositeCase::sameEffectAs(const CompositeCase& other) const {
     if (restoreLight_ != other.restoreLight_ || restoreDiffuse_ != other.restoreDiffuse_) return false;

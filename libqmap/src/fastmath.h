@@ -3,6 +3,8 @@
 // keeps "same scene, same pixels on every machine" (contract, Interpretation).
 #pragma once
 
+#include "isa_path.h"  // QMAP_ISA_BEGIN
+
 #include <cmath>
 #include <cstdint>
 #if defined(__SSE2__) && defined(__x86_64__)
@@ -16,9 +18,9 @@
 #else
 #define QMAP_NOINLINE
 #endif
-// A small function of the hot path that must stay inlined: in the unity
-// build, GCC's budget for inlining is the whole unit's, so that code added
-// anywhere in the library can otherwise move it out of line.
+// A small function of the hot path that must stay inlined: GCC's budget for
+// inlining is the whole unit's (src/shade_path.cpp holds the data path), so
+// that code added anywhere in it can otherwise move it out of line.
 #if defined(__GNUC__)
 #define QMAP_ALWAYS_INLINE __attribute__((always_inline)) inline
 #else
@@ -40,6 +42,7 @@
 #endif
 
 namespace qmap::detail {
+QMAP_ISA_BEGIN
 
 // floor(x), exactly, without a library call: truncation is exact below 2^52,
 // and every double at or above 2^52 in magnitude (or NaN) is its own floor.
@@ -204,8 +207,8 @@ inline Double2 cosTurns(Double2 turns) {
 #endif
 
 #if defined(__GNUC__) && defined(__AVX2__)
-// Four lanes of doubles: one AVX register, in libqmap's AVX2 copy only
-// (src/avx2_path.cpp). As for Double2, each operation is the IEEE
+// Four lanes of doubles: one AVX register, in libqmap's AVX2 path only
+// (src/shade_path.cpp compiled with -mavx2). As for Double2, each operation is the IEEE
 // operation of each lane, so a lane has the bits of the scalar code.
 typedef double Double4 __attribute__((vector_size(32)));
 typedef std::int64_t Mask4 __attribute__((vector_size(32)));
@@ -247,4 +250,5 @@ inline Double4 cosTurns(Double4 turns) {
 }
 #endif
 
+QMAP_ISA_END
 }  // namespace qmap::detail

@@ -3,11 +3,14 @@
 // detail::foldedCoverage.
 #pragma once
 
+#include "isa_path.h"  // QMAP_ISA_BEGIN
+
 #include <qmap/qmap.h>  // ShadeInput
 
 #include <cmath>
 
 namespace qmap::detail {
+QMAP_ISA_BEGIN
 
 // The footprint is a square of edge W (ShadeInput::footprint) across the ray
 // v, projected along v onto the surface's tangent plane. For a linear function
@@ -82,4 +85,5 @@ struct Footprint {
     }
 };
 
+QMAP_ISA_END
 }  // namespace qmap::detail

@@ -150,7 +150,7 @@ QMapParams adaptingFullModel(const Vec3& rotate, double rotateBands, double scal
 
 // The darkest band is the fixed Q-map, bit for bit, on every path (squiggle,
 // fracture, Eq. 10 through R, filtered and not): the adaptive general path
-// (qmap_adaptive.cpp: general_path.h with Adapts) is the fixed one in band 0.
+// (general_path.h with Adapts, adaptive_path.h) is the fixed one in band 0.
 TEST(FrameAdaptation, DarkestBandIsTheFixedQMap) {
     const QMapParams fixed = test::fullModel();
     const QMapParams p = adaptingFullModel(Vec3(0.0, 15.0, 30.0), 2.0, 0.7, 2.0, 1.5, 2.0);

@@ -1,11 +1,14 @@
 // G's general path (Eq. 1, 4, 5, 7, 10-14): M, R and N, then the slab sets
 // (and binary textures) of each image, point-sampled (insideImages),
-// filtered (coverageImages) or screen-stable (screenImages). qmap.cpp
-// instantiates it for Q-maps whose frame is fixed, qmap_adaptive.cpp for
-// those whose frame or fracture angle adapts to I (Adapts;
-// docs/qmap-reference.md, section 5.1.1), each in its own translation unit
-// so that the fixed Q-maps' code is compiled as it was.
+// filtered (coverageImages) or screen-stable (screenImages), in each path's
+// namespace (src/isa_path.h). src/shade_path.cpp instantiates it for
+// Q-maps whose frame is fixed, inlined in QMap::coverageOn and insideOn, and
+// for those whose frame or fracture angle adapts to I (Adapts;
+// docs/qmap-reference.md, section 5.1.1) in functions of their own, out of
+// line, so that the fixed Q-maps' code is compiled as it would be without.
 #pragma once
+
+#include "isa_path.h"  // QMAP_ISA_BEGIN
 
 #include <qmap/qmap.h>
 
@@ -24,6 +27,7 @@
 #include <cmath>
 
 namespace qmap::detail {
+QMAP_ISA_BEGIN
 
 // The binary textures' bits of Eq. 14's r at the Q-map-space point x (after
 // M, R, N): set slabs.count() + j is in where pattern j's value is below its
@@ -72,7 +76,7 @@ static void patternCoverages(const Tables& t, const Vec3& x, const Vec3* directi
 // 5.1.1 of the reference), y = A^-1 M p with this band's A.
 template <bool Adapts>
 static QMAP_ALWAYS_INLINE Vec3 frameOf(const QMap& m, const Band& b, const Vec3& p) {
-    const Vec3 y = m.toQMapSpace(p);
+    const Vec3 y = m.toQMapSpaceOn<Isa>(p);
     if constexpr (Adapts) return b.frameAdapts ? b.framePoint * y : y;
     return y;
 }
@@ -81,7 +85,7 @@ static QMAP_ALWAYS_INLINE Vec3 frameOf(const QMap& m, const Band& b, const Vec3&
 // where the frame adapts to I (Adapts).
 template <bool Adapts>
 static QMAP_ALWAYS_INLINE Vec3 normalFrameOf(const QMap& m, const Band& b, const Vec3& n) {
-    const Vec3 ny = m.normalToQMapSpace(n);
+    const Vec3 ny = m.normalToQMapSpaceOn<Isa>(n);
     if constexpr (Adapts) return b.frameAdapts ? carriedNormal(b.frameNormal, ny) : ny;
     return ny;
 }
@@ -104,14 +108,15 @@ static QMAP_ALWAYS_INLINE int generalImages(const QMap& m, const Tables& t, cons
     }
     const Vec3 z = squiggled(t, b, y, ny, adjust, change, widthChange);  // Eq. 1, 5
     const Fracture& N = Adapts ? *b.fracture : t.fracture;               // at this band's angle
-    return N(z, ny, images, adjust ? normals : nullptr);                 // Eq. 7
+    return N.imagesOn<Isa>(z, ny, images, adjust ? normals : nullptr);   // Eq. 7
 }
 
 // G on the general path (Eq. 1, 4, 5, 7, 10-14): M, R and N, then the sets
 // of each image; the band's early outs are taken. Patterns: the Q-map has
 // binary textures (a separate instance, so that slabs alone run the code
 // they ran before). Adapts: its frame or fracture adapts to I (instantiated
-// in qmap_adaptive.cpp only; never with patterns, validate refuses them).
+// in the adaptive functions only, adaptive_path.h; never with patterns,
+// validate refuses them).
 template <bool Patterns, bool Adapts>
 static bool insideImages(const QMap& m, const Tables& t, const Band& b, const Vec3& p, const Vec3& n, bool allIn,
                          double I, void* context) {
@@ -124,7 +129,7 @@ static bool insideImages(const QMap& m, const Tables& t, const Band& b, const Ve
     if (count == 0) return false;      // blank region: out
     if (allIn) return true;            // every r is in
     for (int i = 0; i < count; ++i) {  // in if any image is in
-        unsigned r = t.slabs.index(b.slabs, images[i], normals[i], adjust, widthChange);
+        unsigned r = t.slabs.indexOn<Isa>(b.slabs, images[i], normals[i], adjust, widthChange);
         if constexpr (Patterns) r |= patternBits(t, images[i], I, b.thresholdScale, context);
         if (Marks::classify(b.mask, r)) return true;
     }
@@ -133,7 +138,7 @@ static bool insideImages(const QMap& m, const Tables& t, const Band& b, const Ve
 
 // The sets folded through the frame, for the footprint: the Q-map's own
 // (a FoldedSlabs), or what foldedOf(fold) computes for a band's A^-1 M
-// (qmap_adaptive.cpp), only once a point needs them.
+// (src/shade_path.cpp's BandFold), only once a point needs them.
 inline const FoldedSlabs& foldedOf(const FoldedSlabs& folded) { return folded; }
 
 // The same, filtered (detail::imageCoverage for each image), with the sets
@@ -170,7 +175,7 @@ static QMAP_ALWAYS_INLINE double coverageImages(const QMap& m, const Tables& t, 
             directions[1] = glm::cross(u, directions[0]);
             steps = 2;
         }
-        for (int k = 0; k < steps; ++k) offsets[k] = m.toQMapSpace(in.position + directions[k] * in.footprint) - y;
+        for (int k = 0; k < steps; ++k) offsets[k] = m.toQMapSpaceOn<Isa>(in.position + directions[k] * in.footprint) - y;
     }
     const FoldedSlabs& folded = foldedOf(fold);
     const SlabSets::Adapted& a = b.slabs;
@@ -277,4 +282,5 @@ static QMAP_ALWAYS_INLINE double screenImages(const QMap& m, const Tables& t, co
     return 1.0 - missed;
 }
 
+QMAP_ISA_END
 }  // namespace qmap::detail

@@ -1,7 +1,8 @@
-// The AVX2 copy (qmap/isa.h): forcing each path, and the same bits from both.
+// The AVX2 path (qmap/isa.h): forcing each path, and the same bits from both.
 #include <qmap/isa.h>
 #include <qmap/stack.h>
 
+#include "isa_path.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>
@@ -69,6 +70,30 @@ TEST_F(IsaPaths, ForcingAnUnsupportedPathChangesNothing) {
     if (isaSupported(Isa::Avx2)) GTEST_SKIP() << "this CPU has AVX2";
     ASSERT_TRUE(forceIsa(Isa::Baseline));
     EXPECT_FALSE(forceIsa(Isa::Avx2));
+    EXPECT_EQ(activeIsa(), Isa::Baseline);
+}
+
+// Stack::shade reads the path's entry at every point: forcing a path holds
+// for stacks built before it, too; shadeHere is the baseline's whatever
+// the path.
+TEST_F(IsaPaths, ForcingSetsTheEntryEveryStackReads) {
+    const std::vector<Stack> s = stacks();  // built before the paths are forced
+    const std::vector<ShadeInput> in = inputs();
+    ASSERT_TRUE(forceIsa(Isa::Baseline));
+    EXPECT_EQ(detail::shadeEntry.load(), &detail::baseline::shade);
+    if (isaSupported(Isa::Avx2)) {
+        ASSERT_TRUE(forceIsa(Isa::Avx2));
+        EXPECT_NE(detail::shadeEntry.load(), &detail::baseline::shade);
+        EXPECT_EQ(activeIsa(), Isa::Avx2);
+    }
+    int differ = 0;
+    for (const Stack& stack : s)
+        for (const ShadeInput& p : in) {
+            const ShadeResult a = stack.shade(p), b = stack.shadeHere(p);
+            differ += std::memcmp(&a, &b, sizeof a) != 0;
+        }
+    EXPECT_EQ(differ, 0);
+    ASSERT_TRUE(forceIsa(Isa::Baseline));
     EXPECT_EQ(activeIsa(), Isa::Baseline);
 }
 

@@ -2,6 +2,8 @@
 // one slab set's coverage in its octave, inline for QMap::coverage.
 #pragma once
 
+#include "isa_path.h"  // QMAP_ISA_BEGIN
+
 #include <qmap/screen.h>
 
 #include "fastmath.h"
@@ -12,6 +14,7 @@
 #include <cstring>
 
 namespace qmap::detail {
+QMAP_ISA_BEGIN
 
 // The octave for x = 2 T f / g0 = 2^lambda (qmap/screen.h). x = m 2^e with
 // m in [1, 2) is read from the bits of a normal x, so lambda = e + log2(m)
@@ -83,4 +86,5 @@ inline double screenSlab(double d, double g, double w, const ScreenOctave& o, do
     return c < 1.0 ? c : 1.0;
 }
 
+QMAP_ISA_END
 }  // namespace qmap::detail

@@ -5,6 +5,8 @@
 // compiles into one function.
 #pragma once
 
+#include "isa_path.h"  // QMAP_ISA_BEGIN
+
 #include <qmap/marks.h>
 #include <qmap/slab_set.h>
 
@@ -13,6 +15,7 @@
 #include "slab_kernel.h"
 
 namespace qmap::detail {
+QMAP_ISA_BEGIN
 
 // The filtered counterpart of Marks::classify(mask, sets.index(a, x, n,
 // adjust)) for one image x of the general path (Q-map space, unit normal n):
@@ -82,4 +85,5 @@ QMAP_ALWAYS_INLINE bool foldedCoverage(const SlabSets& sets, const SlabSets::Ada
     return true;
 }
 
+QMAP_ISA_END
 }  // namespace qmap::detail

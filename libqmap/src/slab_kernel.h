@@ -11,6 +11,8 @@
 // through the sets folded into object space (detail::FoldedSlabs).
 #pragma once
 
+#include "isa_path.h"  // QMAP_ISA_BEGIN
+
 #include <qmap/detail/clamp.h>
 #include <qmap/detail/folded_slabs.h>
 #include <qmap/marks.h>
@@ -27,6 +29,7 @@
 
 namespace qmap {
 namespace detail {
+QMAP_ISA_BEGIN
 
 // ---- lanes of the per-set arrays ------------------------------------------
 
@@ -155,7 +158,9 @@ inline void foldGradient(FoldedSlabs& f, int s, const Mat3& L, const Vec3& m) {
 // A point x in Q-map space with unit normal n (after M, R and N): d_s = x .
 // m_s - q_s . m_s (Eq. 13) and |n x m_s|, plus R's change where R bends the
 // slabs (change: null, or one per set). The sets' normals as structure of
-// arrays (zero for unused sets).
+// arrays (zero for unused sets). A type of qmap::detail, declared by
+// qmap/slab_set.h, for every path (its members inline, for each lane type).
+QMAP_ISA_END
 struct SetFrame {
     const Vec3& x;
     const Vec3& n;
@@ -180,6 +185,7 @@ inline detail::SetFrame SlabSets::frameAt(const Vec3& x, const Vec3& n, const do
 }
 
 namespace detail {
+QMAP_ISA_BEGIN
 
 // An object-space point p with normal n through the sets folded into object
 // space (Eq. 1, 4, 13): d_s = p . G_s + offset_s, and Eq. 10's cosine
@@ -337,5 +343,6 @@ QMAP_ALWAYS_INLINE void filteredSets(int count, const SlabSets::Adapted& a, cons
     }
 }
 
+QMAP_ISA_END
 }  // namespace detail
 }  // namespace qmap

@@ -74,11 +74,6 @@ SlabSets::Adapted SlabSets::adapt(double I) const {
     return a;
 }
 
-unsigned SlabSets::index(const Adapted& a, const Vec3& x, const Vec3& n, bool adjust,
-                         const double* widthChange) const {
-    const detail::SetFrame frame = frameAt(x, n, widthChange);
-    return detail::slabBits(frame, a, detail::slabWidths(frame, a, adjust)) & ((1u << count_) - 1u);  // Eq. 10-14
-}
 
 detail::FoldedSlabs SlabSets::fold(const Mat4& qmapFromObject, const Mat3& objectFromQMap) const {
     detail::FoldedSlabs f;

@@ -1,6 +1,8 @@
 // R's step of G's general path (Eq. 5, and Eq. 10 through R), shared by
-// qmap.cpp and qmap_adaptive.cpp so that both paths take it alike.
+// the fixed and the adaptive frames' instances so that both take it alike.
 #pragma once
+
+#include "isa_path.h"  // QMAP_ISA_BEGIN
 
 #include <qmap/slab_set.h>
 #include <qmap/squiggle.h>
@@ -10,6 +12,7 @@
 #include "tables.h"
 
 namespace qmap::detail {
+QMAP_ISA_BEGIN
 
 // Eq. 10 through R (warpedWidthChange): each set's change of its width
 // factor at y, the point before R, with unit normal n; null when R does not
@@ -32,7 +35,7 @@ static const double* widthChanges(const Tables& t, const Mat3& J, const Vec3& n,
         return crossLength(gx, gy, gz) - crossLength(mx, my, mz);
     };
     const int count = t.slabs.count();
-#if defined(__GNUC__) && defined(__AVX2__)  // the AVX2 copy: the three sets as lanes (lane 3 idle)
+#if defined(__GNUC__) && defined(__AVX2__)  // the AVX2 path: the three sets as lanes (lane 3 idle)
     const Vec3 &m0 = t.slabs[0].normal, &m1 = t.slabs[1].normal, &m2 = t.slabs[2].normal;
     const Double4 c = of(Double4{m0.x, m1.x, m2.x, 0.0}, Double4{m0.y, m1.y, m2.y, 0.0}, Double4{m0.z, m1.z, m2.z, 0.0});
     for (int s = 0; s < count; ++s) change[s] = c[s];
@@ -59,11 +62,12 @@ static const double* widthChanges(const Tables& t, const Mat3& J, const Vec3& n,
 static Vec3 squiggled(const Tables& t, const Band& b, const Vec3& y, const Vec3& n, bool adjust, double* change,
                       const double*& widthChange) {
     widthChange = nullptr;
-    if (!bendsSlabs(t, b, adjust)) return t.squiggle.apply(y, b.amplitude, b.wavelength);
+    if (!bendsSlabs(t, b, adjust)) return t.squiggle.applyOn<Isa>(y, b.amplitude, b.wavelength);
     Mat3 J;
-    const Vec3 z = t.squiggle.applyWithJacobian(y, b.amplitude, b.wavelength, J);
+    const Vec3 z = t.squiggle.applyWithJacobianOn<Isa>(y, b.amplitude, b.wavelength, J);
     widthChange = widthChanges(t, J, n, change);
     return z;
 }
 
+QMAP_ISA_END
 }  // namespace qmap::detail

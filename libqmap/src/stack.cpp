@@ -5,17 +5,14 @@
 #include <qmap/isa.h>
 #include <qmap/lines.h>
 
-#include "fastmath.h"  // QMAP_FLATTEN
+#include "isa_path.h"  // the paths' entries
 
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
-#ifndef QMAP_AVX2_COPY
-#define QMAP_AVX2_COPY 0
-#endif
-#ifndef QMAP_HAS_AVX2_PATH  // set by CMakeLists.txt when it builds src/avx2_path.cpp
+#ifndef QMAP_HAS_AVX2_PATH  // set by CMakeLists.txt when it compiles the AVX2 path (src/shade_path.cpp)
 #define QMAP_HAS_AVX2_PATH 0
 #endif
 
@@ -33,43 +30,7 @@ bool Stack::usesFootprint() const {
     return false;
 }
 
-QMAP_FLATTEN ShadeResult Stack::shadeHere(const ShadeInput& in) const {
-    if (maps_.empty()) return premultiply(in.light, 1.0);
-    const double I = intensity(in.light);  // one I for every Q-map
-    const QMap& front = maps_.front();
-    const bool one = maps_.size() == 1;  // read before the call (else it is read again after it)
-    const double P0 = front.caseIndependent() ? 0.0 : front.coverage(in, I);  // 0 or 1 unless filtered
-    // One Q-map whose cases are constant: Y' reads neither L nor D.
-    Colour constant;
-    if (one && front.constantResult(P0, &constant)) return constant;
-    const QMapParams& first = front.params();
-    const Colour L = premultiply(in.light, first.lightOpacity);
-    const Colour D = premultiply(in.diffuse, first.diffuseOpacity.value_or(in.diffuseOpacity));
-    Channels p = front.composite(P0, I, Channels{L, D}, L, D);  // X_prev, Y_prev of the first: L, D
-    for (std::size_t i = 1; i < maps_.size(); ++i) {
-        const QMap& m = maps_[i];
-        p = m.composite(m.caseIndependent() ? 0.0 : m.coverage(in, I), I, p, L, D);
-    }
-    return p.y;
-}
-
-#if !QMAP_AVX2_COPY
-// A stack with a tone-true Q-map (QMap::toneComposite needs the cases'
-// results before the coverage), on the baseline path.
-ShadeResult Stack::shadeTone(const ShadeInput& in) const {
-    if (maps_.empty()) return premultiply(in.light, 1.0);
-    const double I = intensity(in.light);
-    const QMapParams& first = maps_.front().params();
-    const Colour L = premultiply(in.light, first.lightOpacity);
-    const Colour D = premultiply(in.diffuse, first.diffuseOpacity.value_or(in.diffuseOpacity));
-    Channels p{L, D};
-    for (const QMap& m : maps_)
-        p = m.tone() ? m.toneComposite(in, I, p, L, D) : m.composite(m.caseIndependent() ? 0.0 : m.coverage(in, I), I, p, L, D);
-    return p.y;
-}
-#endif
-
-#if !QMAP_AVX2_COPY  // the dispatch, once (src/avx2_path.cpp compiles this file again)
+// The dispatch (qmap/isa.h): which path's entry shadeEntry holds.
 namespace {
 bool cpuHasAvx2() {
 #if QMAP_HAS_AVX2_PATH
@@ -83,48 +44,51 @@ bool cpuHasAvx2() {
 }
 
 // The path from QMAP_ISA and the CPU (at start-up: one message at most).
-int initialPath() {
-    using detail::kAvx2Path;
-    using detail::kBaselinePath;
-    const int best = cpuHasAvx2() ? kAvx2Path : kBaselinePath;
+Isa initialIsa() {
+    const Isa best = cpuHasAvx2() ? Isa::Avx2 : Isa::Baseline;
     const char* v = std::getenv("QMAP_ISA");
     if (!v || !*v || std::strcmp(v, "auto") == 0) return best;
-    if (std::strcmp(v, "baseline") == 0) return kBaselinePath;
+    if (std::strcmp(v, "baseline") == 0) return Isa::Baseline;
     if (std::strcmp(v, "avx2") == 0) {
-        if (best == kAvx2Path) return kAvx2Path;
+        if (best == Isa::Avx2) return Isa::Avx2;
         std::fprintf(stderr, "libqmap: QMAP_ISA=avx2, but %s; using baseline\n",
                      QMAP_HAS_AVX2_PATH ? "this CPU has no AVX2" : "this build has no AVX2 path (x86-64 GCC or Clang only)");
-        return kBaselinePath;
+        return Isa::Baseline;
     }
     std::fprintf(stderr, "libqmap: QMAP_ISA=%s is not one of auto, baseline, avx2; using %s\n", v,
-                 best == kAvx2Path ? "avx2" : "baseline");
+                 best == Isa::Avx2 ? "avx2" : "baseline");
     return best;
+}
+
+detail::ShadeEntry entryOf(Isa isa) {
+#if QMAP_HAS_AVX2_PATH
+    if (isa == Isa::Avx2) return &detail::avx2::shade;
+#endif
+    (void)isa;
+    return &detail::baseline::shade;
 }
 }  // namespace
 
-// Before the first shading point (a stack shaded from another start-up
-// initialiser, before this one, takes the baseline path: 0 is not kAvx2Path).
-std::atomic<int> detail::shadePath{initialPath()};
+// The baseline's entry until the start-up initialiser below has run (a
+// stack shaded from another start-up initialiser, before it, takes the
+// baseline path), then the path initialIsa() names.
+std::atomic<detail::ShadeEntry> detail::shadeEntry{&detail::baseline::shade};
+namespace {
+const bool initialised = (detail::shadeEntry.store(entryOf(initialIsa()), std::memory_order_relaxed), true);
+}  // namespace
 
 const char* isaName(Isa isa) { return isa == Isa::Avx2 ? "avx2" : "baseline"; }
 
 bool isaSupported(Isa isa) { return isa == Isa::Baseline || cpuHasAvx2(); }
 
-Isa activeIsa() { return detail::shadePath.load(std::memory_order_relaxed) == detail::kAvx2Path ? Isa::Avx2 : Isa::Baseline; }
+Isa activeIsa() {
+    return detail::shadeEntry.load(std::memory_order_relaxed) == &detail::baseline::shade ? Isa::Baseline : Isa::Avx2;
+}
 
 bool forceIsa(Isa isa) {
     if (!isaSupported(isa)) return false;
-    detail::shadePath.store(isa == Isa::Avx2 ? detail::kAvx2Path : detail::kBaselinePath, std::memory_order_relaxed);
+    detail::shadeEntry.store(entryOf(isa), std::memory_order_relaxed);
     return true;
 }
-#endif
-
-#if !QMAP_HAS_AVX2_PATH  // Stack::shade names it; without the copy it is never taken
-}  // namespace qmap
-extern "C" qmap::ShadeResult qmap_shade_avx2(const qmap::Stack& stack, const qmap::ShadeInput& in) {
-    return stack.shadeHere(in);
-}
-namespace qmap {
-#endif
 
 }  // namespace qmap

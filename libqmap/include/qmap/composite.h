@@ -74,7 +74,17 @@ public:
     std::size_t bytes() const { return map_.size() * sizeof(ColourMapEntry) + bands_.size() * sizeof(Operators); }
     std::string toString() const;
 
+    // apply() on Stack::shade's path for the instruction set Isa, a tag type
+    // of libqmap's own sources (src/shade_path.cpp defines and instantiates
+    // it; not for callers; qmap/isa.h).
+    template <class Isa>
+    Channels applyOn(double I, const Channels& prev, const Colour& L, const Colour& D) const;
+
 private:
+    template <class Isa>
+    Colour colourOn(double I) const;
+    template <class Isa>
+    Channels applyBandOn(double I, const Channels& prev, const Colour& L, const Colour& D) const;
     // One band's operators, compiled.
     struct Operators {
         Op o1 = Op::AAlone, o2 = Op::AAlone;

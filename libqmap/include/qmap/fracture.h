@@ -83,9 +83,20 @@ public:
     std::string toString() const;
 
     struct Table;  // m^-1 per box and the candidate bytes (fracture.cpp)
+
+    // operator() on Stack::shade's path for the instruction set Isa, a tag
+    // type of libqmap's own sources (src/shade_path.cpp defines and
+    // instantiates it; not for callers; qmap/isa.h).
+    template <class Isa>
+    int imagesOn(const Vec3& z, const Vec3& n, Vec3* images, Vec3* normals) const;
+
 private:
     int lookup(const Vec3& z, const Vec3& n, Vec3* images, Vec3* normals) const;        // theta != 0
     int sphereSearch(const Vec3& z, const Vec3& n, Vec3* images, Vec3* normals) const;  // the 0.87 h path
+    template <class Isa>
+    int lookupOn(const Vec3& z, const Vec3& n, Vec3* images, Vec3* normals) const;
+    template <class Isa>
+    int sphereSearchOn(const Vec3& z, const Vec3& n, Vec3* images, Vec3* normals) const;
     bool identity_ = true;
     int n_ = 1;
     int sub_ = 0;  // S, a power of two, or 0

@@ -42,6 +42,12 @@ public:
 
 private:
     double interpolate(const Vec3& y) const;
+    // operator() and gradient() on Stack::shade's path for the instruction
+    // set Isa (src/shade_path.cpp).
+    template <class Isa>
+    double valueOn(const Vec3& y) const;
+    template <class Isa>
+    Vec3 gradientOn(const Vec3& y) const;
     double lo_ = 1.0, hi_ = 1.0;
     int n_ = 1;
     double period_ = 1.0, invPeriod_ = 1.0;
@@ -63,6 +69,14 @@ public:
     // (a(y), b(y)) as operator() gives them, and their gradients.
     glm::dvec2 withGradients(const Vec3& y, Vec3& a, Vec3& b) const;
     std::size_t bytes() const { return a_.bytes() + b_.bytes() + lattice_.size() * sizeof(glm::dvec2); }
+
+    // Stack::shade's paths (qmap/isa.h): the functions above compiled for
+    // the instruction set Isa, a tag type of libqmap's own sources
+    // (src/shade_path.cpp defines and instantiates them; not for callers).
+    template <class Isa>
+    glm::dvec2 valueOn(const Vec3& y) const;
+    template <class Isa>
+    glm::dvec2 withGradientsOn(const Vec3& y, Vec3& a, Vec3& b) const;
 
 private:
     NoiseBox a_, b_;  // used when the lattices are not shared

@@ -79,7 +79,7 @@ public:
     // normals is null) and returns how many; both arrays need kMaxImages room.
     static constexpr int kMaxImages = 27;
     int fracture(const Vec3& z, const Vec3& n, Vec3* images, Vec3* normals) const;
-    // The same steps at intensity I (qmap_adaptive.cpp), with M's adaptive
+    // The same steps at intensity I, with M's adaptive
     // part A (QMapParams::frameAdaptation: y = A^-1 M p, the normal carried
     // by A^T after Eq. 4 and normalised) and the fracture at I's angle
     // (FractureParams::angleBands). Without adaptation they equal the steps
@@ -150,6 +150,22 @@ public:
 
     // Memory held by the shared tables, in bytes (for reports).
     std::size_t tableBytes() const;
+
+    // Stack::shade's paths (qmap/isa.h): inside(), coverage() (with `band`
+    // in place of I's, when given), composite() and the frame's steps
+    // compiled for the instruction set Isa, a tag type of libqmap's own
+    // sources (src/shade_path.cpp defines and instantiates them; not for
+    // callers).
+    template <class Isa>
+    bool insideOn(const Vec3& p, const Vec3& n, double I) const;
+    template <class Isa>
+    double coverageOn(const ShadeInput& in, double I, const detail::Band* band) const;
+    template <class Isa>
+    Channels compositeOn(double P, double I, const Channels& previous, const Colour& L, const Colour& D) const;
+    template <class Isa>
+    Vec3 toQMapSpaceOn(const Vec3& p) const;
+    template <class Isa>
+    Vec3 normalToQMapSpaceOn(const Vec3& n) const;
 
 private:
     QMapParams params_;

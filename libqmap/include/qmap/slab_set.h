@@ -90,6 +90,11 @@ public:
     // Not part of the API: the frame stage of the slab kernel
     // (src/slab_kernel.h) for the Q-map-space point x with unit normal n.
     detail::SetFrame frameAt(const Vec3& x, const Vec3& n, const double* widthChange) const;
+    // Not part of the API either: index() on Stack::shade's path for the
+    // instruction set Isa, a tag type of libqmap's own sources
+    // (src/shade_path.cpp defines and instantiates it; qmap/isa.h).
+    template <class Isa>
+    unsigned indexOn(const Adapted& a, const Vec3& x, const Vec3& n, bool adjust, const double* widthChange) const;
 
 private:
     int count_ = 0;

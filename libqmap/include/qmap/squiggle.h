@@ -51,8 +51,18 @@ public:
     std::size_t bytes() const;
     std::string toString() const;
 
+    // Stack::shade's paths (qmap/isa.h): the functions above compiled for
+    // the instruction set Isa, a tag type of libqmap's own sources
+    // (src/shade_path.cpp defines and instantiates them; not for callers).
+    template <class Isa>
+    Vec3 applyOn(const Vec3& y, double amplitude, double wavelength) const;
+    template <class Isa>
+    Vec3 applyWithJacobianOn(const Vec3& y, double amplitude, double wavelength, Mat3& J) const;
+
 private:
     Vec3 squiggled(const Vec3& y, double amplitude, double wavelength) const;  // a != 0
+    template <class Isa>
+    Vec3 squiggledOn(const Vec3& y, double amplitude, double wavelength) const;
     bool identity_ = true;
     AdaptiveTable amplitude_, wavelength_;
     NoisePair noise_;  // A and Lambda, read together

@@ -15,18 +15,12 @@
 
 namespace qmap {
 class Stack;
-}  // namespace qmap
-
-// Stack::shadeHere of libqmap's AVX2 copy (src/avx2_path.cpp), where it has
-// one (else never called).
-extern "C" qmap::ShadeResult qmap_shade_avx2(const qmap::Stack& stack, const qmap::ShadeInput& in);
-
-namespace qmap {
 namespace detail {
-// Which path Stack::shade takes (qmap/isa.h): set once, at start-up, from
-// QMAP_ISA and the CPU, and by forceIsa.
-constexpr int kBaselinePath = 1, kAvx2Path = 2;
-extern std::atomic<int> shadePath;
+// Stack::shade's path (qmap/isa.h): the entry of the instruction set that
+// activeIsa() names, set at start-up from QMAP_ISA and the CPU, and by
+// forceIsa; read once per shading point.
+using ShadeEntry = ShadeResult (*)(const Stack& stack, const ShadeInput& in);
+extern std::atomic<ShadeEntry> shadeEntry;
 }  // namespace detail
 
 class LineStyle;  // lines.h
@@ -60,13 +54,16 @@ public:
     // Fig. 12 for one point, on the path activeIsa() names (qmap/isa.h):
     // inline, so that the caller calls the path's code directly.
     ShadeResult shade(const ShadeInput& in) const {
-        if (tone_) return shadeTone(in);  // a tone-true Q-map (QMap::toneComposite), out of line
-        if (detail::shadePath.load(std::memory_order_relaxed) == detail::kAvx2Path) return qmap_shade_avx2(*this, in);
-        return shadeHere(in);
+        if (tone_) return shadeTone(in);  // a tone-true Q-map (QMap::toneComposite), out of line, baseline
+        return detail::shadeEntry.load(std::memory_order_relaxed)(*this, in);
     }
-    // The same, compiled for the instruction set of the copy of libqmap it
-    // is called in: baseline x86-64 here (src/avx2_path.cpp calls its own).
+    // The same on the baseline path, whatever activeIsa() is.
     ShadeResult shadeHere(const ShadeInput& in) const;
+    // The same on the path of the instruction set Isa, a tag type of
+    // libqmap's own sources (src/shade_path.cpp defines and instantiates it,
+    // one entry per path; not for callers).
+    template <class Isa>
+    ShadeResult shadeOn(const ShadeInput& in) const;
 
     std::string toString() const;
 private:
