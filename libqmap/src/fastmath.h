@@ -51,7 +51,11 @@ inline double fastFloor(double x) {
 #if defined(__SSE2__) && defined(__x86_64__)
     // t = trunc(x), minus 1 where t > x, as a mask: branch-free (the sign of
     // x is random) and without a second conversion.
+#if defined(__AVX__)
+    const __m128d xv = _mm_set1_pd(x);  // the AVX2 path: no lane zeroed (lanes012); the upper lane is not read
+#else
     const __m128d xv = _mm_set_sd(x);
+#endif
     const __m128d t = _mm_cvtsi64_sd(xv, _mm_cvttsd_si64(xv));
     return _mm_cvtsd_f64(_mm_sub_sd(t, _mm_and_pd(_mm_cmplt_sd(xv, t), _mm_set_sd(1.0))));
 #else
@@ -215,8 +219,13 @@ typedef std::int64_t Mask4 __attribute__((vector_size(32)));
 typedef std::int32_t Int4 __attribute__((vector_size(16)));
 
 inline Double4 splat4(double c) { return Double4{c, c, c, c}; }
-// x[0], x[1] and x[2] as lanes 0 to 2, lane 3 idle (per-set arrays: the three sets).
-inline Double4 lanes012(const double* x) { return Double4{x[0], x[1], x[2], 0.0}; }
+// x[0], x[1] and x[2] as lanes 0 to 2, lane 3 idle (per-set arrays: the
+// three sets). The idle lane holds a copy of lane 2, as every idle lane of
+// the AVX2 path does: the rare-path tests over all lanes (allLanes) decide
+// as they do for the three, and no lane is zeroed (Valgrind 3.19 cannot
+// decode the register form of VMOVQ that zeroing a lane takes;
+// bench/RESULTS.md).
+inline Double4 lanes012(const double* x) { return Double4{x[0], x[1], x[2], x[2]}; }
 inline Double4 select(Mask4 m, Double4 a, Double4 b) { return (Double4)(((Mask4)a & m) | ((Mask4)b & ~m)); }
 inline Double4 abs(Double4 a) { return (Double4)((Mask4)a & INT64_MAX); }
 inline bool allLanes(Mask4 m) { return __builtin_ia32_movmskpd256((Double4)m) == 15; }

@@ -190,7 +190,7 @@ Vec3 Squiggle::squiggledOn(const Vec3& y, double a, double lambda) const {
     // cos(2 pi r / (lambda Lambda)) = cosTurns(r / (lambda Lambda)), two
     // lanes at a time where the compiler has them.
 #if defined(__GNUC__) && defined(__AVX2__)  // the AVX2 path: the three in one register
-    const detail::Double4 c = detail::cosTurns(detail::sqrtLanes(detail::Double4{y2 + z2, z2 + x2, x2 + y2, 0.0}) * turns);
+    const detail::Double4 c = detail::cosTurns(detail::sqrtLanes(detail::Double4{y2 + z2, z2 + x2, x2 + y2, x2 + y2}) * turns);
     const double c1 = c[0], c2 = c[1], c3 = c[2];
 #elif defined(__GNUC__)
     const detail::Double2 r12{std::sqrt(y2 + z2), std::sqrt(z2 + x2)}, r3 = detail::splat(std::sqrt(x2 + y2));
@@ -241,17 +241,18 @@ Vec3 Squiggle::applyWithJacobianOn(const Vec3& y, double a, double lambda, Mat3&
     };
     Vec3 z;
 #if defined(__GNUC__) && defined(__AVX2__)
-    // The AVX2 path: i = 1, 2, 3 as lanes 0 to 2 (lane 3 idle). grad rho_i
-    // has y_j / rho_i and y_k / rho_i, and 0 at i (and where rho_i = 0).
+    // The AVX2 path: i = 1, 2, 3 as lanes 0 to 2 (lane 3 idle, a copy of
+    // lane 2 or of a neighbour: detail::lanes012). grad rho_i has y_j / rho_i
+    // and y_k / rho_i, and 0 at i (and where rho_i = 0).
     using detail::Double4;
-    const Double4 rho = detail::sqrtLanes(Double4{y2 + z2, z2 + x2, x2 + y2, 0.0});
+    const Double4 rho = detail::sqrtLanes(Double4{y2 + z2, z2 + x2, x2 + y2, x2 + y2});
     const Double4 d1 = Double4{y.y, y.z, y.x, y.z} / Double4{rho[0], rho[0], rho[1], rho[1]};
-    const Double4 d2 = Double4{y.x, y.y, 0.0, 0.0} / Double4{rho[2], rho[2], 1.0, 1.0};
+    const Double4 d2 = Double4{y.x, y.y, y.x, y.y} / Double4{rho[2], rho[2], rho[2], rho[2]};  // lanes 0, 1 read
     const detail::Mask4 some = rho > 0.0;
     const Double4 zero = detail::splat4(0.0);
     Double4 c, rx, ry, rz;
-    step(rho, detail::select(some, Double4{0.0, d1[2], d2[0], 0.0}, zero),
-         detail::select(some, Double4{d1[0], 0.0, d2[1], 0.0}, zero),
+    step(rho, detail::select(some, Double4{0.0, d1[2], d2[0], d2[0]}, zero),
+         detail::select(some, Double4{d1[0], 0.0, d2[1], d2[1]}, zero),
          detail::select(some, Double4{d1[1], d1[3], 0.0, 0.0}, zero), c, rx, ry, rz);
     for (int i = 0; i < 3; ++i) {
         J[0][i] = rx[i], J[1][i] = ry[i], J[2][i] = rz[i];

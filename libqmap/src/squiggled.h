@@ -37,7 +37,7 @@ static const double* widthChanges(const Tables& t, const Mat3& J, const Vec3& n,
     const int count = t.slabs.count();
 #if defined(__GNUC__) && defined(__AVX2__)  // the AVX2 path: the three sets as lanes (lane 3 idle)
     const Vec3 &m0 = t.slabs[0].normal, &m1 = t.slabs[1].normal, &m2 = t.slabs[2].normal;
-    const Double4 c = of(Double4{m0.x, m1.x, m2.x, 0.0}, Double4{m0.y, m1.y, m2.y, 0.0}, Double4{m0.z, m1.z, m2.z, 0.0});
+    const Double4 c = of(Double4{m0.x, m1.x, m2.x, m2.x}, Double4{m0.y, m1.y, m2.y, m2.y}, Double4{m0.z, m1.z, m2.z, m2.z});
     for (int s = 0; s < count; ++s) change[s] = c[s];
 #elif defined(__GNUC__)
     const Vec3 &m0 = t.slabs[0].normal, &m1 = t.slabs[1].normal;  // (unused sets: not written)
