@@ -20,6 +20,15 @@
 #define QMAP_ISA_BASELINE 1
 #endif
 
+// A step of the path that the baseline keeps out of line, as its unity
+// build did: inlined there, its registers would crowd the callers' (the
+// AVX2 path, with sixteen wider registers, inlines it).
+#if QMAP_ISA_BASELINE && defined(__GNUC__)
+#define QMAP_BASELINE_NOINLINE __attribute__((noinline))
+#else
+#define QMAP_BASELINE_NOINLINE
+#endif
+
 // Around the functions of a hot-path header, inside namespace qmap::detail.
 #define QMAP_ISA_BEGIN inline namespace QMAP_ISA_NS {
 #define QMAP_ISA_END }

@@ -182,7 +182,7 @@ glm::dvec2 NoisePair::withGradientsOn(const Vec3& y, Vec3& a, Vec3& b) const {
 // ---- Eq. 5: the squiggle R --------------------------------------------------------
 
 template <class Isa>
-Vec3 Squiggle::squiggledOn(const Vec3& y, double a, double lambda) const {
+QMAP_BASELINE_NOINLINE Vec3 Squiggle::squiggledOn(const Vec3& y, double a, double lambda) const {
     const glm::dvec2 noise = noise_.valueOn<Isa>(y);                               // A(y), Lambda(y)
     const double amplitude = a * noise.x;                             // a A(y)
     const double turns = 1.0 / (lambda * noise.y);                    // 1 / (lambda Lambda(y))
@@ -215,7 +215,7 @@ Vec3 Squiggle::squiggledOn(const Vec3& y, double a, double lambda) const {
 // a time (i = 3 alone), or on the AVX2 path Double4 for all three, every
 // lane doing the IEEE operations of the scalar code in the same order.
 template <class Isa>
-Vec3 Squiggle::applyWithJacobianOn(const Vec3& y, double a, double lambda, Mat3& J) const {
+QMAP_BASELINE_NOINLINE Vec3 Squiggle::applyWithJacobianOn(const Vec3& y, double a, double lambda, Mat3& J) const {
     J = Mat3(0.0);
     if (identity_) return y;
     Vec3 gradA, gradLambda;
@@ -340,7 +340,7 @@ inline int lowestBit(unsigned v) {
 }  // namespace
 
 template <class Isa>
-int Fracture::lookupOn(const Vec3& z, const Vec3& n, Vec3* images, Vec3* normals) const {
+QMAP_BASELINE_NOINLINE int Fracture::lookupOn(const Vec3& z, const Vec3& n, Vec3* images, Vec3* normals) const {
     const Vec3 u = z * invH_;  // in cells
     if (!candidates_ || !(std::fabs(u.x) < detail::kIntegerCells && std::fabs(u.y) < detail::kIntegerCells &&
                           std::fabs(u.z) < detail::kIntegerCells)) {
