@@ -59,7 +59,7 @@ static const double* widthChanges(const Tables& t, const Mat3& J, const Vec3& n,
 
 // z = R(y) (Eq. 5), and where R bends the slabs the change of each set's
 // Eq. 10 factor (widthChange null elsewhere).
-static Vec3 squiggled(const Tables& t, const Band& b, const Vec3& y, const Vec3& n, bool adjust, double* change,
+static QMAP_ALWAYS_INLINE Vec3 squiggled(const Tables& t, const Band& b, const Vec3& y, const Vec3& n, bool adjust, double* change,
                       const double*& widthChange) {
     widthChange = nullptr;
     if (!bendsSlabs(t, b, adjust)) return t.squiggle.applyOn<Isa>(y, b.amplitude, b.wavelength);
