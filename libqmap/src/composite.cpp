@@ -1,4 +1,6 @@
-// K: Porter-Duff operators and the compositing block (Eq. 3, Fig. 12).
+// K: Porter-Duff operators and the compositing block (Eq. 3, Fig. 12),
+// built (the operators and the colour map on the shading path are in
+// shade_path.cpp).
 #include <qmap/composite.h>
 
 #include "format.h"

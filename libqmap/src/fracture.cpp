@@ -1,4 +1,5 @@
-// Eq. 7: the multi-valued fracture transform N.
+// Eq. 7: the multi-valued fracture transform N: its tables, built once
+// and shared (the lookup on the shading path is in shade_path.cpp).
 #include <qmap/fracture.h>
 
 #include "format.h"

@@ -20,9 +20,9 @@
 #define QMAP_ISA_BASELINE 1
 #endif
 
-// A step of the path that the baseline keeps out of line, as its unity
-// build did: inlined there, its registers would crowd the callers' (the
-// AVX2 path, with sixteen wider registers, inlines it).
+// A step of the path that the baseline keeps out of line, as the unity
+// build did, where flattening it into the entry costs more than the call
+// (measured: bench/RESULTS.md); the AVX2 path inlines it.
 #if QMAP_ISA_BASELINE && defined(__GNUC__)
 #define QMAP_BASELINE_NOINLINE __attribute__((noinline))
 #else

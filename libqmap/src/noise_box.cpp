@@ -1,4 +1,5 @@
-// Eq. 6: noise boxes.
+// Eq. 6: noise boxes, built (their lookups on the shading path are in
+// shade_path.cpp).
 #include <qmap/noise_box.h>
 
 #include "format.h"

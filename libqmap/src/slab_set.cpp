@@ -1,4 +1,5 @@
-// Eq. 8-13: slab sets.
+// Eq. 8-13: slab sets (SlabSets::index on the shading path is in
+// shade_path.cpp).
 #include <qmap/slab_set.h>
 
 #include <qmap/marks.h>

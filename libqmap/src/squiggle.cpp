@@ -1,4 +1,5 @@
-// Eq. 5, 6: the squiggle transform R.
+// Eq. 5, 6: the squiggle transform R, built (R and its Jacobian on the
+// shading path are in shade_path.cpp).
 #include <qmap/squiggle.h>
 
 #include "fastmath.h"
