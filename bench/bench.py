@@ -140,9 +140,8 @@ def callgrind(cfg, exes, work, size, cgdir):
             res["total"] = n
         elif "pov::TraceTask::Run() [" in what and res["trace"] is None:
             res["trace"] = n
-        elif ("qmap::Stack::shadeHere(qmap::ShadeInput const&) const [" in what or
-              ":qmap_shade_avx2 [" in what):
-            res["qmap"] += n  # Stack::shade's two paths (include/qmap/isa.h)
+        elif ("qmap::detail::baseline::shade(" in what or "qmap::detail::avx2::shade(" in what):
+            res["qmap"] += n  # Stack::shade's two paths (libqmap/src/shade_path.cpp, include/qmap/isa.h)
     px = PIXELS_RE.search(p.stdout)
     res["pixels"], res["samples"] = (int(px.group(1)), int(px.group(2))) if px else (0, 0)
     rays = RAYS_RE.search(p.stdout)

@@ -64,8 +64,8 @@ def callgrind(exe, qms, size, work, name, scene=SCENE, declares=None):
     declares = declares if declares is not None else ["Declare=QMS=%d" % qms]
     args = ["valgrind", "--tool=callgrind", "--callgrind-out-file=" + out, exe, "+I" + scene] + declares + [
             "+W%d" % size[0], "+H%d" % size[1], "-D", "+WT1", "-V", "-GA", "-F", "-A"]
-    # libqmap's baseline path: valgrind 3.19's VEX does not decode every AVX2 form that GCC
-    # emits into the AVX2 copy (the register form of VMOVQ, 66 0F D6, in screenCoverage)
+    # libqmap's baseline path, as the earlier measurements were taken (valgrind 3.19's VEX does
+    # not decode the register form of VMOVQ, 66 0F D6, which the AVX2 path once held)
     env = dict(os.environ, QMAP_ISA="baseline")
     subprocess.run(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True, cwd=work, env=env)
     ann = subprocess.run(["callgrind_annotate", "--inclusive=yes", "--threshold=100", out],

@@ -5,7 +5,8 @@
 # the paper's Eq. 9, side by side in one run, on both of libqmap's paths:
 #   * the demo still life without lines (scenes/demo_still_life.pov, Declare=Tone=0|1);
 #   * Cross_Hatch on the tone sphere (tests/render/scenes/tone_sphere.pov, Declare=Tone=0|1;
-#     baseline path only: Valgrind 3.19 cannot run the AVX2 copy's screen_gap code).
+#     baseline path only, as first measured: Valgrind 3.19 could not run the AVX2 path's
+#     screen_gap code then).
 # Writes the table to bench/results/tone.md (or the file given as $2).
 # Usage: bench/tone.sh [BUILD_DIR] [OUT.md]   (~3 min)
 set -euo pipefail
@@ -35,7 +36,7 @@ ir() {  # ir ISA SCENE DECLARES... -> the render phase's instructions
   echo "|---|---|---:|---:|---:|"
   for isa in baseline avx2; do
     for s in still_life tone_sphere; do
-      # Valgrind 3.19 cannot decode a VMOVQ form of the AVX2 copy's screen_gap code
+      # (as first measured: Valgrind 3.19 could not decode a VMOVQ of the AVX2 path's screen_gap code)
       [ $isa = avx2 ] && [ $s = tone_sphere ] && continue
       if [ $s = still_life ]; then scene=$root/scenes/demo_still_life.pov; d=(Declare=Lines=0);
       else scene=$root/tests/render/scenes/tone_sphere.pov; d=(Declare=Style=1); fi

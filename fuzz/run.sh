@@ -37,7 +37,7 @@ fi
 status=0
 
 if [ "$which" != parser ]; then
-  # ---- libqmap: libFuzzer (one translation unit, as the unity build) ------
+  # ---- libqmap: libFuzzer, libqmap's sources as the library compiles them ----
   cxx=${CXX_FUZZ:-clang++}
   if ! command -v "$cxx" > /dev/null; then
     echo "fuzz: no $cxx (Debian package clang; CXX_FUZZ names another): the libqmap fuzzer is not built" >&2
@@ -47,19 +47,17 @@ if [ "$which" != parser ]; then
 fi
 if [ "$which" != parser ]; then
   fuzzer=$out/qmap_params_fuzz
-  unity=$out/qmap_unity.cpp
-  # libqmap's own source list (QMAP_SOURCES in libqmap/CMakeLists.txt), never a copy of it; as
-  # in the library, qmap_adaptive.cpp is a translation unit of its own
+  # libqmap's own source list (QMAP_SOURCES in libqmap/CMakeLists.txt), never a copy of it,
+  # each its own translation unit as in the library (the baseline path only: the AVX2 copy
+  # of src/shade_path.cpp is the library's build option, not the fuzzer's)
   mapfile -t srcs < <(sed -n '/^set(QMAP_SOURCES/,/^)/p' "$root/libqmap/CMakeLists.txt" | grep -o 'src/[A-Za-z0-9_]*\.cpp')
   [ "${#srcs[@]}" -gt 0 ] || { echo "fuzz: no QMAP_SOURCES in libqmap/CMakeLists.txt" >&2; exit 1; }
-  separate=()
-  : > "$unity.new"
-  for s in "${srcs[@]}"; do
-    if [ "$s" = src/qmap_adaptive.cpp ]; then separate+=("$root/libqmap/$s"); continue; fi
-    echo "#include \"$root/libqmap/$s\"" >> "$unity.new"
-  done
-  cmp -s "$unity.new" "$unity" || mv "$unity.new" "$unity"
-  rm -f "$unity.new"
+  sources=()
+  for s in "${srcs[@]}"; do sources+=("$root/libqmap/$s"); done
+  # rebuilt when the source list or any source is newer than the fuzzer
+  printf '%s\n' "${sources[@]}" > "$out/qmap_sources.new"
+  cmp -s "$out/qmap_sources.new" "$out/qmap_sources" || { mv "$out/qmap_sources.new" "$out/qmap_sources"; rm -f "$fuzzer"; }
+  rm -f "$out/qmap_sources.new"
   newest=$(find "$root/libqmap/src" "$root/libqmap/include" "$root/fuzz/qmap_params_fuzz.cpp" -newer "$fuzzer" \
              \( -name '*.cpp' -o -name '*.h' \) 2>/dev/null | head -n 1 || true)
   if [ ! -x "$fuzzer" ] || [ -n "$newest" ]; then
@@ -67,7 +65,7 @@ if [ "$which" != parser ]; then
     "$cxx" -std=c++17 -O1 -g -fno-omit-frame-pointer \
       -fsanitize=fuzzer,address,undefined,float-divide-by-zero -fno-sanitize-recover=all \
       -I"$root/libqmap/include" -I"$root/libqmap/src" \
-      "$root/fuzz/qmap_params_fuzz.cpp" "$unity" "${separate[@]}" -o "$fuzzer"
+      "$root/fuzz/qmap_params_fuzz.cpp" "${sources[@]}" -o "$fuzzer"
   fi
   work=$out/params-corpus findings=$out/params-findings
   mkdir -p "$work" "$findings"

@@ -20,7 +20,7 @@
 // bands): FractureAngle fails (coherence 0.826 and 0.822).
 // With screen_gap (section 5.9): ScaleWithScreenGapKeepsItsRatio and
 // RotateWithScreenGapTurnsTheHatch; with the octave taken through the whole
-// frame (qmap_adaptive.cpp's BandFold without its withoutScale), the first
+// frame (libqmap/src/shade_path.cpp's BandFold without its withoutScale), the first
 // fails (ratio 1.00).
 #include <gtest/gtest.h>
 

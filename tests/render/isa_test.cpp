@@ -1,6 +1,6 @@
 // File: tests/render/isa_test.cpp
 // libqmap's two paths (include/qmap/isa.h): forced by QMAP_ISA, baseline
-// x86-64 and the AVX2 copy render the same pixels, for a scene that uses
+// x86-64 and the AVX2 path (libqmap/src/shade_path.cpp compiled with -mavx2) render the same pixels, for a scene that uses
 // every stage of the pipeline and a stack of two qmaps, and for screen-stable
 // marks (bench/screen's receding plane, screen_foreshortening on and off); and
 // a bad QMAP_ISA is named on stderr while the render goes on.
