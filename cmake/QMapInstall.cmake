@@ -1,7 +1,7 @@
 # cmake/QMapInstall.cmake: what `cmake --install build --prefix P` puts under P, by component.
 #   povray  bin/povray-qmap, share/povray-qmap/include/*.inc, man1/povray-qmap.1.gz,
 #           its system povray.conf in <etc>/povray-qmap/3.7/ (<etc>: /etc for the prefix
-#           /usr or <root>/usr, else <prefix>/etc; pov_patch/unix-qmap-system-conf.patch)
+#           /usr or <root>/usr, else <prefix>/etc; pov_patch/unix-qmap-library-path.patch)
 #   tools   bin/qmap-compare, qmap-mesh, qmap-video (their own rules), bin/qmap-farm and its
 #           package share/povray-qmap/python/qmap_farm/, their man pages
 #   docs    share/doc/povray-qmap/: README.md, docs/ (reference, styles, images),
@@ -9,7 +9,7 @@
 #           paper's figures and their .ini files, gallery/)
 #   qmap    libqmap: headers, libqmap.a, CMake package, qmap.pc (libqmap/CMakeLists.txt)
 # The tree is relocatable: povray-qmap finds its include files in ../share/povray-qmap/include
-# from its own directory (pov_patch/unix-qmap-relocatable-library-path.patch), qmap-video
+# from its own directory (pov_patch/unix-qmap-library-path.patch), qmap-video
 # finds povray-qmap beside itself or on PATH and the include files the same way, qmap-farm
 # finds its package in ../share/povray-qmap/python. Include after add_subdirectory(tools).
 include(GNUInstallDirs)

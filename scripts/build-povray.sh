@@ -40,7 +40,7 @@ prefix=$(cd "$2" && pwd)
 patches="$root/pov_patch"
 include_dir="$root/include_files"
 # the compiled-in library path: the include files, then any LIBRARY_DIR
-# (pov_patch/unix-qmap-library-path-list.patch: ':'-separated)
+# (pov_patch/unix-qmap-library-path.patch: ':'-separated)
 library_path=$include_dir
 for d in "${@:3}"; do
   case $d in
@@ -192,8 +192,8 @@ if [ ! -f config.status ] || [ "$(cat .qmap-configure.sig 2>/dev/null)" != "$con
   ./configure "${configure_args[@]}" > .qmap-configure.log 2>&1 ||
     { tail -n 30 .qmap-configure.log >&2; die "configure failed (see $src/.qmap-configure.log)"; }
   # POV_QMAP_LIBRARY_PATH is a -D of the vfe directory, not in config.h:
-  # rebuild the two files that use it.
-  rm -f vfe/unix/unixconsole.o vfe/unix/unixoptions.o
+  # rebuild the file that uses it.
+  rm -f vfe/unix/unixoptions.o
   echo "$configure_sig" > .qmap-configure.sig
 fi
 

@@ -434,7 +434,7 @@ TEST(figures, Fig14FallingBottleHighlightsStayOnTheGlass) {
 
 // ---- mesh scenes from any folder ------------------------------------------------------------
 // The meshes that the build makes for the scenes (scenes/CMakeLists.txt) are on povray-qmap's
-// compiled-in library path (pov_patch/unix-qmap-library-path-list.patch), so each mesh scene
+// compiled-in library path (pov_patch/unix-qmap-library-path.patch), so each mesh scene
 // renders with +I alone: from an unrelated working folder, with a HOME of its own (Debian's
 // system povray.conf alone, restricted I/O: the mesh folder must be readable too), with no
 // +L. Mutation-checked: a povray-qmap without the mesh folder on its path (built before
