@@ -187,7 +187,7 @@ bool LineStyle::anyEdge(const LineHit& centre, const Vec3& d, const LineHit* rin
 
 // ---- LineStyle --------------------------------------------------------------------
 
-LineStyle::LineStyle(const LineStyleParams& params, double imageWidth) : params_(params), imageWidth_(imageWidth) {
+LineStyle::LineStyle(const LineStyleParams& params) : params_(params) {
     const std::vector<Problem> problems = validate(params_);
     if (!problems.empty()) throw std::invalid_argument(sentences(problems));
     samples_ = static_cast<int>(params_.samples);

@@ -146,8 +146,8 @@ std::string LinesReader::close() const {
     return problems;
 }
 
-std::shared_ptr<const LineStyle> LinesReader::build(double imageWidth) const {
-    auto style = std::make_shared<LineStyle>(params_, imageWidth);
+std::shared_ptr<const LineStyle> LinesReader::build() const {
+    auto style = std::make_shared<LineStyle>(params_);
     if (qmap_) style->setQMap(*qmap_);
     return style;
 }

@@ -70,9 +70,8 @@ TEST(LinesReader, DefaultsAreTheLineStylesDefaults) {
     const LinesReader r;
     EXPECT_EQ(r.params().toString(), d.toString());
     EXPECT_EQ(r.close(), "");
-    const std::shared_ptr<const LineStyle> s = r.build(400);
+    const std::shared_ptr<const LineStyle> s = r.build();
     EXPECT_EQ(s->params().toString(), d.toString());
-    EXPECT_EQ(s->imageWidth(), 400.0);
     EXPECT_EQ(s->samples(), 8);
     EXPECT_FALSE(s->hasQMap());
     for (LineKind k : {LineKind::Profile, LineKind::Inner, LineKind::Boundary}) EXPECT_TRUE(s->enabled(k));
@@ -134,8 +133,8 @@ TEST(LinesReader, AKindIsSwitchedByItsValueOrItsBraces) {
     r.flag(S::Boundary, true);  // boundary on
     EXPECT_TRUE(r.params().boundary.enabled);
     r.flag(S::Lines, false);  // not a kind: nothing
-    EXPECT_EQ(r.build(320)->enabled(LineKind::Inner), false);
-    EXPECT_EQ(r.build(320)->enabled(LineKind::Profile), true);
+    EXPECT_EQ(r.build()->enabled(LineKind::Inner), false);
+    EXPECT_EQ(r.build()->enabled(LineKind::Profile), true);
 }
 
 TEST(LinesReader, ColourIsPremultipliedByOneMinusFilterMinusTransmit) {
@@ -152,19 +151,18 @@ TEST(LinesReader, ABaseStyleIsWhereTheBlockStarts) {
     p.profile.width.value = 0.02;
     p.inner.enabled = false;
     p.samples = 12;
-    LineStyle base(p, 640);
+    LineStyle base(p);
     QMapParams q;
     q.gap.value = 0.5;
     base.setQMap(QMap(q));
     LinesReader r(&base);
     EXPECT_EQ(r.params().toString(), p.toString());
     EXPECT_EQ(r.number(S::Boundary, "width", 0.006), "");  // finish { F lines { boundary { width 0.006 } } }
-    const std::shared_ptr<const LineStyle> s = r.build(320);
+    const std::shared_ptr<const LineStyle> s = r.build();
     EXPECT_EQ(s->params().profile.width.value, 0.02);
     EXPECT_FALSE(s->enabled(LineKind::Inner));
     EXPECT_EQ(s->params().boundary.width.value, 0.006);
     EXPECT_EQ(s->samples(), 12);
-    EXPECT_EQ(s->imageWidth(), 320.0);  // the new image's
     ASSERT_TRUE(s->hasQMap());
     EXPECT_EQ(s->qmap()->params().gap.value, 0.5);
 }
@@ -174,7 +172,7 @@ TEST(LinesReader, AQMapItemGivesQMappedLines) {
     QMapParams q;
     q.width.value = 0.25;
     r.setQMap(QMap(q));
-    const std::shared_ptr<const LineStyle> s = r.build(320);
+    const std::shared_ptr<const LineStyle> s = r.build();
     ASSERT_TRUE(s->hasQMap());
     EXPECT_EQ(s->qmap()->params().width.value, 0.25);
 }
@@ -187,20 +185,20 @@ TEST(LinesReader, BuildChecksTheWholeStyle) {
     EXPECT_EQ(r.number(S::Profile, "width_bands", 3), "");
     EXPECT_EQ(r.close(), "profile width * width_base^-(width_bands - 1) must be in 0..0.1 (got 5)");
     try {
-        r.build(320);
+        r.build();
         ADD_FAILURE() << "no error for a top band of width 5";
     } catch (const std::invalid_argument& e) {
         EXPECT_EQ(std::string(e.what()), "profile width * width_base^-(width_bands - 1) must be in 0..0.1 (got 5)");
     }
     EXPECT_EQ(r.number(S::Profile, "width_bands", 1), "");
     EXPECT_EQ(r.close(), "");
-    EXPECT_NO_THROW(r.build(320));
+    EXPECT_NO_THROW(r.build());
     // Values stored in spite of their own problem are reported again, all in one message.
     EXPECT_NE(r.number(S::Inner, "angle", 200), "");
     EXPECT_NE(r.number(S::Lines, "samples", 3), "");
     EXPECT_EQ(r.close(),
               "inner angle must be in 0..180 degrees (got 200); lines samples must be a whole number in 4..64 (got 3)");
-    EXPECT_THROW(r.build(320), std::invalid_argument);
+    EXPECT_THROW(r.build(), std::invalid_argument);
 }
 
 TEST(LinesReader, UnknownItemsSuggestTheNearestKeyword) {

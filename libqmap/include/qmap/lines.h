@@ -128,13 +128,12 @@ struct LineCoverage {
 class LineStyle {
 public:
     // Throws std::invalid_argument with every problem (one sentence each,
-    // separated by "; ") when validate() reports any.
-    // imageWidth: the renderer's image width in pixels, kept for the
-    // renderer (drawLines takes it as an argument).
-    explicit LineStyle(const LineStyleParams& params, double imageWidth = 0.0);
+    // separated by "; ") when validate() reports any. The widths are
+    // fractions of an image width that the renderer knows and hands to
+    // drawLines (radiusPixels).
+    explicit LineStyle(const LineStyleParams& params);
 
     const LineStyleParams& params() const { return params_; }
-    double imageWidth() const { return imageWidth_; }
     int samples() const { return samples_; }
     bool enabled(LineKind k) const;
 
@@ -180,7 +179,6 @@ public:
 private:
     LineStyleParams params_;
     std::shared_ptr<const QMap> qmap_;
-    double imageWidth_ = 0.0;
     int samples_ = 8;
     double cosCrease_ = 0.5;
     AdaptiveTable width_[kLineKinds];

@@ -77,9 +77,9 @@ public:
     // The closing brace: every problem of the whole style (validate(), such as
     // the top band's width) as one message (sentences()), or "".
     std::string close() const;
-    // The style, for an image imageWidth pixels wide. Throws
-    // std::invalid_argument with close()'s message when that is not "".
-    std::shared_ptr<const LineStyle> build(double imageWidth) const;
+    // The style (its widths are fractions of the renderer's image width).
+    // Throws std::invalid_argument with close()'s message when that is not "".
+    std::shared_ptr<const LineStyle> build() const;
 
     const LineStyleParams& params() const { return params_; }
 
