@@ -12,3 +12,4 @@ endif()
 add_subdirectory(hardening)
 add_subdirectory(install)  # cmake --install, relocated; the Debian package
 add_subdirectory(editors)  # editor support generated from the keyword list
+add_subdirectory(patches)  # the patch series' rules: one concern a patch, no line rewritten

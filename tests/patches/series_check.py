@@ -26,7 +26,8 @@ BUILD/.povray-fetch), or, from --build alone, the files rebuilt from the build t
 quilt backups (BUILD/povray-3.7*/.pc-qmap). Only the files the series touches are copied
 into the work directory, where the series is pushed.
 
-Exit status: 0 all rules hold, 1 a rule is broken, 77 no pristine source (skipped), 2 usage.
+Exit status: 0 all rules hold, 1 a rule is broken, 77 no pristine source or no quilt (the
+series' application skipped, the other rules hold), 2 usage.
 """
 
 import argparse
@@ -390,6 +391,12 @@ def apply_series(a, patches, series, parsed, trace_patches, problems, work):
             print("series_check: " + msg)
         print("series_check: SKIPPED the series' application: no pristine source "
               "(give --source, --dsc or --build; build-povray.sh fetches one)")
+        return 1 if problems else 77
+
+    if shutil.which("quilt") is None:
+        for msg in problems:
+            print("series_check: " + msg)
+        print("series_check: SKIPPED the series' application: no quilt (scripts/setup.sh installs it)")
         return 1 if problems else 77
 
     tree = os.path.join(work, "tree")
