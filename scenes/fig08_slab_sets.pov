@@ -6,27 +6,31 @@
 //  2. Adaptation (Eq. 8): the plate's light runs from dark (left) to bright (right) in four
 //     bands of I; with gap_base 2 the gap doubles from band to band, and since the base is
 //     a whole number every line of a bright band continues into the darker band unbroken.
-//  3. Adjustment (Eq. 10): two spheres under the same slab set (normal y). Top: width_adjust
+//  3. Non-integer base (the caption's "non-integer 'b' breaks lines"): the same plate with
+//     gap_base 1.5: the gap grows by half from band to band, so the planes of a band are
+//     not all planes of the darker band beside it, and lines end at the band boundary
+//     (every second line of band 1 has no continuation in band 0, and so on).
+//  4. Adjustment (Eq. 10): two spheres under the same slab set (normal y). Top: width_adjust
 //     on, w <- w |n x m|: the slabs keep an even width on the surface, so the lines stay
 //     thin toward the poles. Bottom: width_adjust off: where the planes meet the surface at
 //     a grazing angle (toward the poles) the slabs spread into wide bands.
 //
 // Layout (used by the picture test tests/render/figures_test.cpp): orthographic camera
-// 9 x 3 units; panel 1 is the square of half-size 1.2 centred at <-3, 0.1>, panel 2 the
-// same at <0, 0.1>; the spheres (radius 0.6) are centred at <3, 0.75> (adjusted) and
-// <3, -0.65> (not adjusted). Marks are 0.1 units apart on the plates (scale 0.1), 0.2 on
+// 12 x 3 units; panel 1 is the square of half-size 1.2 centred at <-4.5, 0.1>, panel 2 the
+// same at <-1.5, 0.1>, panel 3 at <1.5, 0.1>; the spheres (radius 0.6) are centred at
+// <4.5, 0.75> (adjusted) and <4.5, -0.65> (not adjusted). Marks are 0.1 units apart on the plates (scale 0.1), 0.2 on
 // the spheres (scale 0.2, width 0.45, normal <0, 1, -1>: a plane touches each sphere at the
 // set's pole, toward the camera, where the unadjusted slab widens into a cap), whose paper is
 // rgb 0.92.
 //
-// Render: povray-qmap +Ifig08_slab_sets.pov +W900 +H300
-// From any folder, the installed copy: povray-qmap +I/usr/share/doc/povray-qmap/examples/fig08_slab_sets.pov +Ofig08_slab_sets.png +W900 +H300
+// Render: povray-qmap +Ifig08_slab_sets.pov +W1200 +H300
+// From any folder, the installed copy: povray-qmap +I/usr/share/doc/povray-qmap/examples/fig08_slab_sets.pov +Ofig08_slab_sets.png +W1200 +H300
 #version 3.7;
 #include "qmap.inc"
 
 global_settings { assumed_gamma 1.0 }
 
-camera { orthographic location <0, 0, -10> look_at 0 right 9 * x up 3 * y }
+camera { orthographic location <0, 0, -10> look_at 0 right 12 * x up 3 * y }
 light_source { <0, 0, -100> color rgb 1 }
 background { color rgb 1 }
 
@@ -40,7 +44,7 @@ box { <-1.2, -1.2, 0>, <1.2, 1.2, 0.1>
    pigment { color rgb 1 }
    finish { ambient 1 diffuse 0
             qmap { scale 0.1 slab_set { normal y } gap 1 width 0.3 marks { "01" } Ink_Paper() } }
-   translate <-3, 0.1, 0> }
+   translate <-4.5, 0.1, 0> }
 
 // 2. adaptation: I = the pigment (ambient 1), rising left to right across four bands
 box { <-1.2, -1.2, 0>, <1.2, 1.2, 0.1>
@@ -48,9 +52,19 @@ box { <-1.2, -1.2, 0>, <1.2, 1.2, 0.1>
    finish { ambient 1 diffuse 0
             qmap { scale 0.1 slab_set { normal y } gap 1 gap_base 2 gap_bands 4 width 0.3
                    marks { "01" } Ink_Paper() } }
-   translate <0, 0.1, 0> }
+   translate <-1.5, 0.1, 0> }
 
-// 3. adjustment: the same slab set on two spheres, adjusted (top) and not (bottom)
+// 3. non-integer base: the same plate, gap_base 1.5 (Fig08_Base: the picture test's mutation
+//    check sets it to a whole number)
+#ifndef (Fig08_Base) #declare Fig08_Base = 1.5; #end
+box { <-1.2, -1.2, 0>, <1.2, 1.2, 0.1>
+   pigment { gradient x color_map { [0 color rgb 0] [1 color rgb 1] } scale 2.4 translate -1.2 * x }
+   finish { ambient 1 diffuse 0
+            qmap { scale 0.1 slab_set { normal y } gap 1 gap_base Fig08_Base gap_bands 4 width 0.3
+                   marks { "01" } Ink_Paper() } }
+   translate <1.5, 0.1, 0> }
+
+// 4. adjustment: the same slab set on two spheres, adjusted (top) and not (bottom)
 #macro Sphere_Q(Adjust)
    qmap { scale 0.2 slab_set { normal <0, 1, -1> } gap 1 width 0.45 width_adjust Adjust
           marks { "01" }
@@ -58,17 +72,18 @@ box { <-1.2, -1.2, 0>, <1.2, 1.2, 0.1>
           out { color rgb 0.92  operators QM_A_ALONE, QM_A_ALONE } }  // pale paper: the silhouette shows
 #end
 sphere { 0, 0.6 pigment { color rgb 1 } finish { ambient 0.2 diffuse 0.8 Sphere_Q(on) }
-         translate <3, 0.75, 0> }
+         translate <4.5, 0.75, 0> }
 sphere { 0, 0.6 pigment { color rgb 1 } finish { ambient 0.2 diffuse 0.8 Sphere_Q(off) }
-         translate <3, -0.65, 0> }
+         translate <4.5, -0.65, 0> }
 
 // frames and labels
-#declare Labels = array[3] { "definition", "adaptation (b = 2)", "adjustment (on / off)" }
-#for (I, 0, 2)
-   #if (I < 2)
-      box { <-1.23, -1.23, 0.05>, <1.23, 1.23, 0.2> translate <-3 + 3 * I, 0.1, 0>
+#declare Labels = array[4] { "definition", "adaptation (b = 2)", "non-integer b = 1.5: lines break",
+                             "adjustment (on / off)" }
+#for (I, 0, 3)
+   #if (I < 3)
+      box { <-1.23, -1.23, 0.05>, <1.23, 1.23, 0.2> translate <-4.5 + 3 * I, 0.1, 0>
             pigment { color rgb 0.6 } finish { ambient 1 diffuse 0 } }
    #end
-   text { ttf "cyrvetic.ttf" Labels[I] 0.02, 0 scale 0.14 translate <-4.2 + 3 * I, -1.38, 0>
+   text { ttf "cyrvetic.ttf" Labels[I] 0.02, 0 scale 0.14 translate <-5.7 + 3 * I, -1.38, 0>
           pigment { color rgb 0 } finish { ambient 1 diffuse 0 } }
 #end

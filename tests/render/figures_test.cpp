@@ -24,7 +24,8 @@
 //    panel: no blank and no dense blocks.
 //  * Fig08: both spheres adjusted: the pole test fails (the two spheres' inks are equal);
 //    gap_base 2.5: the line counts go 3:1 and the lines break between bands; plate width
-//    0.32: the definition coverage fails.
+//    0.32: the definition coverage fails; the non-integer panel's base made whole
+//    (Declare=Fig08_Base=2, or 1): no line ends there and the test fails.
 //  * Fig05: width 2 instead of 3 in the first Q-map: every axis fails (all the slab pixels
 //    of the voxels beside the middle one come out pale, e.g. 684 of 684 along x); the black
 //    Q-map's `in` made a pass-through (no black middle): every axis fails (its pixels come out
@@ -380,41 +381,62 @@ TEST(figures, Fig06TransformStages) {
 }
 
 // ---- Fig. 8 --------------------------------------------------------------------------
-// Slab sets (900x300: 100 pixels per unit; the scene's header gives the layout):
+// Slab sets (1200x300: 100 pixels per unit; the scene's header gives the layout):
 //  * definition: over 20 whole gaps the plate's ink is w0 / g0 = 0.3 (+- 0.01);
 //  * adaptation: down the middle column of each of the four intensity bands the number of
 //    lines halves from band to band (ratio 1.6 to 2.5), and every line of a brighter band
 //    continues into the darker band beside it (whole-number base: no line breaks);
+//  * non-integer base (gap_base 1.5): lines break between bands: of the lines of the
+//    three brighter bands, at least a quarter have no ink beside them in the darker band
+//    (a line end at the boundary; the contract's geometry gives one half), where the
+//    whole-number panel has none;
 //  * adjustment: with the sphere's normal n known on each pixel (orthographic view), Eq. 10
 //    scales the slab width by |n x m|: where |n x m| < 0.5 (about the set's pole) the
 //    adjusted sphere has less than 0.6 times the unadjusted sphere's ink, where it is
 //    above 0.9 at least 0.8 times.
+// Down the middle column of each of the four bands of the adaptation plate centred at
+// X = CX: the inked rows (ink > 0.5) of each column.
+std::array<std::vector<bool>, 4> band_columns(const Image& img, double cx) {
+  std::array<std::vector<bool>, 4> column;
+  for (int k = 0; k < 4; ++k) {
+    const int x = int(std::lround((cx - 1.2 + 0.6 * k + 0.3 + 6.0) * 100));
+    for (int y = int(std::lround((1.5 - 1.1) * 100)); y < int(std::lround((1.5 + 0.9) * 100)); ++y)
+      column[k].push_back(ink(img, x, y) > 0.5);
+  }
+  return column;
+}
+// Lines (runs of inked rows) of BRIGHT and how many of them have no inked row beside them
+// in DARK: the lines that end at the boundary between the two bands.
+std::pair<int, int> line_ends(const std::vector<bool>& bright, const std::vector<bool>& dark) {
+  int lines = 0, ends = 0;
+  for (size_t r = 0; r < bright.size();) {
+    if (!bright[r]) { ++r; continue; }
+    bool continued = false;
+    for (; r < bright.size() && bright[r]; ++r) continued = continued || dark[r];
+    ++lines;
+    ends += !continued;
+  }
+  return {lines, ends};
+}
+
 TEST(figures, Fig08SlabSets) {
   const fs::path dir = fresh_dir("figures", "Fig08SlabSets");
-  constexpr int W = 900, H = 300;
+  constexpr int W = 1200, H = 300;
   Image img = render_figure("fig08_slab_sets", dir, "fig08", W, H);
   ASSERT_TRUE(img.valid());
-  auto px = [](double X) { return int(std::lround((X + 4.5) * 100)); };
+  auto px = [](double X) { return int(std::lround((X + 6.0) * 100)); };
   auto py = [](double Y) { return int(std::lround((1.5 - Y) * 100)); };
   // definition
   double sum = 0;
   long n = 0;
   for (int y = py(1.1); y < py(-0.9); ++y)
-    for (int x = px(-4.0); x < px(-2.0); ++x) { sum += ink(img, x, y); ++n; }
+    for (int x = px(-5.5); x < px(-3.5); ++x) { sum += ink(img, x, y); ++n; }
   EXPECT_NEAR(sum / n, 0.3, 0.01) << "definition panel of " << dir / "fig08.png";
   // adaptation
-  std::array<std::vector<bool>, 4> column;
+  const std::array<std::vector<bool>, 4> column = band_columns(img, -1.5);
   std::array<int, 4> lines{};
-  for (int k = 0; k < 4; ++k) {
-    const int x = px(-1.2 + 0.6 * k + 0.3);
-    bool prev = false;
-    for (int y = py(1.1); y < py(-0.9); ++y) {
-      const bool on = ink(img, x, y) > 0.5;
-      column[k].push_back(on);
-      lines[k] += on && !prev;
-      prev = on;
-    }
-  }
+  for (int k = 0; k < 4; ++k)
+    for (size_t r = 0; r < column[k].size(); ++r) lines[k] += column[k][r] && (r == 0 || !column[k][r - 1]);
   for (int k = 0; k + 1 < 4; ++k) {
     const double ratio = double(lines[k]) / std::max(1, lines[k + 1]);
     EXPECT_GE(ratio, 1.6) << "band " << k << ": " << lines[k] << " lines, band " << k + 1 << ": "
@@ -428,14 +450,29 @@ TEST(figures, Fig08SlabSets) {
     }
     EXPECT_GE(continued, bright_ink * 95 / 100) << "lines of band " << k + 1
                                                 << " break at band " << k;
+    EXPECT_EQ(line_ends(column[k + 1], column[k]).second, 0)
+        << "b = 2: lines of band " << k + 1 << " end at band " << k << " in " << dir / "fig08.png";
   }
+  // non-integer base
+  const std::array<std::vector<bool>, 4> broken = band_columns(img, 1.5);
+  int bright_lines = 0, ends = 0;
+  std::ostringstream e;
+  for (int k = 0; k + 1 < 4; ++k) {
+    const auto [l, x] = line_ends(broken[k + 1], broken[k]);
+    bright_lines += l;
+    ends += x;
+    e << " band " << k + 1 << ": " << x << " of " << l << " lines end;";
+  }
+  EXPECT_GE(bright_lines, 12) << e.str();
+  EXPECT_GE(ends * 4, bright_lines) << "b = 1.5: too few lines break between bands:" << e.str()
+                                    << " in " << dir / "fig08.png";
   // adjustment: m = (0, 1, -1) / sqrt 2
   const double m[3] = {0, std::sqrt(0.5), -std::sqrt(0.5)};
   std::array<double, 2> pole_adj{}, pole_off{}, side_adj{}, side_off{};
-  const double r = 0.6, cx = 3.0, cy_adj = 0.75, cy_off = -0.65;
+  const double r = 0.6, cx = 4.5, cy_adj = 0.75, cy_off = -0.65;
   for (int y = 0; y < H; ++y)
     for (int x = px(cx - r); x <= px(cx + r); ++x) {
-      const double X = -4.5 + (x + 0.5) / 100, Y = 1.5 - (y + 0.5) / 100;
+      const double X = -6.0 + (x + 0.5) / 100, Y = 1.5 - (y + 0.5) / 100;
       for (int s = 0; s < 2; ++s) {
         const double dx = (X - cx) / r, dy = (Y - (s == 0 ? cy_adj : cy_off)) / r;
         const double rr = dx * dx + dy * dy;
