@@ -326,6 +326,93 @@ TEST(figures, Fig13ShadowIsTinted) {
       << "the changed pixels are not green: mean (g - r) / (r + g + b) = " << green_over_red / changed;
 }
 
+// The shadow is tinged, not painted: at the docs size (640x400) the tint is a hatching, so
+// its green varies across the shadow -- strong on the lines, little or none between them --
+// where a flat fill adds the same green everywhere. Over the pixels the tint changes
+// (against Declare=Fig13_Tint=0), the green shift s = (g - r) - (g0 - r0) must vary: its
+// standard deviation at least 0.25 of its mean. Measured: 0.50 (mean shift 49 of 255).
+// Mutation-checked: the tint's marks made "11" (a flat fill): 0.08, the test fails.
+TEST(figures, Fig13ShadowIsHatchedNotFlat) {
+  const fs::path dir = fresh_dir("figures", "Fig13ShadowIsHatchedNotFlat");
+  constexpr int W = 640, H = 400;
+  const std::string s = "fig13_colour_composition";
+  Image fig = render_figure(s, dir, "figure", W, H);
+  Image plain = render_figure(s, dir, "untinted", W, H, {"Declare=Fig13_Tint=0"});
+  ASSERT_TRUE(fig.valid() && plain.valid());
+  double sum = 0, sum2 = 0;
+  long n = 0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const uint8_t *f = fig.at(x, y), *p = plain.at(x, y);
+      if (f[0] == p[0] && f[1] == p[1] && f[2] == p[2]) continue;
+      const double shift = (f[1] - f[0]) - (p[1] - p[0]);
+      sum += shift;
+      sum2 += shift * shift;
+      ++n;
+    }
+  ASSERT_GT(n, W * H / 100) << "the tint changes hardly any pixel of " << dir;
+  const double mean = sum / n, sd = std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+  EXPECT_GT(mean, 10) << "the tint is not green: mean shift " << mean << " in " << dir;
+  EXPECT_GE(sd, 0.25 * mean) << "the shadow's tint is a flat fill: green shift " << mean << " +- "
+                             << sd << " over " << n << " pixels of " << dir;
+}
+
+// The two crossed "transparent white" highlight Q-maps: with Declare=Fig13_Highlight_Test=1
+// the first draws its in-colour opaque red (the second passing its input), with =2 the
+// second opaque blue, with =3 the bottle shows its lit colour L (I = max of L). Their marks
+// are drawn where the glass is lit: each map marks at least 150 pixels at 320x200, at least
+// 40 pixels are marked by both (where they cross, the highlight is whiter), at least 95% of
+// the marked pixels have I >= 0.33 (the marks' bands start at 0.4; a filtered edge pixel may
+// reach a little below), fewer than 2% of the glass pixels below I = 0.35 are marked, and
+// the marked pixels' mean I is at least 0.05 above the glass's.
+// Measured: 268 and 280 pixels marked, 111 by both, all at I >= 0.33, no dark glass marked.
+// Mutation-checked: the marks made "01" in every band: 99 of 373 dark glass pixels marked,
+// half the marks below I = 0.33, fail; put back to the old six bands (I >= 2/3): 38 and 41
+// pixels marked, 29 by both, fail.
+TEST(figures, Fig13HighlightsCrossWhereTheGlassIsLit) {
+  const fs::path dir = fresh_dir("figures", "Fig13HighlightsCrossWhereTheGlassIsLit");
+  constexpr int W = 320, H = 200;
+  const std::string s = "fig13_colour_composition";
+  Image lit = render_figure(s, dir, "lit", W, H, {"Declare=Fig13_Highlight_Test=3"});
+  Image a = render_figure(s, dir, "first", W, H, {"Declare=Fig13_Highlight_Test=1"});
+  Image b = render_figure(s, dir, "second", W, H, {"Declare=Fig13_Highlight_Test=2"});
+  ASSERT_TRUE(lit.valid() && a.valid() && b.valid());
+  long marked[2] = {0, 0}, both = 0, bright = 0, bottle = 0, dark = 0, dark_marked = 0;
+  double sum_i_marked = 0, sum_i_bottle = 0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W / 2; ++x) {  // the bottle stands in the left half
+      const uint8_t* l = lit.at(x, y);
+      const bool glass = l[1] > l[0] + 15 && l[1] > l[2] + 15;  // green glass
+      const double I = lit.intensity(x, y) / 255.0;
+      const uint8_t *p = a.at(x, y), *q = b.at(x, y);
+      const bool in_a = p[0] > p[1] + 100 && p[0] > p[2] + 100;  // red
+      const bool in_b = q[2] > q[0] + 100 && q[2] > q[1] + 100;  // blue
+      if (glass) { ++bottle; sum_i_bottle += I; }
+      if (glass && I < 0.35) { ++dark; dark_marked += in_a || in_b; }
+      marked[0] += in_a;
+      marked[1] += in_b;
+      both += in_a && in_b;
+      if (in_a || in_b) {
+        sum_i_marked += I;
+        bright += I >= 0.33;
+      }
+    }
+  const long any = marked[0] + marked[1] - both;
+  std::ostringstream t;
+  t << "marked by the first " << marked[0] << ", the second " << marked[1] << ", both " << both
+    << "; " << bright << " of " << any << " at I >= 0.33; mean I marked "
+    << sum_i_marked / std::max(1L, any) << ", of the bottle's " << bottle << " pixels "
+    << sum_i_bottle / std::max(1L, bottle) << "; " << dark_marked << " of " << dark
+    << " dark glass pixels marked (" << dir << ")";
+  EXPECT_GE(marked[0], 150) << t.str();
+  EXPECT_GE(marked[1], 150) << t.str();
+  ASSERT_GT(dark, 300) << t.str();
+  EXPECT_LT(dark_marked * 50, dark) << t.str();
+  EXPECT_GE(both, 40) << t.str();
+  EXPECT_GE(bright, any * 95 / 100) << t.str();
+  EXPECT_GE(sum_i_marked / std::max(1L, any), sum_i_bottle / std::max(1L, bottle) + 0.05) << t.str();
+}
+
 // ---- Fig. 6 --------------------------------------------------------------------------
 // The transform stages, one panel each (the scene's header gives the layout; 720x240 is
 // 100 pixels per unit, a panel's measured window is its central 160 x 160 pixels):
