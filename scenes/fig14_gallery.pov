@@ -4,7 +4,15 @@
 // bottle, the large pastel bottle, the marble figure (white and photoreal marks whose
 // figure/ground relation reverses between dark and light), the wooden table, the fur hat,
 // the bottle with the reversed (pale) shadow, the falling bottle with tinged shadow, and
-// the cut-away figure. Figures are the mesh2 vase of POV-Ray's samples.
+// the cut-away figure. Figures are the mesh2 vase of POV-Ray's samples. The ground is a
+// quiet paper wall, so that the styles read against it; the marble's veins are thin, far
+// apart and pale (a vein colour close to the stone's); the pen-and-ink bottle stands at the
+// front left, clear of the cut-away vase behind it.
+//
+// For the picture test (tests/render/figures_test.cpp): Declare=Fig14_Mask=1 draws the
+// pen-and-ink bottle flat red (ambient 1, no Q-map), everything else as it is;
+// Declare=Fig14_Mask=2 the flat red bottle alone. The bottle is in view where the red
+// pixels of the first are nearly all those of the second.
 //
 // Render: povray-qmap +Ifig14_gallery.pov +W800 +H450
 // From any folder, the installed copy: povray-qmap +I/usr/share/doc/povray-qmap/examples/fig14_gallery.pov +Ofig14_gallery.png +W800 +H450
@@ -18,16 +26,27 @@ camera { location <0, 3.2, -11> look_at <0, 1.1, 0> angle 52
          right x * image_width / image_height }
 light_source { <-8, 12, -9> color rgb 1 }
 light_source { <7, 4, -9> color rgb 0.25 shadowless }
-background { color rgb <0.8, 0.85, 0.9> }
+background { color rgb <0.93, 0.91, 0.86> }
+#ifndef (Fig14_Mask) #declare Fig14_Mask = 0; #end
+
+#declare Green_Glass = pigment { color rgb <0.25, 0.6, 0.3> };
+
+// the small black-and-white pen-and-ink bottle, front left
+object { QMap_Obj_Bottle scale 0.8 translate <-2.6, 0, -0.9>
+   #if (Fig14_Mask)
+      pigment { color rgb <1, 0, 0> } finish { ambient 1 diffuse 0 }
+   #else
+      pigment { Green_Glass } finish { QMap_F_Pen_And_Ink }
+   #end
+}
+
+#if (Fig14_Mask < 2)
 
 // the wooden table (wood)
 object { QMap_Obj_Table scale <1.25, 1, 1.1>
    pigment { color rgb <0.7, 0.45, 0.25> } finish { QMap_F_Wood } }
 
-#declare Green_Glass = pigment { color rgb <0.25, 0.6, 0.3> };
-
-// back row: pen-and-ink, ink wash, pastel (large), reversed shadow
-object { QMap_Obj_Bottle scale 0.8 translate <-3.2, 0, 0.9> pigment { Green_Glass } finish { QMap_F_Pen_And_Ink } }
+// back row: ink wash, pastel (large), reversed shadow
 object { QMap_Obj_Bottle scale 0.8 translate <-1.9, 0, 0.9> pigment { color rgb <0.2, 0.35, 0.8> } finish { QMap_F_Ink_Wash } }
 object { QMap_Obj_Bottle scale 1.25 translate <-0.4, 0, 1.0> pigment { color rgb <0.9, 0.5, 0.35> } finish { QMap_F_Pastel } }
 object { QMap_Obj_Bottle scale 0.8 translate <3.4, 0, 0.9> pigment { Green_Glass } finish { QMap_F_Reversed_Shadow } }
@@ -37,7 +56,23 @@ object { QMap_Obj_Bottle scale 0.8 rotate <0, 0, -65> translate <1.2, 0.42, -0.9
    pigment { color rgb <0.85, 0.8, 0.3> } finish { QMap_F_Tinted_Shadow } }
 
 // figures: marble and cut-away (vase1.inc reads its texture from wm_vase1_auv)
-#declare wm_vase1_auv = texture { pigment { color rgb <0.75, 0.72, 0.7> } finish { QMap_F_Marble } }
+// the marble: QMap_Marble's white and photoreal marks (their figure and ground swap between
+// dark and light), with thinner (width 0.12), lower-frequency (scale 0.5) and paler veins (a vein colour
+// close to the lit stone's)
+#declare Gallery_Marble = finish {
+   ambient 0.12 diffuse 0.75 specular 0.4 roughness 0.01
+   qmap {
+      scale 0.5
+      squiggle { amplitude 1.2 wavelength 4
+                 amplitude_noise  { range <0.3, 1.5> samples 6 period 10 seed 31 }
+                 wavelength_noise { range <0.6, 1.6> samples 6 period 10 seed 32 } }
+      gap 1  width 0.12
+      marks { "10010110", "01101001" }
+      in  { color rgb <0.88, 0.86, 0.84>  operators QM_A_ALONE, QM_A_ALONE }
+      out { operators QM_B_ALONE, QM_A_ALONE }
+   }
+}
+#declare wm_vase1_auv = texture { pigment { color rgb <0.85, 0.83, 0.8> } finish { Gallery_Marble } }
 #if (file_exists("vase1.inc"))                 // POV-Ray's sample mesh: the library path,
    #include "vase1.inc"
 #else                                          // else where Debian's povray-examples has it
@@ -51,7 +86,7 @@ object { vase1 scale 0.6 translate <1.4, 0.58, 0.9> }
 #else                                          // else where Debian's povray-examples has it
    #include "/usr/share/doc/povray/examples/camera/mesh_camera/vase1.inc"
 #end
-object { vase1 scale 0.6 translate <-2.4, 0.58, -0.8> }
+object { vase1 scale 0.6 translate <-3.0, 0.58, 0.9> }   // back left: the pen bottle is in front
 
 // the fur hat, on a stand
 union {
@@ -65,5 +100,6 @@ union {
 sphere { <2.9, 0.35, -0.9>, 0.35 pigment { color rgb <0.95, 0.3, 0.2> } finish { QMap_F_Toon } }
 sphere { <0.2, 0.3, -1.3>, 0.3 pigment { color rgb 0.8 } finish { QMap_F_Half_Tone } }
 
-// the wall behind: blueprint
-box { <-8, -3, 2.5>, <8, 8, 2.7> pigment { color rgb 0.8 } QMap_Blueprint(rgb <0.1, 0.25, 0.6>, 0.2) }
+// the wall behind: quiet paper
+box { <-8, -3, 2.5>, <8, 8, 2.7> pigment { color rgb <0.93, 0.91, 0.86> } finish { ambient 0.55 diffuse 0.35 } }
+#end

@@ -55,7 +55,7 @@ render fig09_mark_expressions fig09         600 450
 render fig10_binary_textures fig10          360 240
 render fig11_still_life fig11               400 300
 render fig13_colour_composition fig13       640 400
-render fig14_gallery fig14_gallery          400 225
+render fig14_gallery fig14_gallery          800 450
 render fig14_crate fig14_crate              320 240
 render fig14_face_mesh fig14_face           320 320
 render fig14_bunny_mesh fig14_bunny         320 240

@@ -585,6 +585,33 @@ TEST(figures, Fig08SlabSets) {
 }
 
 
+// ---- Fig. 14, the gallery -------------------------------------------------------------
+// The pen-and-ink bottle is in view, not hidden behind the cut-away vase: drawn flat red
+// (Declare=Fig14_Mask=1, everything else as it is) it covers at least 90% of the pixels it
+// covers alone (Fig14_Mask=2), and at least 500 at 400x225. Measured: 1632 of 1632. Mutation-checked:
+// the bottle and the vase put back where they stood (bottle <-3.2, 0, 0.9> behind the vase at
+// <-2.4, 0.58, -0.8>): 307 of 1187 (26%) in view, the test fails.
+TEST(figures, Fig14GalleryPenBottleInView) {
+  const fs::path dir = fresh_dir("figures", "Fig14GalleryPenBottleInView");
+  constexpr int W = 400, H = 225;
+  Image all = render_figure("fig14_gallery", dir, "in_scene", W, H, {"Declare=Fig14_Mask=1"});
+  Image alone = render_figure("fig14_gallery", dir, "alone", W, H, {"Declare=Fig14_Mask=2"});
+  ASSERT_TRUE(all.valid() && alone.valid());
+  auto red = [](const Image& img, int x, int y) {
+    const uint8_t* p = img.at(x, y);
+    return p[0] > 200 && p[1] < 60 && p[2] < 60;
+  };
+  long seen = 0, full = 0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      full += red(alone, x, y);
+      seen += red(alone, x, y) && red(all, x, y);
+    }
+  ASSERT_GE(full, 500) << "the bottle alone covers too few pixels of " << dir;
+  EXPECT_GE(seen * 10, full * 9) << "the pen-and-ink bottle is hidden: " << seen << " of "
+                                 << full << " of its pixels in view in " << dir;
+}
+
 // ---- Fig. 14, the crate ----------------------------------------------------------------
 // "Profile" and "inner" edges drawn differently: in the test variant the profile is pure red
 // and the inner lines pure blue on a white model. Both kinds are drawn, and the profile is
