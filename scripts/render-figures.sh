@@ -49,7 +49,7 @@ render fig03_face fig03_face                320 240 +K0.5
 render fig03_face fig03_face_clock1         160 120 +K1
 render fig05_voxel_slabs fig05              320 240
 render fig06_transform_stages fig06         600 200
-render fig07_squiggle_fracture fig07        320 240
+render fig07_squiggle_fracture fig07        640 480
 render fig08_slab_sets fig08                1200 300
 render fig09_mark_expressions fig09         600 450
 render fig10_binary_textures fig10          360 240

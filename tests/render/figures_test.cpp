@@ -585,6 +585,86 @@ TEST(figures, Fig08SlabSets) {
 }
 
 
+// ---- Fig. 7 --------------------------------------------------------------------------
+// At the docs size (640x480; the windows are fixed in the picture):
+//  * the squiggled figure reads as scribble: in a window inside the vase (x 100-249,
+//    y 200-379), the local thickness of each ink pixel (the shorter of its horizontal and
+//    vertical runs of ink) has a median of at least 2 pixels, and that of each paper pixel
+//    (its runs of paper: the gaps between the lines) at least 6. Measured: 4 and 10.
+//  * the wall's fracture makes large blocks with blank cracks: in a window of the wall above
+//    the bottle (x 300-619, y 30-124), at least 0.3% of the pixels are blank (their 5x5
+//    neighbourhood all paper: wider than any of the blocks' white lines), and at least 30% of
+//    the pixels have no blank pixel within 15 (inside a block). Measured: 0.8% and 54%. The
+//    wood's knots are not measured.
+// Mutation-checked: the figure's Q-map scale 0.04 again (dense hatching): median gap 4, fails;
+// the wall's fracture removed: no blank pixel, fails; its period 6 instead of 30 (small
+// blocks): 1.8% blank but no pixel 15 from a crack, fails.
+namespace {
+// The local thickness (min of horizontal and vertical run) of pixel (x, y) in ON.
+int local_run(const std::vector<std::vector<bool>>& on, int x, int y) {
+  const int H = int(on.size()), W = int(on[0].size());
+  const bool v = on[y][x];
+  auto run = [&](int dx, int dy) {
+    int n = 1;
+    for (int s : {1, -1})
+      for (int xx = x + s * dx, yy = y + s * dy; xx >= 0 && xx < W && yy >= 0 && yy < H && on[yy][xx] == v;
+           xx += s * dx, yy += s * dy)
+        ++n;
+    return n;
+  };
+  return std::min(run(1, 0), run(0, 1));
+}
+int median(std::vector<int> v) {
+  if (v.empty()) return 0;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+}  // namespace
+
+TEST(figures, Fig07ScribbleAndBlankCracks) {
+  const fs::path dir = fresh_dir("figures", "Fig07ScribbleAndBlankCracks");
+  constexpr int W = 640, H = 480;
+  Image img = render_figure("fig07_squiggle_fracture", dir, "fig07", W, H);
+  ASSERT_TRUE(img.valid());
+  std::vector<std::vector<bool>> on(H, std::vector<bool>(W)), white(H, std::vector<bool>(W));
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      on[y][x] = ink(img, x, y) > 0.5;
+      const uint8_t* p = img.at(x, y);
+      white[y][x] = std::min({p[0], p[1], p[2]}) > 240;
+    }
+  // the figure
+  std::vector<int> lines, gaps;
+  for (int y = 200; y < 380; ++y)
+    for (int x = 100; x < 250; ++x) (on[y][x] ? lines : gaps).push_back(local_run(on, x, y));
+  EXPECT_GE(median(lines), 2) << "the figure's lines are thin: " << dir / "fig07.png";
+  EXPECT_GE(median(gaps), 6) << "the figure's lines are close (median gap " << median(gaps)
+                             << " pixels): " << dir / "fig07.png";
+  // the wall
+  const int x0 = 300, x1 = 620, y0 = 30, y1 = 125, r = 2, R = 15;
+  std::vector<std::vector<int>> sum(H + 1, std::vector<int>(W + 1, 0));  // prefix sums of blank
+  long blank = 0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      bool b = x >= x0 && x < x1 && y >= y0 && y < y1;
+      for (int yy = y - r; b && yy <= y + r; ++yy)
+        for (int xx = x - r; b && xx <= x + r; ++xx) b = white[yy][xx];
+      blank += b;
+      sum[y + 1][x + 1] = sum[y][x + 1] + sum[y + 1][x] - sum[y][x] + b;
+    }
+  long inside = 0, n = 0;
+  for (int y = y0 + R; y < y1 - R; ++y)
+    for (int x = x0 + R; x < x1 - R; ++x) {
+      ++n;
+      inside += sum[y + R + 1][x + R + 1] - sum[y - R][x + R + 1] - sum[y + R + 1][x - R] + sum[y - R][x - R] == 0;
+    }
+  const long window = long(x1 - x0) * (y1 - y0);
+  EXPECT_GE(blank * 1000, window * 3) << "the wall has no blank cracks: " << blank << " of " << window
+                                      << " pixels blank in " << dir / "fig07.png";
+  EXPECT_GE(inside * 10, n * 3) << "the wall's blocks are small: " << inside << " of " << n
+                                << " pixels 15 from a crack in " << dir / "fig07.png";
+}
+
 // ---- Fig. 14, the gallery -------------------------------------------------------------
 // The pen-and-ink bottle is in view, not hidden behind the cut-away vase: drawn flat red
 // (Declare=Fig14_Mask=1, everything else as it is) it covers at least 90% of the pixels it
