@@ -1,7 +1,12 @@
 // Fig. 3 of Hall 1999: "A 3D image rendered in a style reminiscent of childhood cartoons."
 // A boat on a sea whose waves are drawn by a time-dependent squiggle (the sea moves:
 // the squiggle's wavelength and the Q-map's translation depend on clock), a snowman on an
-// island, flat toon bands (QMap_Toon) with black ink lines in the darkest band.
+// island, flat toon bands (QMap_Toon's colour map: shadow, flat, highlight) with black ink
+// lines in the shadow band (I < 0.5: here the snowman's shaded side, his hat and the
+// island's far end; the boat faces the light). QMap_Toon's own lines lie in I < 1/8, which
+// this scene's ambient light never reaches, and are 0.009 units wide (under a pixel here),
+// so the scene writes the toon out with wider lines (0.03 units, spacing 0.12) in four
+// bands of 8. Declare=Fig03_Lines=0 (for the picture test) leaves the lines out.
 //
 // Render a still:     povray-qmap +Ifig03_cartoon.pov +W640 +H400
 // From any folder, the installed copy: povray-qmap +I/usr/share/doc/povray-qmap/examples/fig03_cartoon.pov +Ofig03_cartoon.png +W640 +H400
@@ -20,7 +25,31 @@ camera { location <0, 2.2, -9> look_at <0, 0.9, 0> angle 45
 light_source { <-8, 12, -10> color rgb 1 }
 light_source { <6, 4, -8> color rgb 0.25 shadowless }
 
-#declare Cartoon = QMap_Toon(0.5, 0.9, 0.06);
+#declare Cartoon_Map =                       // QMap_Toon(0.5, 0.9, ..)'s bands
+   color_map {
+      [0    color rgbt <0, 0, 0, 0.45>]
+      [0.5  color rgbt <0, 0, 0, 0.45>]
+      [0.5  color rgbt <0, 0, 0, 1>]
+      [0.9  color rgbt <0, 0, 0, 1>]
+      [0.9  color rgbt <1, 1, 1, 0.35>]
+      [1    color rgbt <1, 1, 1, 0.35>]
+   }
+#ifndef (Fig03_Lines) #declare Fig03_Lines = 1; #end   // 0: the toon bands without the lines
+#declare Cartoon = finish {
+   ambient 0.15 diffuse 0.75 specular 0.5 roughness 0.01
+   qmap {
+      scale 0.12
+      slab_set { normal <1, 1, 0> }
+      width 0.25
+      #if (Fig03_Lines)
+         marks { "01", "01", "01", "01", "00", "00", "00", "00" }   // lines where I < 0.5
+      #else
+         marks { "00" }
+      #end
+      in  { color rgb 0  operators QM_A_ALONE, QM_A_ALONE }
+      out { color_map { Cartoon_Map }  operators QM_A_ALONE, QM_A_OVER_B }
+   }
+}
 
 // the sea: flat toon blue, with white wave crests and dark troughs made by a squiggle
 // that moves with the clock (translate) and breathes (wavelength)

@@ -43,7 +43,7 @@ render fig01_style_animation fig01_clock0   160 160 +K0
 render fig01_style_animation fig01_clock05  160 160 +K0.5
 render fig01_style_animation fig01_clock1   160 160 +K1
 render fig02_scivis_isosurface fig02        320 240
-render fig03_cartoon fig03                  320 200
+render fig03_cartoon fig03                  640 400
 render fig03_face fig03_face_clock0         160 120 +K0
 render fig03_face fig03_face                320 240 +K0.5
 render fig03_face fig03_face_clock1         160 120 +K1

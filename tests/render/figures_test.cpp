@@ -585,6 +585,26 @@ TEST(figures, Fig08SlabSets) {
 }
 
 
+// ---- Fig. 3, the cartoon -----------------------------------------------------------------
+// The header's "black ink lines in the shadow band" are drawn: against the same scene
+// without them (Declare=Fig03_Lines=0), at least 100 pixels at 640x400 are at most half as
+// bright (max channel) as without the lines. Measured: 281 (of 691 changed). The lines are
+// few because little of this sunlit scene is in shadow. Mutation-checked: QMap_Toon's marks
+// (lines in the band I < 1/8 only) in place of the scene's: 61 pixels (the snowman's hat),
+// fails.
+TEST(figures, Fig03CartoonDrawsInkLinesInTheShadow) {
+  const fs::path dir = fresh_dir("figures", "Fig03CartoonDrawsInkLinesInTheShadow");
+  constexpr int W = 640, H = 400;
+  Image lines = render_figure("fig03_cartoon", dir, "lines", W, H);
+  Image plain = render_figure("fig03_cartoon", dir, "plain", W, H, {"Declare=Fig03_Lines=0"});
+  ASSERT_TRUE(lines.valid() && plain.valid());
+  long black = 0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) black += 2 * lines.intensity(x, y) <= plain.intensity(x, y) && plain.intensity(x, y) > 0;
+  EXPECT_GE(black, 100) << "no ink lines in the toon's shadow band of " << dir << ": " << black
+                        << " pixels darkened by half";
+}
+
 // ---- Fig. 7 --------------------------------------------------------------------------
 // At the docs size (640x480; the windows are fixed in the picture):
 //  * the squiggled figure reads as scribble: in a window inside the vase (x 100-249,
