@@ -1,6 +1,7 @@
 // Fig. 14 of Hall 1999: "A compendium of images made by Q-mapping, showing the variety of
 // styles the method is capable of." A row of bottles and figures, each in another style of
-// qmap_styles.inc: the small black-and-white pen-and-ink bottle, the coloured ink-wash
+// qmap_styles.inc: the small black-and-white pen-and-ink bottle (QMap_Pen_And_Ink in black on
+// white: QMap_F_Pen_And_Ink is sepia on cream), the coloured ink-wash
 // bottle, the large pastel bottle, the marble figure (white and photoreal marks whose
 // figure/ground relation reverses between dark and light), the wooden table, the fur hat,
 // the bottle with the reversed (pale) shadow, the falling bottle with tinged shadow, and
@@ -36,7 +37,7 @@ object { QMap_Obj_Bottle scale 0.8 translate <-2.6, 0, -0.9>
    #if (Fig14_Mask)
       pigment { color rgb <1, 0, 0> } finish { ambient 1 diffuse 0 }
    #else
-      pigment { Green_Glass } finish { QMap_F_Pen_And_Ink }
+      pigment { Green_Glass } QMap_Pen_And_Ink(rgb 0, rgb 1, 0.05)   // black on white
    #end
 }
 
