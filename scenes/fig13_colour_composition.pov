@@ -94,11 +94,12 @@ plane { z, 3 pigment { color rgb <0.9, 0.88, 0.82> } finish { ambient 0.4 diffus
 
 // ---- the head in the fur hat ---------------------------------------------------------
 // The fur: C_out transparent brown over the lit white, C_in black broken by squiggle and
-// fracture (strokes 0.036 to 0.048 units wide: 3 to 4 pixels at 640x400); the mirrors restore L.
+// fracture (slabs 0.075 to 0.1 units wide, 7 to 9 pixels at 640x400, broken into curls
+// of median thickness 2 pixels); the mirrors (0.04 units, 3 to 4 pixels) restore L.
 #declare Fur_Finish = finish {
    ambient 0.15 diffuse 0.75 specular 0.6 roughness 0.01
    qmap {
-      scale 0.12
+      scale 0.2
       squiggle { amplitude 0.8 wavelength 1.5
                  amplitude_noise  { range <0.6, 1.4> samples 4 period 16 seed 41 }   // slow noise: finer
                  wavelength_noise { range <0.6, 1.4> samples 4 period 16 seed 42 } } // breaks to specks
@@ -106,14 +107,14 @@ plane { z, 3 pigment { color rgb <0.9, 0.88, 0.82> } finish { ambient 0.4 diffus
       slab_set { normal <1, 0.2, 0> }
       slab_set { normal <0, 1, 0.3> }
       gap 1
-      width 0.4  width_base 1.15  width_bands 3
+      width 0.5  width_base 1.15  width_bands 3
       width_adjust off                       // keep the strokes wide where the slabs graze
       marks { "0111", "0111", "0011", "0000" }   // cross strokes, then one set's, then none
       in  { color rgb 0  operators QM_A_ALONE, QM_A_ALONE }
       out { color rgbt <0.45, 0.25, 0.1, 0.15>  operators QM_A_OVER_B, QM_A_ALONE }
    }
    qmap {
-      scale 0.12
+      scale 0.16
       squiggle { amplitude 0.5 wavelength 1.3 }
       fracture { angle 30 period 4 samples 4 seed 44 }
       slab_set { normal <0.3, 1, 0> }
