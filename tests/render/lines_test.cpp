@@ -38,7 +38,8 @@
 //  * WithoutLinesRendersAsStock: without lines the scene renders exactly as
 //    stock POV-Ray.
 //  * BadInputIsAParseError: a negative width, an angle outside 0..180, too few
-//    samples and an unknown kind are parse errors naming file, line and range.
+//    samples and an unknown kind are parse errors naming file, line and range;
+//    an unknown or misspelt item names the section's items and the nearest keyword.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -592,8 +593,12 @@ TEST_F(Lines, BadInputIsAParseError) {
       {"angle_top", "angle -5", "inner angle must be in 0..180"},
       {"samples", "samples 2", "lines samples must be a whole number in 4..64"},
       {"width_base", "boundary { width_base 0 }", "boundary width_base must be > 0"},
-      {"unknown_kind", "outline { width 0.01 }", "profile, inner, boundary, angle, samples, qmap or }"},
-      {"unknown_item", "inner { radius 2 }", "on, off, width, width_base, width_bands, color, angle or }"},
+      {"unknown_kind", "outline { width 0.01 }",
+       "'outline' is not an item of lines; its items are: profile, inner, boundary, angle, samples, qmap"},
+      {"unknown_item", "inner { radius 2 }",
+       "'radius' is not an item of inner; its items are: on, off, width, width_base, width_bands, angle, color"},
+      {"typo_kind", "profil { width 0.01 }", "'profil' is not an item of lines (did you mean 'profile'?)"},
+      {"typo_item", "boundary { widht 0.01 }", "'widht' is not an item of boundary (did you mean 'width'?)"},
   };
   for (const Case& c : cases) {
     const fs::path scene = dir / (std::string(c.name) + ".pov");
