@@ -51,6 +51,7 @@ set(QMAP_SOURCES
   src/lines_reader.cpp
   src/screen.cpp
   src/tone.cpp
+  src/version.cpp
 )
 add_library(qmap STATIC ${QMAP_SOURCES})
 add_library(qmap::qmap ALIAS qmap)
@@ -59,6 +60,14 @@ target_include_directories(qmap PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(qmap PUBLIC glm::glm)
+# qmap/version.h: libqmap's version, and the enclosing project's (the top-level
+# project() of a superbuild, CMAKE_PROJECT_VERSION; libqmap's own when alone).
+set(QMAP_ENCLOSING_VERSION "${CMAKE_PROJECT_VERSION}")
+if(NOT QMAP_ENCLOSING_VERSION)
+  set(QMAP_ENCLOSING_VERSION "${PROJECT_VERSION}")
+endif()
+set_source_files_properties(src/version.cpp PROPERTIES COMPILE_DEFINITIONS
+  "QMAP_LIBRARY_VERSION=\"${PROJECT_VERSION}\";QMAP_ENCLOSING_PROJECT_VERSION=\"${QMAP_ENCLOSING_VERSION}\"")
 # Each source its own translation unit: the hot path's inlining does not
 # depend on the build's layout. src/shade_path.cpp holds the whole data path
 # of a shading point (Stack::shade, QMap::coverage, inside and composite,
@@ -159,6 +168,8 @@ if(QMAP_BUILD_TESTS)
     src/tone_test.cpp
   )
   target_link_libraries(qmap_tests PRIVATE qmap::qmap GTest::gtest_main Threads::Threads)
+  target_compile_definitions(qmap_tests PRIVATE QMAP_TEST_LIBRARY_VERSION="${PROJECT_VERSION}"
+                             QMAP_TEST_PROJECT_VERSION="${QMAP_ENCLOSING_VERSION}")
   target_include_directories(qmap_tests PRIVATE src)
   target_compile_options(qmap_tests PRIVATE ${QMAP_WARNINGS})
   gtest_discover_tests(qmap_tests TEST_PREFIX "libqmap." PROPERTIES LABELS unit)

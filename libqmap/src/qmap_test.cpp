@@ -1,6 +1,7 @@
 // One Q-map's data path and the stack's compositing (Eq. 1-14, Fig. 12).
 #include <qmap/qmap.h>
 #include <qmap/stack.h>
+#include <qmap/version.h>
 
 #include "test_util.h"
 
@@ -206,6 +207,13 @@ TEST(Stack, SameSceneSameColours) {  // deterministic: a fresh build of the tabl
         const ShadeInput in{rng.vec(-3.0, 3.0), rng.unit(), Rgb{rng.uniform(), 0.3, 0.3}, Rgb{0.5, 0.5, 0.5}, 1.0};
         ASSERT_EQ(a.shade(in), b.shade(in));
     }
+}
+
+// qmap/version.h gives CMake's versions: libqmap's project() and the enclosing one's.
+TEST(Version, IsTheBuildsVersion) {
+    EXPECT_STREQ(version(), QMAP_TEST_LIBRARY_VERSION);
+    EXPECT_STREQ(projectVersion(), QMAP_TEST_PROJECT_VERSION);
+    EXPECT_STRNE(version(), "unknown");
 }
 
 }  // namespace

@@ -127,7 +127,10 @@ for t in qmap-compare qmap-mesh qmap-video qmap-farm; do
   [ "$out" = "$t (povray-qmap) $version" ] || fail "$t --version says '$out', expected '$t (povray-qmap) $version'"
 done
 out=$("$p/bin/povray-qmap" --version 2>&1) || true
-grep -q "3.7.0.10" <<<"$out" || fail "povray-qmap --version: $out"
+grep -q "^povray-qmap $version (libqmap $version): Q-mapping on POV-Ray 3.7.0.10" <<<"$out" ||
+  fail "povray-qmap --version does not give the versions: $out"
+gxx=$(g++ -dumpfullversion)
+grep -q "Compiler version: *g++ $gxx" <<<"$out" || fail "povray-qmap --version does not name the compiler (g++ $gxx): $out"
 
 # qmap-video: povray-qmap beside itself, the styles from ../share
 "$p/bin/qmap-video" hatched.ppm -o video --style QMap_F_Half_Tone --size 48x48 --quiet \
