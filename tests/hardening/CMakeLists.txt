@@ -9,6 +9,8 @@
 #   hardening.tsan_verdict      sanitize.sh --tsan-render's verdict on synthetic reports (unit)
 #   hardening.qmap_memory       bytes per Q-map against the paper's 41 + |H| numbers (unit)
 #   hardening.many_qmaps        a 10,000-Q-map scene parses and renders (render)
+#   hardening.quiet_console     a plain render's console: no missing user povray.conf, one line
+#                               without a display (render)
 #   hardening.io_restrictions   povray.conf I/O restrictions: povray-qmap == stock (render)
 #   hardening.parser_corpus     fuzz/corpus/parser through povray-qmap: no signal, hang, NaN (render)
 # The TSan runs (libqmap's threaded tests; a TSan POV-Ray with +WT2) are in
@@ -52,6 +54,11 @@ if(QMAP_BUILD_POVRAY)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/many_qmaps.sh ${_povray} ${CMAKE_CURRENT_BINARY_DIR}/many_qmaps 10000)
   set_tests_properties(hardening.many_qmaps PROPERTIES
     LABELS "render;hardening" REQUIRED_FILES ${_povray} TIMEOUT 600)
+
+  add_test(NAME hardening.quiet_console
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/quiet_console.sh ${_povray} /usr/bin/povray ${CMAKE_CURRENT_BINARY_DIR}/quiet_console)
+  set_tests_properties(hardening.quiet_console PROPERTIES
+    LABELS "render;hardening" REQUIRED_FILES "${_povray};/usr/bin/povray" TIMEOUT 300)
 
   add_test(NAME hardening.io_restrictions
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/io_restrictions.sh /usr/bin/povray ${_povray}
