@@ -42,11 +42,19 @@ QMAP_ISA_END
 // Each path's tag (the Isa of the hot classes' member templates, e.g.
 // QMap::coverageOn<Isa>) and its entry, Stack::shadeOn<Isa> (stack.cpp
 // keeps the one activeIsa() names in shadeEntry, qmap/stack.h).
-namespace baseline {
+// (Each reopened as it was first declared: inline where it is this compilation's path.)
+#if QMAP_ISA_BASELINE
+#define QMAP_ISA_INLINE_IF_BASELINE inline
+#define QMAP_ISA_INLINE_IF_AVX2
+#else
+#define QMAP_ISA_INLINE_IF_BASELINE
+#define QMAP_ISA_INLINE_IF_AVX2 inline
+#endif
+QMAP_ISA_INLINE_IF_BASELINE namespace baseline {
 struct Isa {};
 Colour shade(const Stack& stack, const ShadeInput& in);
 }  // namespace baseline
-namespace avx2 {
+QMAP_ISA_INLINE_IF_AVX2 namespace avx2 {
 struct Isa {};
 Colour shade(const Stack& stack, const ShadeInput& in);
 }  // namespace avx2

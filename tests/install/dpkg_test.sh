@@ -98,6 +98,27 @@ out=$(povray-qmap +Idemo_still_life.pov +O/proc/refused.ppm +FP +W8 +H8 -D -V 2>
   fail "a write to /proc/refused.ppm was permitted"
 grep -q "I/O restrictions of /etc/povray-qmap/3.7/povray.conf permit writing" <<<"$out" ||
   fail "the installed povray-qmap does not read /etc/povray-qmap/3.7/povray.conf: $out"
+# the installed example itself, without +O, from this folder: its picture comes here, not into
+# /usr/share/doc (pov_patch/frontend-output-where-writable.patch), with one line that says so
+ex=/usr/share/doc/povray-qmap/examples
+before=$(find "$ex" | sort)
+povray-qmap +I$ex/demo_still_life.pov +W80 +H60 -D -V > example.log 2>&1 ||
+  { tail -n 15 example.log >&2; fail "the installed example did not render without +O"; }
+[ -s demo_still_life.png ] || fail "the installed example's picture is not in the working folder"
+[ "$(find "$ex" | sort)" = "$before" ] || fail "rendering the installed example wrote into $ex"
+grep -q "povray-qmap: $ex/ is a system folder: the picture goes to the working folder, as demo_still_life.png" example.log ||
+  fail "no line says where the picture went: $(grep povray-qmap: example.log)"
+# ... and as an ordinary user, in a folder of their own
+if command -v runuser > /dev/null && id nobody > /dev/null 2>&1; then
+  mine=$(mktemp -d /tmp/qmap-nobody.XXXXXX) && chown nobody "$mine"
+  (cd "$mine" && runuser -u nobody -- env HOME="$mine" povray-qmap +I$ex/demo_still_life.pov +W80 +H60 -D -V) \
+    > nobody.log 2>&1 || { tail -n 15 nobody.log >&2; fail "as nobody, the installed example did not render"; }
+  [ -s "$mine/demo_still_life.png" ] || fail "as nobody, the picture is not in the working folder"
+  [ "$(find "$ex" | sort)" = "$before" ] || fail "as nobody, rendering the installed example wrote into $ex"
+  rm -rf "$mine"
+else
+  echo "dpkg_test: no runuser or no user nobody: the ordinary user's render is not tried"
+fi
 qmap-video demo.ppm -o video --style QMap_F_Half_Tone --size 48x36 --quiet > video.log 2>&1 ||
   { cat video.log >&2; fail "the installed qmap-video failed"; }
 [ -s video/frame_0001.png ] || fail "the installed qmap-video wrote no frame"
