@@ -109,9 +109,10 @@ povray-qmap +I$ex/demo_still_life.pov +W80 +H60 -D -V > example.log 2>&1 ||
 grep -q "povray-qmap: $ex/ is a system folder: the picture goes to the working folder, as demo_still_life.png" example.log ||
   fail "no line says where the picture went: $(grep povray-qmap: example.log)"
 # ... and as an ordinary user, in a folder of their own
-if command -v runuser > /dev/null && id nobody > /dev/null 2>&1; then
+runuser=$(PATH=/usr/sbin:/sbin:$PATH command -v runuser || true)  # (sbin is not on the renders' PATH)
+if [ -n "$runuser" ] && id nobody > /dev/null 2>&1; then
   mine=$(mktemp -d /tmp/qmap-nobody.XXXXXX) && chown nobody "$mine"
-  (cd "$mine" && runuser -u nobody -- env HOME="$mine" povray-qmap +I$ex/demo_still_life.pov +W80 +H60 -D -V) \
+  (cd "$mine" && "$runuser" -u nobody -- env HOME="$mine" PATH="$PATH" povray-qmap +I$ex/demo_still_life.pov +W80 +H60 -D -V) \
     > nobody.log 2>&1 || { tail -n 15 nobody.log >&2; fail "as nobody, the installed example did not render"; }
   [ -s "$mine/demo_still_life.png" ] || fail "as nobody, the picture is not in the working folder"
   [ "$(find "$ex" | sort)" = "$before" ] || fail "as nobody, rendering the installed example wrote into $ex"
