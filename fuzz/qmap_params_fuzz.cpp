@@ -4,7 +4,7 @@
 // Oracle, for every input:
 //   * validate() and QMap's constructor agree: the constructor throws
 //     InvalidParams exactly when validate() reports a problem;
-//   * a valid set builds tables of at most kMaxTableBytes, in bounded time;
+//   * a valid set builds tables of at most kMaxTableBytes, in bounded CPU time;
 //   * Stack::shade returns a finite colour, opacity in 0..1, for finite
 //     L and D (whatever the point and normal: NaN and Inf included); when
 //     every straight colour involved lies in 0..1, each premultiplied
@@ -13,7 +13,9 @@
 //   * fracture() never reports more than kMaxImages images.
 // The sets cover every part of the model: squiggle and fracture, slab sets,
 // binary textures, M and the fracture angle adapting to I, screen-stable
-// and tone-true marks, stacks, footprints.
+// and tone-true marks, stacks, footprints; and line styles (lines.h), drawn
+// over planes: validate() and LineStyle agree, the colour is finite,
+// deterministic and in 0..1 for colours in 0..1.
 // A violated check calls abort(), which libFuzzer (or the replay main)
 // reports as a crash with the input saved.
 //
@@ -22,20 +24,23 @@
 //     -Ilibqmap/include -Ilibqmap/src fuzz/qmap_params_fuzz.cpp <libqmap sources>
 // The same file also builds without libFuzzer, with fuzz/replay_main.cpp,
 // to replay the corpus under any compiler (tests/hardening).
+#include <qmap/lines.h>
 #include <qmap/pattern.h>
 #include <qmap/qmap.h>
 #include <qmap/stack.h>
 
+#include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <limits>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -44,7 +49,15 @@ namespace {
 using namespace qmap;
 
 constexpr std::size_t kMaxTableBytes = std::size_t{64} << 20;  // one Q-map: 64 MB
-constexpr double kMaxBuildSeconds = 5.0;                        // generous for ASan
+constexpr double kMaxBuildSeconds = 5.0;                        // of CPU time: generous for ASan
+
+// This thread's CPU time in seconds: a table build's cost, whatever else the
+// machine is doing (wall-clock time made a loaded machine's slow build a finding).
+double cpuSeconds() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 [[noreturn]] void fail(const char* what, const std::string& detail) {
     std::fprintf(stderr, "qmap_params_fuzz: %s\n  %s\n", what, detail.c_str());
@@ -270,6 +283,46 @@ QMapParams params(Reader& r) {
     return p;
 }
 
+LineStyleParams lineStyle(Reader& r) {
+    LineStyleParams p;
+    for (int k = 0; k < kLineKinds; ++k) {
+        LineKindParams& kind = p.kind(static_cast<LineKind>(k));
+        kind.enabled = r.byte() >= 64;
+        if (r.flag()) kind.width = adaptive(r, 0.004, -0.01, 0.12);
+        if (r.flag()) kind.colour = premultiply(straight(r), r.in(-0.1, 1.1));
+    }
+    if (r.flag()) p.creaseAngle = r.in(-10.0, 190.0);
+    if (r.flag()) p.samples = r.in(0.0, 70.0);
+    return p;
+}
+
+// The scene a line style's stencil rays see: up to three planes (an object
+// each, or two of one object), hit where the ray meets the nearest.
+struct Planes {
+    int count = 0;
+    Vec3 normal[3], point[3];
+    int object[3];
+    LineHit operator()(const Vec3& origin, const Vec3& direction) const {
+        static const int ids[3] = {1, 2, 3};
+        LineHit best;
+        double nearest = HUGE_VAL;
+        for (int i = 0; i < count; ++i) {
+            const double dn = direction.x * normal[i].x + direction.y * normal[i].y + direction.z * normal[i].z;
+            if (!(std::fabs(dn) > 1e-12)) continue;
+            const Vec3 q = point[i] - origin;
+            const double t = (q.x * normal[i].x + q.y * normal[i].y + q.z * normal[i].z) / dn;
+            if (t > 0.0 && t < nearest) {
+                nearest = t;
+                best.hit = true;
+                best.object = &ids[object[i]];
+                best.point = origin + direction * t;
+                best.normal = normal[i];
+            }
+        }
+        return best;
+    }
+};
+
 bool finite(const Colour& c) {
     return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b) && std::isfinite(c.a);
 }
@@ -311,13 +364,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     bool unitInputs = true, modestInputs = true;
     for (const QMapParams& p : sets) {
         const std::vector<Problem> problems = validate(p);
-        const auto start = std::chrono::steady_clock::now();
+        const double start = cpuSeconds();
         try {
             QMap q(p);
             if (!problems.empty()) fail("QMap accepted a set validate() rejects", problems.front().message);
             if (q.tableBytes() > kMaxTableBytes) fail("tables too large", p.toString());
-            const double seconds =
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            const double seconds = cpuSeconds() - start;
             if (seconds > kMaxBuildSeconds) fail("tables too slow to build", p.toString());
             // A copy that is only moved (the parser's `qmap { Pen scale .. }`) is not revalidated.
             if (r.flag()) q.transform(transform(r));
@@ -331,6 +383,49 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         modestInputs = modestInputs && modestColours(p.in) && modestColours(p.out);
         unitInputs = unitInputs && unitColours(p.in) && unitColours(p.out) && unit(p.lightOpacity) &&
                      (!p.diffuseOpacity || unit(*p.diffuseOpacity));
+    }
+
+    // A line style: validate() and LineStyle's constructor agree; drawn over a
+    // few planes, the colour is finite, deterministic and, for colours in
+    // 0..1, stays in 0..1.
+    if (r.flag()) {
+        const LineStyleParams lp = lineStyle(r);
+        const std::vector<Problem> problems = validate(lp);
+        try {
+            const LineStyle style(lp);
+            if (!problems.empty()) fail("LineStyle accepted a style validate() rejects", problems.front().message);
+            Planes planes;
+            planes.count = 1 + r.byte() % 3;
+            for (int i = 0; i < planes.count; ++i) {
+                planes.normal[i] = glm::normalize(vec(r, -1.0, 1.0) + Vec3(0.0, 0.0, -1e-3));
+                planes.point[i] = vec(r, -2.0, 2.0) + Vec3(0.0, 0.0, 5.0);
+                planes.object[i] = r.byte() % 3;
+            }
+            for (int k = 0; k < 8 && !r.done(); ++k) {
+                const Vec3 direction = glm::normalize(Vec3(r.in(-0.3, 0.3), r.in(-0.3, 0.3), 1.0));
+                const LineHit centre = planes(Vec3(0.0), direction);
+                if (!centre.hit) continue;
+                const double depth = glm::length(centre.point);
+                const Rgb light = straight(r);
+                const double pixel = r.flag() ? r.any() : r.in(1e-4, 0.05), width = r.in(1.0, 4000.0);
+                const double mask = r.flag() ? r.in(0.0, 1.0) : 1.0;
+                const Rgb c = drawLines(style, centre, direction, depth, light, pixel, width, planes, mask);
+                const Rgb again = drawLines(style, centre, direction, depth, light, pixel, width, planes, mask);
+                if (std::memcmp(&c, &again, sizeof c) != 0) fail("drawLines is not deterministic", lp.toString());
+                if (std::isfinite(light.r) && std::isfinite(light.g) && std::isfinite(light.b) &&
+                    !(std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b)))
+                    fail("drawLines gave a non-finite colour", lp.toString());
+                bool unitColours = true;
+                for (int j = 0; j < kLineKinds; ++j) unitColours = unitColours && unitPremultiplied(lp.kind(static_cast<LineKind>(j)).colour);
+                const double e = 1e-12;
+                if (unitColours && unit(light) && unit(mask) &&
+                    (c.r < -e || c.g < -e || c.b < -e || c.r > 1.0 + e || c.g > 1.0 + e || c.b > 1.0 + e))
+                    fail("drawLines left 0..1", lp.toString() + " light " + bits(Colour{light.r, light.g, light.b, 1.0}) + " gave " +
+                                                    bits(Colour{c.r, c.g, c.b, 1.0}));
+            }
+        } catch (const std::invalid_argument& e) {
+            if (problems.empty()) fail("LineStyle rejected a style validate() accepts", e.what());
+        }
     }
 
     // Shade points until the bytes run out (at least one, at most 64).
