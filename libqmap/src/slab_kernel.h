@@ -25,7 +25,6 @@
 
 #include <cmath>
 #include <tuple>
-#include <type_traits>
 
 namespace qmap {
 namespace detail {
@@ -83,34 +82,14 @@ QMAP_ALWAYS_INLINE void forSetPacks(F&& f) {
 }
 
 // One value per set, held as the build's packs (in registers, where the
-// compiler can): set(s) reads one set's.
+// compiler can).
 struct SetValues {
     SetPackTypes packs;
     template <class P>
     typename P::Lanes& at(P) { return std::get<P::index>(packs); }
     template <class P>
     const typename P::Lanes& at(P) const { return std::get<P::index>(packs); }
-    template <int S>
-    double set() const {
-#if defined(__GNUC__) && defined(__AVX2__)
-        return std::get<0>(packs)[S];
-#elif defined(__GNUC__)
-        if constexpr (S < 2) return std::get<0>(packs)[S];
-        else return std::get<1>(packs);
-#else
-        return std::get<S>(packs);
-#endif
-    }
-    double set(int s) const { return s == 0 ? set<0>() : s == 1 ? set<1>() : set<2>(); }
 };
-
-// f(std::integral_constant<int, s>{}) for s = 0, 1, 2 while s < count.
-template <class F>
-QMAP_ALWAYS_INLINE void forSets(int count, F&& f) {
-    if (count > 0) f(std::integral_constant<int, 0>{});
-    if (count > 1) f(std::integral_constant<int, 1>{});
-    if (count > 2) f(std::integral_constant<int, 2>{});
-}
 
 // ---- Eq. 10-13 for one set (or a pack of sets) -----------------------------
 
