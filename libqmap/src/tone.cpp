@@ -172,7 +172,10 @@ double widthFactor(const double* a, const double* u, int slabSets, const double*
             // where there is none), so that Newton's method needs a step or two
             double k = b1 != 0.0 ? (S - b0) / b1 : 0.5 * h;
             const double disc = b1 * b1 + 4.0 * b2 * (S - b0);
-            if (b2 != 0.0 && disc >= 0.0) k = 2.0 * (S - b0) / (b1 + std::sqrt(disc));
+            if (b2 != 0.0 && disc >= 0.0) {
+                const double den = b1 + std::sqrt(disc);  // 0: no root there (the guess below, as a 1/0 gave)
+                k = den != 0.0 ? 2.0 * (S - b0) / den : 0.5 * h;
+            }
             if (!(k > l && k < h)) k = 0.5 * h;
             for (int i = 0; i < 40; ++i) {
                 const double f = cubic(k) - S;
