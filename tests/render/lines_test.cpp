@@ -34,6 +34,8 @@
 //    ink maps agree (the width follows the image).
 //  * AntialiasingKeepsTheWidth: +A0.05 +R3 draws as much ink in the same places
 //    as one sample per pixel (the supersamples' cones are 1/3 of a pixel).
+//  * HorizonIsNoWiderThanAProfile: a floor plane's horizon draws no more ink than the
+//    sphere's profile beside it (1.5x at most) at 320, 640 and 1280 wide.
 //  * OneAndTwoThreadsAgree: +WT1 and +WT2 give the same pixels with lines.
 //  * WithoutLinesRendersAsStock: without lines the scene renders exactly as
 //    stock POV-Ray.
@@ -131,6 +133,7 @@ enum class Scene {
   CylinderOnBox = 3,    // a cylinder standing on a box: two objects
   CubeBehindGlass = 4,  // the cube behind a glass sphere (Glass=0: without the sphere)
   DashedSphere = 5,     // a sphere's profile dashed by a Q-map (Shift moves it, Pattern)
+  FloorToTheHorizon = 6,  // a floor plane to the horizon (the middle row), a sphere on it
 };
 enum class Shape { Sphere = 0, Isosurface = 1, Blob = 2, SmoothMesh = 3, FlatMesh = 4 };
 std::string declare(Shape s) { return "Shape=" + std::to_string(int(s)); }
@@ -577,6 +580,33 @@ TEST_F(Lines, WithoutLinesRendersAsStock) {
   const Image stock = render_lines("stock", Scene::CsgCube, {"Lines=0"}, Render{W, H, 1, &config().stock});
   const ImageDiff s = diff(plain, stock);
   EXPECT_TRUE(s.identical()) << "without lines vs stock: " << s.summary() << "\n  in " << dir;
+}
+
+// An infinite floor's horizon (the middle row) is drawn as a profile no wider than the
+// sphere's beside it: the ink down a column left of the sphere, across the horizon, is at
+// most 1.5 times the ink down the middle column across the sphere's top, at 320, 640 and
+// 1280 wide with width 0.004 (1.3, 2.6, 5.1 px). Before, the stencil rays offset into the
+// floor started behind it at such grazing angles and missed it: 10, 20 and 41 rows.
+TEST_F(Lines, HorizonIsNoWiderThanAProfile) {
+  for (const int w : {320, 640, 1280}) {
+    const int h = w * 3 / 4;
+    const Image img = render_lines("horizon" + std::to_string(w), Scene::FloorToTheHorizon, {"Width=0.004"},
+                                   Render{w, h});
+    auto column_ink = [&](int x, int y0, int y1) {
+      double ink = 0.0;
+      for (int y = y0; y < y1; ++y) {
+        const uint8_t* p = img.at(x, y);
+        ink += 1.0 - std::max({p[0], p[1], p[2]}) / 255.0;
+      }
+      return ink;
+    };
+    const double horizon = column_ink(w / 20, h / 4, 3 * h / 4);
+    const double profile = column_ink(w / 2, 0, h / 2);  // the sphere's top
+    EXPECT_GT(profile, 0.3 * 0.004 * w) << w << " wide: no profile at the sphere's top; in " << dir;
+    EXPECT_GT(horizon, 0.0) << w << " wide: the horizon is drawn (a profile against the sky); in " << dir;
+    EXPECT_LE(horizon, 1.5 * profile) << w << " wide: horizon ink " << horizon << " px against the profile's "
+                                      << profile << " px; in " << dir;
+  }
 }
 
 // ---- parse errors -----------------------------------------------------------------------

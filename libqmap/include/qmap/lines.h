@@ -207,7 +207,9 @@ struct LineHitStore {
 // the widest ring is traced, and the narrower ones only where it sees an edge. The stencil rays start
 // 4 kMaxSlope ring radii before the centre hit (at most 0.99 centreDepth),
 // so that surfaces the centre ray has already crossed (the glass a refracted
-// ray left) are not hit again. imageWidth is the image's width in units of
+// ray left) are not hit again, and farther where that start would lie behind
+// the centre's tangent plane (so a floor's horizon is a profile no wider
+// than a sphere's). imageWidth is the image's width in units of
 // the ray's footprint pixelWorld (pixels; more for the supersamples of +A).
 //
 // mask (0..1) scales every kind's coverage: LineStyle::mask() for Q-mapped
@@ -227,11 +229,26 @@ Rgb drawLines(const LineStyle& style, const LineHit& centre, const Vec3& directi
         if (extent[k] > 0.0 && (widest < 0 || extent[k] > extent[widest])) widest = k;
     }
     if (widest < 0) return light;
-    auto traceRing = [&](int k) {
-        double back = 4.0 * kMaxSlope * extent[k];
+    // Where a stencil ray starts: 4 kMaxSlope radii before the centre hit, or
+    // farther where that start would lie behind the centre's tangent plane (a
+    // sample offset into a surface seen at a grazing angle: a floor near its
+    // horizon), so that the ray still meets that surface; never more than
+    // 0.99 centreDepth. A sample that cannot start in front of the plane
+    // within that (the plane's horizon is within its reach) sees past it.
+    const Vec3 towardEye = dot(centre.normal, direction) > 0.0 ? -centre.normal : centre.normal;
+    const double facing = -dot(direction, towardEye);  // cos of the view angle, >= 0
+    auto start = [&](const Vec3& offset, double R) {
+        double back = 4.0 * kMaxSlope * R;
+        const double below = -dot(offset, towardEye) * R;  // > 0: offset into the surface
+        if (below > 0.0 && back * facing < 1.01 * below) back = facing > 0.0 ? 1.01 * below / facing : centreDepth;
         if (back > 0.99 * centreDepth) back = 0.99 * centreDepth;
-        const Vec3 base = centre.point - direction * back;
-        for (int j = 0; j < K; ++j) rings[k].set(j, trace(base + ringOffset(direction, j, K) * extent[k], direction));
+        return centre.point + offset * R - direction * back;
+    };
+    auto traceRing = [&](int k) {
+        for (int j = 0; j < K; ++j) {
+            const Vec3 o = ringOffset(direction, j, K);
+            rings[k].set(j, trace(start(o, extent[k]), direction));
+        }
         ring[k] = rings[k].data();
     };
     // A first look with half the samples, on a ring wide enough that any
@@ -241,11 +258,8 @@ Rgb drawLines(const LineStyle& style, const LineHit& centre, const Vec3& directi
     const int Kp = K / 2 >= 4 ? K / 2 : K;
     if (Kp < K) {
         const double Rp = extent[widest] / lineRingCos(Kp);
-        double back = 4.0 * kMaxSlope * Rp;
-        if (back > 0.99 * centreDepth) back = 0.99 * centreDepth;
-        const Vec3 base = centre.point - direction * back;
         detail::LineHitStore<kMaxLineSamples> look;
-        for (int j = 0; j < Kp; ++j) look.set(j, trace(base + ringOffset(direction, j, Kp) * Rp, direction));
+        for (int j = 0; j < Kp; ++j) look.set(j, trace(start(ringOffset(direction, j, Kp), Rp), direction));
         if (!style.anyEdge(centre, direction, look.data(), Kp, Rp)) return light;
     }
     traceRing(widest);

@@ -14,6 +14,7 @@
 //   Lines  1 lines on (0: the same scene without them)
 //   Width  the lines' width, a fraction of the image width [0.01]
 //   Angle  the inner lines' crease angle [45]
+//          6 a floor plane to the horizon (the middle row) and a sphere on it
 //   Shell  1: scene 0 also has a no_image sphere just around the object, which
 //          neither the camera nor the stencil rays may see
 // The camera's right vector follows the image's aspect ratio, so the test can
@@ -126,5 +127,12 @@ background { rgb <0, 1, 0> }
     }
     translate <0, Shift, 0>
   }
+#break
+#case (6)
+  // a floor plane to the horizon, with a sphere standing on it: the camera
+  // 1 above the floor looks level, so the horizon is the image's middle row
+  camera { location <0, 1, -6> look_at <0, 1, 0> angle 40 right x*image_width/image_height up y }
+  plane { y, 0 texture { Paper } }
+  sphere { <0, 1, 0>, 1 texture { Paper } }
 #break
 #end
