@@ -39,6 +39,8 @@
 //  * OneAndTwoThreadsAgree: +WT1 and +WT2 give the same pixels with lines.
 //  * WithoutLinesRendersAsStock: without lines the scene renders exactly as
 //    stock POV-Ray.
+//  * DeclaredStyleDrawsAsWritten: lines { Style } with a declared (and copied) style draws
+//    the same pixels as the block written out; lines { Style inner off } changes it.
 //  * BadInputIsAParseError: a negative width, an angle outside 0..180, too few
 //    samples and an unknown kind are parse errors naming file, line and range;
 //    an unknown or misspelt item names the section's items and the nearest keyword.
@@ -609,6 +611,26 @@ TEST_F(Lines, HorizonIsNoWiderThanAProfile) {
   }
 }
 
+// A declared line style (#declare Style = lines { ... }, copied, then lines { Style })
+// draws exactly what the same block written in the finish draws, and a block that starts
+// from it can change it (lines { Style inner off }: no inner line is left).
+TEST_F(Lines, DeclaredStyleDrawsAsWritten) {
+  const Image written = render_lines("written", Scene::CsgCube);
+  const Image declared = render_lines("declared", Scene::CsgCube, {"Declared=1"});
+  const ImageDiff d = diff(written, declared);
+  EXPECT_TRUE(d.identical()) << "lines { Style } vs the block written out: " << d.summary() << "\n  in " << dir;
+  auto count = [](const Image& img, Px kind) {
+    long n = 0;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x) n += classify(img, x, y) == kind;
+    return n;
+  };
+  EXPECT_GT(count(written, Px::Inner), 200) << "the cube's inner lines; in " << dir;
+  const Image changed = render_lines("changed", Scene::CsgCube, {"Declared=2"});
+  EXPECT_EQ(count(changed, Px::Inner), 0) << "lines { Style inner off } keeps inner lines; in " << dir;
+  EXPECT_GT(count(changed, Px::Profile), 0.8 * count(written, Px::Profile)) << "the profile stays; in " << dir;
+}
+
 // ---- parse errors -----------------------------------------------------------------------
 
 TEST_F(Lines, BadInputIsAParseError) {
@@ -629,10 +651,12 @@ TEST_F(Lines, BadInputIsAParseError) {
        "'radius' is not an item of inner; its items are: on, off, width, width_base, width_bands, angle, color"},
       {"typo_kind", "profil { width 0.01 }", "'profil' is not an item of lines (did you mean 'profile'?)"},
       {"typo_item", "boundary { widht 0.01 }", "'widht' is not an item of boundary (did you mean 'width'?)"},
+      {"declared_not_first", "inner off Declared", "a declared line style (Declared) must be the block's first item"},
+      {"declared_in_a_kind", "profile { Declared }", "a declared line style (Declared) must be the block's first item"},
   };
   for (const Case& c : cases) {
     const fs::path scene = dir / (std::string(c.name) + ".pov");
-    write_text(scene, std::string("#version 3.7;\ncamera { location -3*z look_at 0 }\n") +
+    write_text(scene, std::string("#version 3.7;\ncamera { location -3*z look_at 0 } #declare Declared = lines { }\n") +
                           "sphere { 0, 1 pigment { rgb 1 } finish { lines {\n" + c.item +
                           " } } }\n");
     RenderOptions o;

@@ -15,6 +15,8 @@
 //   Width  the lines' width, a fraction of the image width [0.01]
 //   Angle  the inner lines' crease angle [45]
 //          6 a floor plane to the horizon (the middle row) and a sphere on it
+//   Declared  1: the line style is declared (#declare Style = lines { ... }) and
+//          used as lines { Style }; 2: lines { Style inner off }
 //   Shell  1: scene 0 also has a no_image sphere just around the object, which
 //          neither the camera nor the stencil rays may see
 // The camera's right vector follows the image's aspect ratio, so the test can
@@ -30,17 +32,29 @@ global_settings { assumed_gamma 1 }
 #ifndef (Angle) #declare Angle = 45; #end
 #ifndef (Shell) #declare Shell = 0; #end
 #ifndef (Pattern) #declare Pattern = 0; #end
+#ifndef (Declared) #declare Declared = 0; #end
 
 background { rgb <0, 1, 0> }
 
 #declare Ink = finish {
   ambient 1 diffuse 0
   #if (Lines)
+    #if (Declared)
+      // the same style declared (a copy of a copy), then used as it is or changed
+      #declare Style0 = lines {
+        profile  { width Width color rgb 0 }
+        inner    { width Width color rgb <1, 0, 0> angle Angle }
+        boundary { width Width color rgb <0, 0, 1> }
+      }
+      #declare Style = Style0
+      #if (Declared = 1) lines { Style } #else lines { Style inner off } #end
+    #else
     lines {
       profile  { width Width color rgb 0 }
       inner    { width Width color rgb <1, 0, 0> angle Angle }
       boundary { width Width color rgb <0, 0, 1> }
     }
+    #end
   #end
 }
 #declare Paper = texture { pigment { rgb 1 } finish { Ink } }
