@@ -8,7 +8,8 @@
 # Usage: fuzz/run.sh [SECONDS] [--params | --parser]
 # Exit 77 with --params where there is no clang++ (nothing was fuzzed).
 # Environment: QMAP_BUILD_DIR [build], QMAP_POVRAY [BUILD/bin/povray-qmap],
-#              CXX_FUZZ [clang++], FUZZ_SEED [time-based]
+#              CXX_FUZZ [clang++], FUZZ_SEED [time-based],
+#              FUZZ_TIMEOUT [60]: libFuzzer's per-input limit, in wall-clock seconds
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${QMAP_BUILD_DIR:-$root/build}
@@ -71,7 +72,9 @@ if [ "$which" != parser ]; then
   mkdir -p "$work" "$findings"
   cp -n "$root"/fuzz/corpus/params/* "$work"/ 2>/dev/null || true
   echo "fuzz: libqmap parameter sets for $params_s s (corpus $work)"
-  if ! "$fuzzer" -max_total_time="$params_s" -timeout=10 -rss_limit_mb=2048 -max_len=512 -seed="$seed" \
+  # -timeout is wall-clock time: at 10 s a loaded machine (a build beside the run) made
+  # "timeouts" of inputs that replay in 0.2 s. The harness bounds table builds by CPU time.
+  if ! "$fuzzer" -max_total_time="$params_s" -timeout="${FUZZ_TIMEOUT:-60}" -rss_limit_mb=2048 -max_len=512 -seed="$seed" \
        -print_final_stats=1 -artifact_prefix="$findings/" "$work" > "$out/params.log" 2>&1; then
     status=1
     grep -E -A12 'ERROR|runtime error|qmap_params_fuzz:' "$out/params.log" | head -n 40 >&2 || true
