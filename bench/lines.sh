@@ -1,8 +1,10 @@
 #!/bin/sh
-# Feature lines' cost (issue 16): each scene rendered with and without lines
-# (Declare=Lines=0/1), one thread, one sample per pixel. Reports POV-Ray's own
-# trace time (median of RUNS), the ratio, and the stencil rays per camera ray
-# (the extra "Transmitted Rays" the lines add; Q-maps' cut-aways count there too).
+# Feature lines' cost (issues 16, 29): each scene rendered without lines
+# (Declare=Lines=0), with the stencil at every pixel (QMAP_LINES=stencil) and with
+# lines found in image space (the default), one thread, one sample per pixel,
+# side by side in one run. Reports POV-Ray's own trace time (median of RUNS),
+# both ratios, the stencil rays per camera ray (the extra "Transmitted Rays" the
+# lines add; Q-maps' cut-aways count there too) and the pixels traced again.
 # Needs a built tree (build/bin/povray-qmap).
 #   bench/lines.sh [WIDTH HEIGHT RUNS]     default 640 480 3
 # With CALLGRIND=1 it counts instructions instead (valgrind --tool=callgrind, the
@@ -17,49 +19,53 @@ out="$build/bench-lines"; mkdir -p "$out"
 export HOME="$build/povray-home"   # povray.conf that permits the tree (cmake/QMapPovrayHome.cmake)
 
 median() { sort -n | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
-stats() {  # scene lines declares... -> the statistics text of one render
-  scene=$1; lines=$2; shift 2
-  "$pov" +I"$scene" +O"$out/render.png" +W"$w" +H"$h" +WT1 -A -D +L"$root/include_files" \
+stats() {  # scene lines mode declares... -> the statistics text of one render
+  scene=$1; lines=$2; mode=$3; shift 3
+  QMAP_LINES=$mode "$pov" +I"$scene" +O"$out/render.png" +W"$w" +H"$h" +WT1 -A -D +L"$root/include_files" \
     Declare=Lines="$lines" "$@" 2>&1
 }
 trace_time() { sed -n 's/.*Trace Time:.*(\([0-9.]*\) seconds).*/\1/p'; }
 field() { sed -n "s/^$1: *\([0-9]*\).*/\1/p" | head -n 1; }
-render_ir() {  # lines scene declares... -> "trace-Ir lines-Ir"
-  lines=$1; scene=$2; shift 2
+render_ir() {  # lines mode scene declares... -> the render phase's instructions
+  lines=$1; mode=$2; scene=$3; shift 3
   cg="$out/cg.out"
-  valgrind --tool=callgrind --callgrind-out-file="$cg" "$pov" +I"$scene" +O"$out/render.png" \
+  QMAP_LINES=$mode valgrind --tool=callgrind --callgrind-out-file="$cg" "$pov" +I"$scene" +O"$out/render.png" \
     +W"$w" +H"$h" +WT1 -A -D -GA +L"$root/include_files" Declare=Lines="$lines" "$@" >/dev/null 2>&1
   callgrind_annotate --inclusive=yes --threshold=100 "$cg" 2>/dev/null | awk '
     /pov::TraceTask::Run\(\) \[/ && !t { gsub(",", "", $1); t = $1 }
     END { print (t ? t : 0) }'
 }
+ratio() { echo "$1 / $2" | bc -l; }
 row_ir() {  # name scene declares...
   name=$1; scene=$2; shift 2
-  set -- "$scene" "$@"
-  t0=$(render_ir 0 "$@"); t1=$(render_ir 1 "$@")
-  printf '| %s | %s | %s | %.3f |\n' "$name" "$t0" "$t1" "$(echo "$t1 / $t0" | bc -l)"
+  t0=$(render_ir 0 image "$scene" "$@"); ts=$(render_ir 1 stencil "$scene" "$@"); ti=$(render_ir 1 image "$scene" "$@")
+  printf '| %s | %s | %s | %s | %.3f | %.3f |\n' "$name" "$t0" "$ts" "$ti" "$(ratio "$ts" "$t0")" "$(ratio "$ti" "$t0")"
 }
 row() {  # name scene declares...
   if [ "${CALLGRIND:-0}" = 1 ]; then row_ir "$@"; return; fi
   name=$1; scene=$2; shift 2
-  off=$(for i in $(seq "$runs"); do stats "$scene" 0 "$@" | trace_time; done | median)
-  on=$(for i in $(seq "$runs"); do stats "$scene" 1 "$@" | trace_time; done | median)
-  s0=$(stats "$scene" 0 "$@"); s1=$(stats "$scene" 1 "$@")
-  rays=$(echo "$s1" | field "Rays")
-  t0=$(echo "$s0" | field "Transmitted Rays"); t1=$(echo "$s1" | field "Transmitted Rays")
-  printf '| %s | %.3f | %.3f | %.2f | %.2f |\n' "$name" "$off" "$on" \
-    "$(echo "$on / $off" | bc -l)" "$(echo "(${t1:-0} - ${t0:-0}) / $rays" | bc -l)"
+  off=$(for i in $(seq "$runs"); do stats "$scene" 0 image "$@" | trace_time; done | median)
+  st=$(for i in $(seq "$runs"); do stats "$scene" 1 stencil "$@" | trace_time; done | median)
+  im=$(for i in $(seq "$runs"); do stats "$scene" 1 image "$@" | trace_time; done | median)
+  s0=$(stats "$scene" 0 image "$@"); ss=$(stats "$scene" 1 stencil "$@"); si=$(stats "$scene" 1 image "$@")
+  pixels=$((w * h))
+  t0=$(echo "$s0" | field "Transmitted Rays"); tss=$(echo "$ss" | field "Transmitted Rays"); tsi=$(echo "$si" | field "Transmitted Rays")
+  r0=$(echo "$s0" | field "Rays"); ri=$(echo "$si" | field "Rays")
+  printf '| %s | %.3f | %.3f | %.3f | %.2f | %.2f | %.2f | %.2f | %.1f%% |\n' "$name" "$off" "$st" "$im" \
+    "$(ratio "$st" "$off")" "$(ratio "$im" "$off")" \
+    "$(echo "(${tss:-0} - ${t0:-0}) / $pixels" | bc -l)" "$(echo "(${tsi:-0} - ${t0:-0}) / $pixels" | bc -l)" \
+    "$(echo "100 * (${ri:-0} - ${r0:-0}) / $pixels" | bc -l)"
 }
 if [ "${CALLGRIND:-0}" = 1 ]; then
   echo "Feature lines at ${w}x${h}, +WT1, 1 spp: instructions of the render phase (callgrind)"
   echo
-  echo "| scene | without lines | with lines | ratio |"
-  echo "|---|---:|---:|---:|"
+  echo "| scene | without lines | stencil everywhere | image space | ratio, stencil | ratio, image space |"
+  echo "|---|---:|---:|---:|---:|---:|"
 else
   echo "Feature lines at ${w}x${h}, +WT1, 1 spp: POV-Ray's trace time, median of $runs"
   echo
-  echo "| scene | without lines (s) | with lines (s) | ratio | stencil rays per camera ray |"
-  echo "|---|---:|---:|---:|---:|"
+  echo "| scene | without lines (s) | stencil (s) | image space (s) | ratio, stencil | ratio, image space | stencil rays per camera ray, stencil | the same, image space | pixels traced again |"
+  echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|"
 fi
 row "still life (hatched; profile and inner of different widths)" "$root/scenes/demo_still_life.pov"
 row "bunny (75k smooth triangles, plain)" "$root/bench/scenes/bunny.pov" +L"$root/bench/scenes" +L"$build/scenes/meshes"

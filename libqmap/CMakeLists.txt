@@ -48,6 +48,7 @@ set(QMAP_SOURCES
   src/shade_path.cpp
   src/stack.cpp
   src/lines.cpp
+  src/line_cells.cpp
   src/lines_reader.cpp
   src/screen.cpp
   src/tone.cpp
@@ -160,6 +161,7 @@ if(QMAP_BUILD_TESTS)
     src/reader_test.cpp
     src/filter_test.cpp
     src/lines_test.cpp
+    src/line_cells_test.cpp
     src/lines_reader_test.cpp
     src/screen_test.cpp
     src/pattern_test.cpp

@@ -163,16 +163,23 @@ double lineCoverage(double f, double R, double extent, double pixel) {
     return c < 0.0 ? 0.0 : (c > 1.0 ? 1.0 : c);
 }
 
-Vec3 ringOffset(const Vec3& d, int j, int K) {
+RingFrame ringFrame(const Vec3& d) {
     // A fixed frame across d: u from the axis least aligned with d.
     const Vec3 a = std::fabs(d.x) <= std::fabs(d.y) && std::fabs(d.x) <= std::fabs(d.z)
                        ? Vec3(1.0, 0.0, 0.0)
                        : (std::fabs(d.y) <= std::fabs(d.z) ? Vec3(0.0, 1.0, 0.0) : Vec3(0.0, 0.0, 1.0));
-    const Vec3 u = glm::normalize(glm::cross(d, a));
-    const Vec3 v = glm::normalize(glm::cross(d, u));
-    const double phi = 2.0 * kLinePi * (static_cast<double>(j) + 0.5) / static_cast<double>(K);
-    return u * std::cos(phi) + v * std::sin(phi);
+    RingFrame f;
+    f.u = glm::normalize(glm::cross(d, a));
+    f.v = glm::normalize(glm::cross(d, f.u));
+    return f;
 }
+
+Vec3 ringOffset(const RingFrame& f, int j, int K) {
+    const double phi = 2.0 * kLinePi * (static_cast<double>(j) + 0.5) / static_cast<double>(K);
+    return f.u * std::cos(phi) + f.v * std::sin(phi);
+}
+
+Vec3 ringOffset(const Vec3& d, int j, int K) { return ringOffset(ringFrame(d), j, K); }
 
 double lineRingCos(int K) { return std::cos(kLinePi / static_cast<double>(K)); }
 
@@ -205,6 +212,16 @@ double LineStyle::radiusPixels(LineKind k, double I, double imageWidth) const {
     if (!enabled(k)) return 0.0;
     const double w = width_[static_cast<int>(k)].at(I) * imageWidth;  // Eq. 9, in pixels
     return k == LineKind::Profile ? w : 0.5 * w;
+}
+
+double LineStyle::maxRadiusFraction() const {
+    double r = 0.0;
+    for (int k = 0; k < kLineKinds; ++k) {
+        if (!enabled(static_cast<LineKind>(k))) continue;
+        const double w = std::fmax(width_[k].at(0.0), width_[k].at(1.0));  // Eq. 9 is monotonic in the band
+        r = std::fmax(r, k == static_cast<int>(LineKind::Profile) ? w : 0.5 * w);
+    }
+    return r;
 }
 
 LineCoverage LineStyle::coverage(const LineHit& centre, const Vec3& d, const LineHit* const ring[kLineKinds],

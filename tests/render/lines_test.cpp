@@ -50,6 +50,8 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -629,6 +631,142 @@ TEST_F(Lines, DeclaredStyleDrawsAsWritten) {
   const Image changed = render_lines("changed", Scene::CsgCube, {"Declared=2"});
   EXPECT_EQ(count(changed, Px::Inner), 0) << "lines { Style inner off } keeps inner lines; in " << dir;
   EXPECT_GT(count(changed, Px::Profile), 0.8 * count(written, Px::Profile)) << "the profile stays; in " << dir;
+}
+
+// ---- lines found in image space (issue 29) ------------------------------------------------
+
+// QMAP_LINES=stencil in povray-qmap's environment, for one scope: the stencil at every
+// pixel, as before lines were found in image space. ctest runs each test in its own process.
+struct StencilEverywhere {
+  StencilEverywhere() { setenv("QMAP_LINES", "stencil", 1); }
+  ~StencilEverywhere() { unsetenv("QMAP_LINES"); }
+};
+
+// A scene for the image-space tests: the file, its declares and library paths.
+struct LinesScene {
+  std::string name;
+  fs::path file;
+  std::vector<std::string> declares;  // Declare=... items, without "Lines="
+  std::vector<fs::path> library;
+};
+
+std::vector<LinesScene> image_space_scenes() {
+  const fs::path root = config().include_dir.parent_path(), lines = config().scene_dir / "lines.pov";
+  std::vector<LinesScene> s = {
+      {"sphere", lines, {"Scene=0"}, {}},
+      {"isosurface", lines, {"Scene=0", "Shape=1"}, {}},
+      {"csg_cube", lines, {"Scene=1"}, {}},
+      {"cylinder_on_box", lines, {"Scene=3"}, {}},
+      {"floor", lines, {"Scene=6", "Width=0.004"}, {}},
+      {"still_life", root / "scenes" / "demo_still_life.pov", {}, {}},
+  };
+  const fs::path meshes = QMAP_SCENE_MESH_DIR_DEFAULT;
+  if (!meshes.empty() && fs::exists(meshes / "bunny.inc"))
+    s.push_back({"bunny", root / "bench" / "scenes" / "bunny.pov", {}, {root / "bench" / "scenes", meshes}});
+  return s;
+}
+
+// POV-Ray's "Transmitted Rays" (the stencil rays count there) of a render's statistics.
+long transmitted_rays(const std::string& text) {
+  const size_t at = text.find("Transmitted Rays:");
+  return at == std::string::npos ? -1 : std::atol(text.c_str() + at + std::strlen("Transmitted Rays:"));
+}
+
+class ImageSpaceLines : public Lines {
+ protected:
+  // dir/<tag>.png of a scene, with lines (or not); the statistics in *stats.
+  Image render_scene(const LinesScene& sc, const std::string& tag, bool lines, const Render& run = Render(),
+                     std::string* stats = nullptr) const {
+    RenderOptions o;
+    o.width = run.width;
+    o.height = run.height;
+    o.threads = run.threads;
+    o.library_paths = sc.library;
+    o.extra = {"Declare=Lines=" + std::string(lines ? "1" : "0")};
+    for (const auto& d : sc.declares) o.extra.push_back("Declare=" + d);
+    for (const auto& x : run.options) o.extra.push_back(x);
+    o.statistics = stats != nullptr;
+    const fs::path png = dir / (sc.name + "_" + tag + ".png");
+    RunResult r = render(config().patched, sc.file, png, o);
+    EXPECT_TRUE(r.ok()) << tag << ": " << r.status() << "\n  " << r.command << "\n" << tail(r.out + r.err);
+    if (stats) *stats = r.out + r.err;
+    Image img = read_image(png);
+    if (!img.valid()) throw std::runtime_error(tag + ": no image in " + dir.string() + ": " + img.error);
+    return img;
+  }
+};
+
+// Against the stencil at every pixel (one sample per pixel, 320x240), on the bench scenes
+// and the test scenes: the line pixels (where the render differs from the same scene
+// without lines) overlap by at least 0.9, and the RMSE is at most 0.02 (0..1 channels).
+// The image-space path traces the stencil again wherever an edge may be near, so the two
+// agree exactly today; the bounds are the issue's. And it must trace fewer stencil rays:
+// at most 4/5 of the stencil's (POV-Ray's ray statistics), or it is not in use.
+TEST_F(ImageSpaceLines, AgreesWithTheStencilEverywhere) {
+  for (const LinesScene& sc : image_space_scenes()) {
+    std::string st_stats, im_stats;
+    const Image plain = render_scene(sc, "plain", false);
+    const Image image = render_scene(sc, "image", true, Render(), &im_stats);
+    Image stencil;
+    {
+      StencilEverywhere everywhere;
+      stencil = render_scene(sc, "stencil", true, Render(), &st_stats);
+    }
+    ASSERT_EQ(image.width, stencil.width);
+    long both = 0, either = 0;
+    double se = 0.0;
+    for (int y = 0; y < image.height; ++y)
+      for (int x = 0; x < image.width; ++x) {
+        const uint8_t *a = image.at(x, y), *b = stencil.at(x, y), *p = plain.at(x, y);
+        const bool la = a[0] != p[0] || a[1] != p[1] || a[2] != p[2];
+        const bool lb = b[0] != p[0] || b[1] != p[1] || b[2] != p[2];
+        both += la && lb;
+        either += la || lb;
+        for (int c = 0; c < 3; ++c) se += std::pow((a[c] - b[c]) / 255.0, 2.0) / 3.0;
+      }
+    const double overlap = either ? double(both) / double(either) : 1.0;
+    const double rmse = std::sqrt(se / (double(image.width) * image.height));
+    EXPECT_GT(either, 500) << sc.name << ": too few line pixels to compare; in " << dir;
+    EXPECT_GE(overlap, 0.9) << sc.name << ": line pixels' overlap with the stencil's; in " << dir;
+    EXPECT_LE(rmse, 0.02) << sc.name << ": RMSE against the stencil; in " << dir;
+    const long ts = transmitted_rays(st_stats), ti = transmitted_rays(im_stats);
+    EXPECT_GT(ts, 0) << sc.name << ": no ray statistics\n" << tail(st_stats);
+    EXPECT_LE(ti, ts * 4 / 5) << sc.name << ": image space traced " << ti << " stencil rays against " << ts;
+    std::printf("%s: overlap %.4f, RMSE %.4f, transmitted rays %ld (stencil everywhere %ld)\n", sc.name.c_str(),
+                overlap, rmse, ti, ts);
+  }
+}
+
+// The pixels do not depend on the threads or the block size, whose borders need the
+// neighbours' cells: +WT1 +BS64, +WT2 +BS8 and +WT2 +BS16 (and a block size that does not
+// divide the image) give the same pixels.
+TEST_F(ImageSpaceLines, ThreadsAndBlockSizesAgree) {
+  for (const LinesScene& sc : image_space_scenes()) {
+    if (sc.name != "csg_cube" && sc.name != "still_life") continue;
+    const Image a = render_scene(sc, "wt1_bs64", true, Render{W, H, 1, nullptr, {"+BS64"}});
+    for (const auto& run : {Render{W, H, 2, nullptr, {"+BS8"}}, Render{W, H, 2, nullptr, {"+BS16"}},
+                            Render{W, H, 2, nullptr, {"+BS27"}}}) {
+      const std::string tag = "wt2_" + run.options[0].substr(1);
+      const ImageDiff d = diff(a, render_scene(sc, tag, true, run));
+      EXPECT_TRUE(d.identical()) << sc.name << ": +WT1 +BS64 vs " << tag << ": " << d.summary() << "\n  in " << dir;
+    }
+  }
+}
+
+// A partial render (+SC +EC +SR +ER) draws the lines of its part as the whole render does:
+// the pixels outside the part that its border needs are traced for their cells.
+TEST_F(ImageSpaceLines, PartialRenderDrawsThePartsLines) {
+  const LinesScene sc = image_space_scenes()[2];  // the CSG cube
+  const Image whole = render_scene(sc, "whole", true);
+  const Image part = render_scene(sc, "part", true, Render{W, H, 2, nullptr, {"+SC101", "+EC220", "+SR61", "+ER180"}});
+  long differing = 0, compared = 0;
+  for (int y = 60; y < 180; ++y)
+    for (int x = 100; x < 220; ++x) {
+      const uint8_t *a = whole.at(x, y), *b = part.at(x, y);
+      differing += a[0] != b[0] || a[1] != b[1] || a[2] != b[2];
+      ++compared;
+    }
+  EXPECT_EQ(differing, 0) << "of " << compared << " pixels of the part; in " << dir;
 }
 
 // ---- parse errors -----------------------------------------------------------------------

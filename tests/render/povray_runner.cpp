@@ -80,7 +80,11 @@ RunResult render(const fs::path& binary, const fs::path& scene, const fs::path& 
                                   "-P",
                                   "+L" + config().include_dir.string()};
     for (const auto& l : opts.library_paths) a.push_back("+L" + l.string());
-    if (quiet) {
+    if (quiet && opts.statistics) {  // -GA then +GS does not bring the statistics back
+      a.push_back("-GR");
+      a.push_back("-GD");
+      a.push_back("-GW");
+    } else if (quiet) {
       a.push_back("-GA");
     } else {  // keep warnings and fatal/parse errors, drop banner-like streams
       a.push_back("-GS");

@@ -54,6 +54,7 @@ struct RenderOptions {
   int height = 120;
   int threads = 1;                      // +WTn
   bool quiet = true;                    // -GA (off: -GS -GR -GD, errors stay visible)
+  bool statistics = false;              // with quiet: -GR -GD -GW instead of -GA (POV-Ray's statistics kept)
   fs::path cwd;                         // default: the output's directory
   std::vector<fs::path> library_paths;  // +L..., after the project's include_files
   std::vector<std::string> extra;       // e.g. "+K0.37", "Declare=Variant=1"

@@ -115,7 +115,13 @@ double lineCoverage(double flaggedFraction, double ringRadius, double extent, do
 
 // A ring sample's offset across a ray: the unit vector at angle
 // 2 pi (j + 1/2) / K in a fixed frame perpendicular to `direction`
-// (deterministic, so any thread draws the same pixels).
+// (deterministic, so any thread draws the same pixels). The frame is the
+// same for every sample of a ray: ringFrame(direction) computes it once.
+struct RingFrame {
+    Vec3 u{1.0, 0.0, 0.0}, v{0.0, 1.0, 0.0};
+};
+RingFrame ringFrame(const Vec3& direction);
+Vec3 ringOffset(const RingFrame& frame, int j, int K);
 Vec3 ringOffset(const Vec3& direction, int j, int K);
 
 // cos(pi / K): see drawLines.
@@ -142,6 +148,8 @@ public:
     // profile is drawn on the near side of its edge (extent = width), inner
     // and boundary lines on both sides (extent = width / 2). 0 when off.
     double radiusPixels(LineKind k, double I, double imageWidth) const;
+    // The widest reach of any kind at any light, as a fraction of the image width.
+    double maxRadiusFraction() const;
 
     // The line coverage of each kind: ring[kind] holds samples() stencil
     // hits traced at that kind's extent[kind] (world units; 0: off, and the
@@ -244,9 +252,10 @@ Rgb drawLines(const LineStyle& style, const LineHit& centre, const Vec3& directi
         if (back > 0.99 * centreDepth) back = 0.99 * centreDepth;
         return centre.point + offset * R - direction * back;
     };
+    const RingFrame frame = ringFrame(direction);
     auto traceRing = [&](int k) {
         for (int j = 0; j < K; ++j) {
-            const Vec3 o = ringOffset(direction, j, K);
+            const Vec3 o = ringOffset(frame, j, K);
             rings[k].set(j, trace(start(o, extent[k]), direction));
         }
         ring[k] = rings[k].data();
@@ -259,7 +268,7 @@ Rgb drawLines(const LineStyle& style, const LineHit& centre, const Vec3& directi
     if (Kp < K) {
         const double Rp = extent[widest] / lineRingCos(Kp);
         detail::LineHitStore<kMaxLineSamples> look;
-        for (int j = 0; j < Kp; ++j) look.set(j, trace(start(ringOffset(direction, j, Kp), Rp), direction));
+        for (int j = 0; j < Kp; ++j) look.set(j, trace(start(ringOffset(frame, j, Kp), Rp), direction));
         if (!style.anyEdge(centre, direction, look.data(), Kp, Rp)) return light;
     }
     traceRing(widest);

@@ -1,0 +1,134 @@
+// Feature lines found in image space (docs/qmap-reference.md, section 14, "How"): the
+// camera rays' own hits, one cell a pixel, tell where an edge may be near, so that the
+// stencil of lines.h is traced only there (Saito and Takahashi's G-buffers, SIGGRAPH
+// 1990; Ogaki and Georgiev, "Production ray tracing of feature lines", SIGGRAPH Asia
+// 2018, keep rays for what image space cannot see).
+//
+// The renderer renders a block of pixels as usual, but leaves the lines of the camera
+// rays' first hits out and keeps each pixel's cell. When the block's neighbours have
+// their cells too (LineBlockGate), LineEdgeWindow marks the pairs of neighbouring
+// cells between which a line could start, and each pixel whose surface draws lines and
+// has a marked cell within its reach is traced again with the stencil. The rest keep
+// their colour, which is what the stencil would have given them: no line is near.
+//
+// A cell is a pure function of its pixel (its camera ray), so the pixels do not depend
+// on the block size, the block order or the number of threads.
+#pragma once
+
+#include <qmap/lines.h>
+#include <qmap/vec.h>
+
+#include <cstdint>
+#include <mutex>
+#include <vector>
+
+namespace qmap {
+
+// What a pixel's camera ray found first.
+struct LineCell {
+    LineHit hit;               // hit.hit false: nothing (the background)
+    Vec3 direction{0.0};       // the camera ray's unit direction
+    double pixelWorld = 0.0;   // the pixel's footprint at the hit, world units
+    bool hasNormal = false;    // hit.normal is set (a surface with lines, or a cell traced for its own sake)
+    bool lined = false;        // the surface there draws lines (its style is the finish's)
+    float reach = 0.0f;        // lined: the widest kind's reach, pixels (0: nothing to draw here)
+    float reachProfile = 0.0f;  // lined: the profile's reach, pixels
+    float reachOther = 0.0f;    // lined: the wider of the inner and boundary lines' reaches
+    float pairAngle = 0.0f;    // lined: radians; neighbours' normals turning by more mark an edge
+};
+
+// What a pair of neighbouring cells may start (lineEdgeBetween's bits).
+constexpr unsigned kMayProfile = 1u;  // a profile: a miss, or a depth step
+constexpr unsigned kMayOther = 2u;    // an inner or a boundary line
+
+// The reach and pair angle a lined cell records (LineStyle::radiusPixels of every
+// kind at the light's intensity I; `mask` is the Q-mapped lines' in-coverage there).
+// The pair angle is the crease angle over (reach + 1) pixels: an inner line needs the
+// normals to turn by the crease angle within its reach, so some neighbour pair turns
+// by at least that.
+void recordLineStyle(LineCell& cell, const LineStyle& style, double I, double imageWidth, double mask);
+
+// Which lines could start between two neighbouring cells (kMayProfile | kMayOther,
+// 0 for none): one hits and the other not (a profile), a depth step the tangent
+// planes do not explain (classify: a profile), two objects at one depth (a
+// boundary), or normals turning by more than either lined cell's pair angle (an
+// inner line). Both bits where a normal is unknown (a surface without lines).
+unsigned lineEdgeBetween(const LineCell& a, const LineCell& b);
+
+// The cells of a window of pixels [x0, x0 + w) x [y0, y0 + h) with the marks of
+// lineEdgeBetween between each cell and its right and lower neighbours (both cells
+// of a pair are marked, with the pair's bits), and their prefix sums, one per bit:
+// whether a mark lies in a square around a pixel is then four reads.
+class LineEdgeWindow {
+public:
+    // cellAt(x, y) -> const LineCell& for every pixel of the window (image coordinates).
+    template <class CellAt>
+    void build(int x0, int y0, int w, int h, CellAt&& cellAt) {
+        x0_ = x0, y0_ = y0, w_ = w, h_ = h;
+        marks_.assign(static_cast<size_t>(w) * h, 0);
+        for (int j = 0; j < h; ++j)
+            for (int i = 0; i < w; ++i) {
+                const LineCell& c = cellAt(x0 + i, y0 + j);
+                if (i + 1 < w)
+                    if (const unsigned m = lineEdgeBetween(c, cellAt(x0 + i + 1, y0 + j))) mark(i, j, m), mark(i + 1, j, m);
+                if (j + 1 < h)
+                    if (const unsigned m = lineEdgeBetween(c, cellAt(x0 + i, y0 + j + 1))) mark(i, j, m), mark(i, j + 1, m);
+            }
+        for (int b = 0; b < 2; ++b) {
+            std::vector<int32_t>& s = sums_[b];
+            s.assign(static_cast<size_t>(w + 1) * (h + 1), 0);
+            for (int j = 0; j < h; ++j)
+                for (int i = 0; i < w; ++i)
+                    s[at(i + 1, j + 1)] = ((marks_[static_cast<size_t>(j) * w + i] >> b) & 1u) + s[at(i, j + 1)] +
+                                          s[at(i + 1, j)] - s[at(i, j)];
+        }
+    }
+    // Any mark with one of `bits` within `half` pixels (a square, clipped to the
+    // window) of pixel (x, y).
+    bool anyMarkWithin(int x, int y, int half, unsigned bits = kMayProfile | kMayOther) const;
+    int marked() const;  // how many cells are marked
+
+private:
+    void mark(int i, int j, unsigned m) { marks_[static_cast<size_t>(j) * w_ + i] |= static_cast<uint8_t>(m); }
+    size_t at(int i, int j) const { return static_cast<size_t>(j) * (w_ + 1) + i; }
+    int x0_ = 0, y0_ = 0, w_ = 0, h_ = 0;
+    std::vector<uint8_t> marks_;
+    std::vector<int32_t> sums_[2];  // per bit
+};
+
+// Which blocks of a render's grid may be finished, and when. A block is rendered
+// (its cells kept), then finished (its lines decided) once it and every block around
+// it (within `radius` blocks, in the grid) have their cells; then a block's cells may
+// be freed once it and every block around it are finished. Thread-safe; the caller
+// keeps the blocks' data.
+class LineBlockGate {
+public:
+    enum class State : uint8_t { Pending, Rendered, Claimed, Finished };
+    LineBlockGate(int blocksX, int blocksY, int radius = 1);
+
+    int blocksX() const { return bx_; }
+    int blocksY() const { return by_; }
+    int radius() const { return r_; }
+    // A worker starts taking blocks (before its first block).
+    void enter();
+    // Block b is rendered: the blocks now ready to finish (b and its neighbours),
+    // claimed for the caller.
+    std::vector<int> rendered(int b);
+    // Block b is finished: the blocks whose cells nobody needs any more.
+    std::vector<int> finished(int b);
+    // A worker has no more blocks to take. The last one out gets every rendered
+    // block still waiting (a neighbour that is never rendered: outside a partial
+    // render, or done in an earlier run), claimed; their missing cells are traced.
+    std::vector<int> leave();
+    State state(int b) const;
+
+private:
+    bool readyLocked(int b) const;
+    bool releasableLocked(int b) const;
+    mutable std::mutex m_;
+    int bx_, by_, r_;
+    int workers_ = 0;
+    std::vector<State> state_;
+};
+
+}  // namespace qmap

@@ -1,0 +1,154 @@
+// Feature lines in image space (line_cells.h): the neighbour test, the window's marks and
+// the block gate.
+#include <qmap/line_cells.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace qmap {
+namespace {
+
+const int kA = 1, kB = 2;  // two objects' identity tokens
+
+// A cell of a plane z = depth facing the camera (rays along +z), footprint 0.01.
+LineCell planeCell(double x, double y, double depth, const void* object, Vec3 normal = Vec3(0, 0, -1)) {
+    LineCell c;
+    c.hit.hit = true;
+    c.hit.object = object;
+    c.hit.point = Vec3(x, y, depth);
+    c.hit.normal = normal;
+    c.direction = Vec3(0, 0, 1);
+    c.pixelWorld = 0.01;
+    c.hasNormal = true;
+    return c;
+}
+
+LineStyle defaultStyle() { return LineStyle(LineStyleParams()); }
+
+TEST(LineCells, NeighboursOfOneFlatSurfaceMarkNothing) {
+    LineCell a = planeCell(0, 0, 5, &kA), b = planeCell(0.01, 0, 5, &kA);
+    recordLineStyle(a, defaultStyle(), 1.0, 640, 1.0);
+    recordLineStyle(b, defaultStyle(), 1.0, 640, 1.0);
+    EXPECT_FALSE(0u != lineEdgeBetween(a, b));
+    EXPECT_NEAR(a.reach, 0.004 * 640, 1e-6);  // the profile's width, the widest kind
+}
+
+TEST(LineCells, ProfilesBoundariesAndDepthStepsMark) {
+    LineCell a = planeCell(0, 0, 5, &kA);
+    recordLineStyle(a, defaultStyle(), 1.0, 640, 1.0);
+    LineCell miss;
+    EXPECT_TRUE(0u != lineEdgeBetween(a, miss)) << "against the background";
+    EXPECT_TRUE(0u != lineEdgeBetween(miss, a));
+    EXPECT_FALSE(0u != lineEdgeBetween(miss, miss));
+    EXPECT_TRUE(0u != lineEdgeBetween(a, planeCell(0.01, 0, 5, &kB))) << "another object";
+    EXPECT_TRUE(0u != lineEdgeBetween(a, planeCell(0.01, 0, 9, &kA))) << "the same object farther back";
+    // What each may start: the profile's reach and the inner and boundary lines' are queried apart
+    EXPECT_EQ(lineEdgeBetween(a, miss), kMayProfile);
+    EXPECT_EQ(lineEdgeBetween(a, planeCell(0.01, 0, 5, &kB)), kMayOther) << "a boundary at one depth";
+    EXPECT_EQ(lineEdgeBetween(a, planeCell(0.01, 0, 9, &kB)), kMayProfile) << "a profile over a farther object";
+    EXPECT_EQ(lineEdgeBetween(a, planeCell(0.01, 0, 9, &kA)), kMayProfile) << "the same object farther back";
+    EXPECT_EQ(lineEdgeBetween(a, planeCell(0.01, 0, 5, &kA, Vec3(1, 0, 0))), kMayOther) << "a crease";
+    // Two objects neither of which draws lines: whatever is there, no line of theirs
+    EXPECT_FALSE(0u != lineEdgeBetween(planeCell(0, 0, 5, &kA), planeCell(0.01, 0, 5, &kA)));
+    // The same object without a normal next to a lined cell: the stencil decides
+    LineCell unknown = planeCell(0.01, 0, 5, &kA);
+    unknown.hasNormal = false;
+    EXPECT_TRUE(0u != lineEdgeBetween(a, unknown));
+}
+
+TEST(LineCells, NormalsTurningFasterThanThePairAngleMark) {
+    // crease 60 degrees, reach 2.56 px: the pair angle is 60 / 3.56 = 16.9 degrees
+    LineCell a = planeCell(0, 0, 5, &kA);
+    recordLineStyle(a, defaultStyle(), 1.0, 640, 1.0);
+    EXPECT_NEAR(a.pairAngle * 180.0 / 3.14159265358979, 60.0 / (0.004 * 640 + 1.0), 1e-3);
+    auto turned = [&](double degrees) {
+        const double t = degrees * 3.14159265358979 / 180.0;
+        LineCell b = planeCell(0.01, 0, 5, &kA, Vec3(std::sin(t), 0, -std::cos(t)));
+        recordLineStyle(b, defaultStyle(), 1.0, 640, 1.0);
+        return lineEdgeBetween(a, b) != 0u;
+    };
+    EXPECT_FALSE(turned(10.0));
+    EXPECT_TRUE(turned(25.0));
+}
+
+TEST(LineCells, QMappedLinesOutHereReachNothing) {
+    LineCell a = planeCell(0, 0, 5, &kA);
+    recordLineStyle(a, defaultStyle(), 1.0, 640, 0.0);
+    EXPECT_TRUE(a.lined);
+    EXPECT_EQ(a.reach, 0.0f);
+}
+
+// A disc of radius 20 px of object A, centred at (32, 32), over the background: marks lie
+// only along its rim, and a pixel sees one within `half` exactly where the rim is that near.
+TEST(LineCells, WindowMarksTheRimOnly) {
+    const int W = 64, H = 64;
+    std::vector<LineCell> cells(W * H);
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x)
+            if (std::hypot(x + 0.5 - 32, y + 0.5 - 32) < 20) {
+                cells[y * W + x] = planeCell(x * 0.01, y * 0.01, 5, &kA);
+                recordLineStyle(cells[y * W + x], defaultStyle(), 1.0, 640, 1.0);
+            }
+    LineEdgeWindow win;
+    win.build(0, 0, W, H, [&](int x, int y) -> const LineCell& { return cells[y * W + x]; });
+    EXPECT_GT(win.marked(), 2 * 3.14 * 20 * 1.5);
+    EXPECT_LT(win.marked(), 2 * 3.14 * 20 * 3.0);
+    EXPECT_FALSE(win.anyMarkWithin(32, 32, 5)) << "the disc's middle";
+    EXPECT_FALSE(win.anyMarkWithin(32, 17, 3)) << "4 px inside the rim";
+    EXPECT_TRUE(win.anyMarkWithin(32, 17, 5));
+    EXPECT_TRUE(win.anyMarkWithin(32, 12, 0)) << "on the rim";
+    EXPECT_FALSE(win.anyMarkWithin(2, 2, 3)) << "the background's corner";
+    EXPECT_TRUE(win.anyMarkWithin(32, 12, 0, kMayProfile)) << "the rim is a profile";
+    EXPECT_FALSE(win.anyMarkWithin(32, 12, 2, kMayOther)) << "and no inner or boundary line";
+    // A window offset in the image: the same marks at the same pixels
+    LineEdgeWindow part;
+    part.build(10, 8, 40, 30, [&](int x, int y) -> const LineCell& { return cells[y * W + x]; });
+    for (int y = 12; y < 34; ++y)
+        for (int x = 14; x < 46; ++x)
+            EXPECT_EQ(part.anyMarkWithin(x, y, 2), win.anyMarkWithin(x, y, 2)) << x << ", " << y;
+}
+
+TEST(LineBlockGate, ABlockIsReadyWhenItsNeighboursAreRendered) {
+    LineBlockGate g(3, 3);
+    g.enter();
+    std::set<int> ready;
+    for (int b : {0, 1, 3}) {
+        const auto r = g.rendered(b);
+        ready.insert(r.begin(), r.end());
+    }
+    EXPECT_TRUE(ready.empty()) << "block 0 still waits for block 4";
+    auto r = g.rendered(4);
+    EXPECT_EQ(std::set<int>(r.begin(), r.end()), std::set<int>({0}));
+    EXPECT_EQ(g.state(0), LineBlockGate::State::Claimed);
+    EXPECT_TRUE(g.rendered(4).empty()) << "a block is rendered once";
+    for (int b : {2, 5, 6, 7, 8}) {
+        const auto rr = g.rendered(b);
+        ready.insert(rr.begin(), rr.end());
+    }
+    EXPECT_EQ(ready, std::set<int>({1, 2, 3, 4, 5, 6, 7, 8}));
+    // Cells are freed when a block and all around it are finished
+    std::set<int> freed;
+    for (int b = 0; b < 9; ++b) {
+        const auto f = g.finished(b);
+        for (int x : f) EXPECT_TRUE(freed.insert(x).second) << "freed twice: " << x;
+    }
+    EXPECT_EQ(freed.size(), 9u);
+    EXPECT_TRUE(g.leave().empty());
+}
+
+TEST(LineBlockGate, TheLastWorkerOutTakesTheBlocksStillWaiting) {
+    LineBlockGate g(2, 1);
+    g.enter();
+    g.enter();
+    EXPECT_TRUE(g.rendered(0).empty()) << "block 1 is never rendered (a partial render)";
+    EXPECT_TRUE(g.leave().empty()) << "another worker is still rendering";
+    const auto rest = g.leave();
+    EXPECT_EQ(rest, std::vector<int>({0}));
+    EXPECT_EQ(g.state(1), LineBlockGate::State::Pending);
+}
+
+}  // namespace
+}  // namespace qmap
