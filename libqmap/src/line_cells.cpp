@@ -36,6 +36,14 @@ void recordLineStyle(LineCell& cell, const LineStyle& style, double I, double im
     cell.lined = true;
 }
 
+void setLineNormal(LineCell& cell, const Vec3& normal) {
+    cell.hit.normal = normal;
+    cell.hasNormal = true;
+    const double l = glm::length(normal);
+    const Vec3 u = l > 0.0 ? normal / l : -cell.direction;
+    cell.facing = glm::dot(u, cell.direction) > 0.0 ? -u : u;
+}
+
 unsigned lineEdgeBetween(const LineCell& a, const LineCell& b) {
     if (a.hit.hit != b.hit.hit) return kMayProfile;  // a profile against the background
     if (!a.hit.hit) return 0;                        // background on both sides
@@ -48,6 +56,15 @@ unsigned lineEdgeBetween(const LineCell& a, const LineCell& b) {
     if (a.lined) angle = a.pairAngle;
     if (b.lined) angle = a.lined ? std::min<double>(angle, b.pairAngle) : b.pairAngle;
     const double cosPair = std::cos(angle);
+    // The common case first: one object, both tangent planes through both points (classify's
+    // continuity) and the normals within the pair angle: nothing starts here.
+    if (same) {
+        const Vec3 diff = b.hit.point - a.hit.point;
+        const double tol = kContinuity * std::fmin(a.pixelWorld, b.pixelWorld);
+        if (std::fabs(glm::dot(diff, a.facing)) <= tol && std::fabs(glm::dot(diff, b.facing)) <= tol &&
+            glm::dot(a.facing, b.facing) >= cosPair)
+            return 0;
+    }
     const LineFlags fa = classify(a.hit, b.hit, a.direction, a.pixelWorld, cosPair);
     const LineFlags fb = classify(b.hit, a.hit, b.direction, b.pixelWorld, cosPair);
     unsigned m = 0;

@@ -19,10 +19,9 @@ LineCell planeCell(double x, double y, double depth, const void* object, Vec3 no
     c.hit.hit = true;
     c.hit.object = object;
     c.hit.point = Vec3(x, y, depth);
-    c.hit.normal = normal;
     c.direction = Vec3(0, 0, 1);
     c.pixelWorld = 0.01;
-    c.hasNormal = true;
+    setLineNormal(c, normal);
     return c;
 }
 

@@ -30,6 +30,7 @@ struct LineCell {
     Vec3 direction{0.0};       // the camera ray's unit direction
     double pixelWorld = 0.0;   // the pixel's footprint at the hit, world units
     bool hasNormal = false;    // hit.normal is set (a surface with lines, or a cell traced for its own sake)
+    Vec3 facing{0.0};          // hasNormal: the unit normal turned toward the eye (lineFacing)
     bool lined = false;        // the surface there draws lines (its style is the finish's)
     float reach = 0.0f;        // lined: the widest kind's reach, pixels (0: nothing to draw here)
     float reachProfile = 0.0f;  // lined: the profile's reach, pixels
@@ -47,6 +48,8 @@ constexpr unsigned kMayOther = 2u;    // an inner or a boundary line
 // normals to turn by the crease angle within its reach, so some neighbour pair turns
 // by at least that.
 void recordLineStyle(LineCell& cell, const LineStyle& style, double I, double imageWidth, double mask);
+// Sets a cell's normal: hit.normal, hasNormal and facing.
+void setLineNormal(LineCell& cell, const Vec3& normal);
 
 // Which lines could start between two neighbouring cells (kMayProfile | kMayOther,
 // 0 for none): one hits and the other not (a profile), a depth step the tangent
