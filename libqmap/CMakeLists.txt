@@ -51,6 +51,7 @@ set(QMAP_SOURCES
   src/lines_reader.cpp
   src/screen.cpp
   src/tone.cpp
+  src/blend.cpp
   src/version.cpp
 )
 add_library(qmap STATIC ${QMAP_SOURCES})
@@ -166,6 +167,7 @@ if(QMAP_BUILD_TESTS)
     src/frame_adaptation_test.cpp
     src/isa_test.cpp
     src/tone_test.cpp
+    src/blend_test.cpp
   )
   target_link_libraries(qmap_tests PRIVATE qmap::qmap GTest::gtest_main Threads::Threads)
   target_compile_definitions(qmap_tests PRIVATE QMAP_TEST_LIBRARY_VERSION="${PROJECT_VERSION}"
