@@ -11,7 +11,7 @@
     "restore_diffuse" "light_opacity" "diffuse_opacity" "lines" "profile" "inner"
     "boundary" "screen_gap" "threshold_base" "threshold_bands" "scale_base" "scale_bands"
     "rotate_base" "rotate_bands" "angle_base" "angle_bands" "screen_foreshortening"
-    "tone" "tone_gamma" "tone_curve")
+    "tone" "tone_gamma" "tone_curve" "blend")
   "Reserved words that povray-qmap adds to POV-Ray 3.7.")
 
 (defconst pov-qmap-constants

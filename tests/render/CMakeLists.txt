@@ -43,6 +43,7 @@ add_executable(qmap_render_test
   screen_test.cpp
   pattern_test.cpp
   tone_test.cpp
+  blend_test.cpp
 )
 target_link_libraries(qmap_render_test PRIVATE qmap_tool_common GTest::gtest_main
                       OpenImageIO::OpenImageIO)

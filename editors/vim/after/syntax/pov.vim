@@ -6,7 +6,7 @@ syn keyword povModifiers wavelength_noise period fracture gap gap_base gap_bands
 syn keyword povModifiers slab_set origin width_adjust marks in out operators restore_light
 syn keyword povModifiers restore_diffuse light_opacity diffuse_opacity lines profile inner boundary screen_gap
 syn keyword povModifiers threshold_base threshold_bands scale_base scale_bands rotate_base rotate_bands angle_base angle_bands
-syn keyword povModifiers screen_foreshortening tone tone_gamma tone_curve
+syn keyword povModifiers screen_foreshortening tone tone_gamma tone_curve blend
 syn keyword povConsts QM_A_ALONE QM_A_ATOP_B QM_A_IN_B QM_A_OUT_B QM_A_OVER_B QM_A_PLUS_B
 syn keyword povConsts QM_A_REPL_B QM_A_XOR_B QM_B_ALONE QM_B_ATOP_A QM_B_IN_A QM_B_OUT_A
 syn keyword povConsts QM_B_OVER_A QM_CLEAR QM_MARK1_SET0 QM_MARK2_AND QM_MARK2_OR QM_MARK2_SET0
