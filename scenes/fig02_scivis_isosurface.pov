@@ -6,8 +6,16 @@
 //
 // Render: povray-qmap +Ifig02_scivis_isosurface.pov +W640 +H480
 // From any folder, the installed copy: povray-qmap +I/usr/share/doc/povray-qmap/examples/fig02_scivis_isosurface.pov +Ofig02_scivis_isosurface.png +W640 +H480
+//
+// For the picture test (tests/render/figures_test.cpp), Declare=Fig02_Variant=N renders the
+// surface without its Q-map: 1 the flat field colour D (ambient 1, no light), 2 lit (the light
+// L of the same finish, whose largest channel is the intensity I the hatching adapts to).
 #version 3.7;
 #include "qmap_styles.inc"
+#ifndef (Fig02_Variant) #declare Fig02_Variant = 0; #end
+#if (Fig02_Variant < 0 | Fig02_Variant > 2)
+   #error concat("Fig02_Variant must be 0 (the figure), 1 or 2, not ", str(Fig02_Variant, 0, 3), "\n")
+#end
 
 global_settings { assumed_gamma 1.0 }
 
@@ -48,7 +56,11 @@ isosurface {
          [1.00 color rgb <1, 0.15, 0.1>]
       }
    }
-   QMap_Sci_Vis(0.3, 0.035)
+   #switch (Fig02_Variant)
+      #case (0) QMap_Sci_Vis(0.3, 0.035) #break
+      #case (1) finish { ambient 1 diffuse 0 } #break
+      #case (2) finish { ambient 0.1 diffuse 0.8 } #break
+   #end
    rotate <0, -15, 0>
 }
 

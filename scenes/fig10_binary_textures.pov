@@ -19,6 +19,10 @@
 // For the picture test (tests/render/figures_test.cpp), Declare=Fig10_Ball=N renders the
 // ball's Q-map with other colours but the same texture G: 1 photoreal (L everywhere),
 // 2 flat diffuse colour (D everywhere), 3 the in/out mask (in black, out white).
+// Declare=Fig10_Variant=N renders the whole scene for the adaptation tests: 1 every Q-map
+// passing the lit colour L (the photoreal picture: its largest channel is the intensity I
+// the marks adapt to), 2 the objects as flat ids (ball red, figure green, snowman blue, the
+// rest white); 0, the default, is the figure.
 #version 3.7;
 #include "qmap_styles.inc"
 #include "qmap_objects.inc"
@@ -33,6 +37,23 @@ background { color rgb 1 }
 
 #declare Ink = rgb 0;
 #declare Paper = rgb 1;
+#ifndef (Fig10_Variant) #declare Fig10_Variant = 0; #end
+#if (Fig10_Variant < 0 | Fig10_Variant > 2)
+   #error concat("Fig10_Variant must be 0 (the figure), 1 or 2, not ", str(Fig10_Variant, 0, 3), "\n")
+#end
+// the last items of every Q-map: in variant 1 both cases show L (X' = L, Y' = X')
+#macro Fig10_Light_Only()
+   #if (Fig10_Variant = 1)
+      in  { operators QM_B_ALONE, QM_A_ALONE }
+      out { operators QM_B_ALONE, QM_A_ALONE }
+   #end
+#end
+// an object's texture: in variant 2 a flat id colour instead
+#macro Fig10_Texture(Id, Texture)
+   #if (Fig10_Variant = 2) texture { pigment { color Id } finish { ambient 1 diffuse 0 } }
+   #else texture { Texture }
+   #end
+#end
 
 // ball and wall: gap adaptation only
 #declare Gap_Only =
@@ -44,6 +65,7 @@ background { color rgb 1 }
       marks { QM_MARK_CROSS_HATCH }
       in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
       out { color Paper  operators QM_A_ALONE, QM_A_ALONE }
+      Fig10_Light_Only()
    }
 // the ball: the same texture G; in = reflected light L, out = diffuse colour D
 #ifndef (Fig10_Ball) #declare Fig10_Ball = 0; #end
@@ -70,17 +92,20 @@ background { color rgb 1 }
       #else
          #error concat("Fig10_Ball must be 0 (the figure), 1, 2 or 3, not ", str(Fig10_Ball, 0, 3), "\n")
       #end
+      Fig10_Light_Only()
    }
 object { QMap_Obj_Ball scale 2.4 translate <-2.5, 0, -0.5>
-   pigment { checker color rgb <0.9, 0.2, 0.15> color rgb <1, 0.9, 0.3> scale 0.3 }
-   finish { ambient 0.1 diffuse 0.8 qmap { Ball_Q } } }
+   Fig10_Texture(rgb <1, 0, 0>, texture {
+      pigment { checker color rgb <0.9, 0.2, 0.15> color rgb <1, 0.9, 0.3> scale 0.3 }
+      finish { ambient 0.1 diffuse 0.8 qmap { Ball_Q } } }) }
 object { QMap_Obj_Wall translate <0, 0, 2>
-   pigment { brick color rgb 0.35 color rgb <0.85, 0.6, 0.45> brick_size <0.5, 0.25, 0.5> mortar 0.03 }
-   finish { ambient 0.1 diffuse 0.8 qmap { Gap_Only } } }
-plane { y, 0 pigment { color rgb 0.8 } finish { ambient 0.1 diffuse 0.8 qmap { Gap_Only } } }
+   Fig10_Texture(rgb 1, texture {
+      pigment { brick color rgb 0.35 color rgb <0.85, 0.6, 0.45> brick_size <0.5, 0.25, 0.5> mortar 0.03 }
+      finish { ambient 0.1 diffuse 0.8 qmap { Gap_Only } } }) }
+plane { y, 0 Fig10_Texture(rgb 1, texture { pigment { color rgb 0.8 } finish { ambient 0.1 diffuse 0.8 qmap { Gap_Only } } }) }
 
 // the figure: width adaptation only
-#declare wm_vase1_auv =
+#declare wm_vase1_auv = Fig10_Texture(rgb <0, 1, 0>,
    texture {
       pigment { color rgb 0.9 }
       finish {
@@ -94,9 +119,10 @@ plane { y, 0 pigment { color rgb 0.8 } finish { ambient 0.1 diffuse 0.8 qmap { G
             marks { "0111" }
             in  { color Ink    operators QM_A_ALONE, QM_A_ALONE }
             out { color Paper  operators QM_A_ALONE, QM_A_ALONE }
+            Fig10_Light_Only()
          }
       }
-   }
+   })
 // vase1.inc: POV-Ray's sample mesh; found through the library path, else where Debian's
 // povray-examples installs it (readable under the default povray.conf)
 #if (file_exists("vase1.inc"))
@@ -117,7 +143,9 @@ object { vase1 scale 0.85 translate <0, 0.82, 0> }
             operators QM_A_ALONE, QM_A_ALONE }
       out { color_map { [0 color Ink] [0.5 color Ink] [0.5 color Paper] [1 color Paper] }
             operators QM_A_ALONE, QM_A_ALONE }
+      Fig10_Light_Only()
    }
-object { QMap_Snowman(texture { pigment { color rgb 1 } finish { ambient 0.1 diffuse 0.8 qmap { Snow_Q } } },
-                      texture { pigment { color rgb 0.4 } finish { ambient 0.1 diffuse 0.8 qmap { Snow_Q } } })
+#declare Snow_Body = Fig10_Texture(rgb <0, 0, 1>, texture { pigment { color rgb 1 } finish { ambient 0.1 diffuse 0.8 qmap { Snow_Q } } })
+#declare Snow_Hat = Fig10_Texture(rgb <0, 0, 1>, texture { pigment { color rgb 0.4 } finish { ambient 0.1 diffuse 0.8 qmap { Snow_Q } } })
+object { QMap_Snowman(Snow_Body, Snow_Hat)
    scale 1.1 rotate <0, -25, 0> translate <2.4, 0, -0.3> }
