@@ -19,7 +19,9 @@
 // table the same finish without the tinting Q-map; Declare=Fig13_Highlight_Test=1 draws the
 // first highlight Q-map's in-colour opaque red and lets the second pass its input (B_ALONE,
 // A_ALONE), =2 the second's opaque blue with the first passing, =3 lets all three of the bottle's
-// Q-maps pass (the bottle's lit colour L, whose max is I). Only colours change, never G.
+// Q-maps pass (the bottle's lit colour L, whose max is I). Declare=Fig13_Fur_Test=1 draws the
+// fur's marks opaque black on white (its mirrors passing), =2 the hat flat red (a mask).
+// Only colours change, never G.
 #version 3.7;
 #include "qmap_styles.inc"
 #include "qmap_objects.inc"
@@ -94,13 +96,15 @@ plane { z, 3 pigment { color rgb <0.9, 0.88, 0.82> } finish { ambient 0.4 diffus
 
 // ---- the head in the fur hat ---------------------------------------------------------
 // The fur: C_out transparent brown over the lit white, C_in black broken by squiggle and
-// fracture (slabs 0.075 to 0.1 units wide, 7 to 9 pixels at 640x400, broken into curls
-// of median thickness 2 pixels); the mirrors (0.04 units, 3 to 4 pixels) restore L.
+// fracture (slabs 0.075 to 0.1 units wide, 7 to 9 pixels at 640x400, broken by a gentle
+// squiggle into strokes of median thickness 5 pixels: figures.Fig13FurMarksAreStrokes); the
+// mirrors (0.04 units, 3 to 4 pixels) restore L.
+#ifndef (Fig13_Fur_Test) #declare Fig13_Fur_Test = 0; #end
 #declare Fur_Finish = finish {
    ambient 0.15 diffuse 0.75 specular 0.6 roughness 0.01
    qmap {
       scale 0.2
-      squiggle { amplitude 0.8 wavelength 1.5
+      squiggle { amplitude 0.6 wavelength 1.8
                  amplitude_noise  { range <0.6, 1.4> samples 4 period 16 seed 41 }   // slow noise: finer
                  wavelength_noise { range <0.6, 1.4> samples 4 period 16 seed 42 } } // breaks to specks
       fracture { angle 35 period 3 samples 3 seed 43 }
@@ -112,6 +116,7 @@ plane { z, 3 pigment { color rgb <0.9, 0.88, 0.82> } finish { ambient 0.4 diffus
       marks { "0111", "0111", "0011", "0000" }   // cross strokes, then one set's, then none
       in  { color rgb 0  operators QM_A_ALONE, QM_A_ALONE }
       out { color rgbt <0.45, 0.25, 0.1, 0.15>  operators QM_A_OVER_B, QM_A_ALONE }
+      #if (Fig13_Fur_Test = 1) out { color rgb 1  operators QM_A_ALONE, QM_A_ALONE } #end
    }
    qmap {
       scale 0.16
@@ -122,6 +127,7 @@ plane { z, 3 pigment { color rgb <0.9, 0.88, 0.82> } finish { ambient 0.4 diffus
       marks { "00", "00", "01", "01" }
       in  { restore_light on  operators QM_B_ALONE, QM_A_ALONE }
       out { operators QM_B_ALONE, QM_B_ALONE }
+      #if (Fig13_Fur_Test = 1) in { restore_light off  operators QM_B_ALONE, QM_B_ALONE } #end
    }
 }
 #declare Skin = texture { pigment { color rgb 1 } finish { QMap_F_Photoreal } }
@@ -135,7 +141,8 @@ union {
            clipped_by { plane { y, -0.42 } }
            pigment { color rgb <0.5, 0.08, 0.08> } finish { ambient 0.1 diffuse 0.6 } }  // mouth
    sphere { 0, 1 scale <0.92, 0.7, 0.97> translate <0, 0.78, 0.1>    // fur hat
-            pigment { color rgb 1 } finish { Fur_Finish } }
+            #if (Fig13_Fur_Test = 2) pigment { color rgb <1, 0, 0> } finish { ambient 1 diffuse 0 }
+            #else pigment { color rgb 1 } finish { Fur_Finish } #end }
    cylinder { <0, -1.9, 0>, <0, -0.6, 0>, 0.3 texture { Skin } }     // neck
    translate <1.5, 1.9, 0.2>
 }

@@ -948,6 +948,52 @@ TEST(figures, Fig07ScribbleAndBlankCracks) {
                                 << " pixels 15 from a crack in " << dir / "fig07.png";
 }
 
+// ---- Fig. 13, the fur ------------------------------------------------------------------
+// The fur's marks are strokes, not static: at the docs size (640x400) the fur's in-marks drawn
+// black on white (Declare=Fig13_Fur_Test=1) have, over the hat's pixels at least 3 pixels
+// inside its outline (Fig13_Fur_Test=2, flat red), a median local thickness (the shorter of
+// each ink pixel's horizontal and vertical runs, as for Fig. 7) of at least 3 pixels, and
+// cover between 5% and 80% of the hat (they are drawn in its darker bands only, and brown
+// shows between them). Measured: median 5 pixels, 10% of the hat inked (squiggle amplitude
+// 0.8 and wavelength 1.5, the last pass's, gave 3). Mutation-checked: the slabs' width 0.2
+// instead of 0.5: median 2 pixels, 4% inked, fails.
+TEST(figures, Fig13FurMarksAreStrokes) {
+  const fs::path dir = fresh_dir("figures", "Fig13FurMarksAreStrokes");
+  constexpr int W = 640, H = 400;
+  const std::string s = "fig13_colour_composition";
+  Image fur = render_figure(s, dir, "fur", W, H, {"Declare=Fig13_Fur_Test=1"});
+  Image hat = render_figure(s, dir, "hat", W, H, {"Declare=Fig13_Fur_Test=2"});
+  ASSERT_TRUE(fur.valid() && hat.valid());
+  auto red = [&](int x, int y) {
+    const uint8_t* p = hat.at(x, y);
+    return p[0] > 200 && p[1] < 60 && p[2] < 60;
+  };
+  std::vector<std::vector<bool>> on(H, std::vector<bool>(W));
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) on[y][x] = ink(fur, x, y) > 0.5;
+  std::vector<int> runs;
+  long inside = 0, inked = 0;
+  constexpr int m = 3;
+  for (int y = m; y < H - m; ++y)
+    for (int x = m; x < W - m; ++x) {
+      bool in = true;
+      for (int d = -m; d <= m && in; ++d) in = red(x + d, y) && red(x, y + d);
+      if (!in) continue;
+      ++inside;
+      if (!on[y][x]) continue;
+      ++inked;
+      runs.push_back(local_run(on, x, y));
+    }
+  std::ostringstream t;
+  t << inked << " of " << inside << " hat pixels inked, median thickness " << median(runs) << " ("
+    << dir << ")";
+  std::cout << "measured: " << t.str() << "\n";
+  ASSERT_GT(inside, 5000) << t.str();
+  EXPECT_GE(median(runs), 3) << "the fur's marks are thin: " << t.str();
+  EXPECT_GE(inked * 20, inside) << "hardly any fur marks: " << t.str();
+  EXPECT_LE(inked * 5, inside * 4) << "the fur is solid ink: " << t.str();
+}
+
 // ---- Fig. 14, the gallery -------------------------------------------------------------
 // The pen-and-ink bottle is in view, not hidden behind the cut-away vase: drawn flat red
 // (Declare=Fig14_Mask=1, everything else as it is) it covers at least 90% of the pixels it
