@@ -23,6 +23,7 @@
 //   Bottle_Follow=1 the camera follows the bottle from closer up (angle 26)
 //   Bottle_World=1  changes G: the Q-maps undo the bottle's motion, so that their marks stay
 //                   in world space (the coherence test's negative control)
+//   Bottle_Tint=0   leaves the shadows' green tinge out (tests/render/figures_test.cpp)
 #version 3.7;
 #include "qmap_styles.inc"
 #include "qmap_objects.inc"
@@ -30,6 +31,7 @@
 #ifndef (Bottle_Test) #declare Bottle_Test = 0; #end
 #ifndef (Bottle_Follow) #declare Bottle_Follow = 0; #end
 #ifndef (Bottle_World) #declare Bottle_World = 0; #end
+#ifndef (Bottle_Tint) #declare Bottle_Tint = 1; #end
 #if (Bottle_Test != 0 & Bottle_Test != 1 & Bottle_Test != 2 & Bottle_Test != 3)
    #error concat("fig14_falling_bottle.pov: Bottle_Test is ", str(Bottle_Test, 0, 3), "; allowed: 0, 1, 2, 3\n")
 #end
@@ -113,7 +115,10 @@ object { QMap_Obj_Bottle
 }
 
 // ---- the table and the floor --------------------------------------------------------------
-// Paper-coloured surfaces, hatched only where they are in shadow (the two darkest of five bands).
+// Paper-coloured surfaces, hatched only where they are in shadow (the two darkest of five bands),
+// and there tinged green: a second Q-map lays translucent green lines across the black ones (A
+// over the drawing), so the falling bottle's shadow -- and the table's -- is a tinge that moves
+// with the bottle, not a painted patch.
 #macro Flat_Or(Figure_Colour)
    #if (Bottle_Test = 3) pigment { color rgb 0 } finish { ambient 1 diffuse 0 }
    #elseif (Bottle_Test = 1) pigment { color rgb 1 } finish { ambient 1 diffuse 0 }
@@ -128,6 +133,16 @@ object { QMap_Obj_Bottle
             in  { color rgb 0 operators QM_A_ALONE, QM_A_ALONE }
             out { operators QM_B_ALONE, QM_A_ALONE }
          }
+         #if (Bottle_Tint & Bottle_Test = 0)
+            qmap {                              // the tinge: translucent green across the hatching
+               scale 0.05
+               slab_set { normal <1, 0, -1> }
+               gap 1  width 0.35
+               marks { "01", "01", "00", "00", "00" }
+               in  { color rgbt <0.1, 0.75, 0.2, 0.6>  operators QM_A_ALONE, QM_A_OVER_B }
+               out { operators QM_B_ALONE, QM_B_ALONE }
+            }
+         #end
       }
    #end
 #end

@@ -1021,6 +1021,52 @@ TEST(figures, Fig14GalleryPenBottleInView) {
                                  << full << " of its pixels in view in " << dir;
 }
 
+// ---- Fig. 14, the falling bottle's tinged shadow ------------------------------------------
+// "The falling bottle with tinged shadow": the shadows are tinged green (a second Q-map lays
+// translucent green lines over the floor's and table's shadow hatching), and the tinge falls
+// with the bottle. At 320x240, against Declare=Bottle_Tint=0 at the same clock, the pixels the
+// tinge changes are at least 1% of the picture and green (mean (g - r) / (r + g + b) shift at
+// least 0.03), and between clocks 0.2 and 0.5 the tinged pixels move: at least 300 are tinged
+// at one clock and not at the other, each way. Measured: 5062 and 4734 pixels tinged, shift
+// 0.14, 888 and 560 moved. Mutation-checked: the bottle held at clock 0.2 (T = 0.2): 0 moved,
+// fails; the tinge grey (rgbt <0.4, 0.4, 0.4, 0.6>): shift 0.005, fails.
+TEST(figures, Fig14FallingBottleShadowIsTingedAndFalls) {
+  const fs::path dir = fresh_dir("figures", "Fig14FallingBottleShadowIsTingedAndFalls");
+  constexpr int W = 320, H = 240;
+  const std::string s = "fig14_falling_bottle";
+  std::vector<std::vector<bool>> tinged;
+  std::ostringstream t;
+  for (const char* k : {"0.2", "0.5"}) {
+    const Image fig = render_figure(s, dir, std::string("tinged_") + k, W, H, {std::string("+K") + k});
+    const Image plain = render_figure(s, dir, std::string("plain_") + k, W, H, {std::string("+K") + k, "Declare=Bottle_Tint=0"});
+    ASSERT_TRUE(fig.valid() && plain.valid());
+    std::vector<bool> v(size_t(W) * H);
+    long n = 0;
+    double green = 0;
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        const uint8_t *f = fig.at(x, y), *p = plain.at(x, y);
+        if (f[0] == p[0] && f[1] == p[1] && f[2] == p[2]) continue;
+        v[size_t(y) * W + x] = true;
+        ++n;
+        green += (f[1] - f[0]) / (f[0] + f[1] + f[2] + 1.0) - (p[1] - p[0]) / (p[0] + p[1] + p[2] + 1.0);
+      }
+    t << " clock " << k << ": " << n << " pixels tinged, green shift " << green / std::max(1L, n) << ";";
+    EXPECT_GE(n * 100, long(W) * H) << "hardly any tinge at clock " << k;
+    EXPECT_GE(green / std::max(1L, n), 0.03) << "the tinge is not green at clock " << k;
+    tinged.push_back(v);
+  }
+  long only_first = 0, only_second = 0;
+  for (size_t i = 0; i < tinged[0].size(); ++i) {
+    only_first += tinged[0][i] && !tinged[1][i];
+    only_second += !tinged[0][i] && tinged[1][i];
+  }
+  t << " tinged at 0.2 only " << only_first << ", at 0.5 only " << only_second << " (" << dir << ")";
+  std::cout << "measured:" << t.str() << "\n";
+  EXPECT_GE(only_first, 300) << "the tinged shadow does not move:" << t.str();
+  EXPECT_GE(only_second, 300) << "the tinged shadow does not move:" << t.str();
+}
+
 // ---- Fig. 14, the crate ----------------------------------------------------------------
 // "Profile" and "inner" edges drawn differently: in the test variant the profile is pure red
 // and the inner lines pure blue on a white model. Both kinds are drawn, and the profile is
