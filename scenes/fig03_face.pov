@@ -8,7 +8,9 @@
 //  * The hair is a cap of ginger hair drawn in brown lines whose squiggle amplitude adapts to
 //    the intensity with base and bands (amplitude 0.6 of a gap, amplitude_base 0.1,
 //    amplitude_bands 3: 0.6 in the darkest third of I, 0.06 in the middle one, 0.006 in the
-//    lightest): wavy where the hair is in shadow, straight where it catches the light.
+//    lightest): wavy where the hair is in shadow, straight where it catches the light. And
+//    it straightens with time, as the paper's text has it: the amplitude is scaled by
+//    1 - 0.85 clock (full at clock 0, 0.15 of it at clock 1).
 // The head turns about its vertical axis with the clock (-35 degrees at clock 0, +35 at 1);
 // camera, lights, neck and shoulders stay put.
 //
@@ -119,11 +121,12 @@ background { color #switch (Face_Test) #case (1) rgb <0, 1, 0> #break
    #if (Face_Stubble_World) transform { Head_Turn inverse } #end
    Face_In_Out(rgb <0.2, 0.15, 0.15>, rgb 0, rgb <1, 1, 0>)
 }
-// Hair: lines of normal x, their squiggle amplitude adapting to I (the darkest third wavy).
+// Hair: lines of normal x, their squiggle amplitude adapting to I (the darkest third wavy) and
+// falling with the clock.
 #declare Hair = qmap {
    scale 0.07
    slab_set { normal x gap 1 width 0.3 }
-   squiggle { amplitude (Face_Hair_Straight ? 0 : 0.6) amplitude_base 0.1 amplitude_bands 3
+   squiggle { amplitude (Face_Hair_Straight ? 0 : 0.6 * (1 - 0.85 * clock)) amplitude_base 0.1 amplitude_bands 3
               wavelength 2 }
    Face_In_Out(rgb <0.3, 0.12, 0.03>, rgb <0, 0, 1>, rgb <1, 0, 0>)
 }

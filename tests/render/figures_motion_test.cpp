@@ -262,8 +262,9 @@ TEST(figures, Fig03StubbleStaysOnTheTurningHead) {
 // and photoreal (Face_Test=3) for its intensity I. Binned into the scene's three amplitude
 // bands of I, the mean |ink(squiggled) - ink(straight)| (the squiggle's deviation) falls
 // from band to band, and in the lightest band it is below a quarter of the darkest's.
-// Measured at 160x120: 0.410, 0.077, 0.006 (362, 276 and 240 hair pixels).
-// Mutation-checked: amplitude_bands 0 (one amplitude at every I) and amplitude_base 1 both
+// Measured at 160x120 (clock 0.5, the amplitude 0.575 of its full size by the time factor
+// below): 0.277, 0.045, 0.003 (362, 276 and 240 hair pixels); at the full amplitude it was
+// 0.410, 0.077, 0.006. Mutation-checked (at the full amplitude): amplitude_bands 0 (one amplitude at every I) and amplitude_base 1 both
 // give 0.410, 0.424, 0.393 and the test fails.
 TEST(figures, Fig03HairStraightensWithTheLight) {
   const fs::path dir = fresh_dir("figures", "Fig03HairStraightensWithTheLight");
@@ -296,6 +297,45 @@ TEST(figures, Fig03HairStraightensWithTheLight) {
   EXPECT_GT(dev[0], dev[1]) << t.str();
   EXPECT_GT(dev[1], dev[2]) << t.str();
   EXPECT_LT(dev[2], 0.25 * dev[0]) << "the lit hair is not straight\n" << t.str();
+}
+
+// And the hair straightens with time, as the paper's text says (the amplitude is scaled by
+// 1 - 0.85 clock): measured as above, over the hair's pixels in the darkest third of I
+// (where the squiggle is largest), the mean |ink(squiggled) - ink(straight)| at clock 0.9 is
+// below 0.6 of that at clock 0.1. Measured at 160x120: 0.302 (285 pixels) at clock 0.1, 0.135
+// (478 pixels) at 0.9. Mutation-checked: the amplitude without the clock's factor: 0.306 and
+// 0.364, fails.
+TEST(figures, Fig03HairStraightensWithTime) {
+  const fs::path dir = fresh_dir("figures", "Fig03HairStraightensWithTime");
+  constexpr int W = 160, H = 120;
+  const std::string s = "fig03_face";
+  std::array<double, 2> dev{};
+  std::array<long, 2> n{};
+  const std::array<const char*, 2> clocks = {"+K0.1", "+K0.9"};
+  for (int i = 0; i < 2; ++i) {
+    const std::string k = std::to_string(i);
+    const Image wavy = render_figure(s, dir, "squiggled" + k, W, H, {clocks[i], "Declare=Face_Test=1"});
+    const Image straight = render_figure(s, dir, "straight" + k, W, H,
+                                         {clocks[i], "Declare=Face_Test=1", "Declare=Face_Hair_Straight=1"});
+    const Image photo = render_figure(s, dir, "photoreal" + k, W, H, {clocks[i], "Declare=Face_Test=3"});
+    ASSERT_TRUE(wavy.valid() && straight.valid() && photo.valid());
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) {
+        if (!face_hair(wavy, x, y) || !face_hair(straight, x, y)) continue;
+        if (photo.intensity(x, y) / 255.0 >= 1.0 / 3) continue;
+        dev[i] += std::fabs(hair_ink(wavy, x, y) - hair_ink(straight, x, y));
+        ++n[i];
+      }
+    if (n[i]) dev[i] /= n[i];
+  }
+  std::ostringstream t;
+  t << "clock 0.1: " << n[0] << " dark hair pixels, deviation " << dev[0] << "; clock 0.9: " << n[1] << ", "
+    << dev[1] << " (" << dir << ")";
+  std::cout << "measured: " << t.str() << "\n";
+  ASSERT_GT(n[0], 60) << t.str();
+  ASSERT_GT(n[1], 60) << t.str();
+  EXPECT_GT(dev[0], 0.1) << "the hair is not wavy at first: " << t.str();
+  EXPECT_LT(dev[1], 0.6 * dev[0]) << "the hair does not straighten with time: " << t.str();
 }
 
 // ---- Fig. 14, the marble Venus ------------------------------------------------------------
