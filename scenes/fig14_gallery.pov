@@ -13,7 +13,11 @@
 // For the picture test (tests/render/figures_test.cpp): Declare=Fig14_Mask=1 draws the
 // pen-and-ink bottle flat red (ambient 1, no Q-map), everything else as it is;
 // Declare=Fig14_Mask=2 the flat red bottle alone. The bottle is in view where the red
-// pixels of the first are nearly all those of the second.
+// pixels of the first are nearly all those of the second. Declare=Fig14_Mask=3 draws every
+// object flat (ambient 1): the pen-and-ink bottle red, the cut-away vase green, the toon ball
+// blue, the rest white on a black background (object ids); Declare=Fig14_Mask=4 makes the
+// cut-away vase solid (its finish without the Q-map), so that its kept bars are where the two
+// agree and its holes where they differ.
 //
 // Render: povray-qmap +Ifig14_gallery.pov +W800 +H450
 // From any folder, the installed copy: povray-qmap +I/usr/share/doc/povray-qmap/examples/fig14_gallery.pov +Ofig14_gallery.png +W800 +H450
@@ -27,34 +31,38 @@ camera { location <0, 3.2, -11> look_at <0, 1.1, 0> angle 52
          right x * image_width / image_height }
 light_source { <-8, 12, -9> color rgb 1 }
 light_source { <7, 4, -9> color rgb 0.25 shadowless }
-background { color rgb <0.93, 0.91, 0.86> }
 #ifndef (Fig14_Mask) #declare Fig14_Mask = 0; #end
+background { color #if (Fig14_Mask = 3) rgb 0 #else rgb <0.93, 0.91, 0.86> #end }
 
 #declare Green_Glass = pigment { color rgb <0.25, 0.6, 0.3> };
+// Fig14_Mask=3: an object's flat id colour in place of its texture (a macro call's textures
+// below are written only when it is not 3)
+#macro Gallery_Id(Id) texture { pigment { color Id } finish { ambient 1 diffuse 0 } } #end
+#declare Ids = (Fig14_Mask = 3);
 
 // the small black-and-white pen-and-ink bottle, front left
 object { QMap_Obj_Bottle scale 0.8 translate <-2.6, 0, -0.9>
-   #if (Fig14_Mask)
+   #if (Fig14_Mask = 1 | Fig14_Mask = 2 | Ids)
       pigment { color rgb <1, 0, 0> } finish { ambient 1 diffuse 0 }
    #else
       pigment { Green_Glass } QMap_Pen_And_Ink(rgb 0, rgb 1, 0.05)   // black on white
    #end
 }
 
-#if (Fig14_Mask < 2)
+#if (Fig14_Mask != 2)
 
 // the wooden table (wood)
 object { QMap_Obj_Table scale <1.25, 1, 1.1>
-   pigment { color rgb <0.7, 0.45, 0.25> } finish { QMap_F_Wood } }
+   pigment { color rgb <0.7, 0.45, 0.25> } finish { QMap_F_Wood } #if (Ids) Gallery_Id(rgb 1) #end }
 
 // back row: ink wash, pastel (large), reversed shadow
-object { QMap_Obj_Bottle scale 0.8 translate <-1.9, 0, 0.9> pigment { color rgb <0.2, 0.35, 0.8> } finish { QMap_F_Ink_Wash } }
-object { QMap_Obj_Bottle scale 1.25 translate <-0.4, 0, 1.0> pigment { color rgb <0.9, 0.5, 0.35> } finish { QMap_F_Pastel } }
-object { QMap_Obj_Bottle scale 0.8 translate <3.4, 0, 0.9> pigment { Green_Glass } finish { QMap_F_Reversed_Shadow } }
+object { QMap_Obj_Bottle scale 0.8 translate <-1.9, 0, 0.9> pigment { color rgb <0.2, 0.35, 0.8> } finish { QMap_F_Ink_Wash } #if (Ids) Gallery_Id(rgb 1) #end }
+object { QMap_Obj_Bottle scale 1.25 translate <-0.4, 0, 1.0> pigment { color rgb <0.9, 0.5, 0.35> } finish { QMap_F_Pastel } #if (Ids) Gallery_Id(rgb 1) #end }
+object { QMap_Obj_Bottle scale 0.8 translate <3.4, 0, 0.9> pigment { Green_Glass } finish { QMap_F_Reversed_Shadow } #if (Ids) Gallery_Id(rgb 1) #end }
 
 // the falling bottle with a tinged shadow
 object { QMap_Obj_Bottle scale 0.8 rotate <0, 0, -65> translate <1.2, 0.42, -0.9>
-   pigment { color rgb <0.85, 0.8, 0.3> } finish { QMap_F_Tinted_Shadow } }
+   pigment { color rgb <0.85, 0.8, 0.3> } finish { QMap_F_Tinted_Shadow } #if (Ids) Gallery_Id(rgb 1) #end }
 
 // figures: marble and cut-away (vase1.inc reads its texture from wm_vase1_auv)
 // the marble: QMap_Marble's white and photoreal marks (their figure and ground swap between
@@ -73,7 +81,7 @@ object { QMap_Obj_Bottle scale 0.8 rotate <0, 0, -65> translate <1.2, 0.42, -0.9
       out { operators QM_B_ALONE, QM_A_ALONE }
    }
 }
-#declare wm_vase1_auv = texture { pigment { color rgb <0.85, 0.83, 0.8> } finish { Gallery_Marble } }
+#declare wm_vase1_auv = #if (Ids) Gallery_Id(rgb 1) #else texture { pigment { color rgb <0.85, 0.83, 0.8> } finish { Gallery_Marble } } #end
 #if (file_exists("vase1.inc"))                 // POV-Ray's sample mesh: the library path,
    #include "vase1.inc"
 #else                                          // else where Debian's povray-examples has it
@@ -81,7 +89,12 @@ object { QMap_Obj_Bottle scale 0.8 rotate <0, 0, -65> translate <1.2, 0.42, -0.9
 #end
 object { vase1 scale 0.6 translate <1.4, 0.58, 0.9> }
 #undef vase1
-#declare wm_vase1_auv = texture { pigment { color rgb <0.9, 0.6, 0.4> } QMap_Cut_Away(0.35, 0.25) }
+#declare wm_vase1_auv =
+   #if (Ids) Gallery_Id(rgb <0, 1, 0>)
+   #elseif (Fig14_Mask = 4)   // solid: QMap_Cut_Away's finish without its Q-map
+      texture { pigment { color rgb <0.9, 0.6, 0.4> } finish { ambient 0.12 diffuse 0.75 specular 0.35 roughness 0.02 } }
+   #else texture { pigment { color rgb <0.9, 0.6, 0.4> } QMap_Cut_Away(0.35, 0.25) }
+   #end
 #if (file_exists("vase1.inc"))                 // POV-Ray's sample mesh: the library path,
    #include "vase1.inc"
 #else                                          // else where Debian's povray-examples has it
@@ -92,15 +105,15 @@ object { vase1 scale 0.6 translate <-3.0, 0.58, 0.9> }   // back left: the pen b
 // the fur hat, on a stand
 union {
    sphere { 0, 1 scale <0.6, 0.42, 0.6> translate <0, 0.75, 0>
-            pigment { color rgb 1 } finish { QMap_F_Fur } }
-   cylinder { 0, <0, 0.6, 0>, 0.08 pigment { color rgb 0.3 } finish { QMap_F_Photoreal } }
+            #if (Ids) Gallery_Id(rgb 1) #else pigment { color rgb 1 } finish { QMap_F_Fur } #end }
+   cylinder { 0, <0, 0.6, 0>, 0.08 #if (Ids) Gallery_Id(rgb 1) #else pigment { color rgb 0.3 } finish { QMap_F_Photoreal } #end }
    translate <-0.3, 0, -0.9>
 }
 
 // a toon ball and a half-tone ball in front
-sphere { <2.9, 0.35, -0.9>, 0.35 pigment { color rgb <0.95, 0.3, 0.2> } finish { QMap_F_Toon } }
-sphere { <0.2, 0.3, -1.3>, 0.3 pigment { color rgb 0.8 } finish { QMap_F_Half_Tone } }
+sphere { <2.9, 0.35, -0.9>, 0.35 pigment { color rgb <0.95, 0.3, 0.2> } finish { QMap_F_Toon } #if (Ids) Gallery_Id(rgb <0, 0, 1>) #end }
+sphere { <0.2, 0.3, -1.3>, 0.3 pigment { color rgb 0.8 } finish { QMap_F_Half_Tone } #if (Ids) Gallery_Id(rgb 1) #end }
 
 // the wall behind: quiet paper
-box { <-8, -3, 2.5>, <8, 8, 2.7> pigment { color rgb <0.93, 0.91, 0.86> } finish { ambient 0.55 diffuse 0.35 } }
+box { <-8, -3, 2.5>, <8, 8, 2.7> pigment { color rgb <0.93, 0.91, 0.86> } finish { ambient 0.55 diffuse 0.35 } #if (Ids) Gallery_Id(rgb 1) #end }
 #end

@@ -40,6 +40,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <iostream>
 #include <sstream>
 #include <vector>
@@ -1019,6 +1020,78 @@ TEST(figures, Fig14GalleryPenBottleInView) {
   ASSERT_GE(full, 500) << "the bottle alone covers too few pixels of " << dir;
   EXPECT_GE(seen * 10, full * 9) << "the pen-and-ink bottle is hidden: " << seen << " of "
                                  << full << " of its pixels in view in " << dir;
+}
+
+// Each panel's point, for three of the gallery's styles, with the object ids of
+// Declare=Fig14_Mask=3 (pen-and-ink bottle red, cut-away vase green, toon ball blue), over each
+// object's pixels whose 3x3 neighbourhood is all of it:
+//  * the pen-and-ink bottle is black ink on white paper: at least 95% of its pixels are neutral
+//    (channels within 16 of each other), at least 10% dark (below 64) and 10% light (above 190);
+//  * the cut-away vase opens holes: against the vase made solid (Fig14_Mask=4, the same finish
+//    without the Q-map), at least 15% of its pixels are kept bars (within 2: photoreal there) and
+//    at least 15% holes (off by more than 20: the inside or what lies behind shows);
+//  * the toon ball is flat bands: at most 6 colours (each channel in steps of 4) cover 80% of
+//    its pixels.
+// Measured at 400x225: the bottle 1426 px, all neutral, 59% dark, 23% light; the cut-away 693
+// px, 24% holes, 55% bars; the toon ball 509 px, 2 colours. Mutation-checked (all three at
+// once, each failing its own checks): the bottle in QMap_F_Pen_And_Ink (sepia on cream): 0
+// neutral; the cut-away's finish QMap_F_Photoreal: 0 holes; the toon ball's QMap_F_Photoreal:
+// 54 colours.
+TEST(figures, Fig14GalleryPanelsShowTheirStyles) {
+  const fs::path dir = fresh_dir("figures", "Fig14GalleryPanelsShowTheirStyles");
+  constexpr int W = 400, H = 225;
+  Image fig = render_figure("fig14_gallery", dir, "figure", W, H);
+  Image ids = render_figure("fig14_gallery", dir, "ids", W, H, {"Declare=Fig14_Mask=3"});
+  Image behind = render_figure("fig14_gallery", dir, "solid", W, H, {"Declare=Fig14_Mask=4"});
+  ASSERT_TRUE(fig.valid() && ids.valid() && behind.valid());
+  auto inside = [&](int x, int y, int r, int g, int b) {
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int xx = x + dx, yy = y + dy;
+        if (xx < 0 || yy < 0 || xx >= W || yy >= H || !ids.is_rgb(xx, yy, r, g, b)) return false;
+      }
+    return true;
+  };
+  long pen = 0, neutral = 0, dark = 0, light = 0, vase = 0, holes = 0, bars = 0, ball = 0;
+  std::map<int, long> colours;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const uint8_t *f = fig.at(x, y), *b = behind.at(x, y);
+      if (inside(x, y, 255, 0, 0)) {
+        ++pen;
+        neutral += std::max({f[0], f[1], f[2]}) - std::min({f[0], f[1], f[2]}) <= 16;
+        dark += fig.intensity(x, y) < 64;
+        light += std::min({f[0], f[1], f[2]}) > 190;
+      } else if (inside(x, y, 0, 255, 0)) {
+        ++vase;
+        int d = 0;
+        for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(f[c] - b[c]));
+        bars += d <= 2;
+        holes += d > 20;
+      } else if (inside(x, y, 0, 0, 255)) {
+        ++ball;
+        ++colours[(f[0] / 4) << 16 | (f[1] / 4) << 8 | (f[2] / 4)];
+      }
+    }
+  std::vector<long> counts;
+  for (const auto& c : colours) counts.push_back(c.second);
+  std::sort(counts.rbegin(), counts.rend());
+  int k80 = 0;
+  for (long covered = 0; k80 < int(counts.size()) && covered * 5 < ball * 4; ++k80) covered += counts[k80];
+  std::ostringstream t;
+  t << "pen bottle " << pen << " px: " << neutral << " neutral, " << dark << " dark, " << light
+    << " light; cut-away " << vase << " px: " << holes << " holes, " << bars << " bars; toon ball " << ball
+    << " px: " << k80 << " colours cover 80% (" << dir << ")";
+  std::cout << "measured: " << t.str() << "\n";
+  ASSERT_GE(pen, 300) << t.str();
+  ASSERT_GE(vase, 200) << t.str();
+  ASSERT_GE(ball, 200) << t.str();
+  EXPECT_GE(neutral * 100, pen * 95) << "the pen-and-ink bottle is not black on white: " << t.str();
+  EXPECT_GE(dark * 10, pen) << t.str();
+  EXPECT_GE(light * 10, pen) << t.str();
+  EXPECT_GE(holes * 100, vase * 15) << "the cut-away has no holes: " << t.str();
+  EXPECT_GE(bars * 100, vase * 15) << "the cut-away has no bars: " << t.str();
+  EXPECT_LE(k80, 6) << "the toon ball is not flat bands: " << t.str();
 }
 
 // ---- Fig. 14, the falling bottle's tinged shadow ------------------------------------------
