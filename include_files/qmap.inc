@@ -120,7 +120,10 @@
 // --------------------------------------------------------------------------------------------
 // A style between two hatching styles A and B: gap, width and ink colour are interpolated
 // linearly by T (T = 0 gives exactly A, T = 1 exactly B), e.g. to fade a style over an
-// animation with T = clock. Cross-hatch marks, white paper, no adaptation.
+// animation with T = clock. Cross-hatch marks, white paper, no adaptation. For any two Q-maps
+// (declared identifiers, qmap blocks, or library styles: squiggles, fractures, slab sets,
+// colours and opacities interpolated too) write qmap { blend A, B, T } instead
+// (docs/qmap-reference.md section 8.1).
 // Usage: QMap_Blend(A_Gap, A_Width, A_Ink, B_Gap, B_Width, B_Ink, T)
 //    A_Gap     gap of style A, > 0
 //    A_Width   slab width of style A, >= 0
