@@ -17,7 +17,9 @@
 // object flat (ambient 1): the pen-and-ink bottle red, the cut-away vase green, the toon ball
 // blue, the rest white on a black background (object ids); Declare=Fig14_Mask=4 makes the
 // cut-away vase solid (its finish without the Q-map), so that its kept bars are where the two
-// agree and its holes where they differ.
+// agree and its holes where they differ. In the ids the reversed-shadow bottle is yellow and
+// the tinted-shadow bottle magenta; Declare=Fig14_Mask=5 shows those two bottles' lit colour L
+// (their finishes' light with QMap_Photoreal: I is its largest channel).
 //
 // Render: povray-qmap +Ifig14_gallery.pov +W800 +H450
 // From any folder, the installed copy: povray-qmap +I/usr/share/doc/povray-qmap/examples/fig14_gallery.pov +Ofig14_gallery.png +W800 +H450
@@ -58,11 +60,16 @@ object { QMap_Obj_Table scale <1.25, 1, 1.1>
 // back row: ink wash, pastel (large), reversed shadow
 object { QMap_Obj_Bottle scale 0.8 translate <-1.9, 0, 0.9> pigment { color rgb <0.2, 0.35, 0.8> } finish { QMap_F_Ink_Wash } #if (Ids) Gallery_Id(rgb 1) #end }
 object { QMap_Obj_Bottle scale 1.25 translate <-0.4, 0, 1.0> pigment { color rgb <0.9, 0.5, 0.35> } finish { QMap_F_Pastel } #if (Ids) Gallery_Id(rgb 1) #end }
-object { QMap_Obj_Bottle scale 0.8 translate <3.4, 0, 0.9> pigment { Green_Glass } finish { QMap_F_Reversed_Shadow } #if (Ids) Gallery_Id(rgb 1) #end }
+object { QMap_Obj_Bottle scale 0.8 translate <3.4, 0, 0.9> pigment { Green_Glass }
+   #if (Fig14_Mask = 5) finish { ambient 0.1 diffuse 0.8 qmap { QMap_Photoreal } }
+   #else finish { QMap_F_Reversed_Shadow } #end
+   #if (Ids) Gallery_Id(rgb <1, 1, 0>) #end }
 
 // the falling bottle with a tinged shadow
 object { QMap_Obj_Bottle scale 0.8 rotate <0, 0, -65> translate <1.2, 0.42, -0.9>
-   pigment { color rgb <0.85, 0.8, 0.3> } finish { QMap_F_Tinted_Shadow } #if (Ids) Gallery_Id(rgb 1) #end }
+   pigment { color rgb <0.85, 0.8, 0.3> }
+   #if (Fig14_Mask = 5) finish { QMap_F_Photoreal } #else finish { QMap_F_Tinted_Shadow } #end
+   #if (Ids) Gallery_Id(rgb <1, 0, 1>) #end }
 
 // figures: marble and cut-away (vase1.inc reads its texture from wm_vase1_auv)
 // the marble: QMap_Marble's white and photoreal marks (their figure and ground swap between

@@ -1031,19 +1031,28 @@ TEST(figures, Fig14GalleryPenBottleInView) {
 //    without the Q-map), at least 15% of its pixels are kept bars (within 2: photoreal there) and
 //    at least 15% holes (off by more than 20: the inside or what lies behind shows);
 //  * the toon ball is flat bands: at most 6 colours (each channel in steps of 4) cover 80% of
-//    its pixels.
+//    its pixels;
+//  * the reversed-shadow bottle (ids yellow) is white ink on black, densest in the dark: with its
+//    lit colour L (Fig14_Mask=5) for I, its pixels with I < 0.3 are on average at least 0.1
+//    brighter (of 255) than those with I > 0.5;
+//  * the tinted-shadow bottle (ids magenta) is tinged green in its shade only: against its L, the
+//    mean green shift ((g - r) / (r + g + b)) is at least 0.03 over its pixels with I < 0.5 and
+//    below 0.01 in size over those with I > 0.7.
 // Measured at 400x225: the bottle 1426 px, all neutral, 59% dark, 23% light; the cut-away 693
-// px, 24% holes, 55% bars; the toon ball 509 px, 2 colours. Mutation-checked (all three at
-// once, each failing its own checks): the bottle in QMap_F_Pen_And_Ink (sepia on cream): 0
-// neutral; the cut-away's finish QMap_F_Photoreal: 0 holes; the toon ball's QMap_F_Photoreal:
-// 54 colours.
+// px, 24% holes, 55% bars; the toon ball 509 px, 2 colours; the reversed bottle 0.42 in the dark
+// (108 px), 0.09 in the light (177 px); the tinted bottle's shift 0.32 in the shade (460 px), 0
+// in the light (513 px). Mutation-checked (each failing its own checks): the bottle in
+// QMap_F_Pen_And_Ink (sepia on cream): 0 neutral; the cut-away's finish QMap_F_Photoreal: 0
+// holes; the toon ball's QMap_F_Photoreal: 54 colours; the reversed bottle in
+// QMap_F_Cross_Hatch: 0.12 in the dark, 0.49 in the light; the tinted bottle photoreal: shift 0.
 TEST(figures, Fig14GalleryPanelsShowTheirStyles) {
   const fs::path dir = fresh_dir("figures", "Fig14GalleryPanelsShowTheirStyles");
   constexpr int W = 400, H = 225;
   Image fig = render_figure("fig14_gallery", dir, "figure", W, H);
   Image ids = render_figure("fig14_gallery", dir, "ids", W, H, {"Declare=Fig14_Mask=3"});
   Image behind = render_figure("fig14_gallery", dir, "solid", W, H, {"Declare=Fig14_Mask=4"});
-  ASSERT_TRUE(fig.valid() && ids.valid() && behind.valid());
+  Image lit = render_figure("fig14_gallery", dir, "lit", W, H, {"Declare=Fig14_Mask=5"});
+  ASSERT_TRUE(fig.valid() && ids.valid() && behind.valid() && lit.valid());
   auto inside = [&](int x, int y, int r, int g, int b) {
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
@@ -1053,6 +1062,9 @@ TEST(figures, Fig14GalleryPanelsShowTheirStyles) {
     return true;
   };
   long pen = 0, neutral = 0, dark = 0, light = 0, vase = 0, holes = 0, bars = 0, ball = 0;
+  long rev_dark = 0, rev_light = 0, tint_shade = 0, tint_lit = 0;
+  double rev_dark_i = 0, rev_light_i = 0, tint_shade_g = 0, tint_lit_g = 0;
+  auto green = [](const uint8_t* p) { return (p[1] - p[0]) / (p[0] + p[1] + p[2] + 1.0); };
   std::map<int, long> colours;
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
@@ -1071,6 +1083,14 @@ TEST(figures, Fig14GalleryPanelsShowTheirStyles) {
       } else if (inside(x, y, 0, 0, 255)) {
         ++ball;
         ++colours[(f[0] / 4) << 16 | (f[1] / 4) << 8 | (f[2] / 4)];
+      } else if (inside(x, y, 255, 255, 0)) {
+        const double I = lit.intensity(x, y) / 255.0;
+        if (I < 0.3) { ++rev_dark; rev_dark_i += fig.intensity(x, y) / 255.0; }
+        if (I > 0.5) { ++rev_light; rev_light_i += fig.intensity(x, y) / 255.0; }
+      } else if (inside(x, y, 255, 0, 255)) {
+        const double I = lit.intensity(x, y) / 255.0, g = green(f) - green(lit.at(x, y));
+        if (I < 0.5) { ++tint_shade; tint_shade_g += g; }
+        if (I > 0.7) { ++tint_lit; tint_lit_g += g; }
       }
     }
   std::vector<long> counts;
@@ -1081,7 +1101,10 @@ TEST(figures, Fig14GalleryPanelsShowTheirStyles) {
   std::ostringstream t;
   t << "pen bottle " << pen << " px: " << neutral << " neutral, " << dark << " dark, " << light
     << " light; cut-away " << vase << " px: " << holes << " holes, " << bars << " bars; toon ball " << ball
-    << " px: " << k80 << " colours cover 80% (" << dir << ")";
+    << " px: " << k80 << " colours cover 80%; reversed bottle " << rev_dark << " dark px at "
+    << rev_dark_i / std::max(1L, rev_dark) << ", " << rev_light << " light px at " << rev_light_i / std::max(1L, rev_light)
+    << "; tinted bottle " << tint_shade << " shade px shift " << tint_shade_g / std::max(1L, tint_shade) << ", "
+    << tint_lit << " lit px shift " << tint_lit_g / std::max(1L, tint_lit) << " (" << dir << ")";
   std::cout << "measured: " << t.str() << "\n";
   ASSERT_GE(pen, 300) << t.str();
   ASSERT_GE(vase, 200) << t.str();
@@ -1092,6 +1115,13 @@ TEST(figures, Fig14GalleryPanelsShowTheirStyles) {
   EXPECT_GE(holes * 100, vase * 15) << "the cut-away has no holes: " << t.str();
   EXPECT_GE(bars * 100, vase * 15) << "the cut-away has no bars: " << t.str();
   EXPECT_LE(k80, 6) << "the toon ball is not flat bands: " << t.str();
+  ASSERT_GE(rev_dark, 50) << t.str();
+  ASSERT_GE(rev_light, 50) << t.str();
+  EXPECT_GE(rev_dark_i / rev_dark, rev_light_i / rev_light + 0.1) << "the reversed shadow is not pale: " << t.str();
+  ASSERT_GE(tint_shade, 50) << t.str();
+  ASSERT_GE(tint_lit, 30) << t.str();
+  EXPECT_GE(tint_shade_g / tint_shade, 0.03) << "the shade is not tinged green: " << t.str();
+  EXPECT_LT(std::fabs(tint_lit_g / tint_lit), 0.01) << "the tint reaches the light: " << t.str();
 }
 
 // ---- Fig. 14, the falling bottle's tinged shadow ------------------------------------------
