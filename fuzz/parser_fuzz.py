@@ -56,14 +56,16 @@ KEYWORDS = ["gap", "gap_base", "gap_bands", "width", "width_base", "width_bands"
             "scale_base %s scale_bands %s", "rotate_base <0, %s, 30> rotate_bands %s",
             "fracture { angle %s angle_base %s angle_bands %s samples %s }",
             "screen_gap %s", "screen_gap 0.02 screen_foreshortening %s",
-            "pattern { bozo scale %s threshold %s threshold_base %s threshold_bands %s }"]
+            "pattern { bozo scale %s threshold %s threshold_base %s threshold_bands %s }",
+            "blend qmap { gap %s }, qmap { gap 2 width %s }, %s", "blend", "QMap_F_Cross_Hatch"]
 # Items of a `lines` block (reference section 14), each kind as a switch and as a block.
 LINE_ITEMS = "width %s width_base %s width_bands %s color rgbt <0, 0, 0, %s>"
 LINES_KEYWORDS = ["profile %s", "inner %s", "boundary %s", "angle %s", "samples %s",
                   "profile { " + LINE_ITEMS + " }", "inner { " + LINE_ITEMS + " angle %s }",
                   "boundary { off " + LINE_ITEMS + " }", "profile { width %s }", "inner { angle %s }",
                   "qmap { scale %s marks { \"%s\" } }", "qmap { gap %s gap_base %s gap_bands %s }",
-                  "qmap { pattern { bozo threshold %s } }", "lines { }", "{", "}", "off", "on"]
+                  "qmap { pattern { bozo threshold %s } }", "lines { }", "{", "}", "off", "on",
+                  "Outline"]
 NUMBER = re.compile(r"(?<![A-Za-z_0-9.])-?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?|(?<![A-Za-z_0-9])\.\d+")
 TOKEN = re.compile(r"\"[^\"]*\"|[A-Za-z_][A-Za-z_0-9]*|-?\d+(?:\.\d*)?(?:[eE][-+]?\d+)?|\S")
 
