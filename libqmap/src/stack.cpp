@@ -69,12 +69,35 @@ detail::ShadeEntry entryOf(Isa isa) {
 }
 }  // namespace
 
+// A test hook, not a path (docs/qmap-reference.md, "Limits"; the render test
+// RayDifferentials): with QMAP_TEST_FOOTPRINT=s (a number > 0) in the
+// environment at start-up, every Stack::shade of a Q-map that is not
+// tone-true returns the footprint it was handed, opaque: red s * footprint,
+// green s * pixelFootprint (s * footprint when that is 0), blue 0. It is
+// chosen once, as the path is, so it costs nothing when unset.
+namespace {
+ShadeResult footprintShade(const Stack&, const ShadeInput& in) {
+    static const double scale = std::strtod(std::getenv("QMAP_TEST_FOOTPRINT"), nullptr);
+    ShadeResult c;
+    c.r = scale * in.footprint;
+    c.g = scale * (in.pixelFootprint > 0.0 ? in.pixelFootprint : in.footprint);
+    c.a = 1.0;
+    return c;
+}
+
+detail::ShadeEntry initialEntry() {
+    const char* v = std::getenv("QMAP_TEST_FOOTPRINT");
+    if (v && std::strtod(v, nullptr) > 0.0) return &footprintShade;
+    return entryOf(initialIsa());
+}
+}  // namespace
+
 // The baseline's entry until the start-up initialiser below has run (a
 // stack shaded from another start-up initialiser, before it, takes the
 // baseline path), then the path initialIsa() names.
 std::atomic<detail::ShadeEntry> detail::shadeEntry{&detail::baseline::shade};
 namespace {
-const bool initialised = (detail::shadeEntry.store(entryOf(initialIsa()), std::memory_order_relaxed), true);
+const bool initialised = (detail::shadeEntry.store(initialEntry(), std::memory_order_relaxed), true);
 }  // namespace
 
 const char* isaName(Isa isa) { return isa == Isa::Avx2 ? "avx2" : "baseline"; }
