@@ -89,6 +89,11 @@ qmap_povray_home_tests()  # cmake/QMapPovrayHome.cmake
 # Feature lines (issue 16): lines_test.cpp measures the lines in the picture (scenes/lines.pov).
 target_sources(qmap_render_test PRIVATE lines_test.cpp)
 
+# Ray differentials through refraction (issue 29): differentials_test.cpp measures the
+# footprint behind a glass ball (scenes/lens.pov, libqmap's QMAP_TEST_FOOTPRINT hook) and
+# the width of a line seen through it.
+target_sources(qmap_render_test PRIVATE differentials_test.cpp)
+
 # Figures in motion (issue 17): Fig. 3's face, Fig. 14's falling bottle and marble Venus, and
 # the mesh scenes rendered from any folder with +I alone (figures_motion_test.cpp).
 target_sources(qmap_render_test PRIVATE figures_motion_test.cpp)
