@@ -9,7 +9,8 @@
 // (Snell's law, as POV-Ray refracts) to the wall: the RMS over the right and lower neighbours
 // of the offset between the hits, across the centre ray's direction there (what
 // Ray::ConeWidthAt measures). Within 15% for ior 1.3 and 1.5 (the cone's fixed spread, as
-// before the differentials, is off by 40% to 10 times there).
+// before the differentials, is off by 40% to 10 times there), and for the ball as a convex
+// mirror, which shows a second wall behind the camera (reflection).
 //
 // Lines: the wall's boundary line (x = 0, through the middle of the ball) seen through the
 // ball is as wide on the image as the same line seen directly above the ball (lines are a
@@ -33,7 +34,6 @@ namespace qmap_test {
 namespace {
 
 constexpr int kW = 320, kH = 240;
-constexpr double kScale = 25.0;  // QMAP_TEST_FOOTPRINT: colour = 25 * footprint
 constexpr double kWall = 4.0;    // the wall's front, z = 4
 
 struct V {
@@ -73,10 +73,21 @@ struct Hit {
   bool ok = false, lens = false;
   V p, d;  // the wall point and the direction of the ray that hits it
 };
+// ior 0: the ball is a mirror, and the rays it reflects go on to the wall at z = -8.
+constexpr double kMirror = 0.0, kBackWall = -8.0;
 Hit trace(double px, double py, double ior, bool lens) {
   Hit h;
   V p = kEye, d = camera_ray(px, py);
   double t;
+  if (lens && ior == kMirror && sphere(p, d, false, &t)) {
+    p = p + d * t;
+    d = unit(d - p * (2.0 * dot(d, p)));
+    if (d.z >= 0) return h;
+    h.p = p + d * ((kBackWall - p.z) / d.z);
+    h.d = d;
+    h.ok = h.lens = true;
+    return h;
+  }
   if (lens && sphere(p, d, false, &t)) {
     p = p + d * t;
     if (!refract(d, p, 1.0 / ior, &d) || !sphere(p, d, true, &t)) return h;
@@ -111,6 +122,11 @@ double cone_footprint(int px, int py, double ior) {
                               std::pow(std::acos(std::min(1.0, dot(d, u))), 2)) / 2.0);
   V p = kEye, dir = d;
   double len = 0.0, t;
+  if (ior == kMirror && sphere(p, dir, false, &t)) {
+    p = p + dir * t, len += t;
+    dir = unit(dir - p * (2.0 * dot(dir, p)));
+    return s * (len + (kBackWall - p.z) / dir.z);
+  }
   if (sphere(p, dir, false, &t)) {
     p = p + dir * t, len += t;
     refract(dir, p, 1.0 / ior, &dir);
@@ -154,14 +170,15 @@ fs::path binary() {
   return v && *v ? fs::path(v) : config().patched;
 }
 
-// The footprint the hook sees, per pixel (kScale * footprint in red), for ior `ior`.
-Float render_footprints(double ior, const std::string& tag) {
+// The footprint the hook sees, per pixel (scale * footprint in red), for ior `ior`.
+Float render_footprints(double ior, const std::string& tag, double scale) {
   const fs::path dir = fresh_dir("RayDifferentials", tag);
   RenderOptions o;
   o.width = kW, o.height = kH;
   o.extra = {"Declare=Ior=" + std::to_string(ior), "File_Gamma=1.0", "+FN16"};
+  if (ior == kMirror) o.extra.push_back("Declare=Mirror=1");
   const fs::path png = dir / "footprint.png";
-  ::setenv("QMAP_TEST_FOOTPRINT", std::to_string(kScale).c_str(), 1);
+  ::setenv("QMAP_TEST_FOOTPRINT", std::to_string(scale).c_str(), 1);
   const RunResult r = render(binary(), config().scene_dir / "lens.pov", png, o);
   ::unsetenv("QMAP_TEST_FOOTPRINT");
   EXPECT_TRUE(r.ok()) << r.status() << "\n  " << r.command << "\n" << tail(r.out + r.err);
@@ -170,8 +187,9 @@ Float render_footprints(double ior, const std::string& tag) {
   return img;
 }
 
-void expect_footprints_follow_the_lens(double ior, const std::string& tag) {
-  const Float img = render_footprints(ior, tag);
+// scale: QMAP_TEST_FOOTPRINT's, so that the footprints seen stay below 1 / scale.
+void expect_footprints_follow_the_lens(double ior, const std::string& tag, double scale, double reach) {
+  const Float img = render_footprints(ior, tag, scale);
   if (!img.error.empty() || img.width != kW || img.height != kH) return;
   const double rho = lens_radius();
   std::vector<double> ratio, cone_ratio;
@@ -182,13 +200,13 @@ void expect_footprints_follow_the_lens(double ior, const std::string& tag) {
       const double r = std::hypot(x + 0.5 - kW / 2.0, y + 0.5 - kH / 2.0);
       bool lens = false;
       const double fd = fd_footprint(x, y, ior, &lens);
-      const double seen = img.at(x, y, 0) / kScale;
+      const double seen = img.at(x, y, 0) / scale;
       if (fd <= 0.0 || seen <= 0.0 || img.at(x, y, 0) > 0.999) continue;
       if (r > rho + 2) {  // the wall seen directly: the camera's cone, as before
         EXPECT_NEAR(seen / fd, 1.0, 0.02) << "direct view at (" << x << ", " << y << ")";
         continue;
       }
-      if (!lens || r > 0.8 * rho) continue;  // behind the ball, away from its rim
+      if (!lens || r > reach * rho) continue;  // behind the ball (or in the mirror), away from its rim
       ratio.push_back(seen / fd);
       cone_ratio.push_back(cone_footprint(x, y, ior) / fd);
       if (std::fabs(seen / fd - 1.0) > worst) worst = std::fabs(seen / fd - 1.0), wx = x, wy = y;
@@ -197,14 +215,17 @@ void expect_footprints_follow_the_lens(double ior, const std::string& tag) {
   std::vector<double> s = ratio, c = cone_ratio;
   std::sort(s.begin(), s.end());
   std::sort(c.begin(), c.end());
-  std::printf("[ ior %.2f ] %zu points behind the ball: hook / finite differences median %.4f, range %.4f .. %.4f "
+  std::printf("[ ior %.2f%s ] %zu points behind the ball: hook / finite differences median %.4f, range %.4f .. %.4f "
               "(worst at %d, %d); the cone's fixed spread would give median %.3f, range %.3f .. %.3f\n",
-              ior, s.size(), s[s.size() / 2], s.front(), s.back(), wx, wy, c[c.size() / 2], c.front(), c.back());
+              ior, ior == kMirror ? ", the mirror ball" : "", s.size(), s[s.size() / 2], s.front(), s.back(), wx, wy, c[c.size() / 2], c.front(), c.back());
   for (size_t i = 0; i < s.size(); ++i) EXPECT_NEAR(s[i], 1.0, 0.15) << "ior " << ior << ": " << i << "th of " << s.size();
 }
 
-TEST(RayDifferentials, FootprintBehindGlassIor13) { expect_footprints_follow_the_lens(1.3, "ior13"); }
-TEST(RayDifferentials, FootprintBehindGlassIor15) { expect_footprints_follow_the_lens(1.5, "ior15"); }
+TEST(RayDifferentials, FootprintBehindGlassIor13) { expect_footprints_follow_the_lens(1.3, "ior13", 25.0, 0.8); }
+TEST(RayDifferentials, FootprintBehindGlassIor15) { expect_footprints_follow_the_lens(1.5, "ior15", 25.0, 0.8); }
+// The ball as a convex mirror: the wall behind the camera seen in it, within 60% of its radius
+// (beyond, the reflected rays graze the ball and leave the back wall).
+TEST(RayDifferentials, FootprintInAMirrorBall) { expect_footprints_follow_the_lens(kMirror, "mirror", 1.0, 0.6); }
 
 // ---- the line through the lens -----------------------------------------------------------
 

@@ -7,6 +7,9 @@
 // middle of the lens and is seen directly above and below it. Declares:
 //   Ior    the glass's ior [1.5]
 //   Lens   1 the glass ball (0: the wall alone) [1]
+//   Mirror 1: the ball is a mirror instead (pigment rgb 0, reflection 1), and
+//          a second wall like the first at z = -8, behind the camera, shows in
+//          it [0]
 //   Lines  1 the boundary line (0: none) [0]
 //   Width  the line's width, a fraction of the image width [0.01]
 // The camera's right vector follows the image's aspect ratio (angle 30), so
@@ -17,11 +20,14 @@ global_settings { assumed_gamma 1 max_trace_level 8 }
 #ifndef (Lens)  #declare Lens = 1;     #end
 #ifndef (Lines) #declare Lines = 0;    #end
 #ifndef (Width) #declare Width = 0.01; #end
+#ifndef (Mirror) #declare Mirror = 0;  #end
 
 camera { location <0, 0, -6> look_at <0, 0, 0> angle 30 right x*image_width/image_height up y }
 background { rgb 0 }
 
-#if (Lens)
+#if (Mirror)
+  sphere { 0, 1 pigment { rgb 0 } finish { ambient 0 diffuse 0 specular 0 phong 0 reflection 1 } }
+#elseif (Lens)
   sphere { 0, 1 pigment { rgbf <1, 1, 1, 1> } finish { ambient 0 diffuse 0 specular 0 phong 0 }
     interior { ior Ior } }
 #end
@@ -38,3 +44,7 @@ background { rgb 0 }
 }
 box { <-6, -6, 4>, <0, 6, 5> pigment { rgb 1 } finish { Wall } }
 box { <0, -6, 4>, <6, 6, 5> pigment { rgb 1 } finish { Wall } }
+#if (Mirror)
+  box { <-20, -20, -9>, <0, 20, -8> pigment { rgb 1 } finish { Wall } }
+  box { <0, -20, -9>, <20, 20, -8> pigment { rgb 1 } finish { Wall } }
+#end
