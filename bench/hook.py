@@ -34,7 +34,8 @@ HOOK = ("pov::Trace::ComputeLightedTexture(", "pov::Ray::ConeWidthAt(", "QMap_Co
         "QMap_Shade_Input(")
 CONE = HOOK + ("pov::TracePixel::operator()(", "pov::TracePixel::CreateCameraRay(",
                "pov::TracePixel::SetRayCone(", "pov::TracePixel::SetPerspectiveRayCone(")
-SHADE = ("qmap::Stack::shadeHere(", "qmap_shade_avx2")  # Stack::shade's two paths (include/qmap/isa.h)
+SHADE = ("qmap::Stack::shadeHere(", "qmap_shade_avx2", "qmap::detail::baseline::shade(",
+         "qmap::detail::avx2::shade(")  # Stack::shade's paths (include/qmap/isa.h), old and new names
 
 
 def render(binary, scene, mode, size, work, label):
