@@ -17,9 +17,11 @@
 // object flat (ambient 1): the pen-and-ink bottle red, the cut-away vase green, the toon ball
 // blue, the rest white on a black background (object ids); Declare=Fig14_Mask=4 makes the
 // cut-away vase solid (its finish without the Q-map), so that its kept bars are where the two
-// agree and its holes where they differ. In the ids the reversed-shadow bottle is yellow and
-// the tinted-shadow bottle magenta; Declare=Fig14_Mask=5 shows those two bottles' lit colour L
-// (their finishes' light with QMap_Photoreal: I is its largest channel).
+// agree and its holes where they differ. In the ids the reversed-shadow bottle is yellow,
+// the tinted-shadow bottle magenta, the ink-wash bottle orange <1, 0.5, 0>, the pastel bottle
+// violet <0.5, 0, 1>, the marble vase azure <0, 0.5, 1>, the table lime <0.5, 1, 0>, the fur hat
+// rose <1, 0, 0.5>, the half-tone ball cyan; Declare=Fig14_Mask=5 shows those eight objects' lit
+// colour L (their finishes' light with QMap_Photoreal: I is its largest channel).
 //
 // Render: povray-qmap +Ifig14_gallery.pov +W800 +H450
 // From any folder, the installed copy: povray-qmap +I/usr/share/doc/povray-qmap/examples/fig14_gallery.pov +Ofig14_gallery.png +W800 +H450
@@ -41,6 +43,8 @@ background { color #if (Fig14_Mask = 3) rgb 0 #else rgb <0.93, 0.91, 0.86> #end 
 // below are written only when it is not 3)
 #macro Gallery_Id(Id) texture { pigment { color Id } finish { ambient 1 diffuse 0 } } #end
 #declare Ids = (Fig14_Mask = 3);
+// Fig14_Mask=5: a panel's lit colour L (QMap_Photoreal) in place of its style
+#declare Gallery_Lit = finish { ambient 0.1 diffuse 0.8 qmap { QMap_Photoreal } }
 
 // the small black-and-white pen-and-ink bottle, front left
 object { QMap_Obj_Bottle scale 0.8 translate <-2.6, 0, -0.9>
@@ -55,11 +59,11 @@ object { QMap_Obj_Bottle scale 0.8 translate <-2.6, 0, -0.9>
 
 // the wooden table (wood)
 object { QMap_Obj_Table scale <1.25, 1, 1.1>
-   pigment { color rgb <0.7, 0.45, 0.25> } finish { QMap_F_Wood } #if (Ids) Gallery_Id(rgb 1) #end }
+   pigment { color rgb <0.7, 0.45, 0.25> } finish { #if (Fig14_Mask = 5) Gallery_Lit #else QMap_F_Wood #end } #if (Ids) Gallery_Id(rgb <0.5, 1, 0>) #end }
 
 // back row: ink wash, pastel (large), reversed shadow
-object { QMap_Obj_Bottle scale 0.8 translate <-1.9, 0, 0.9> pigment { color rgb <0.2, 0.35, 0.8> } finish { QMap_F_Ink_Wash } #if (Ids) Gallery_Id(rgb 1) #end }
-object { QMap_Obj_Bottle scale 1.25 translate <-0.4, 0, 1.0> pigment { color rgb <0.9, 0.5, 0.35> } finish { QMap_F_Pastel } #if (Ids) Gallery_Id(rgb 1) #end }
+object { QMap_Obj_Bottle scale 0.8 translate <-1.9, 0, 0.9> pigment { color rgb <0.2, 0.35, 0.8> } finish { #if (Fig14_Mask = 5) Gallery_Lit #else QMap_F_Ink_Wash #end } #if (Ids) Gallery_Id(rgb <1, 0.5, 0>) #end }
+object { QMap_Obj_Bottle scale 1.25 translate <-0.4, 0, 1.0> pigment { color rgb <0.9, 0.5, 0.35> } finish { #if (Fig14_Mask = 5) Gallery_Lit #else QMap_F_Pastel #end } #if (Ids) Gallery_Id(rgb <0.5, 0, 1>) #end }
 object { QMap_Obj_Bottle scale 0.8 translate <3.4, 0, 0.9> pigment { Green_Glass }
    #if (Fig14_Mask = 5) finish { ambient 0.1 diffuse 0.8 qmap { QMap_Photoreal } }
    #else finish { QMap_F_Reversed_Shadow } #end
@@ -88,7 +92,7 @@ object { QMap_Obj_Bottle scale 0.8 rotate <0, 0, -65> translate <1.2, 0.42, -0.9
       out { operators QM_B_ALONE, QM_A_ALONE }
    }
 }
-#declare wm_vase1_auv = #if (Ids) Gallery_Id(rgb 1) #else texture { pigment { color rgb <0.85, 0.83, 0.8> } finish { Gallery_Marble } } #end
+#declare wm_vase1_auv = #if (Ids) Gallery_Id(rgb <0, 0.5, 1>) #else texture { pigment { color rgb <0.85, 0.83, 0.8> } finish { #if (Fig14_Mask = 5) Gallery_Lit #else Gallery_Marble #end } } #end
 #if (file_exists("vase1.inc"))                 // POV-Ray's sample mesh: the library path,
    #include "vase1.inc"
 #else                                          // else where Debian's povray-examples has it
@@ -112,14 +116,14 @@ object { vase1 scale 0.6 translate <-3.0, 0.58, 0.9> }   // back left: the pen b
 // the fur hat, on a stand
 union {
    sphere { 0, 1 scale <0.6, 0.42, 0.6> translate <0, 0.75, 0>
-            #if (Ids) Gallery_Id(rgb 1) #else pigment { color rgb 1 } finish { QMap_F_Fur } #end }
+            #if (Ids) Gallery_Id(rgb <1, 0, 0.5>) #else pigment { color rgb 1 } finish { #if (Fig14_Mask = 5) Gallery_Lit #else QMap_F_Fur #end } #end }
    cylinder { 0, <0, 0.6, 0>, 0.08 #if (Ids) Gallery_Id(rgb 1) #else pigment { color rgb 0.3 } finish { QMap_F_Photoreal } #end }
    translate <-0.3, 0, -0.9>
 }
 
 // a toon ball and a half-tone ball in front
 sphere { <2.9, 0.35, -0.9>, 0.35 pigment { color rgb <0.95, 0.3, 0.2> } finish { QMap_F_Toon } #if (Ids) Gallery_Id(rgb <0, 0, 1>) #end }
-sphere { <0.2, 0.3, -1.3>, 0.3 pigment { color rgb 0.8 } finish { QMap_F_Half_Tone } #if (Ids) Gallery_Id(rgb 1) #end }
+sphere { <0.2, 0.3, -1.3>, 0.3 pigment { color rgb 0.8 } finish { #if (Fig14_Mask = 5) Gallery_Lit #else QMap_F_Half_Tone #end } #if (Ids) Gallery_Id(rgb <0, 1, 1>) #end }
 
 // the wall behind: quiet paper
 box { <-8, -3, 2.5>, <8, 8, 2.7> pigment { color rgb <0.93, 0.91, 0.86> } finish { ambient 0.55 diffuse 0.35 } #if (Ids) Gallery_Id(rgb 1) #end }

@@ -1124,6 +1124,210 @@ TEST(figures, Fig14GalleryPanelsShowTheirStyles) {
   EXPECT_LT(std::fabs(tint_lit_g / tint_lit), 0.01) << "the tint reaches the light: " << t.str();
 }
 
+// The other six panels' points, with the object ids of Declare=Fig14_Mask=3 (the ink-wash
+// bottle orange, the pastel bottle violet, the marble vase azure, the wooden table lime, the fur
+// hat rose, the half-tone ball cyan) and the panels' lit colour L (Fig14_Mask=5: each in
+// QMap_Photoreal; I is L's largest channel), over each object's pixels whose 3x3 neighbourhood
+// is all of it. "Texture" is the mean largest channel difference to the right and lower
+// neighbours (both inside), of 255:
+//  * the ink-wash bottle is washes of its own blue, flat where lit and deeper in the dark: mean
+//    warmth (r - b) / (r + g + b) at most -0.2; mean ink (1 - largest channel) where I < 0.35 at
+//    least 0.15 above that where I > 0.6; steps above 64 between neighbours under 25% of the
+//    pairs; the commonest colour (channels in steps of 4: the flat diffuse D) at least 20%;
+//  * the pastel bottle is pale coloured chalk strokes, not black: at most 1% of its pixels below
+//    64, mean saturation (max - min) / max at least 0.2, at least 90% lighter than L, and a
+//    texture at least 0.02 above L's;
+//  * the marble vase has pale, low-contrast veins over part of it: 20% to 75% of its pixels off L
+//    (by more than 8), at least 90% of those lighter than L, by at most 0.35 on average;
+//  * the wooden table is brown grain, banded: warmth at least 0.2, texture at least 0.03 above
+//    L's, and the grain's lines (mostly receding, so across the rows) make steps along a row at
+//    least 1.3 times those down a column;
+//  * the fur hat (its pigment white) is brown strokes with dark hairs: warmth at least 0.02,
+//    texture at least 0.1 above L's, at least 10% of its pixels below 64;
+//  * the half-tone ball is black-and-white dots that grow in the shadow: at least half its
+//    pixels below 64 or above 190, mean ink where I < 0.35 at least 0.2 above that where I > 0.6,
+//    and in the light (I > 0.5) its ink pixels (below 128) in small 4-connected pieces, the
+//    largest at most 40% of them (hatching's lines run across the ball).
+// Measured at 400x225: the ink wash 998 px, warmth -0.44, ink 0.54 (dark, 155 px) and 0.27
+// (light, 184 px), 15% hard steps, commonest colour 30%; the pastel 1520 px, 0 black,
+// saturation 0.35, all lighter, texture 0.056 (L 0.021); the marble 1368 px, 54% off L, all of
+// them lighter, by 0.27; the table 7737 px, warmth 0.36, texture 0.091 (L 0.013), steps 0.113
+// along and 0.069 down; the fur 1099 px, warmth 0.05, texture 0.23 (L 0.022), 48% dark; the
+// half-tone 375 px, 74% black or white, ink 0.77 and 0.32, in the light 71 ink px in 10
+// pieces, the largest 15. Mutation-checked (each failing): all six in QMap_F_Photoreal: the
+// wash's commonest colour 7%; the pastel's texture 0.026 (L 0.021) and 8% lighter; the marble
+// 9% off L; the table's texture 0.012 and steps 0.006 along, 0.019 down; the fur's warmth 0,
+// texture 0.022, 9% dark; the half-tone 25% black or white, 10 ink px in the light. Each in
+// another style: the ink wash in QMap_F_Pen_And_Ink (warmth 0.35); the pastel in
+// QMap_F_Cross_Hatch (56% black, saturation 0, 32% lighter); the marble in QMap_F_Marble (the
+// library's bolder veins, width 0.3 and white: 92% off L); the table in QMap_F_Pastel (warmth
+// 0.11, steps 0.059 along and 0.064 down); the fur in QMap_F_Pastel (warmth 0.012, texture
+// 0.049, 0 dark); the half-tone in QMap_F_Cross_Hatch (in the light 80 ink px, one piece of 72).
+TEST(figures, Fig14GalleryTexturePanelsShowTheirStyles) {
+  const fs::path dir = fresh_dir("figures", "Fig14GalleryTexturePanelsShowTheirStyles");
+  constexpr int W = 400, H = 225;
+  Image fig = render_figure("fig14_gallery", dir, "figure", W, H);
+  Image ids = render_figure("fig14_gallery", dir, "ids", W, H, {"Declare=Fig14_Mask=3"});
+  Image lit = render_figure("fig14_gallery", dir, "lit", W, H, {"Declare=Fig14_Mask=5"});
+  ASSERT_TRUE(fig.valid() && ids.valid() && lit.valid());
+  struct Panel {
+    const char* name;
+    int r, g, b;
+    long n = 0, hard = 0, pairs = 0, dark_n = 0, light_n = 0, black = 0, flat = 0, differ = 0;
+    long lighter = 0, dark_off = 0, light_off = 0, vpairs = 0, hpairs = 0;
+    double tex = 0, lit_tex = 0, dark_ink = 0, light_ink = 0, sat = 0, warm = 0, diff = 0;
+    double vtex = 0, htex = 0;
+    std::map<int, long> colours;
+  };
+  std::array<Panel, 6> panels{{{"ink-wash bottle", 255, 127, 0},
+                                {"pastel bottle", 127, 0, 255},
+                                {"marble vase", 0, 127, 255},
+                                {"wooden table", 127, 255, 0},
+                                {"fur hat", 255, 0, 127},
+                                {"half-tone ball", 0, 255, 255}}};
+  auto same = [&](int x, int y, const Panel& p) {
+    if (x < 0 || y < 0 || x >= W || y >= H) return false;
+    const uint8_t* q = ids.at(x, y);  // 0.5 comes out 127 or 128
+    return std::abs(q[0] - p.r) <= 2 && std::abs(q[1] - p.g) <= 2 && std::abs(q[2] - p.b) <= 2;
+  };
+  auto inside = [&](int x, int y, const Panel& p) {
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        if (!same(x + dx, y + dy, p)) return false;
+    return true;
+  };
+  auto step = [](const Image& img, int x0, int y0, int x1, int y1) {
+    const uint8_t *a = img.at(x0, y0), *b = img.at(x1, y1);
+    int d = 0;
+    for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(a[c] - b[c]));
+    return d;
+  };
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x)
+      for (Panel& p : panels) {
+        if (!inside(x, y, p)) continue;
+        const uint8_t *f = fig.at(x, y), *l = lit.at(x, y);
+        const double I = lit.intensity(x, y) / 255.0, v = fig.intensity(x, y) / 255.0;
+        const int mx = std::max({f[0], f[1], f[2]}), mn = std::min({f[0], f[1], f[2]});
+        ++p.n;
+        if (I < 0.35) { ++p.dark_n; p.dark_ink += 1 - v; }
+        if (I > 0.6) { ++p.light_n; p.light_ink += 1 - v; }
+        p.black += mx < 64;
+        p.flat += mx < 64 || mn > 190;
+        p.sat += mx > 0 ? double(mx - mn) / mx : 0;
+        p.warm += (f[0] - f[2]) / (f[0] + f[1] + f[2] + 1.0);
+        int d = 0;
+        for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(f[c] - l[c]));
+        if (d > 8) {
+          ++p.differ;
+          p.diff += d / 255.0;
+          p.lighter += fig.intensity(x, y) > lit.intensity(x, y);
+          p.dark_off += I < 0.35;
+          p.light_off += I > 0.6;
+        }
+        ++p.colours[(f[0] / 4) << 16 | (f[1] / 4) << 8 | (f[2] / 4)];
+        for (const auto& o : {std::array<int, 2>{1, 0}, std::array<int, 2>{0, 1}}) {
+          if (!inside(x + o[0], y + o[1], p)) continue;
+          const int s = step(fig, x, y, x + o[0], y + o[1]);
+          ++p.pairs;
+          p.tex += s / 255.0;
+          p.lit_tex += step(lit, x, y, x + o[0], y + o[1]) / 255.0;
+          p.hard += s > 64;
+          if (o[0]) { ++p.hpairs; p.htex += s / 255.0; } else { ++p.vpairs; p.vtex += s / 255.0; }
+        }
+      }
+  // the half-tone's marks are dots: in the ball's light (I > 0.5), the ink pixels (largest channel
+  // below 128) fall into small 4-connected pieces, where hatching's lines run across the ball
+  const Panel& ball = panels[5];
+  std::vector<char> seen(size_t(W) * H, 0);
+  long dot_ink = 0, largest = 0, pieces = 0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      auto ink_px = [&](int u, int v) {
+        return inside(u, v, ball) && lit.intensity(u, v) > 127 && fig.intensity(u, v) < 128;
+      };
+      if (seen[size_t(y) * W + x] || !ink_px(x, y)) continue;
+      std::vector<std::array<int, 2>> stack{{x, y}};
+      seen[size_t(y) * W + x] = 1;
+      long size = 0;
+      while (!stack.empty()) {
+        const auto [u, v] = stack.back();
+        stack.pop_back();
+        ++size;
+        for (const auto& o : {std::array<int, 2>{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+          const int uu = u + o[0], vv = v + o[1];
+          if (uu < 0 || vv < 0 || uu >= W || vv >= H || seen[size_t(vv) * W + uu] || !ink_px(uu, vv)) continue;
+          seen[size_t(vv) * W + uu] = 1;
+          stack.push_back({uu, vv});
+        }
+      }
+      dot_ink += size;
+      ++pieces;
+      largest = std::max(largest, size);
+    }
+  std::ostringstream t;
+  t.precision(3);
+  t << "half-tone ink in the light " << dot_ink << " px in " << pieces << " pieces, largest " << largest << "; ";
+  for (Panel& p : panels) {
+    const double n = std::max(1L, p.n), pr = std::max(1L, p.pairs);
+    t << p.name << " " << p.n << " px: texture " << p.tex / pr << " (L " << p.lit_tex / pr
+      << "), hard steps " << double(p.hard) / pr << ", ink " << p.dark_ink / std::max(1L, p.dark_n)
+      << " where I < 0.35 (" << p.dark_n << " px) and " << p.light_ink / std::max(1L, p.light_n)
+      << " where I > 0.6 (" << p.light_n << " px), black " << p.black / n << ", black or white "
+      << p.flat / n << ", saturation " << p.sat / n << ", warmth " << p.warm / n << ", off L "
+      << p.differ / n << " by " << p.diff / std::max(1L, p.differ) << " (" << p.lighter << " lighter, "
+      << p.dark_off << " where I < 0.35, " << p.light_off << " where I > 0.6), steps across "
+      << p.vtex / std::max(1L, p.vpairs) << " down, " << p.htex / std::max(1L, p.hpairs)
+      << " along, commonest colour " << std::max_element(p.colours.begin(), p.colours.end(), [](auto& a, auto& b) { return a.second < b.second; })->second / n << "; ";
+  }
+  t << "(" << dir << ")";
+  std::cout << "measured: " << t.str() << "\n";
+  for (const Panel& p : panels) ASSERT_GE(p.n, 150) << p.name << ": " << t.str();
+  for (const Panel& p : panels) ASSERT_GE(p.dark_n, 50) << p.name << ": " << t.str();
+  auto mean = [](double sum, long n) { return sum / std::max(1L, n); };
+  auto common = [](const Panel& p) {
+    long m = 0;
+    for (const auto& c : p.colours) m = std::max(m, c.second);
+    return double(m) / p.n;
+  };
+  const Panel &wash = panels[0], &pastel = panels[1], &marble = panels[2], &wood = panels[3],
+              &fur = panels[4], &dots = panels[5];
+  // ink wash: washes of the bottle's own blue, flat in the light, deeper in the dark
+  EXPECT_LE(wash.warm / wash.n, -0.2) << "the ink wash is not the bottle's blue: " << t.str();
+  EXPECT_GE(mean(wash.dark_ink, wash.dark_n), mean(wash.light_ink, wash.light_n) + 0.15)
+      << "the wash does not follow the light: " << t.str();
+  EXPECT_LE(wash.hard * 4, wash.pairs) << "the wash has hard ink edges: " << t.str();
+  EXPECT_GE(common(wash), 0.2) << "the wash is not flat: " << t.str();
+  // pastel: pale coloured chalk over the lit colour, no black, a stroke texture
+  EXPECT_LE(pastel.black * 100, pastel.n) << "the pastel has black marks: " << t.str();
+  EXPECT_GE(pastel.sat / pastel.n, 0.2) << "the pastel is not coloured: " << t.str();
+  EXPECT_GE(pastel.lighter * 10, pastel.n * 9) << "the pastel's chalk is not pale: " << t.str();
+  EXPECT_GE(mean(pastel.tex, pastel.pairs), mean(pastel.lit_tex, pastel.pairs) + 0.02)
+      << "the pastel has no strokes: " << t.str();
+  // marble: pale veins over part of the stone, of low contrast
+  EXPECT_GE(marble.differ * 5, marble.n) << "the marble has no veins: " << t.str();
+  EXPECT_LE(marble.differ * 4, marble.n * 3) << "the marble is all veins: " << t.str();
+  EXPECT_GE(marble.lighter * 10, marble.differ * 9) << "the marble's veins are not pale: " << t.str();
+  EXPECT_LE(mean(marble.diff, marble.differ), 0.35) << "the marble's veins are bold: " << t.str();
+  // wood: brown grain, banded (the grain's lines cross a row more often than a column)
+  EXPECT_GE(wood.warm / wood.n, 0.2) << "the table is not brown: " << t.str();
+  EXPECT_GE(mean(wood.tex, wood.pairs), mean(wood.lit_tex, wood.pairs) + 0.03)
+      << "the table has no grain: " << t.str();
+  EXPECT_GE(mean(wood.htex, wood.hpairs), 1.3 * mean(wood.vtex, wood.vpairs))
+      << "the table's grain is not banded: " << t.str();
+  // fur: brown over the white hat, a stroke texture of dark hairs
+  EXPECT_GE(fur.warm / fur.n, 0.02) << "the fur is not brown: " << t.str();
+  EXPECT_GE(mean(fur.tex, fur.pairs), mean(fur.lit_tex, fur.pairs) + 0.1)
+      << "the fur has no strokes: " << t.str();
+  EXPECT_GE(fur.black * 10, fur.n) << "the fur has no dark hairs: " << t.str();
+  // half-tone: black dots on white, larger in the shadow
+  EXPECT_GE(dots.flat * 2, dots.n) << "the half-tone is not black and white: " << t.str();
+  EXPECT_GE(mean(dots.dark_ink, dots.dark_n), mean(dots.light_ink, dots.light_n) + 0.2)
+      << "the half-tone's dots do not grow in the shadow: " << t.str();
+  ASSERT_GE(dot_ink, 20) << t.str();
+  EXPECT_LE(largest * 5, dot_ink * 2) << "the half-tone's marks are not dots: " << t.str();
+}
+
 // ---- Fig. 14, the falling bottle's tinged shadow ------------------------------------------
 // "The falling bottle with tinged shadow": the shadows are tinged green (a second Q-map lays
 // translucent green lines over the floor's and table's shadow hatching), and the tinge falls
