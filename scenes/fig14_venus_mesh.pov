@@ -1,15 +1,18 @@
 // Fig. 14 of Hall 1999, the marble Venus "whose white and photoreal marks swap figure and
 // ground between dark and light". The statue is a marble bust: CGAL's nefertiti.off (CC0,
 // Debian package libcgal-demo; a face mask of 299 vertices, smoothed by qmap-mesh) on a
-// plinth. One Q-map draws squiggled veins over it, and its in and out colours change with
-// the intensity I through operator bands (docs/qmap-reference.md section 5.7, `operators
+// plinth. One Q-map draws veins over it -- thin (width 0.14 of a gap, the gap 0.28 units),
+// irregular (the squiggle's amplitude and wavelength vary, a fracture breaks them) and of a
+// pale stone colour (rgb <0.9, 0.89, 0.87>) rather than white, so that they read as marble,
+// not as stripes -- and its in and out colours change with the intensity I through operator
+// bands (docs/qmap-reference.md section 5.7, `operators
 // { <O1, O2>, .. }`, two bands split at I = 0.5):
-//   dark  (I < 0.5):  in = white ink (Z alone), out = the lit marble (L): light marks on a
+//   dark  (I < 0.5):  in = pale ink (Z alone), out = the lit marble (L): light marks on a
 //                     dark ground;
-//   light (I >= 0.5): in = the lit marble (L), out = white paper (Z alone): dark marks on
+//   light (I >= 0.5): in = the lit marble (L), out = pale paper (Z alone): dark marks on
 //                     a light ground.
 // The model has no colour per band as such, but it needs none: both `in` and `out` take
-// `color rgb 1`, and the operator pair of each band chooses between that colour and L.
+// the pale colour, and the operator pair of each band chooses between that colour and L.
 //
 // The build writes nefertiti.inc to build/scenes/meshes (scenes/CMakeLists.txt), a folder on
 // povray-qmap's library path (an installed povray-qmap has it beside qmap.inc), so from any
@@ -45,11 +48,13 @@ background { color #if (Venus_Test = 0) rgb <0.55, 0.6, 0.68> #else rgb <0, 1, 0
    color_map { [0 rgb <0.78, 0.77, 0.74>] [0.7 rgb <0.72, 0.72, 0.7>] [1 rgb <0.55, 0.55, 0.58>] }
 }
 #declare Venus_Marks = qmap {
-   scale 0.11
+   scale 0.28
    rotate <10, 0, 35>
-   squiggle { amplitude 0.7 wavelength 5
-              amplitude_noise { range <0.4, 1.4> samples 4 period 12 seed 7 } }
-   slab_set { normal y gap 1 width 0.3 }
+   squiggle { amplitude 0.9 wavelength 6
+              amplitude_noise  { range <0.2, 1.6> samples 5 period 9 seed 7 }
+              wavelength_noise { range <0.6, 1.5> samples 5 period 9 seed 8 } }
+   fracture { angle 20 period 9 samples 3 seed 9 }
+   slab_set { normal y gap 1 width 0.14 }
    #switch (Venus_Test)
       #case (1)
          in  { color rgb 0 operators QM_A_ALONE, QM_A_ALONE }
@@ -61,8 +66,8 @@ background { color #if (Venus_Test = 0) rgb <0.55, 0.6, 0.68> #else rgb <0, 1, 0
       #break
       #else
          // dark band first: <white, L> swap to <L, white>
-         in  { color rgb 1 operators { <QM_A_ALONE, QM_A_ALONE>, <QM_B_ALONE, QM_A_ALONE> } }
-         out { color rgb 1 operators { <QM_B_ALONE, QM_A_ALONE>, <QM_A_ALONE, QM_A_ALONE> } }
+         in  { color rgb <0.9, 0.89, 0.87> operators { <QM_A_ALONE, QM_A_ALONE>, <QM_B_ALONE, QM_A_ALONE> } }
+         out { color rgb <0.9, 0.89, 0.87> operators { <QM_B_ALONE, QM_A_ALONE>, <QM_A_ALONE, QM_A_ALONE> } }
    #end
 }
 #declare Venus_Texture = texture {

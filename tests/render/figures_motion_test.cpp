@@ -339,18 +339,19 @@ TEST(figures, Fig03HairStraightensWithTime) {
 }
 
 // ---- Fig. 14, the marble Venus ------------------------------------------------------------
-// Ink and paper swap between dark and light: in the dark (I < 0.5) the marks are white on the
-// lit marble, in the light the lit marble on white (scenes/fig14_venus_mesh.pov). The scene is
+// Ink and paper swap between dark and light: in the dark (I < 0.5) the marks are pale on the
+// lit marble, in the light the lit marble on pale (scenes/fig14_venus_mesh.pov). The scene is
 // rendered as it is, as its in/out mask (Venus_Test=1) and photoreal (Venus_Test=2, for I).
 // Away from the band edge (I < 0.4: dark, I > 0.6: light), the intensity of the ink and of the
 // paper are fitted from the filtered pixels (the marks are thinner than a pixel here); the
 // ink must be at least 0.15 lighter than the paper in the dark, and at least 0.15 darker in
 // the light.
-// Measured at 128x160: dark (4067 px) ink 1.006, paper 0.190; light (1563 px) ink 0.688,
-// paper 1.001.
-// Mutation-checked: one operator pair at every I (in white, out L: no swap) gives light ink
-// 1.004, paper 0.686 and fails the light region; the two bands' pairs exchanged fails both
-// (dark ink 0.200, paper 0.999).
+// Measured at 128x160 (the veins pale, rgb <0.9, 0.89, 0.87>, thin and broken): dark (4067 px)
+// ink 0.899, paper 0.195; light (1563 px) ink 0.673, paper 0.903 (with white bold veins, the
+// last pass: 1.006, 0.190; 0.688, 1.001).
+// Mutation-checked: one operator pair at every I (in pale, out L: no swap) gives light ink
+// 0.900, paper 0.690 and fails the light region (with white veins: 1.004, 0.686); the two bands' pairs exchanged fails both
+// (dark ink 0.200, paper 0.999, with white veins).
 TEST(figures, Fig14VenusInkAndPaperSwap) {
   if (!have_scene_meshes()) GTEST_SKIP() << "no scene meshes (nefertiti.inc) in this configuration";
   const fs::path dir = fresh_dir("figures", "Fig14VenusInkAndPaperSwap");
