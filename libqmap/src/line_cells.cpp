@@ -75,6 +75,18 @@ unsigned lineEdgeBetween(const LineCell& a, const LineCell& b) {
     return m;
 }
 
+const LineHit* LineCellView::sample(const Vec3& lateral, double pixelWorld) const {
+    if (cells == nullptr || marks == nullptr || !(pixelWorld > 0.0)) return nullptr;
+    const double dx = glm::dot(lateral, right) / pixelWorld, dy = -glm::dot(lateral, up) / pixelWorld;
+    if (!std::isfinite(dx) || !std::isfinite(dy)) return nullptr;
+    const int sx = x + static_cast<int>(std::lround(dx)), sy = y + static_cast<int>(std::lround(dy));
+    if (sx - 1 < x0 || sy - 1 < y0 || sx + 1 >= x0 + w || sy + 1 >= y0 + h) return nullptr;
+    if (marks->anyMarkWithin(sx, sy, 1)) return nullptr;  // an edge may lie between: trace it
+    const LineCell& c = *cells[static_cast<size_t>(sy - y0) * w + (sx - x0)];
+    if (c.hit.hit && !c.hasNormal) return nullptr;  // a surface without lines: its normal is unknown
+    return &c.hit;
+}
+
 bool LineEdgeWindow::anyMarkWithin(int x, int y, int half, unsigned bits) const {
     const int i0 = std::max(0, x - half - x0_), i1 = std::min(w_, x + half + 1 - x0_);
     const int j0 = std::max(0, y - half - y0_), j1 = std::min(h_, y + half + 1 - y0_);

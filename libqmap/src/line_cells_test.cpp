@@ -110,6 +110,40 @@ TEST(LineCells, WindowMarksTheRimOnly) {
             EXPECT_EQ(part.anyMarkWithin(x, y, 2), win.anyMarkWithin(x, y, 2)) << x << ", " << y;
 }
 
+// A stencil sample lands on the cell at its offset on the image (right and up, rows growing
+// downward); it stands for the sample only where no mark lies within a pixel of that cell.
+TEST(LineCells, ViewTakesASampleFromItsCellWhereNoEdgeIsNear) {
+    const int W = 64, H = 64;
+    std::vector<LineCell> cells(W * H);
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x)
+            if (std::hypot(x + 0.5 - 32, y + 0.5 - 32) < 20) {
+                cells[y * W + x] = planeCell(x * 0.01, -y * 0.01, 5, &kA);
+                recordLineStyle(cells[y * W + x], defaultStyle(), 1.0, 640, 1.0);
+            }
+    LineEdgeWindow win;
+    win.build(0, 0, W, H, [&](int x, int y) -> const LineCell& { return cells[y * W + x]; });
+    std::vector<const LineCell*> ptrs(W * H);
+    for (int i = 0; i < W * H; ++i) ptrs[i] = &cells[i];
+    LineCellView v;
+    v.cells = ptrs.data();
+    v.w = W, v.h = H, v.marks = &win, v.x = 32, v.y = 32;
+    const double pw = 0.01;
+    // 3 px to the right, 2 px up: the cell (35, 30), inside the disc
+    const LineHit* h = v.sample(Vec3(3 * pw, 2 * pw, 0), pw);
+    ASSERT_NE(h, nullptr);
+    EXPECT_EQ(h->point, cells[30 * W + 35].hit.point);
+    // near the rim (the disc's top at row 12): an edge may lie between, so trace the ray
+    EXPECT_EQ(v.sample(Vec3(0, 20 * pw, 0), pw), nullptr);
+    // outside the disc, away from the rim: a miss that stands for the sample
+    v.x = 4, v.y = 4;
+    const LineHit* m = v.sample(Vec3(pw, 0, 0), pw);
+    ASSERT_NE(m, nullptr);
+    EXPECT_FALSE(m->hit);
+    // off the window: traced
+    EXPECT_EQ(v.sample(Vec3(-10 * pw, 0, 0), pw), nullptr);
+}
+
 TEST(LineBlockGate, ABlockIsReadyWhenItsNeighboursAreRendered) {
     LineBlockGate g(3, 3);
     g.enter();

@@ -99,6 +99,22 @@ private:
     std::vector<int32_t> sums_[2];  // per bit
 };
 
+// The cells around one pixel, for its stencil: a stencil sample offset across the
+// pixel's ray by `lateral` (world units) lands near the cell at that offset on the
+// image (lateral over the pixel's footprint, along the camera's right and up). Where
+// no mark lies within a pixel of that cell, nothing starts between the sample and
+// the cell, and the cell's hit stands for the sample's; elsewhere sample() gives
+// null and the renderer traces the ray.
+struct LineCellView {
+    const LineCell* const* cells = nullptr;  // the window's cells, row by row
+    int x0 = 0, y0 = 0, w = 0, h = 0;        // the window (image pixels)
+    const LineEdgeWindow* marks = nullptr;
+    int x = 0, y = 0;                        // the pixel
+    Vec3 right{1.0, 0.0, 0.0}, up{0.0, 1.0, 0.0};  // unit; image rows grow downward
+
+    const LineHit* sample(const Vec3& lateral, double pixelWorld) const;
+};
+
 // Which blocks of a render's grid may be finished, and when. A block is rendered
 // (its cells kept), then finished (its lines decided) once it and every block around
 // it (within `radius` blocks, in the grid) have their cells; then a block's cells may
