@@ -36,6 +36,14 @@ struct LineCell {
     float reachProfile = 0.0f;  // lined: the profile's reach, pixels
     float reachOther = 0.0f;    // lined: the wider of the inner and boundary lines' reaches
     float pairAngle = 0.0f;    // lined: radians; neighbours' normals turning by more mark an edge
+    // What drawLines needs to draw the lines later without tracing the pixel again
+    // (lined, one record): the style, the light it draws over, the Q-mapped lines'
+    // mask, the ray's length to the hit and the image's width in the ray's pixels.
+    const LineStyle* style = nullptr;
+    Rgb light{0.0, 0.0, 0.0};
+    double mask = 1.0, depth = 0.0, imageWidth = 0.0;
+    int records = 0;      // how many times the hit's lines were recorded (layers of a texture)
+    bool direct = false;  // the pixel's colour is `light` itself, opaque: lines may be drawn over it
 };
 
 // What a pair of neighbouring cells may start (lineEdgeBetween's bits).
