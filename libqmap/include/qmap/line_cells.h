@@ -8,8 +8,9 @@
 // rays' first hits out and keeps each pixel's cell. When the block's neighbours have
 // their cells too (LineBlockGate), LineEdgeWindow marks the pairs of neighbouring
 // cells between which a line could start, and each pixel whose surface draws lines and
-// has a marked cell within its reach is traced again with the stencil. The rest keep
-// their colour, which is what the stencil would have given them: no line is near.
+// has a marked cell within its reach gets the stencil's lines (LineCellView gives the
+// stencil's samples from the cells where no edge lies between). The rest keep their
+// colour, which is what the stencil would have given them: no line is near.
 //
 // A cell is a pure function of its pixel (its camera ray), so the pixels do not depend
 // on the block size, the block order or the number of threads.
@@ -30,7 +31,7 @@ struct LineCell {
     Vec3 direction{0.0};       // the camera ray's unit direction
     double pixelWorld = 0.0;   // the pixel's footprint at the hit, world units
     bool hasNormal = false;    // hit.normal is set (a surface with lines, or a cell traced for its own sake)
-    Vec3 facing{0.0};          // hasNormal: the unit normal turned toward the eye (lineFacing)
+    Vec3 facing{0.0};          // hasNormal: the unit normal turned toward the eye (setLineNormal)
     bool lined = false;        // the surface there draws lines (its style is the finish's)
     float reach = 0.0f;        // lined: the widest kind's reach, pixels (0: nothing to draw here)
     float reachProfile = 0.0f;  // lined: the profile's reach, pixels
