@@ -18,17 +18,15 @@ void recordLineStyle(LineCell& cell, const LineStyle& style, double I, double im
     double other = std::max(style.radiusPixels(LineKind::Inner, I, imageWidth),
                             style.radiusPixels(LineKind::Boundary, I, imageWidth));
     if (!(mask > 0.0)) profile = other = 0.0;  // Q-mapped lines out here: nothing is drawn at this pixel
-    const double reach = std::max(profile, other);
+    const double reach = std::max(profile, other);  // the widest kind's
     const double angle = style.params().creaseAngle * kCellPi / 180.0;
     // the inner line's own reach (as wide as the boundary's or narrower) over which it turns
     const double pair = angle / (std::max(reach, style.radiusPixels(LineKind::Inner, I, imageWidth)) + 1.0);
     if (cell.lined) {  // a second layer of the same texture: the wider reaches, the finer angle
-        cell.reach = std::max(cell.reach, static_cast<float>(reach));
         cell.reachProfile = std::max(cell.reachProfile, static_cast<float>(profile));
         cell.reachOther = std::max(cell.reachOther, static_cast<float>(other));
         cell.pairAngle = std::min(cell.pairAngle, static_cast<float>(pair));
     } else {
-        cell.reach = static_cast<float>(reach);
         cell.reachProfile = static_cast<float>(profile);
         cell.reachOther = static_cast<float>(other);
         cell.pairAngle = static_cast<float>(pair);
@@ -119,21 +117,11 @@ void LineBlockGate::enter() {
 }
 
 bool LineBlockGate::readyLocked(int b) const {
-    if (state_[b] != State::Rendered) return false;
-    const int x = b % bx_, y = b / bx_;
-    for (int j = std::max(0, y - r_); j <= std::min(by_ - 1, y + r_); ++j)
-        for (int i = std::max(0, x - r_); i <= std::min(bx_ - 1, x + r_); ++i)
-            if (state_[j * bx_ + i] == State::Pending) return false;
-    return true;
+    return state_[b] == State::Rendered && everyAround(b, [&](int n) { return state_[n] != State::Pending; });
 }
 
 bool LineBlockGate::releasableLocked(int b) const {
-    if (state_[b] != State::Finished) return false;
-    const int x = b % bx_, y = b / bx_;
-    for (int j = std::max(0, y - r_); j <= std::min(by_ - 1, y + r_); ++j)
-        for (int i = std::max(0, x - r_); i <= std::min(bx_ - 1, x + r_); ++i)
-            if (state_[j * bx_ + i] != State::Finished) return false;
-    return true;
+    return state_[b] == State::Finished && everyAround(b, [&](int n) { return state_[n] == State::Finished; });
 }
 
 std::vector<int> LineBlockGate::rendered(int b) {
@@ -141,13 +129,13 @@ std::vector<int> LineBlockGate::rendered(int b) {
     std::lock_guard<std::mutex> lock(m_);
     if (b < 0 || b >= static_cast<int>(state_.size()) || state_[b] != State::Pending) return ready;
     state_[b] = State::Rendered;
-    const int x = b % bx_, y = b / bx_;
-    for (int j = std::max(0, y - r_); j <= std::min(by_ - 1, y + r_); ++j)
-        for (int i = std::max(0, x - r_); i <= std::min(bx_ - 1, x + r_); ++i)
-            if (readyLocked(j * bx_ + i)) {
-                state_[j * bx_ + i] = State::Claimed;
-                ready.push_back(j * bx_ + i);
-            }
+    everyAround(b, [&](int n) {
+        if (readyLocked(n)) {
+            state_[n] = State::Claimed;
+            ready.push_back(n);
+        }
+        return true;
+    });
     return ready;
 }
 
@@ -156,10 +144,10 @@ std::vector<int> LineBlockGate::finished(int b) {
     std::lock_guard<std::mutex> lock(m_);
     if (b < 0 || b >= static_cast<int>(state_.size()) || state_[b] != State::Claimed) return done;
     state_[b] = State::Finished;
-    const int x = b % bx_, y = b / bx_;
-    for (int j = std::max(0, y - r_); j <= std::min(by_ - 1, y + r_); ++j)
-        for (int i = std::max(0, x - r_); i <= std::min(bx_ - 1, x + r_); ++i)
-            if (releasableLocked(j * bx_ + i)) done.push_back(j * bx_ + i);
+    everyAround(b, [&](int n) {
+        if (releasableLocked(n)) done.push_back(n);
+        return true;
+    });
     return done;
 }
 

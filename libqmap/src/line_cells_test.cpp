@@ -32,7 +32,7 @@ TEST(LineCells, NeighboursOfOneFlatSurfaceMarkNothing) {
     recordLineStyle(a, defaultStyle(), 1.0, 640, 1.0);
     recordLineStyle(b, defaultStyle(), 1.0, 640, 1.0);
     EXPECT_FALSE(0u != lineEdgeBetween(a, b));
-    EXPECT_NEAR(a.reach, 0.004 * 640, 1e-6);  // the profile's width, the widest kind
+    EXPECT_NEAR(a.reach(), 0.004 * 640, 1e-6);  // the profile's width, the widest kind
 }
 
 TEST(LineCells, ProfilesBoundariesAndDepthStepsMark) {
@@ -77,7 +77,7 @@ TEST(LineCells, QMappedLinesOutHereReachNothing) {
     LineCell a = planeCell(0, 0, 5, &kA);
     recordLineStyle(a, defaultStyle(), 1.0, 640, 0.0);
     EXPECT_TRUE(a.lined);
-    EXPECT_EQ(a.reach, 0.0f);
+    EXPECT_EQ(a.reach(), 0.0f);
 }
 
 // A disc of radius 20 px of object A, centred at (32, 32), over the background: marks lie

@@ -19,6 +19,7 @@
 #include <qmap/lines.h>
 #include <qmap/vec.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <mutex>
 #include <vector>
@@ -33,7 +34,6 @@ struct LineCell {
     bool hasNormal = false;    // hit.normal is set (a surface with lines, or a cell traced for its own sake)
     Vec3 facing{0.0};          // hasNormal: the unit normal turned toward the eye (setLineNormal)
     bool lined = false;        // the surface there draws lines (its style is the finish's)
-    float reach = 0.0f;        // lined: the widest kind's reach, pixels (0: nothing to draw here)
     float reachProfile = 0.0f;  // lined: the profile's reach, pixels
     float reachOther = 0.0f;    // lined: the wider of the inner and boundary lines' reaches
     float pairAngle = 0.0f;    // lined: radians; neighbours' normals turning by more mark an edge
@@ -45,6 +45,9 @@ struct LineCell {
     double mask = 1.0, depth = 0.0, imageWidth = 0.0;
     int records = 0;      // how many times the hit's lines were recorded (layers of a texture)
     bool direct = false;  // the pixel's colour is `light` itself, opaque: lines may be drawn over it
+
+    // lined: the widest kind's reach, pixels (0: nothing to draw here)
+    float reach() const { return reachProfile > reachOther ? reachProfile : reachOther; }
 };
 
 // What a pair of neighbouring cells may start (lineEdgeBetween's bits).
@@ -153,6 +156,16 @@ public:
 private:
     bool readyLocked(int b) const;
     bool releasableLocked(int b) const;
+    // Calls f(n) for every block n within radius() of b in the grid, b included,
+    // until f returns false; whether it went through them all.
+    template <class F>
+    bool everyAround(int b, F&& f) const {
+        const int x = b % bx_, y = b / bx_;
+        for (int j = std::max(0, y - r_); j <= std::min(by_ - 1, y + r_); ++j)
+            for (int i = std::max(0, x - r_); i <= std::min(bx_ - 1, x + r_); ++i)
+                if (!f(j * bx_ + i)) return false;
+        return true;
+    }
     mutable std::mutex m_;
     int bx_, by_, r_;
     int workers_ = 0;
