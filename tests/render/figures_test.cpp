@@ -329,6 +329,25 @@ Renders render_all(const fs::path& dir) {
   return {render_figure(s, dir, "figure", W, H), render_figure(s, dir, "light", W, H, {"Declare=Fig10_Variant=1"}),
           render_figure(s, dir, "ids", W, H, {"Declare=Fig10_Variant=2"})};
 }
+// The crossings of one object (its id colour r, g, b in `bands` light bands) in bands 1 and
+// 3 of the ink m, and what they measure, for the message (printed as "measured: ...").
+struct BandPair {
+  Crossings dark, bright;
+  std::string text;
+};
+BandPair band_pair(const std::vector<double>& m, const Renders& r, int red, int green, int blue, int bands,
+                   const fs::path& dir) {
+  BandPair p;
+  p.dark = crossings(m, band_pixels(r.ids, r.light, red, green, blue, bands, 1));
+  p.bright = crossings(m, band_pixels(r.ids, r.light, red, green, blue, bands, 3));
+  std::ostringstream t;
+  t << "band 1: " << p.dark.weight.size() << " crossings, median weight " << median_of(p.dark.weight)
+    << ", spacing " << median_of(p.dark.spacing) << "; band 3: " << p.bright.weight.size() << ", "
+    << median_of(p.bright.weight) << ", " << median_of(p.bright.spacing) << " (" << dir << ")";
+  p.text = t.str();
+  std::cout << "measured: " << p.text << "\n";
+  return p;
+}
 }  // namespace fig10
 
 // The ball adapts by its gap only (gap_base 1.8, gap_bands 5, width 0.3 in every band): on its
@@ -343,20 +362,13 @@ TEST(figures, Fig10BallAdaptsByGapOnly) {
   const Renders r = render_all(dir);
   const Image mask = render_figure("fig10_binary_textures", dir, "mask", W, H, {"Declare=Fig10_Ball=3"});
   ASSERT_TRUE(r.fig.valid() && r.light.valid() && r.ids.valid() && mask.valid());
-  const std::vector<double> m = ink_of(mask);
-  const Crossings dark = crossings(m, band_pixels(r.ids, r.light, 255, 0, 0, 5, 1));
-  const Crossings bright = crossings(m, band_pixels(r.ids, r.light, 255, 0, 0, 5, 3));
-  std::ostringstream t;
-  t << "band 1: " << dark.weight.size() << " crossings, median weight " << median_of(dark.weight)
-    << ", spacing " << median_of(dark.spacing) << "; band 3: " << bright.weight.size() << ", "
-    << median_of(bright.weight) << ", " << median_of(bright.spacing) << " (" << dir << ")";
-  std::cout << "measured: " << t.str() << "\n";
-  ASSERT_GE(dark.spacing.size(), 30u) << t.str();
-  ASSERT_GE(bright.spacing.size(), 30u) << t.str();
-  const double spacing = median_of(bright.spacing) / median_of(dark.spacing);
-  const double weight = median_of(bright.weight) / median_of(dark.weight);
-  EXPECT_GE(spacing, 1.25) << "the gap does not adapt: " << t.str();
-  EXPECT_NEAR(weight, 1.0, 0.25) << "the width adapts: " << t.str();
+  const BandPair p = band_pair(ink_of(mask), r, 255, 0, 0, 5, dir);
+  ASSERT_GE(p.dark.spacing.size(), 30u) << p.text;
+  ASSERT_GE(p.bright.spacing.size(), 30u) << p.text;
+  const double spacing = median_of(p.bright.spacing) / median_of(p.dark.spacing);
+  const double weight = median_of(p.bright.weight) / median_of(p.dark.weight);
+  EXPECT_GE(spacing, 1.25) << "the gap does not adapt: " << p.text;
+  EXPECT_NEAR(weight, 1.0, 0.25) << "the width adapts: " << p.text;
 }
 
 // The figure (Venus; the vase) adapts by its width only (width_base 1.6, width_bands 6, gap 1):
@@ -369,20 +381,13 @@ TEST(figures, Fig10VenusAdaptsByWidthOnly) {
   const fs::path dir = fresh_dir("figures", "Fig10VenusAdaptsByWidthOnly");
   const Renders r = render_all(dir);
   ASSERT_TRUE(r.fig.valid() && r.light.valid() && r.ids.valid());
-  const std::vector<double> m = ink_of(r.fig);
-  const Crossings dark = crossings(m, band_pixels(r.ids, r.light, 0, 255, 0, 6, 1));
-  const Crossings bright = crossings(m, band_pixels(r.ids, r.light, 0, 255, 0, 6, 3));
-  std::ostringstream t;
-  t << "band 1: " << dark.weight.size() << " crossings, median weight " << median_of(dark.weight)
-    << ", spacing " << median_of(dark.spacing) << "; band 3: " << bright.weight.size() << ", "
-    << median_of(bright.weight) << ", " << median_of(bright.spacing) << " (" << dir << ")";
-  std::cout << "measured: " << t.str() << "\n";
-  ASSERT_GE(dark.spacing.size(), 30u) << t.str();
-  ASSERT_GE(bright.spacing.size(), 30u) << t.str();
-  const double spacing = median_of(bright.spacing) / median_of(dark.spacing);
-  const double weight = median_of(dark.weight) / median_of(bright.weight);
-  EXPECT_GE(weight, 1.8) << "the width does not adapt: " << t.str();
-  EXPECT_NEAR(spacing, 1.0, 0.25) << "the gap adapts: " << t.str();
+  const BandPair p = band_pair(ink_of(r.fig), r, 0, 255, 0, 6, dir);
+  ASSERT_GE(p.dark.spacing.size(), 30u) << p.text;
+  ASSERT_GE(p.bright.spacing.size(), 30u) << p.text;
+  const double spacing = median_of(p.bright.spacing) / median_of(p.dark.spacing);
+  const double weight = median_of(p.dark.weight) / median_of(p.bright.weight);
+  EXPECT_GE(weight, 1.8) << "the width does not adapt: " << p.text;
+  EXPECT_NEAR(spacing, 1.0, 0.25) << "the gap adapts: " << p.text;
 }
 
 // The snowman's marks change by light band (marks "11111111", "01111111", "01111111",
