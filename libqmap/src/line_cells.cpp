@@ -11,6 +11,7 @@ namespace qmap {
 
 namespace {
 constexpr double kCellPi = 3.14159265358979323846;
+constexpr double kCellGrazing = 0.05;  // |cos| of the angle between a cell's ray and its normal
 }
 
 void recordLineStyle(LineCell& cell, const LineStyle& style, double I, double imageWidth, double mask) {
@@ -25,11 +26,11 @@ void recordLineStyle(LineCell& cell, const LineStyle& style, double I, double im
     if (cell.lined) {  // a second layer of the same texture: the wider reaches, the finer angle
         cell.reachProfile = std::max(cell.reachProfile, static_cast<float>(profile));
         cell.reachOther = std::max(cell.reachOther, static_cast<float>(other));
-        cell.pairAngle = std::min(cell.pairAngle, static_cast<float>(pair));
+        cell.cosPair = std::max(cell.cosPair, static_cast<float>(std::cos(pair)));
     } else {
         cell.reachProfile = static_cast<float>(profile);
         cell.reachOther = static_cast<float>(other);
-        cell.pairAngle = static_cast<float>(pair);
+        cell.cosPair = static_cast<float>(std::cos(pair));
     }
     cell.lined = true;
 }
@@ -50,10 +51,9 @@ unsigned lineEdgeBetween(const LineCell& a, const LineCell& b) {
     if (!a.hasNormal || !b.hasNormal) return kMayProfile | kMayOther;  // unknown: let the stencil decide
     // The pair angle of the lined cells (the finer one); the depth test with each cell's own
     // ray and footprint, as the stencil would make it from either side.
-    double angle = 0.0;
-    if (a.lined) angle = a.pairAngle;
-    if (b.lined) angle = a.lined ? std::min<double>(angle, b.pairAngle) : b.pairAngle;
-    const double cosPair = std::cos(angle);
+    double cosPair = 1.0;
+    if (a.lined) cosPair = a.cosPair;
+    if (b.lined) cosPair = a.lined ? std::max<double>(cosPair, b.cosPair) : b.cosPair;
     // The common case first: one object, both tangent planes through both points (classify's
     // continuity) and the normals within the pair angle: nothing starts here.
     if (same) {
@@ -73,16 +73,113 @@ unsigned lineEdgeBetween(const LineCell& a, const LineCell& b) {
     return m;
 }
 
+bool lineSameSide(const LineCell& a, const LineCell& s) {
+    if (a.hit.hit != s.hit.hit) return false;
+    if (!a.hit.hit) return true;  // background on both
+    if (a.hit.object != s.hit.object) return false;
+    // continuous: neither is a profile over the other (classify flags the nearer side only)
+    return !classify(a.hit, s.hit, a.direction, a.pixelWorld, -2.0).profile &&
+           !classify(s.hit, a.hit, a.direction, a.pixelWorld, -2.0).profile;
+}
+
+double lineCrossing(const LineCell& a, const LineCell& b, unsigned bits,
+                    const std::function<void(double t, LineCell& cell)>& trace) {
+    if (bits == kMayOther && a.hit.hit && b.hit.hit && a.hasNormal && b.hasNormal) {
+        // A crease or two objects meeting: where the tangent planes meet, from each point's
+        // distance to the other's plane along the ray (linear across the pair).
+        const double ca = std::fabs(glm::dot(a.facing, a.direction)), cb = std::fabs(glm::dot(b.facing, b.direction));
+        const double ea = std::fabs(glm::dot(a.hit.point - b.hit.point, b.facing)) / std::fmax(cb, 1e-6);
+        const double eb = std::fabs(glm::dot(b.hit.point - a.hit.point, a.facing)) / std::fmax(ca, 1e-6);
+        const double t = ea + eb > 0.0 ? ea / (ea + eb) : 0.5;
+        return std::clamp(t, 1.0 / 64.0, 63.0 / 64.0);
+    }
+    double lo = 0.0, hi = 1.0;
+    LineCell s;
+    for (int i = 0; i < kLineCrossingSteps; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        s = LineCell();
+        trace(mid, s);
+        (lineSameSide(a, s) ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
+void LineCrossings::reset(int x0, int y0, int w, int h, TraceCell traceCell) {
+    x0_ = x0, y0_ = y0, w_ = w, h_ = h, found_ = 0;
+    t_.assign(static_cast<size_t>(w) * h * 2, -1.0f);
+    trace_ = std::move(traceCell);
+}
+
+double LineCrossings::at(int x, int y, int dir, const LineCell& a, const LineCell& b, unsigned bits) {
+    const int i = x - x0_, j = y - y0_;
+    if (i < 0 || j < 0 || i >= w_ || j >= h_ || !trace_) return 0.5;
+    float& t = t_[(static_cast<size_t>(j) * w_ + i) * 2 + dir];
+    if (t < 0.0f) {
+        t = static_cast<float>(lineCrossing(a, b, bits, [&](double u, LineCell& c) {
+            trace_(x + (dir == 0 ? u : 0.0), y + (dir == 1 ? u : 0.0), c);
+        }));
+        ++found_;
+    }
+    return t;
+}
+
 const LineHit* LineCellView::sample(const Vec3& lateral, double pixelWorld) const {
     if (cells == nullptr || marks == nullptr || !(pixelWorld > 0.0)) return nullptr;
     const double dx = glm::dot(lateral, right) / pixelWorld, dy = -glm::dot(lateral, up) / pixelWorld;
-    if (!std::isfinite(dx) || !std::isfinite(dy)) return nullptr;
-    const int sx = x + static_cast<int>(std::lround(dx)), sy = y + static_cast<int>(std::lround(dy));
-    if (sx - 1 < x0 || sy - 1 < y0 || sx + 1 >= x0 + w || sy + 1 >= y0 + h) return nullptr;
-    if (marks->anyMarkWithin(sx, sy, 1)) return nullptr;  // an edge may lie between: trace it
-    const LineCell& c = *cells[static_cast<size_t>(sy - y0) * w + (sx - x0)];
-    if (c.hit.hit && !c.hasNormal) return nullptr;  // a surface without lines: its normal is unknown
-    return &c.hit;
+    if (!std::isfinite(dx) || !std::isfinite(dy) || std::fabs(dx) > w || std::fabs(dy) > h) return nullptr;
+    const double sx = x + dx, sy = y + dy;
+    const int i0 = static_cast<int>(std::floor(sx)), j0 = static_cast<int>(std::floor(sy));
+    if (i0 < x0 || j0 < y0 || i0 + 1 >= x0 + w || j0 + 1 >= y0 + h) return nullptr;
+    const double u = sx - i0, v = sy - j0;
+    // the square's corners, in order around it, and its sides: corner k to corner k + 1
+    const int ci[4] = {i0, i0 + 1, i0 + 1, i0}, cj[4] = {j0, j0, j0 + 1, j0 + 1};
+    const double cu[4] = {0.0, 1.0, 1.0, 0.0}, cv[4] = {0.0, 0.0, 1.0, 1.0};
+    auto cell = [&](int k) -> const LineCell& { return *cells[static_cast<size_t>(cj[k] - y0) * w + (ci[k] - x0)]; };
+    const unsigned side[4] = {marks->pair(i0, j0, 0), marks->pair(i0 + 1, j0, 1), marks->pair(i0, j0 + 1, 0),
+                              marks->pair(i0, j0, 1)};
+    const int n = (side[0] != 0) + (side[1] != 0) + (side[2] != 0) + (side[3] != 0);
+    auto stand = [](const LineCell& c) -> const LineHit* {
+        return c.hit.hit && !c.hasNormal ? nullptr : &c.hit;  // a surface without lines: its normal is unknown
+    };
+    if (n == 0) return stand(cell((u < 0.5 ? (v < 0.5 ? 0 : 3) : (v < 0.5 ? 1 : 2))));
+    if (n != 2 || crossings == nullptr) return nullptr;
+    // a surface seen edge-on (a floor near its horizon): the stencil's rays, parallel to the
+    // pixel's, see it otherwise than the camera rays the crossings come from, so trace them
+    for (int k = 0; k < 4; ++k) {
+        const LineCell& c = cell(k);
+        if (c.hit.hit && c.hasNormal && std::fabs(glm::dot(c.facing, c.direction)) < kCellGrazing) return nullptr;
+    }
+    // one edge through the square: the corners on either side, and the crossings on the two marked sides
+    int group[4] = {0, 0, 0, 0};
+    for (int k = 1; k < 4; ++k) group[k] = group[k - 1] ^ (side[k - 1] != 0 ? 1 : 0);
+    double pu[2], pv[2];
+    int m = 0;
+    for (int k = 0; k < 4; ++k) {
+        if (side[k] == 0) continue;
+        // the pair runs from its upper or left cell to the other: corners 0->1, 1->2, 3->2, 0->3
+        const int from = k == 2 ? 3 : (k == 3 ? 0 : k), to = k == 2 ? 2 : (k == 3 ? 3 : k + 1);
+        const double t = crossings->at(ci[from], cj[from], k % 2, cell(from), cell(to), side[k]);
+        pu[m] = cu[from] + t * (cu[to] - cu[from]);
+        pv[m] = cv[from] + t * (cv[to] - cv[from]);
+        ++m;
+    }
+    auto across = [&](double qu, double qv) { return (pu[1] - pu[0]) * (qv - pv[0]) - (pv[1] - pv[0]) * (qu - pu[0]); };
+    const double s = across(u, v);
+    if (s == 0.0) return nullptr;  // on the edge
+    int best = -1;
+    double bestD = 0.0;
+    for (int k = 0; k < 4; ++k) {
+        const double sk = across(cu[k], cv[k]);
+        if (sk == 0.0 || (sk > 0.0) != (s > 0.0)) continue;  // the other side
+        const double d = (cu[k] - u) * (cu[k] - u) + (cv[k] - v) * (cv[k] - v);
+        if (best < 0 || d < bestD) best = k, bestD = d;
+    }
+    if (best < 0) return nullptr;
+    for (int k = 0; k < 4; ++k) {  // the segment parts the corners as the marked sides do
+        const double sk = across(cu[k], cv[k]);
+        if (sk != 0.0 && ((sk > 0.0) == (s > 0.0)) != (group[k] == group[best])) return nullptr;
+    }
+    return stand(cell(best));
 }
 
 bool LineEdgeWindow::anyMarkWithin(int x, int y, int half, unsigned bits) const {

@@ -62,7 +62,7 @@ TEST(LineCells, NormalsTurningFasterThanThePairAngleMark) {
     // crease 60 degrees, reach 2.56 px: the pair angle is 60 / 3.56 = 16.9 degrees
     LineCell a = planeCell(0, 0, 5, &kA);
     recordLineStyle(a, defaultStyle(), 1.0, 640, 1.0);
-    EXPECT_NEAR(a.pairAngle * 180.0 / 3.14159265358979, 60.0 / (0.004 * 640 + 1.0), 1e-3);
+    EXPECT_NEAR(std::acos(a.cosPair) * 180.0 / 3.14159265358979, 60.0 / (0.004 * 640 + 1.0), 1e-2);
     auto turned = [&](double degrees) {
         const double t = degrees * 3.14159265358979 / 180.0;
         LineCell b = planeCell(0.01, 0, 5, &kA, Vec3(std::sin(t), 0, -std::cos(t)));
@@ -133,8 +133,11 @@ TEST(LineCells, ViewTakesASampleFromItsCellWhereNoEdgeIsNear) {
     const LineHit* h = v.sample(Vec3(3 * pw, 2 * pw, 0), pw);
     ASSERT_NE(h, nullptr);
     EXPECT_EQ(h->point, cells[30 * W + 35].hit.point);
-    // near the rim (the disc's top at row 12): an edge may lie between, so trace the ray
-    EXPECT_EQ(v.sample(Vec3(0, 20 * pw, 0), pw), nullptr);
+    // between rows 11 and 12, across the rim (the disc's top at row 12): with no
+    // crossings to place the edge, the ray is traced
+    EXPECT_EQ(v.sample(Vec3(0, 20.5 * pw, 0), pw), nullptr);
+    // on row 12, the disc's: the cell stands for it
+    ASSERT_NE(v.sample(Vec3(0, 20 * pw, 0), pw), nullptr);
     // outside the disc, away from the rim: a miss that stands for the sample
     v.x = 4, v.y = 4;
     const LineHit* m = v.sample(Vec3(pw, 0, 0), pw);
@@ -142,6 +145,87 @@ TEST(LineCells, ViewTakesASampleFromItsCellWhereNoEdgeIsNear) {
     EXPECT_FALSE(m->hit);
     // off the window: traced
     EXPECT_EQ(v.sample(Vec3(-10 * pw, 0, 0), pw), nullptr);
+}
+
+// A half plane whose edge runs down the image at x = 10.3 (pixel centres at whole x):
+// the cell of image point (x, y), with lines.
+LineCell halfPlaneCell(double x, double y) {
+    LineCell c;
+    if (x < 10.3) {
+        c = planeCell(x * 0.01, -y * 0.01, 5, &kA);
+        recordLineStyle(c, defaultStyle(), 1.0, 640, 1.0);
+    } else {
+        c.direction = Vec3(0, 0, 1);
+        c.pixelWorld = 0.01;
+    }
+    return c;
+}
+
+// A profile's crossing is found by bisection with camera rays between the two pixels; a
+// crease's where the tangent planes meet, with none.
+TEST(LineCells, CrossingsLieWhereTheEdgeIs) {
+    int rays = 0;
+    const double t = lineCrossing(halfPlaneCell(10, 4), halfPlaneCell(11, 4), kMayProfile, [&](double u, LineCell& c) {
+        ++rays;
+        c = halfPlaneCell(10 + u, 4);
+    });
+    EXPECT_EQ(rays, kLineCrossingSteps);
+    EXPECT_NEAR(t, 0.3, 1.0 / (1 << (kLineCrossingSteps + 1)));
+    // a roof: z = 5 + 0.02 |x - 10.3| (pixels of 0.01), its ridge between pixels 10 and 11
+    auto roof = [](double x) {
+        const double s = x < 10.3 ? -2.0 : 2.0;  // dz/dx in world units
+        LineCell c = planeCell(x * 0.01, 0, 5 + 0.02 * std::fabs(x - 10.3), &kA, Vec3(s, 0, -1));
+        recordLineStyle(c, defaultStyle(), 1.0, 640, 1.0);
+        return c;
+    };
+    const unsigned m = lineEdgeBetween(roof(10), roof(11));
+    ASSERT_EQ(m, kMayOther) << "a crease, not a profile";
+    const double r = lineCrossing(roof(10), roof(11), m, [&](double, LineCell&) { ++rays; });
+    EXPECT_EQ(rays, kLineCrossingSteps) << "no ray for a crease";
+    EXPECT_NEAR(r, 0.3, 0.01);
+}
+
+// A stencil sample in a square of four cells that one edge crosses stands for the cell
+// on its side of the edge, nearest to it; the crossing is found once for every sample.
+TEST(LineCells, ViewSamplesAcrossAnEdgeFromTheCellOnTheirSide) {
+    const int W = 24, H = 24;
+    std::vector<LineCell> cells(W * H);
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) cells[y * W + x] = halfPlaneCell(x, y);
+    LineEdgeWindow win;
+    win.build(0, 0, W, H, [&](int x, int y) -> const LineCell& { return cells[y * W + x]; });
+    ASSERT_EQ(win.pair(10, 5, 0), kMayProfile);
+    ASSERT_EQ(win.pair(10, 5, 1), 0u);
+    std::vector<const LineCell*> ptrs(W * H);
+    for (int i = 0; i < W * H; ++i) ptrs[i] = &cells[i];
+    int rays = 0;
+    LineCrossings crossings;
+    crossings.reset(0, 0, W, H, [&](double x, double y, LineCell& c) {
+        ++rays;
+        c = halfPlaneCell(x, y);
+    });
+    LineCellView v;
+    v.cells = ptrs.data();
+    v.w = W, v.h = H, v.marks = &win, v.crossings = &crossings, v.x = 8, v.y = 12;
+    const double pw = 0.01;
+    const LineHit* in = v.sample(Vec3(2.2 * pw, -0.3 * pw, 0), pw);  // x 10.2, y 12.3: on the plane
+    ASSERT_NE(in, nullptr);
+    EXPECT_TRUE(in->hit);
+    EXPECT_EQ(in->point, cells[12 * W + 10].hit.point);
+    const LineHit* out = v.sample(Vec3(2.45 * pw, 0.4 * pw, 0), pw);  // x 10.45, y 11.6: past the edge
+    ASSERT_NE(out, nullptr);
+    EXPECT_FALSE(out->hit);
+    EXPECT_EQ(crossings.found(), 3) << "rows 11, 12 and 13's crossings";
+    EXPECT_EQ(rays, 3 * kLineCrossingSteps);
+    v.sample(Vec3(2.1 * pw, 0.2 * pw, 0), pw);
+    EXPECT_EQ(rays, 3 * kLineCrossingSteps) << "found once";
+    // without crossings a square that an edge crosses is traced
+    v.crossings = nullptr;
+    EXPECT_EQ(v.sample(Vec3(2.2 * pw, -0.3 * pw, 0), pw), nullptr);
+    // a square the edge does not cross stands for its nearest cell, however near the edge
+    const LineHit* near = v.sample(Vec3(1.6 * pw, 0, 0), pw);  // x 9.6
+    ASSERT_NE(near, nullptr);
+    EXPECT_EQ(near->point, cells[12 * W + 10].hit.point);
 }
 
 TEST(LineBlockGate, ABlockIsReadyWhenItsNeighboursAreRendered) {

@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <vector>
 
@@ -36,7 +37,7 @@ struct LineCell {
     bool lined = false;        // the surface there draws lines (its style is the finish's)
     float reachProfile = 0.0f;  // lined: the profile's reach, pixels
     float reachOther = 0.0f;    // lined: the wider of the inner and boundary lines' reaches
-    float pairAngle = 0.0f;    // lined: radians; neighbours' normals turning by more mark an edge
+    float cosPair = 1.0f;      // lined: cos of the pair angle; neighbours' normals turning by more mark an edge
     // What drawLines needs to draw the lines later without tracing the pixel again
     // (lined, one record): the style, the light it draws over, the Q-mapped lines'
     // mask, the ray's length to the hit and the image's width in the ray's pixels.
@@ -81,13 +82,21 @@ public:
     void build(int x0, int y0, int w, int h, CellAt&& cellAt) {
         x0_ = x0, y0_ = y0, w_ = w, h_ = h;
         marks_.assign(static_cast<size_t>(w) * h, 0);
+        pairs_.assign(static_cast<size_t>(w) * h, 0);
         for (int j = 0; j < h; ++j)
             for (int i = 0; i < w; ++i) {
                 const LineCell& c = cellAt(x0 + i, y0 + j);
+                const size_t n = static_cast<size_t>(j) * w + i;
                 if (i + 1 < w)
-                    if (const unsigned m = lineEdgeBetween(c, cellAt(x0 + i + 1, y0 + j))) mark(i, j, m), mark(i + 1, j, m);
+                    if (const unsigned m = lineEdgeBetween(c, cellAt(x0 + i + 1, y0 + j))) {
+                        mark(i, j, m), mark(i + 1, j, m);
+                        pairs_[n] |= static_cast<uint8_t>(m);
+                    }
                 if (j + 1 < h)
-                    if (const unsigned m = lineEdgeBetween(c, cellAt(x0 + i, y0 + j + 1))) mark(i, j, m), mark(i, j + 1, m);
+                    if (const unsigned m = lineEdgeBetween(c, cellAt(x0 + i, y0 + j + 1))) {
+                        mark(i, j, m), mark(i, j + 1, m);
+                        pairs_[n] |= static_cast<uint8_t>(m << 2);
+                    }
             }
         for (int b = 0; b < 2; ++b) {
             std::vector<int32_t>& s = sums_[b];
@@ -102,25 +111,70 @@ public:
     // window) of pixel (x, y).
     bool anyMarkWithin(int x, int y, int half, unsigned bits = kMayProfile | kMayOther) const;
     int marked() const;  // how many cells are marked
+    // lineEdgeBetween's bits of the pair from (x, y) to its right neighbour (dir 0)
+    // or to the one below it (dir 1); 0 outside the window.
+    unsigned pair(int x, int y, int dir) const {
+        const int i = x - x0_, j = y - y0_;
+        if (i < 0 || j < 0 || i >= w_ || j >= h_) return 0;
+        return (pairs_[static_cast<size_t>(j) * w_ + i] >> (2 * dir)) & 3u;
+    }
 
 private:
     void mark(int i, int j, unsigned m) { marks_[static_cast<size_t>(j) * w_ + i] |= static_cast<uint8_t>(m); }
     size_t at(int i, int j) const { return static_cast<size_t>(j) * (w_ + 1) + i; }
     int x0_ = 0, y0_ = 0, w_ = 0, h_ = 0;
     std::vector<uint8_t> marks_;
+    std::vector<uint8_t> pairs_;    // per cell: its right pair's bits, and its lower pair's << 2
     std::vector<int32_t> sums_[2];  // per bit
 };
 
+// Where an edge crosses a marked pair of neighbouring cells a and b, as t in (0, 1)
+// from a's pixel centre to b's. A profile, or a pair whose normals are not both
+// known, is found by bisection: kLineCrossingSteps camera rays through points
+// between the two pixels (trace(t) gives the cell there), each deciding which
+// side the point is on (the side of a: the same surface as a, continuous with it);
+// t is the last interval's middle, within 1 / 2^(steps + 1) of a pixel. An inner or a
+// boundary line between two hits whose normals are known (a crease, or two objects
+// meeting) lies where the two tangent planes meet: no ray is traced.
+constexpr int kLineCrossingSteps = 3;
+double lineCrossing(const LineCell& a, const LineCell& b, unsigned bits,
+                    const std::function<void(double t, LineCell& cell)>& trace);
+// Whether cell s is on a's side of an edge: both miss, or s is the same object's
+// surface as a, continuous with a's tangent plane (classify flags no profile).
+bool lineSameSide(const LineCell& a, const LineCell& s);
+
+// A window's crossings (lineCrossing), each found once, when a stencil sample first
+// needs it. traceCell(x, y, cell) traces the camera ray through image point (x, y)
+// (pixel centres at whole coordinates) and fills its cell as for a pixel.
+class LineCrossings {
+public:
+    using TraceCell = std::function<void(double x, double y, LineCell& cell)>;
+    void reset(int x0, int y0, int w, int h, TraceCell traceCell);
+    // The crossing of the pair from (x, y) to its right (dir 0) or lower (dir 1)
+    // neighbour, cells a and b, with lineEdgeBetween's bits.
+    double at(int x, int y, int dir, const LineCell& a, const LineCell& b, unsigned bits);
+    int found() const { return found_; }  // crossings found so far
+
+private:
+    int x0_ = 0, y0_ = 0, w_ = 0, h_ = 0, found_ = 0;
+    std::vector<float> t_;  // two per cell, negative: not found yet
+    TraceCell trace_;
+};
+
 // The cells around one pixel, for its stencil: a stencil sample offset across the
-// pixel's ray by `lateral` (world units) lands near the cell at that offset on the
-// image (lateral over the pixel's footprint, along the camera's right and up). Where
-// no mark lies within a pixel of that cell, nothing starts between the sample and
-// the cell, and the cell's hit stands for the sample's; elsewhere sample() gives
-// null and the renderer traces the ray.
+// pixel's ray by `lateral` (world units) lands at that offset on the image (lateral
+// over the pixel's footprint, along the camera's right and up), in the square of four
+// pixel centres around it. Where no pair of those four cells is marked, nothing starts
+// between the sample and the nearest of them, whose hit stands for the sample's.
+// Where two of the square's sides are marked (one edge through it), the edge runs
+// between their crossings (LineCrossings): the nearest cell on the sample's side
+// stands for it. Elsewhere (an edge's corner or end, a surface whose normal the cells
+// do not know, the window's rim) sample() gives null and the renderer traces the ray.
 struct LineCellView {
     const LineCell* const* cells = nullptr;  // the window's cells, row by row
     int x0 = 0, y0 = 0, w = 0, h = 0;        // the window (image pixels)
     const LineEdgeWindow* marks = nullptr;
+    LineCrossings* crossings = nullptr;      // null: a square with a marked pair is traced
     int x = 0, y = 0;                        // the pixel
     Vec3 right{1.0, 0.0, 0.0}, up{0.0, 1.0, 0.0};  // unit; image rows grow downward
 
