@@ -16,21 +16,26 @@ constexpr double kCellGrazing = 0.05;  // |cos| of the angle between a cell's ra
 
 void recordLineStyle(LineCell& cell, const LineStyle& style, double I, double imageWidth, double mask) {
     double profile = style.radiusPixels(LineKind::Profile, I, imageWidth);
-    double other = std::max(style.radiusPixels(LineKind::Inner, I, imageWidth),
-                            style.radiusPixels(LineKind::Boundary, I, imageWidth));
+    const double inner = style.radiusPixels(LineKind::Inner, I, imageWidth);
+    double other = std::max(inner, style.radiusPixels(LineKind::Boundary, I, imageWidth));
     if (!(mask > 0.0)) profile = other = 0.0;  // Q-mapped lines out here: nothing is drawn at this pixel
     const double reach = std::max(profile, other);  // the widest kind's
     const double angle = style.params().creaseAngle * kCellPi / 180.0;
-    // the inner line's own reach (as wide as the boundary's or narrower) over which it turns
-    const double pair = angle / (std::max(reach, style.radiusPixels(LineKind::Inner, I, imageWidth)) + 1.0);
+    // the inner line's own reach (as wide as the boundary's or narrower) over which it turns;
+    // its cos is kept from the thread's last cell, which mostly has the same (a line's width
+    // adapts to the light in bands)
+    const double pair = angle / (std::max(reach, inner) + 1.0);
+    thread_local double lastPair = 0.0;
+    thread_local float lastCos = 1.0f;
+    if (pair != lastPair) lastPair = pair, lastCos = static_cast<float>(std::cos(pair));
     if (cell.lined) {  // a second layer of the same texture: the wider reaches, the finer angle
         cell.reachProfile = std::max(cell.reachProfile, static_cast<float>(profile));
         cell.reachOther = std::max(cell.reachOther, static_cast<float>(other));
-        cell.cosPair = std::max(cell.cosPair, static_cast<float>(std::cos(pair)));
+        cell.cosPair = std::max(cell.cosPair, lastCos);
     } else {
         cell.reachProfile = static_cast<float>(profile);
         cell.reachOther = static_cast<float>(other);
-        cell.cosPair = static_cast<float>(std::cos(pair));
+        cell.cosPair = lastCos;
     }
     cell.lined = true;
 }
@@ -107,6 +112,7 @@ double lineCrossing(const LineCell& a, const LineCell& b, unsigned bits,
 void LineCrossings::reset(int x0, int y0, int w, int h, TraceCell traceCell) {
     x0_ = x0, y0_ = y0, w_ = w, h_ = h, found_ = 0;
     t_.assign(static_cast<size_t>(w) * h * 2, -1.0f);
+    splits_.assign(static_cast<size_t>(w) * h, LineSplit());
     trace_ = std::move(traceCell);
 }
 
@@ -123,63 +129,82 @@ double LineCrossings::at(int x, int y, int dir, const LineCell& a, const LineCel
     return t;
 }
 
+namespace {
+const double kCornerU[4] = {0.0, 1.0, 1.0, 0.0}, kCornerV[4] = {0.0, 0.0, 1.0, 1.0};
+
+// A square's split: where the edge crosses its two marked sides (`sides`' bits), and which
+// corners lie on either side of the segment between; state -1 where the segment does not
+// part the corners as the marked sides do (the square is not one edge's), or a corner is
+// a surface seen edge-on (a floor near its horizon: the stencil's rays, parallel to the
+// pixel's, see it otherwise than the camera rays the crossings come from).
+void makeSplit(LineSplit& sp, const LineCell* const corner[4], unsigned sides, const LineEdgeWindow& marks,
+               LineCrossings& crossings, int i0, int j0) {
+    sp.state = -1;
+    for (int k = 0; k < 4; ++k) {
+        const LineCell& c = *corner[k];
+        if (c.hit.hit && c.hasNormal && std::fabs(glm::dot(c.facing, c.direction)) < kCellGrazing) return;
+    }
+    int m = 0;
+    for (int k = 0; k < 4; ++k) {
+        if (!((sides >> k) & 1u)) continue;
+        // the pair runs from its upper or left cell to the other: corners 0->1, 1->2, 3->2, 0->3
+        const int from = k == 2 ? 3 : (k == 3 ? 0 : k), to = k == 2 ? 2 : (k == 3 ? 3 : k + 1);
+        const int fx = i0 + (from == 1 || from == 2), fy = j0 + (from >= 2);
+        const double t = crossings.at(fx, fy, k % 2, *corner[from], *corner[to], marks.pair(fx, fy, k % 2));
+        sp.u[m] = static_cast<float>(kCornerU[from] + t * (kCornerU[to] - kCornerU[from]));
+        sp.v[m] = static_cast<float>(kCornerV[from] + t * (kCornerV[to] - kCornerV[from]));
+        ++m;
+    }
+    int group = 0;  // corner k's group flips across each marked side on the way round
+    unsigned inGroup = 1u;  // corner 0's group
+    for (int k = 1; k < 4; ++k) {
+        group ^= (sides >> (k - 1)) & 1u;
+        if (group == 0) inGroup |= 1u << k;
+    }
+    sp.positive = 0;
+    for (int k = 0; k < 4; ++k) {
+        const double a = (sp.u[1] - sp.u[0]) * (kCornerV[k] - sp.v[0]) - (sp.v[1] - sp.v[0]) * (kCornerU[k] - sp.u[0]);
+        if (a == 0.0) return;  // a crossing at a corner
+        if (a > 0.0) sp.positive |= static_cast<uint8_t>(1u << k);
+    }
+    if (sp.positive != inGroup && sp.positive != (~inGroup & 15u)) return;
+    sp.state = 1;
+}
+}  // namespace
+
 const LineHit* LineCellView::sample(const Vec3& lateral, double pixelWorld) const {
     if (cells == nullptr || marks == nullptr || !(pixelWorld > 0.0)) return nullptr;
-    const double dx = glm::dot(lateral, right) / pixelWorld, dy = -glm::dot(lateral, up) / pixelWorld;
-    if (!std::isfinite(dx) || !std::isfinite(dy) || std::fabs(dx) > w || std::fabs(dy) > h) return nullptr;
-    const double sx = x + dx, sy = y + dy;
-    const int i0 = static_cast<int>(std::floor(sx)), j0 = static_cast<int>(std::floor(sy));
-    if (i0 < x0 || j0 < y0 || i0 + 1 >= x0 + w || j0 + 1 >= y0 + h) return nullptr;
+    const double inv = 1.0 / pixelWorld;
+    const double sx = x + glm::dot(lateral, right) * inv, sy = y - glm::dot(lateral, up) * inv;
+    if (!(sx >= x0 && sy >= y0 && sx < x0 + w - 1 && sy < y0 + h - 1)) return nullptr;  // NaN too
+    int i0 = static_cast<int>(sx), j0 = static_cast<int>(sy);
+    if (i0 > sx) --i0;  // floor, for the window's negative coordinates
+    if (j0 > sy) --j0;
     const double u = sx - i0, v = sy - j0;
-    // the square's corners, in order around it, and its sides: corner k to corner k + 1
-    const int ci[4] = {i0, i0 + 1, i0 + 1, i0}, cj[4] = {j0, j0, j0 + 1, j0 + 1};
-    const double cu[4] = {0.0, 1.0, 1.0, 0.0}, cv[4] = {0.0, 0.0, 1.0, 1.0};
-    auto cell = [&](int k) -> const LineCell& { return *cells[static_cast<size_t>(cj[k] - y0) * w + (ci[k] - x0)]; };
-    const unsigned side[4] = {marks->pair(i0, j0, 0), marks->pair(i0 + 1, j0, 1), marks->pair(i0, j0 + 1, 0),
-                              marks->pair(i0, j0, 1)};
-    const int n = (side[0] != 0) + (side[1] != 0) + (side[2] != 0) + (side[3] != 0);
+    const LineCell* const* row = cells + static_cast<size_t>(j0 - y0) * w + (i0 - x0);
+    const LineCell* const corner[4] = {row[0], row[1], row[w + 1], row[w]};  // around the square
     auto stand = [](const LineCell& c) -> const LineHit* {
         return c.hit.hit && !c.hasNormal ? nullptr : &c.hit;  // a surface without lines: its normal is unknown
     };
-    if (n == 0) return stand(cell((u < 0.5 ? (v < 0.5 ? 0 : 3) : (v < 0.5 ? 1 : 2))));
-    if (n != 2 || crossings == nullptr) return nullptr;
-    // a surface seen edge-on (a floor near its horizon): the stencil's rays, parallel to the
-    // pixel's, see it otherwise than the camera rays the crossings come from, so trace them
-    for (int k = 0; k < 4; ++k) {
-        const LineCell& c = cell(k);
-        if (c.hit.hit && c.hasNormal && std::fabs(glm::dot(c.facing, c.direction)) < kCellGrazing) return nullptr;
-    }
-    // one edge through the square: the corners on either side, and the crossings on the two marked sides
-    int group[4] = {0, 0, 0, 0};
-    for (int k = 1; k < 4; ++k) group[k] = group[k - 1] ^ (side[k - 1] != 0 ? 1 : 0);
-    double pu[2], pv[2];
-    int m = 0;
-    for (int k = 0; k < 4; ++k) {
-        if (side[k] == 0) continue;
-        // the pair runs from its upper or left cell to the other: corners 0->1, 1->2, 3->2, 0->3
-        const int from = k == 2 ? 3 : (k == 3 ? 0 : k), to = k == 2 ? 2 : (k == 3 ? 3 : k + 1);
-        const double t = crossings->at(ci[from], cj[from], k % 2, cell(from), cell(to), side[k]);
-        pu[m] = cu[from] + t * (cu[to] - cu[from]);
-        pv[m] = cv[from] + t * (cv[to] - cv[from]);
-        ++m;
-    }
-    auto across = [&](double qu, double qv) { return (pu[1] - pu[0]) * (qv - pv[0]) - (pv[1] - pv[0]) * (qu - pu[0]); };
-    const double s = across(u, v);
-    if (s == 0.0) return nullptr;  // on the edge
+    const unsigned sides = marks->square(i0, j0);
+    if (sides == 0) return stand(*corner[u < 0.5 ? (v < 0.5 ? 0 : 3) : (v < 0.5 ? 1 : 2)]);
+    // one edge through the square (two marked sides): the nearest corner on the sample's side
+    if (crossings == nullptr || (sides != 3u && sides != 5u && sides != 6u && sides != 9u && sides != 10u && sides != 12u))
+        return nullptr;
+    LineSplit& sp = crossings->split(i0, j0);
+    if (sp.state == 0) makeSplit(sp, corner, sides, *marks, *crossings, i0, j0);
+    if (sp.state < 0) return nullptr;
+    const double a = (sp.u[1] - sp.u[0]) * (v - sp.v[0]) - (sp.v[1] - sp.v[0]) * (u - sp.u[0]);
+    if (a == 0.0) return nullptr;  // on the edge
+    const unsigned side = a > 0.0 ? sp.positive : (~sp.positive & 15u);
     int best = -1;
     double bestD = 0.0;
     for (int k = 0; k < 4; ++k) {
-        const double sk = across(cu[k], cv[k]);
-        if (sk == 0.0 || (sk > 0.0) != (s > 0.0)) continue;  // the other side
-        const double d = (cu[k] - u) * (cu[k] - u) + (cv[k] - v) * (cv[k] - v);
+        if (!((side >> k) & 1u)) continue;
+        const double d = (kCornerU[k] - u) * (kCornerU[k] - u) + (kCornerV[k] - v) * (kCornerV[k] - v);
         if (best < 0 || d < bestD) best = k, bestD = d;
     }
-    if (best < 0) return nullptr;
-    for (int k = 0; k < 4; ++k) {  // the segment parts the corners as the marked sides do
-        const double sk = across(cu[k], cv[k]);
-        if (sk != 0.0 && ((sk > 0.0) == (s > 0.0)) != (group[k] == group[best])) return nullptr;
-    }
-    return stand(cell(best));
+    return best < 0 ? nullptr : stand(*corner[best]);
 }
 
 bool LineEdgeWindow::anyMarkWithin(int x, int y, int half, unsigned bits) const {

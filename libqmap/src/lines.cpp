@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace qmap {
 
@@ -138,11 +139,10 @@ LineFlags classify(const LineHit& c, const LineHit& s, const Vec3& d, double r, 
     const Vec3 nc = lineUnitToward(c.normal, d), ns = lineUnitToward(s.normal, d);
     const Vec3 diff = s.point - c.point;
     const double depth = glm::dot(diff, d);  // > 0: the stencil's surface is farther
-    const double lateral = glm::length(diff - depth * d);
     const double tol = kContinuity * r;
     const bool planes = std::fabs(glm::dot(diff, nc)) <= tol && std::fabs(glm::dot(diff, ns)) <= tol;
-    const double allowed = tol + std::fmax(lineSlope(nc, d), lineSlope(ns, d)) * lateral;
-    const bool continuous = planes || std::fabs(depth) <= allowed;
+    const bool continuous =
+        planes || std::fabs(depth) <= tol + std::fmax(lineSlope(nc, d), lineSlope(ns, d)) * glm::length(diff - depth * d);
     if (!continuous) {
         f.profile = depth > 0.0;  // drawn on the near side only
         return f;
@@ -174,8 +174,30 @@ RingFrame ringFrame(const Vec3& d) {
     return f;
 }
 
+namespace {
+double ringAngle(int j, int K) { return 2.0 * kLinePi * (static_cast<double>(j) + 0.5) / static_cast<double>(K); }
+
+// cos and sin of every ring's angles, for rings of up to kMaxLineSamples (made once)
+struct RingTables {
+    std::vector<double> c, s;  // ring K's sample j at K * (K - 1) / 2 + j
+    RingTables() {
+        for (int K = 1; K <= kMaxLineSamples; ++K)
+            for (int j = 0; j < K; ++j) c.push_back(std::cos(ringAngle(j, K))), s.push_back(std::sin(ringAngle(j, K)));
+    }
+};
+const RingTables& ringTables() {
+    static const RingTables t;
+    return t;
+}
+}  // namespace
+
 Vec3 ringOffset(const RingFrame& f, int j, int K) {
-    const double phi = 2.0 * kLinePi * (static_cast<double>(j) + 0.5) / static_cast<double>(K);
+    if (K >= 1 && K <= kMaxLineSamples && j >= 0 && j < K) {
+        const RingTables& t = ringTables();
+        const size_t at = static_cast<size_t>(K) * (K - 1) / 2 + j;
+        return f.u * t.c[at] + f.v * t.s[at];
+    }
+    const double phi = ringAngle(j, K);
     return f.u * std::cos(phi) + f.v * std::sin(phi);
 }
 
@@ -199,19 +221,11 @@ LineStyle::LineStyle(const LineStyleParams& params) : params_(params) {
     if (!problems.empty()) throw std::invalid_argument(sentences(problems));
     samples_ = static_cast<int>(params_.samples);
     cosCrease_ = std::cos(params_.creaseAngle * kLinePi / 180.0);
-    for (int k = 0; k < kLineKinds; ++k)
-        width_[k] = AdaptiveTable(params_.kind(static_cast<LineKind>(k)).width, AdaptiveTable::Sign::Down);
-}
-
-bool LineStyle::enabled(LineKind k) const {
-    const LineKindParams& p = params_.kind(k);
-    return p.enabled && p.width.value > 0.0;
-}
-
-double LineStyle::radiusPixels(LineKind k, double I, double imageWidth) const {
-    if (!enabled(k)) return 0.0;
-    const double w = width_[static_cast<int>(k)].at(I) * imageWidth;  // Eq. 9, in pixels
-    return k == LineKind::Profile ? w : 0.5 * w;
+    for (int k = 0; k < kLineKinds; ++k) {
+        const LineKindParams& p = params_.kind(static_cast<LineKind>(k));
+        width_[k] = AdaptiveTable(p.width, AdaptiveTable::Sign::Down);
+        on_[k] = p.enabled && p.width.value > 0.0;
+    }
 }
 
 double LineStyle::maxRadiusFraction() const {

@@ -98,6 +98,13 @@ public:
                         pairs_[n] |= static_cast<uint8_t>(m << 2);
                     }
             }
+        squares_.assign(static_cast<size_t>(w) * h, 0);
+        for (int j = 0; j + 1 < h; ++j)
+            for (int i = 0; i + 1 < w; ++i) {
+                const size_t n = static_cast<size_t>(j) * w + i;
+                squares_[n] = static_cast<uint8_t>(((pairs_[n] & 3u) != 0) | (((pairs_[n + 1] >> 2) != 0) << 1) |
+                                                   (((pairs_[n + w] & 3u) != 0) << 2) | (((pairs_[n] >> 2) != 0) << 3));
+            }
         for (int b = 0; b < 2; ++b) {
             std::vector<int32_t>& s = sums_[b];
             s.assign(static_cast<size_t>(w + 1) * (h + 1), 0);
@@ -118,6 +125,13 @@ public:
         if (i < 0 || j < 0 || i >= w_ || j >= h_) return 0;
         return (pairs_[static_cast<size_t>(j) * w_ + i] >> (2 * dir)) & 3u;
     }
+    // The marked sides of the square of cells (x, y), (x + 1, y), (x + 1, y + 1), (x, y + 1):
+    // bit k for the side from corner k to corner k + 1 (top, right, bottom, left).
+    unsigned square(int x, int y) const {
+        const int i = x - x0_, j = y - y0_;
+        if (i < 0 || j < 0 || i >= w_ || j >= h_) return 0;
+        return squares_[static_cast<size_t>(j) * w_ + i];
+    }
 
 private:
     void mark(int i, int j, unsigned m) { marks_[static_cast<size_t>(j) * w_ + i] |= static_cast<uint8_t>(m); }
@@ -125,6 +139,7 @@ private:
     int x0_ = 0, y0_ = 0, w_ = 0, h_ = 0;
     std::vector<uint8_t> marks_;
     std::vector<uint8_t> pairs_;    // per cell: its right pair's bits, and its lower pair's << 2
+    std::vector<uint8_t> squares_;  // per cell: the marked sides of the square it is the top left of
     std::vector<int32_t> sums_[2];  // per bit
 };
 
@@ -146,6 +161,15 @@ bool lineSameSide(const LineCell& a, const LineCell& s);
 // A window's crossings (lineCrossing), each found once, when a stencil sample first
 // needs it. traceCell(x, y, cell) traces the camera ray through image point (x, y)
 // (pixel centres at whole coordinates) and fills its cell as for a pixel.
+// How one edge parts a square of four cells (LineCellView::sample): the edge's crossings
+// on the square's two marked sides (square coordinates, corner 0 at (0, 0), corner 2 at
+// (1, 1)) and the corners on the positive side of the segment between them.
+struct LineSplit {
+    float u[2] = {0.0f, 0.0f}, v[2] = {0.0f, 0.0f};
+    uint8_t positive = 0;  // bit k: corner k
+    int8_t state = 0;      // 0: not made yet; 1: one edge; -1: the square's samples are traced
+};
+
 class LineCrossings {
 public:
     using TraceCell = std::function<void(double x, double y, LineCell& cell)>;
@@ -154,10 +178,13 @@ public:
     // neighbour, cells a and b, with lineEdgeBetween's bits.
     double at(int x, int y, int dir, const LineCell& a, const LineCell& b, unsigned bits);
     int found() const { return found_; }  // crossings found so far
+    // The split of the square whose top left cell is (x, y), made by its first sample.
+    LineSplit& split(int x, int y) { return splits_[static_cast<size_t>(y - y0_) * w_ + (x - x0_)]; }
 
 private:
     int x0_ = 0, y0_ = 0, w_ = 0, h_ = 0, found_ = 0;
     std::vector<float> t_;  // two per cell, negative: not found yet
+    std::vector<LineSplit> splits_;
     TraceCell trace_;
 };
 

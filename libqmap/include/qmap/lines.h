@@ -141,13 +141,18 @@ public:
 
     const LineStyleParams& params() const { return params_; }
     int samples() const { return samples_; }
-    bool enabled(LineKind k) const;
+    bool enabled(LineKind k) const { return on_[static_cast<int>(k)]; }
 
     // How far a kind's line reaches from its edge, in pixels, for the
     // light's intensity I (Eq. 9) and an image `imageWidth` pixels wide: a
     // profile is drawn on the near side of its edge (extent = width), inner
     // and boundary lines on both sides (extent = width / 2). 0 when off.
-    double radiusPixels(LineKind k, double I, double imageWidth) const;
+    double radiusPixels(LineKind k, double I, double imageWidth) const {
+        const int i = static_cast<int>(k);
+        if (!on_[i]) return 0.0;
+        const double w = width_[i].at(I) * imageWidth;  // Eq. 9, in pixels
+        return k == LineKind::Profile ? w : 0.5 * w;
+    }
     // The widest reach of any kind at any light, as a fraction of the image width.
     double maxRadiusFraction() const;
 
@@ -190,6 +195,7 @@ private:
     int samples_ = 8;
     double cosCrease_ = 0.5;
     AdaptiveTable width_[kLineKinds];
+    bool on_[kLineKinds] = {false, false, false};  // enabled, with a width
 };
 
 namespace detail {
