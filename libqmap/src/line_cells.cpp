@@ -87,8 +87,26 @@ bool lineSameSide(const LineCell& a, const LineCell& s) {
            !classify(s.hit, a.hit, a.direction, a.pixelWorld, -2.0).profile;
 }
 
+namespace {
+// The silhouette of the smooth surface of hit h, at x pixels from h toward the pair's
+// other cell: (n . d)^2 falls to 0 there, linearly across a pixel or two (a sphere of
+// 80 px: within 0.01 px), from h's value and `behind`'s, a pixel the other way.
+bool silhouetteByNormals(const LineCell& h, const LineCell* behind, double& x) {
+    if (behind == nullptr || !h.hit.hit || !h.hasNormal || !behind->hit.hit || !behind->hasNormal ||
+        !lineSameSide(h, *behind))
+        return false;
+    const double ch = glm::dot(h.facing, h.direction), cb = glm::dot(behind->facing, behind->direction);
+    const double qh = ch * ch, k = cb * cb - qh;
+    if (!(qh < 0.25) || !(k > 1e-9)) return false;  // not seen nearly edge-on, or not turning away
+    if (!(std::fabs(behind->depth - h.depth) <= 0.1 * h.depth)) return false;  // receding: a plane's horizon
+    x = qh / k;
+    return x > 0.0 && x < 1.0;
+}
+}  // namespace
+
 double lineCrossing(const LineCell& a, const LineCell& b, unsigned bits,
-                    const std::function<void(double t, LineCell& cell)>& trace) {
+                    const std::function<void(double t, LineCell& cell)>& trace, const LineCell* beforeA,
+                    const LineCell* afterB) {
     if (bits == kMayOther && a.hit.hit && b.hit.hit && a.hasNormal && b.hasNormal) {
         // A crease or two objects meeting: where the tangent planes meet, from each point's
         // distance to the other's plane along the ray (linear across the pair).
@@ -97,6 +115,13 @@ double lineCrossing(const LineCell& a, const LineCell& b, unsigned bits,
         const double eb = std::fabs(glm::dot(b.hit.point - a.hit.point, a.facing)) / std::fmax(ca, 1e-6);
         const double t = ea + eb > 0.0 ? ea / (ea + eb) : 0.5;
         return std::clamp(t, 1.0 / 64.0, 63.0 / 64.0);
+    }
+    if ((bits & kMayProfile) && (a.hit.hit || b.hit.hit)) {
+        // the nearer side's silhouette, where its normals say (a miss is the farther side)
+        const bool aNearer = !b.hit.hit || (a.hit.hit && glm::dot(b.hit.point - a.hit.point, a.direction) > 0.0);
+        double x = 0.0;
+        if (aNearer ? silhouetteByNormals(a, beforeA, x) : silhouetteByNormals(b, afterB, x))
+            return std::clamp(aNearer ? x : 1.0 - x, 1.0 / 64.0, 63.0 / 64.0);
     }
     double lo = 0.0, hi = 1.0;
     LineCell s;
@@ -116,14 +141,15 @@ void LineCrossings::reset(int x0, int y0, int w, int h, TraceCell traceCell) {
     trace_ = std::move(traceCell);
 }
 
-double LineCrossings::at(int x, int y, int dir, const LineCell& a, const LineCell& b, unsigned bits) {
+double LineCrossings::at(int x, int y, int dir, const LineCell& a, const LineCell& b, unsigned bits,
+                         const LineCell* beforeA, const LineCell* afterB) {
     const int i = x - x0_, j = y - y0_;
     if (i < 0 || j < 0 || i >= w_ || j >= h_ || !trace_) return 0.5;
     float& t = t_[(static_cast<size_t>(j) * w_ + i) * 2 + dir];
     if (t < 0.0f) {
         t = static_cast<float>(lineCrossing(a, b, bits, [&](double u, LineCell& c) {
             trace_(x + (dir == 0 ? u : 0.0), y + (dir == 1 ? u : 0.0), c);
-        }));
+        }, beforeA, afterB));
         ++found_;
     }
     return t;
@@ -138,19 +164,34 @@ const double kCornerU[4] = {0.0, 1.0, 1.0, 0.0}, kCornerV[4] = {0.0, 0.0, 1.0, 1
 // a surface seen edge-on (a floor near its horizon: the stencil's rays, parallel to the
 // pixel's, see it otherwise than the camera rays the crossings come from).
 void makeSplit(LineSplit& sp, const LineCell* const corner[4], unsigned sides, const LineEdgeWindow& marks,
-               LineCrossings& crossings, int i0, int j0) {
+               LineCrossings& crossings, const LineCellView& view, int i0, int j0) {
     sp.state = -1;
+    // the cell `step` pixels from (x, y) in direction dir (0: along the row), null off the window
+    auto beyond = [&](int x, int y, int dir, int step) -> const LineCell* {
+        const int bx = x + (dir == 0 ? step : 0), by = y + (dir == 1 ? step : 0);
+        if (bx < view.x0 || by < view.y0 || bx >= view.x0 + view.w || by >= view.y0 + view.h) return nullptr;
+        return view.cells[static_cast<size_t>(by - view.y0) * view.w + (bx - view.x0)];
+    };
+    // a surface seen edge-on whose hits recede fast around it (a floor near its horizon, not
+    // a sphere's rim)
     for (int k = 0; k < 4; ++k) {
         const LineCell& c = *corner[k];
-        if (c.hit.hit && c.hasNormal && std::fabs(glm::dot(c.facing, c.direction)) < kCellGrazing) return;
+        if (!c.hit.hit) continue;
+        if (!c.hasNormal || !(c.depth > 0.0)) return;  // unknown: traced
+        if (!(std::fabs(glm::dot(c.facing, c.direction)) < kCellGrazing)) continue;
+        const int cx = i0 + (k == 1 || k == 2), cy = j0 + (k >= 2);
+        for (int n = 0; n < 4; ++n)
+            if (const LineCell* o = beyond(cx, cy, n % 2, n < 2 ? -1 : 1))
+                if (o->hit.hit && !(std::fabs(o->depth - c.depth) <= 0.1 * c.depth)) return;
     }
     int m = 0;
     for (int k = 0; k < 4; ++k) {
         if (!((sides >> k) & 1u)) continue;
         // the pair runs from its upper or left cell to the other: corners 0->1, 1->2, 3->2, 0->3
         const int from = k == 2 ? 3 : (k == 3 ? 0 : k), to = k == 2 ? 2 : (k == 3 ? 3 : k + 1);
-        const int fx = i0 + (from == 1 || from == 2), fy = j0 + (from >= 2);
-        const double t = crossings.at(fx, fy, k % 2, *corner[from], *corner[to], marks.pair(fx, fy, k % 2));
+        const int fx = i0 + (from == 1 || from == 2), fy = j0 + (from >= 2), dir = k % 2;
+        const double t = crossings.at(fx, fy, dir, *corner[from], *corner[to], marks.pair(fx, fy, dir),
+                                      beyond(fx, fy, dir, -1), beyond(fx, fy, dir, 2));
         sp.u[m] = static_cast<float>(kCornerU[from] + t * (kCornerU[to] - kCornerU[from]));
         sp.v[m] = static_cast<float>(kCornerV[from] + t * (kCornerV[to] - kCornerV[from]));
         ++m;
@@ -192,7 +233,7 @@ const LineHit* LineCellView::sample(const Vec3& lateral, double pixelWorld) cons
     if (crossings == nullptr || (sides != 3u && sides != 5u && sides != 6u && sides != 9u && sides != 10u && sides != 12u))
         return nullptr;
     LineSplit& sp = crossings->split(i0, j0);
-    if (sp.state == 0) makeSplit(sp, corner, sides, *marks, *crossings, i0, j0);
+    if (sp.state == 0) makeSplit(sp, corner, sides, *marks, *crossings, *this, i0, j0);
     if (sp.state < 0) return nullptr;
     const double a = (sp.u[1] - sp.u[0]) * (v - sp.v[0]) - (sp.v[1] - sp.v[0]) * (u - sp.u[0]);
     if (a == 0.0) return nullptr;  // on the edge

@@ -21,6 +21,7 @@ LineCell planeCell(double x, double y, double depth, const void* object, Vec3 no
     c.hit.point = Vec3(x, y, depth);
     c.direction = Vec3(0, 0, 1);
     c.pixelWorld = 0.01;
+    c.depth = depth;
     setLineNormal(c, normal);
     return c;
 }
@@ -183,6 +184,40 @@ TEST(LineCells, CrossingsLieWhereTheEdgeIs) {
     const double r = lineCrossing(roof(10), roof(11), m, [&](double, LineCell&) { ++rays; });
     EXPECT_EQ(rays, kLineCrossingSteps) << "no ray for a crease";
     EXPECT_NEAR(r, 0.3, 0.01);
+}
+
+// A smooth surface's profile lies where (n . d)^2 reaches 0, extrapolated from the two
+// cells before it: a sphere 79.6 px in radius, its row through the middle, with no ray.
+TEST(LineCells, ASmoothProfileIsPlacedByItsNormals) {
+    const double r = 0.796;  // world units, pixels of 0.01
+    auto sphere = [&](double x) {
+        LineCell c;
+        c.direction = Vec3(0, 0, 1);
+        c.pixelWorld = 0.01;
+        const double X = x * 0.01;
+        if (std::fabs(X) >= r) return c;
+        const Vec3 p(X, 0, 5 - std::sqrt(r * r - X * X));
+        c = planeCell(p.x, p.y, p.z, &kA, (p - Vec3(0, 0, 5)) / r);
+        recordLineStyle(c, defaultStyle(), 1.0, 640, 1.0);
+        return c;
+    };
+    int rays = 0;
+    auto count = [&](double, LineCell&) { ++rays; };
+    const LineCell c78 = sphere(78), c79 = sphere(79), c80 = sphere(80), c81 = sphere(81);
+    ASSERT_TRUE(c79.hit.hit);
+    ASSERT_FALSE(c80.hit.hit);
+    EXPECT_NEAR(lineCrossing(c79, c80, kMayProfile, count, &c78, &c81), 0.6, 0.02);
+    // the other way round: the hit is b, its neighbour after it
+    EXPECT_NEAR(lineCrossing(c80, c79, kMayProfile, count, &c81, &c78), 0.4, 0.02);
+    EXPECT_EQ(rays, 0);
+    // without the neighbour: bisection
+    EXPECT_NEAR(lineCrossing(c79, c80, kMayProfile,
+                             [&](double u, LineCell& c) {
+                                 ++rays;
+                                 c = sphere(79 + u);
+                             }),
+                0.6, 1.0 / (1 << (kLineCrossingSteps + 1)));
+    EXPECT_EQ(rays, kLineCrossingSteps);
 }
 
 // A stencil sample in a square of four cells that one edge crosses stands for the cell

@@ -144,16 +144,21 @@ private:
 };
 
 // Where an edge crosses a marked pair of neighbouring cells a and b, as t in (0, 1)
-// from a's pixel centre to b's. A profile, or a pair whose normals are not both
-// known, is found by bisection: kLineCrossingSteps camera rays through points
-// between the two pixels (trace(t) gives the cell there), each deciding which
-// side the point is on (the side of a: the same surface as a, continuous with it);
-// t is the last interval's middle, within 1 / 2^(steps + 1) of a pixel. An inner or a
-// boundary line between two hits whose normals are known (a crease, or two objects
-// meeting) lies where the two tangent planes meet: no ray is traced.
+// from a's pixel centre to b's. An inner or a boundary line between two hits whose
+// normals are known (a crease, or two objects meeting) lies where the two tangent
+// planes meet. A smooth surface's profile (its nearer cell seen nearly edge-on, its
+// normal turning toward the view's right angle) lies where (n . d)^2, linear across a
+// silhouette, reaches 0, extrapolated from the nearer cell and its neighbour on the far
+// side of it from the pair (beforeA, before a; afterB, after b; null where there is
+// none). No ray is traced for these. Any other profile, or a pair whose normals are not
+// both known, is found by bisection: kLineCrossingSteps camera rays through points
+// between the two pixels (trace(t) gives the cell there), each deciding which side the
+// point is on (the side of a: the same surface as a, continuous with it); t is the last
+// interval's middle, within 1 / 2^(steps + 1) of a pixel.
 constexpr int kLineCrossingSteps = 3;
 double lineCrossing(const LineCell& a, const LineCell& b, unsigned bits,
-                    const std::function<void(double t, LineCell& cell)>& trace);
+                    const std::function<void(double t, LineCell& cell)>& trace, const LineCell* beforeA = nullptr,
+                    const LineCell* afterB = nullptr);
 // Whether cell s is on a's side of an edge: both miss, or s is the same object's
 // surface as a, continuous with a's tangent plane (classify flags no profile).
 bool lineSameSide(const LineCell& a, const LineCell& s);
@@ -176,7 +181,8 @@ public:
     void reset(int x0, int y0, int w, int h, TraceCell traceCell);
     // The crossing of the pair from (x, y) to its right (dir 0) or lower (dir 1)
     // neighbour, cells a and b, with lineEdgeBetween's bits.
-    double at(int x, int y, int dir, const LineCell& a, const LineCell& b, unsigned bits);
+    double at(int x, int y, int dir, const LineCell& a, const LineCell& b, unsigned bits,
+              const LineCell* beforeA = nullptr, const LineCell* afterB = nullptr);
     int found() const { return found_; }  // crossings found so far
     // The split of the square whose top left cell is (x, y), made by its first sample.
     LineSplit& split(int x, int y) { return splits_[static_cast<size_t>(y - y0_) * w_ + (x - x0_)]; }
