@@ -129,14 +129,17 @@ std::vector<Problem> validate(const LineStyleParams& p) {
 
 // ---- classification and coverage ------------------------------------------------
 
-LineFlags classify(const LineHit& c, const LineHit& s, const Vec3& d, double r, double cosCrease) {
+namespace {
+// classify, with the centre's unit normal toward the viewer nc (lineUnitToward) given
+LineFlags classifyToward(const LineHit& c, const Vec3& nc, const LineHit& s, const Vec3& d, double r,
+                         double cosCrease) {
     LineFlags f;
     if (!c.hit) return f;
     if (!s.hit) {
         f.profile = true;  // against the background
         return f;
     }
-    const Vec3 nc = lineUnitToward(c.normal, d), ns = lineUnitToward(s.normal, d);
+    const Vec3 ns = lineUnitToward(s.normal, d);
     const Vec3 diff = s.point - c.point;
     const double depth = glm::dot(diff, d);  // > 0: the stencil's surface is farther
     const double tol = kContinuity * r;
@@ -153,6 +156,11 @@ LineFlags classify(const LineHit& c, const LineHit& s, const Vec3& d, double r, 
     }
     f.inner = glm::dot(nc, ns) < cosCrease;
     return f;
+}
+}  // namespace
+
+LineFlags classify(const LineHit& c, const LineHit& s, const Vec3& d, double r, double cosCrease) {
+    return classifyToward(c, lineUnitToward(c.normal, d), s, d, r, cosCrease);
 }
 
 double lineCoverage(double f, double R, double extent, double pixel) {
@@ -207,8 +215,9 @@ double lineRingCos(int K) { return std::cos(kLinePi / static_cast<double>(K)); }
 
 bool LineStyle::anyEdge(const LineHit& centre, const Vec3& d, const LineHit* ring, int count, double R) const {
     if (!centre.hit || ring == nullptr) return false;
+    const Vec3 nc = lineUnitToward(centre.normal, d);
     for (int j = 0; j < count; ++j) {
-        const LineFlags f = classify(centre, ring[j], d, R, cosCrease_);
+        const LineFlags f = classifyToward(centre, nc, ring[j], d, R, cosCrease_);
         if (f.profile || f.inner || f.boundary) return true;
     }
     return false;
@@ -242,12 +251,13 @@ LineCoverage LineStyle::coverage(const LineHit& centre, const Vec3& d, const Lin
                                  const double extent[kLineKinds], double pixelWorld) const {
     LineCoverage out;
     if (!centre.hit) return out;
+    const Vec3 nc = lineUnitToward(centre.normal, d);
     for (int k = 0; k < kLineKinds; ++k) {
         const double R = extent[k];
         if (ring[k] == nullptr || !(R > 0.0) || !enabled(static_cast<LineKind>(k))) continue;
         int flagged = 0;
         for (int j = 0; j < samples_; ++j) {
-            const LineFlags f = classify(centre, ring[k][j], d, R, cosCrease_);
+            const LineFlags f = classifyToward(centre, nc, ring[k][j], d, R, cosCrease_);
             flagged += (k == 0 ? f.profile : (k == 1 ? f.inner : f.boundary)) ? 1 : 0;
         }
         out.coverage[k] = lineCoverage(static_cast<double>(flagged) / samples_, R, R, pixelWorld);
