@@ -699,9 +699,10 @@ class ImageSpaceLines : public Lines {
 // Against the stencil at every pixel (one sample per pixel, 320x240), on the bench scenes
 // and the test scenes: the line pixels (where the render differs from the same scene
 // without lines) overlap by at least 0.9, and the RMSE is at most 0.02 (0..1 channels).
-// The image-space path traces the stencil again wherever an edge may be near, so the two
-// agree exactly today; the bounds are the issue's. And it must trace fewer stencil rays:
-// at most 4/5 of the stencil's (POV-Ray's ray statistics), or it is not in use.
+// The image-space path takes most stencil samples from the cells around, with the edges
+// placed between them; measured 2026-12-24: overlap 0.927..0.991, RMSE 0.005..0.016. And it
+// must trace fewer rays: at most 4/5 of the stencil's (POV-Ray's ray statistics, where the
+// rays image space traces between pixels count too), or it is not in use.
 TEST_F(ImageSpaceLines, AgreesWithTheStencilEverywhere) {
   for (const LinesScene& sc : image_space_scenes()) {
     std::string st_stats, im_stats;
@@ -734,6 +735,42 @@ TEST_F(ImageSpaceLines, AgreesWithTheStencilEverywhere) {
     EXPECT_LE(ti, ts * 4 / 5) << sc.name << ": image space traced " << ti << " stencil rays against " << ts;
     std::printf("%s: overlap %.4f, RMSE %.4f, transmitted rays %ld (stencil everywhere %ld)\n", sc.name.c_str(),
                 overlap, rmse, ti, ts);
+  }
+}
+
+// Against a reference of 16 samples a pixel (the stencil at 4 times the width and height,
+// box-filtered down: line widths follow the image), image space is as close as the stencil
+// at one sample a pixel, within 5% of its RMSE (0..1 channels). Measured 2026-12-24, RMSE
+// stencil / image space: CSG cube 0.0376 / 0.0381, sphere 0.0311 / 0.0280, still life
+// 0.0441 / 0.0443.
+TEST_F(ImageSpaceLines, AsCloseToASixteenSampleReferenceAsTheStencil) {
+  const std::vector<LinesScene> all = image_space_scenes();
+  for (const LinesScene& sc : {all[0], all[2], all[5]}) {  // sphere, CSG cube, still life
+    Image reference, stencil;
+    {
+      StencilEverywhere everywhere;
+      reference = render_scene(sc, "reference", true, Render{4 * W, 4 * H, 2});
+      stencil = render_scene(sc, "stencil", true, Render{W, H, 2});
+    }
+    const Image image = render_scene(sc, "image", true, Render{W, H, 2});
+    ASSERT_EQ(reference.width, 4 * image.width);
+    auto rmse = [&](const Image& img) {
+      double se = 0.0;
+      for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x)
+          for (int c = 0; c < 3; ++c) {
+            double r = 0.0;
+            for (int j = 0; j < 4; ++j)
+              for (int i = 0; i < 4; ++i) r += reference.at(4 * x + i, 4 * y + j)[c];
+            se += std::pow((img.at(x, y)[c] - r / 16.0) / 255.0, 2.0) / 3.0;
+          }
+      return std::sqrt(se / (double(W) * H));
+    };
+    const double rs = rmse(stencil), ri = rmse(image);
+    EXPECT_GT(rs, 0.0) << sc.name << ": the reference is the 1 spp render; in " << dir;
+    EXPECT_LE(ri, 1.05 * rs) << sc.name << ": RMSE against 16 spp, image space " << ri << ", stencil " << rs
+                             << "; in " << dir;
+    std::printf("%s: RMSE against 16 spp: stencil %.4f, image space %.4f\n", sc.name.c_str(), rs, ri);
   }
 }
 
