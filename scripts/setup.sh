@@ -39,6 +39,7 @@ PKGS=(
   libopenimageio-dev openimageio-tools
   libcgal-dev libcgal-demo
   fonts-dejavu-core
+  librsvg2-bin   # rsvg-convert: the qmap-svg tests rasterise its SVG
   faketime
   slurm-wlm munge
   clang python3 time
