@@ -46,4 +46,29 @@ if(QMAP_BUILD_TESTS)
   add_dependencies(qmap_svg_cli_tests qmap-svg)
   gtest_discover_tests(qmap_svg_cli_tests TEST_PREFIX "tools.qmap-svg.cli."
     PROPERTIES LABELS unit REQUIRED_FILES ${QMAP_RSVG_CONVERT})
+
+  # Real renders with their AOV layers (povray-qmap +QAV): the demo, a mesh and an
+  # isosurface scene (fig14_bunny_mesh.pov needs bunny.inc, which the build's ALL makes). "Not Run" while povray-qmap does not exist; each test skips while the
+  # povray-qmap it runs writes no AOV layers.
+  if(NOT QMAP_POVRAY_EXECUTABLE)
+    set(QMAP_POVRAY_EXECUTABLE ${QMAP_TOOLS_BIN_DIR}/povray-qmap)
+  endif()
+  get_filename_component(_qmap_top ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+  add_executable(qmap_svg_render_tests svg_render_test.cpp)
+  target_link_libraries(qmap_svg_render_tests PRIVATE qmap_svg_testdata GTest::gtest_main)
+  target_compile_definitions(qmap_svg_render_tests PRIVATE
+    QMAP_SVG_EXE="$<TARGET_FILE:qmap-svg>"
+    QMAP_SVG_RENDER_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/render-work"
+    QMAP_RSVG_CONVERT="${QMAP_RSVG_CONVERT}"
+    QMAP_POVRAY="${QMAP_POVRAY_EXECUTABLE}"
+    QMAP_SCENE_DIR="${_qmap_top}/scenes"
+    QMAP_INCLUDE_DIR="${_qmap_top}/include_files")
+  target_compile_options(qmap_svg_render_tests PRIVATE ${QMAP_TOOLS_WARNINGS})
+  add_dependencies(qmap_svg_render_tests qmap-svg)
+  if(TARGET povray-qmap)
+    add_dependencies(qmap_svg_render_tests povray-qmap)
+  endif()
+  gtest_discover_tests(qmap_svg_render_tests TEST_PREFIX "tools.qmap-svg."
+    PROPERTIES LABELS render ENVIRONMENT "HOME=${QMAP_POVRAY_HOME}"
+    REQUIRED_FILES "${QMAP_POVRAY_EXECUTABLE};${QMAP_RSVG_CONVERT}")
 endif()

@@ -30,6 +30,7 @@ Conversion convert(const Aov& aov, const SvgOptions& o) {
   TraceOptions to;
   to.ink_threshold = o.ink_threshold;
   to.simplify = o.simplify_px;
+  to.min_width = o.min_width_px;
   std::vector<Stroke> strokes;
   if (o.hatching) strokes = trace_hatching(aov, to);
   if (o.lines) {

@@ -12,7 +12,8 @@ const char* svg_usage() {
   return "usage: qmap-svg INPUT.exr [-o OUTPUT.svg] [--force] [--paper a4|a3|a5|letter|WxHmm]\n"
          "                [--portrait|--landscape] [--margin MM] [--color KIND=#RRGGBB]...\n"
          "                [--pen-width MM] [--no-hatching] [--no-lines] [--join PX]\n"
-         "                [--simplify PX] [--ink-threshold T] [--no-order] [--stats]\n"
+         "                [--simplify PX] [--min-width PX] [--ink-threshold T] [--no-order]\n"
+         "                [--stats]\n"
          "Turns povray-qmap's AOV layers (OpenEXR) into an SVG drawing for a pen plotter:\n"
          "hatching along the slab planes d = k g where the ink is, profile, inner and\n"
          "boundary lines along their centres, one Inkscape layer per ink colour.\n"
@@ -29,6 +30,7 @@ const char* svg_usage() {
          "  --no-hatching, --no-lines  leave the hatching or the lines out\n"
          "  --join PX          join strokes whose ends are within PX pixels (default 1; 0: no)\n"
          "  --simplify PX      drop points within PX pixels of the line (default 0.25; 0: no)\n"
+         "  --min-width PX     no stroke narrower than PX image pixels (default 1)\n"
          "  --ink-threshold T  hatching is kept where the ink is at least T (default 0.5)\n"
          "  --no-order         keep the strokes as traced: no joining, no reordering\n"
          "  --stats            print the layers, stroke counts and pen-up travel\n"
@@ -79,6 +81,8 @@ SvgParse parse_svg_args(const std::vector<std::string>& args) {
     return number(v, o.pen_width_mm, 0) && o.pen_width_mm > 0;
   });
   p.option({"--join"}, "a distance in pixels >= 0", [&o](Value v) { return number(v, o.join_px, 0); });
+  p.option({"--min-width"}, "a width in pixels >= 0",
+           [&o](Value v) { return number(v, o.min_width_px, 0); });
   p.option({"--simplify"}, "a distance in pixels >= 0",
            [&o](Value v) { return number(v, o.simplify_px, 0); });
   p.option({"--ink-threshold"}, "a coverage in 0..1", [&o](Value v) {

@@ -27,6 +27,7 @@ struct SvgOptions {
   bool hatching = true, lines = true;
   double join_px = 1.0;
   double simplify_px = 0.25;
+  double min_width_px = 1.0;
   double ink_threshold = 0.5;
   bool order = true;
   bool stats = false;

@@ -74,6 +74,22 @@ TEST(Sphere, RasterisedMatchesTheRasterInk) {
   EXPECT_GE(vl, 0.8);
 }
 
+TEST(Sphere, RasterisedMatchesAnAliasedRender) {
+  // one sample a pixel, as povray-qmap renders without +A: slabs 1.2 px, lines 1.4 and 1 px
+  SphereStyle style;
+  style.gap_px = 4;
+  style.samples = 1;
+  style.profile_px = 1.4;
+  style.inner_px = 1;
+  const Aov aliased = synthetic_sphere(kW, kH, style);
+  const fs::path d = work(), in = write_sphere(d, aliased);
+  const ToolRun r = svg(with({in.string(), "-o", (d / "s.svg").string()}, kImageSheet), d);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const double v = iou(rasterise(d / "s.svg", kW, kH, d, d / "s.png"), raster_ink(aliased));
+  std::cout << "IoU " << v << "\n";
+  EXPECT_GE(v, 0.8);
+}
+
 TEST(Sphere, EveryPolylineLiesOnVisibleInk) {
   const fs::path d = work(), in = write_sphere(d);
   ASSERT_EQ(svg(with({in.string(), "-o", (d / "s.svg").string()}, kImageSheet), d).status, 0);

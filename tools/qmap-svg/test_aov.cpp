@@ -75,18 +75,19 @@ Aov synthetic_sphere(int W, int H, const SphereStyle& st) {
     for (int x = 0; x < W; ++x) {
       const std::size_t i = a.index(x, y);
       double cov = 0, cp = 0, ci = 0;
-      for (int sy = 0; sy < 4; ++sy)
-        for (int sx = 0; sx < 4; ++sx) {
-          const double px = x + (sx + 0.5) / 4, py = y + (sy + 0.5) / 4;
+      const int n = std::max(1, st.samples);
+      for (int sy = 0; sy < n; ++sy)
+        for (int sx = 0; sx < n; ++sx) {
+          const double px = x + (sx + 0.5) / n, py = y + (sy + 0.5) / n;
           const Sample s = sample(px, py);
           cov += inked(s);
           const double dist = std::hypot(px - cx, py - cy);
           cp += std::fabs(dist - R) < st.profile_px / 2;
           ci += s.on && std::fabs(py - cy) < st.inner_px / 2;
         }
-      cov /= 16;
-      cp /= 16;
-      ci /= 16;
+      cov /= n * n;
+      cp /= n * n;
+      ci /= n * n;
       const Sample c = sample(x + 0.5, y + 0.5);
       ink[i] = q1[i] = static_cast<float>(cov);
       prof[i] = static_cast<float>(cp);

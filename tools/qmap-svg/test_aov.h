@@ -12,14 +12,15 @@ namespace qsvg {
 // the dark half of the intensity and 1.5 times that in the bright half (a band boundary, where
 // d / g jumps); the slab width is 0.3 times the dark gap. Mark expression by intensity: below
 // 1/3 either set ("0111"), below 2/3 set 1 only ("0101"), above it no ink ("0000"). Ink and
-// lines are coverages over 4 x 4 samples a pixel. line.profile: a ring of `profile_px` pixels
-// centred on the outline; line.inner: a band of `inner_px` across the sphere along its
+// lines are coverages over samples x samples points a pixel (4 x 4 by default). line.profile:
+// a ring of `profile_px` pixels centred on the outline; line.inner: a band of `inner_px` across the sphere along its
 // equator (y = centre); line.boundary: none. Colours: white paper, black hatching, dark red
 // lines (0.6, 0.05, 0.05). Also R, G, B, A, I, band, id (1 on the sphere), Z.
 struct SphereStyle {
   double gap_px = 7;
   double profile_px = 3;
   double inner_px = 2;
+  int samples = 4;  // per pixel each way: 1 is a render without anti-aliasing
 };
 Aov synthetic_sphere(int width, int height, const SphereStyle& style = {});
 

@@ -299,7 +299,7 @@ std::vector<Stroke> trace_hatching(const Aov& aov, const TraceOptions& o) {
           flush();
           continue;
         }
-        const double q = std::pow(o.width_step, std::round(std::log(v.width) / log_step));
+        const double q = std::pow(o.width_step, std::round(std::log(std::max<double>(v.width, o.min_width)) / log_step));
         if (!run.empty() && q != run_width) {
           const Point last = run.back();
           flush();
@@ -471,7 +471,7 @@ std::vector<Stroke> trace_lines(const Aov& aov, const TraceOptions& o) {
       double width = E > 0 ? (-L + std::sqrt(L * L + 2 * E * A)) / E : A / std::max(L, 1.0);
       Stroke s;
       s.kind = kinds[kind];
-      s.width = std::max(width, 0.5);
+      s.width = std::max(width, o.min_width);
       s.points = std::move(t.pts);
       sample_colour(aov, s, s.points, [&](std::size_t i) { return cov[i]; });
       simplify(s.points, o.simplify);

@@ -14,6 +14,9 @@ struct TraceOptions {
   double width_step = 1.189207;   // widths are quantised to powers of this (2^(1/4)); a stroke
                                   // is split where its quantised width changes
   double simplify = 0.25;         // Ramer-Douglas-Peucker tolerance, pixels (0: none)
+  double min_width = 1.0;         // no stroke is narrower (pixels): a raster render without
+                                  // anti-aliasing draws a thinner slab one pixel wide, where
+                                  // its pixel's centre falls in it
 };
 
 // Hatching: for each slab set s (d_s, gap_s, width_s), the level sets d_s = k gap_s, traced by
