@@ -2,7 +2,7 @@
 #   povray  bin/povray-qmap, share/povray-qmap/include/*.inc, man1/povray-qmap.1.gz,
 #           its system povray.conf in <etc>/povray-qmap/3.7/ (<etc>: /etc for the prefix
 #           /usr or <root>/usr, else <prefix>/etc; pov_patch/unix-qmap-library-path.patch)
-#   tools   bin/qmap-compare, qmap-mesh, qmap-video (their own rules), bin/qmap-farm and its
+#   tools   bin/qmap-compare, qmap-mesh, qmap-video, qmap-svg (their own rules), bin/qmap-farm and its
 #           package share/povray-qmap/python/qmap_farm/, their man pages
 #   docs    share/doc/povray-qmap/: README.md, docs/ (reference, styles, images),
 #           tools/README.md, tools/qmap-farm/README.md, examples/ (scenes/: the demo, the
@@ -22,7 +22,7 @@ endif()
 # Stripped as Debian's dh_strip does, when asked (cmake --install --strip, cpack with
 # CPACK_STRIP_FILES): install(PROGRAMS) files are not stripped by CMake, and CMake's own
 # strip of the tools keeps the .comment section.
-foreach(_bin IN ITEMS povray-qmap qmap-compare qmap-mesh qmap-video)
+foreach(_bin IN ITEMS povray-qmap qmap-compare qmap-mesh qmap-video qmap-svg)
   if(_bin STREQUAL "povray-qmap")
     if(NOT QMAP_BUILD_POVRAY)
       continue()
@@ -55,7 +55,7 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/include_files/ DESTINATION ${QMAP_INSTAL
         COMPONENT povray FILES_MATCHING PATTERN "*.inc" PATTERN "*.png")  # qmap_strokes.png: QMap_Tonal_Art_Map
 
 # Man pages: docs/man/*.1 with the project version, gzipped (-n: reproducible), as Debian wants.
-set(QMAP_MAN_PAGES povray-qmap qmap-compare qmap-mesh qmap-video qmap-farm)
+set(QMAP_MAN_PAGES povray-qmap qmap-compare qmap-mesh qmap-video qmap-svg qmap-farm)
 set(_man_out "")
 foreach(_page IN LISTS QMAP_MAN_PAGES)
   set(_src ${PROJECT_SOURCE_DIR}/docs/man/${_page}.1)

@@ -6,8 +6,8 @@
 #                      default library path (/usr/share/povray-qmap/include), its own
 #                      povray.conf (the conffile /etc/povray-qmap/3.7/povray.conf), the man
 #                      page povray-qmap(1), the reference manual and the demo scene
-#   povray-qmap-tools  component tools: qmap-compare, qmap-mesh, qmap-video, qmap-farm and
-#                      their man pages
+#   povray-qmap-tools  component tools: qmap-compare, qmap-mesh, qmap-video, qmap-svg,
+#                      qmap-farm and their man pages
 #   libqmap-dev        component qmap: libqmap's headers, libqmap.a, its CMake package and
 #                      qmap.pc
 # povray-qmap depends on Debian's povray for POV-Ray's own include files and povray.ini;
@@ -68,11 +68,12 @@ set(CPACK_DEBIAN_TOOLS_PACKAGE_RECOMMENDS "openimageio-tools")
 # says how to install it where a step needs it.
 set(CPACK_DEBIAN_TOOLS_PACKAGE_SUGGESTS "ffmpeg, slurm-wlm")
 set(CPACK_DEBIAN_TOOLS_DESCRIPTION
-"tools for povray-qmap: image comparison, meshes, video, render farms
+"tools for povray-qmap: image comparison, meshes, video, plotters, render farms
 The command-line tools of povray-qmap (POV-Ray 3.7 with Q-mapping):
 qmap-compare compares two images (RMSE, PSNR, a difference image), qmap-mesh
 turns meshes and CT volumes into POV-Ray mesh2 include files, qmap-video
-renders frame sequences with temporally coherent marks and encodes them, and
+renders frame sequences with temporally coherent marks and encodes them,
+qmap-svg turns a render's AOV layers into SVG strokes for pen plotters, and
 qmap-farm renders an animation on a Slurm cluster and checks every frame.")
 
 # libqmap-dev

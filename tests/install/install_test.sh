@@ -27,7 +27,7 @@ cmake --install "$build" --prefix "$work/first" > "$work/install.log" 2>&1 ||
 
 p=$work/first
 lib=lib/$(gcc -print-multiarch)  # libqmap's multi-arch directory (libqmap/CMakeLists.txt)
-for f in bin/povray-qmap bin/qmap-compare bin/qmap-mesh bin/qmap-video bin/qmap-farm \
+for f in bin/povray-qmap bin/qmap-compare bin/qmap-mesh bin/qmap-video bin/qmap-svg bin/qmap-farm \
          share/povray-qmap/include/qmap.inc share/povray-qmap/include/qmap_styles.inc \
          share/povray-qmap/include/qmap_objects.inc share/povray-qmap/include/qmap_image.inc \
          share/povray-qmap/include/bunny.inc share/povray-qmap/include/head.inc \
@@ -35,7 +35,8 @@ for f in bin/povray-qmap bin/qmap-compare bin/qmap-mesh bin/qmap-video bin/qmap-
          share/povray-qmap/python/qmap_farm/cli.py share/povray-qmap/python/qmap_farm/task.sh \
          share/povray-qmap/python/qmap_farm/_version.py \
          share/man/man1/povray-qmap.1.gz share/man/man1/qmap-compare.1.gz \
-         share/man/man1/qmap-mesh.1.gz share/man/man1/qmap-video.1.gz share/man/man1/qmap-farm.1.gz \
+         share/man/man1/qmap-mesh.1.gz share/man/man1/qmap-video.1.gz share/man/man1/qmap-svg.1.gz \
+         share/man/man1/qmap-farm.1.gz \
          share/doc/povray-qmap/README.md share/doc/povray-qmap/docs/qmap-reference.md \
          share/doc/povray-qmap/docs/styles.md share/doc/povray-qmap/tools/README.md \
          share/doc/povray-qmap/tools/qmap-farm/README.md \
@@ -46,7 +47,7 @@ for f in bin/povray-qmap bin/qmap-compare bin/qmap-mesh bin/qmap-video bin/qmap-
   [ -e "$p/$f" ] || fail "cmake --install did not install $f"
 done
 [ ! -e "$p/bin/qmap_farm" ] || fail "bin/qmap_farm: the package belongs in share/povray-qmap/python"
-for t in povray-qmap qmap-compare qmap-mesh qmap-video qmap-farm; do
+for t in povray-qmap qmap-compare qmap-mesh qmap-video qmap-svg qmap-farm; do
   [ -x "$p/bin/$t" ] || fail "bin/$t is not executable"
 done
 
@@ -122,7 +123,7 @@ done
 [ "$(cd "$ex" && find . | sort)" = "$before" ] || fail "rendering the examples wrote into $ex"
 echo "install_test: $n installed examples rendered from $(pwd)"
 
-for t in qmap-compare qmap-mesh qmap-video qmap-farm; do
+for t in qmap-compare qmap-mesh qmap-video qmap-svg qmap-farm; do
   out=$("$p/bin/$t" --version 2>&1) || fail "$t --version failed: $out"
   [ "$out" = "$t (povray-qmap) $version" ] || fail "$t --version says '$out', expected '$t (povray-qmap) $version'"
 done

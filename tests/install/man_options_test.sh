@@ -8,7 +8,7 @@ set -uo pipefail
 bin=$1 man=$2
 fail=0
 opts() { grep -oE -- '(^|[^a-z0-9-])--[a-z][a-z0-9-]*' | grep -oE -- '--[a-z][a-z0-9-]*' | sort -u; }
-for t in qmap-compare qmap-mesh qmap-video qmap-farm; do
+for t in qmap-compare qmap-mesh qmap-video qmap-svg qmap-farm; do
   help=$("$bin/$t" --help 2>&1) || { echo "man_options_test: $t --help failed: $help" >&2; exit 1; }
   if [ "$t" = qmap-farm ]; then
     for sc in render contact-sheet video local-cluster; do

@@ -58,10 +58,10 @@ has main /usr/bin/povray-qmap /usr/share/povray-qmap/include/qmap.inc \
   /usr/share/man/man1/povray-qmap.1.gz /usr/share/doc/povray-qmap/examples/demo_still_life.pov \
   /usr/share/doc/povray-qmap/docs/qmap-reference.md \
   /usr/share/doc/povray-qmap/copyright /usr/share/doc/povray-qmap/changelog.Debian.gz
-has tools /usr/bin/qmap-compare /usr/bin/qmap-mesh /usr/bin/qmap-video /usr/bin/qmap-farm \
+has tools /usr/bin/qmap-compare /usr/bin/qmap-mesh /usr/bin/qmap-video /usr/bin/qmap-svg /usr/bin/qmap-farm \
   /usr/share/povray-qmap/python/qmap_farm/cli.py /usr/share/povray-qmap/python/qmap_farm/task.sh \
   /usr/share/man/man1/qmap-compare.1.gz /usr/share/man/man1/qmap-mesh.1.gz \
-  /usr/share/man/man1/qmap-video.1.gz /usr/share/man/man1/qmap-farm.1.gz \
+  /usr/share/man/man1/qmap-video.1.gz /usr/share/man/man1/qmap-svg.1.gz /usr/share/man/man1/qmap-farm.1.gz \
   /usr/share/doc/povray-qmap-tools/copyright /usr/share/doc/povray-qmap-tools/changelog.Debian.gz
 lib=/usr/lib/$(gcc -print-multiarch)  # libqmap-dev's multi-arch directory
 has dev /usr/include/qmap/qmap.h $lib/libqmap.a $lib/pkgconfig/qmap.pc \
@@ -93,7 +93,7 @@ out=$("$root/usr/bin/povray-qmap" +Idemo_still_life.pov +O"$root/etc/povray-qmap
 grep -q "configuration directories (/etc/povray/3.7, $root/etc/povray-qmap/3.7," <<<"$out" ||
   fail "a write into $root/etc/povray-qmap/3.7 is not refused as one into a configuration directory: $out"
 [ ! -e "$root/etc/povray-qmap/3.7/x.ppm" ] || fail "the refused write left $root/etc/povray-qmap/3.7/x.ppm"
-for t in qmap-compare qmap-mesh qmap-video qmap-farm; do
+for t in qmap-compare qmap-mesh qmap-video qmap-svg qmap-farm; do
   "$root/usr/bin/$t" --version > /dev/null 2>&1 || fail "the extracted $t --version failed"
 done
 # libqmap-dev: a program built with `pkg-config qmap` from the extracted root runs
