@@ -20,7 +20,7 @@ using namespace qsvg;
 namespace {
 
 // One object (id 1) with d1 = a X + b where X is the pixel column's centre (x + 0.5), the
-// given gap and width everywhere, ink 1, no lines.
+// given gap and width everywhere, ink 1 in the slabs (Eq. 11-13) and 0 out, no lines.
 Aov linear_field(int W, int H, double a, double b, double gap, double width) {
   Aov aov;
   aov.width = W;
@@ -37,7 +37,8 @@ Aov linear_field(int W, int H, double a, double b, double gap, double width) {
       d[i] = static_cast<float>(a * (x + 0.5) + b);
       g[i] = static_cast<float>(gap);
       w[i] = static_cast<float>(width);
-      ink[i] = 1;
+      const double e = d[i] - gap * std::floor(d[i] / gap);
+      ink[i] = e < width / 2 || e > gap - width / 2 ? 1 : 0;
       id[i] = 1;
     }
   return aov;
@@ -208,6 +209,33 @@ TEST(Hatching, CutWhereTheInkIsOutAndNeverAcrossObjects) {
       EXPECT_FALSE(p.y > 7.5 && p.y < 12.5) << p.x << "," << p.y;
       EXPECT_FALSE(p.x > 19.5 && p.x < 20.5) << p.x << "," << p.y;
     }
+}
+
+TEST(Hatching, ALineThatOnlyCrossesAnotherSetsMarksIsDropped) {
+  // set 1: vertical slabs, inked; set 2: horizontal slabs, never inked alone (a mark
+  // expression "0101": set 1 only). Set 2's lines have ink only where they cross set 1's.
+  Aov a = linear_field(40, 40, 1, 0.2, 5, 1.5);
+  auto& d2 = a.add("d2");
+  auto& g2 = a.add("gap2");
+  auto& w2 = a.add("width2");
+  for (int y = 0; y < 40; ++y)
+    for (int x = 0; x < 40; ++x) {
+      const std::size_t i = a.index(x, y);
+      d2[i] = static_cast<float>(y + 0.5 + 0.2);
+      g2[i] = 5;
+      w2[i] = 1.5;
+    }
+  const auto s = trace_hatching(a, exact());
+  ASSERT_EQ(s.size(), 7u);  // set 1's lines, none of set 2's crossings
+  for (const Stroke& st : s) EXPECT_NEAR(st.points.front().x, st.points.back().x, 1e-6);
+  // with set 2 inked too ("0111"), its lines are drawn
+  auto& ink = a.channels["ink"];
+  for (int y = 0; y < 40; ++y)
+    for (int x = 0; x < 40; ++x) {
+      const double e = d2[a.index(x, y)] - 5 * std::floor(d2[a.index(x, y)] / 5);
+      if (e < 0.75 || e > 4.25) ink[a.index(x, y)] = 1;
+    }
+  EXPECT_EQ(trace_hatching(a, exact()).size(), 14u);
 }
 
 TEST(Lines, CentreLineAndWidthOfABand) {

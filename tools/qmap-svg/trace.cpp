@@ -17,6 +17,7 @@ struct Vertex {
   Point p;
   float ink = 0;    // the larger ink of the two pixels of its cell edge
   float width = 0;  // slab width on the image, pixels
+  bool own = true;  // its set's slab makes ink here (MarkTable::needed)
 };
 
 // Where a segment's end lies: a cell edge (2 (y W + x) for the edge from pixel (x, y) to
@@ -107,6 +108,66 @@ void smooth(std::vector<Point>& p) {
   }
 }
 
+// What the first Q-map's mark expression (Eq. 14) does, read off the layers: per bin of the
+// intensity I (32 bins; one without an I layer) and per combination r = In_1 + 2 In_2 + 4 In_3
+// of slab membership (In_s from d_s, gap_s, width_s: e = d - g floor(d / g), in when
+// e < w / 2 or e > g - w / 2, Eq. 11-13), the share of pixels with the first Q-map's ink
+// (qmap1.ink, else ink) at least 0.5.
+class MarkTable {
+ public:
+  explicit MarkTable(const Aov& aov) : sets_(slab_sets(aov)) {
+    const std::size_t n = static_cast<std::size_t>(aov.width) * aov.height;
+    combo_.assign(n, kNone);
+    bin_.assign(n, 0);
+    count_.assign(kBins * 8, 0);
+    inked_.assign(kBins * 8, 0);
+    if (sets_ == 0) return;
+    const auto& ink = aov.at(aov.has("qmap1.ink") ? "qmap1.ink" : "ink");
+    const std::vector<float>* I = aov.has("I") ? &aov.at("I") : nullptr;
+    const std::vector<float>*d[3], *g[3], *w[3];
+    for (int s = 0; s < sets_; ++s) {
+      d[s] = &aov.at("d" + std::to_string(s + 1));
+      g[s] = &aov.at("gap" + std::to_string(s + 1));
+      w[s] = &aov.at("width" + std::to_string(s + 1));
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      int r = 0;
+      bool all = true;
+      for (int s = 0; s < sets_ && all; ++s) {
+        const double dd = (*d[s])[i], gg = (*g[s])[i], ww = (*w[s])[i];
+        if (!std::isfinite(dd) || !(gg > 0)) {
+          all = false;
+          break;
+        }
+        const double e = dd - gg * std::floor(dd / gg);
+        if (e < ww / 2 || e > gg - ww / 2) r |= 1 << s;
+      }
+      if (!all) continue;
+      combo_[i] = static_cast<std::uint8_t>(r);
+      const float v = I ? std::clamp((*I)[i], 0.0f, 1.0f) : 0.0f;
+      bin_[i] = static_cast<std::uint8_t>(std::min(kBins - 1, static_cast<int>(v * kBins)));
+      ++count_[bin_[i] * 8 + r];
+      inked_[bin_[i] * 8 + r] += ink[i] >= 0.5f;
+    }
+  }
+  // Whether set s (0-based) makes the ink at pixel i: false only when the pixels of i's
+  // intensity bin that are in the same slabs but out of set s's are inked (at least 90% of
+  // at least 16), so that a line of set s there only crosses another set's marks.
+  bool needed(std::size_t i, int s) const {
+    const int r = combo_[i];
+    if (r == kNone) return true;
+    const int k = bin_[i] * 8 + (r & ~(1 << s));
+    return !(count_[k] >= 16 && inked_[k] >= 0.9 * count_[k]);
+  }
+
+ private:
+  static constexpr int kBins = 32;
+  static constexpr std::uint8_t kNone = 255;
+  int sets_;
+  std::vector<std::uint8_t> combo_, bin_;
+  std::vector<int> count_, inked_;
+};
+
 }  // namespace
 
 std::vector<Stroke> trace_hatching(const Aov& aov, const TraceOptions& o) {
@@ -119,6 +180,7 @@ std::vector<Stroke> trace_hatching(const Aov& aov, const TraceOptions& o) {
   for (int k = 0; k < 3; ++k)
     if (aov.has(line_names[k])) lines[k] = &aov.at(line_names[k]);
   const double log_step = std::log(o.width_step);
+  const MarkTable marks(aov);
 
   for (int set = 1; set <= slab_sets(aov); ++set) {
     const auto& d = aov.at("d" + std::to_string(set));
@@ -157,6 +219,9 @@ std::vector<Stroke> trace_hatching(const Aov& aov, const TraceOptions& o) {
       v.p = {pa.x + t * (pb.x - pa.x), pa.y + t * (pb.y - pa.y)};
       v.ink = std::max(ink[a], ink[b]);
       v.width = static_cast<float>((1 - t) * img_width[a] + t * img_width[b]);
+      // the set is needed at the vertex when it is at one of its inked pixels
+      const bool ia = ink[a] >= o.ink_threshold, ib = ink[b] >= o.ink_threshold;
+      v.own = (ia && marks.needed(a, set - 1)) || (ib && marks.needed(b, set - 1)) || (!ia && !ib);
       return v;
     };
     for (int y = 0; y + 1 < H; ++y)
@@ -278,8 +343,10 @@ std::vector<Stroke> trace_hatching(const Aov& aov, const TraceOptions& o) {
       // cut where the ink is out, split where the quantised width changes
       std::vector<Point> run;
       double run_width = 0;
+      bool run_own = false;  // a vertex of the run needs its set: else another set's marks
+                             // make all its ink, and their strokes draw it
       auto flush = [&] {
-        if (run.size() >= 2) {
+        if (run.size() >= 2 && run_own) {
           Stroke s;
           s.kind = Kind::Hatching;
           s.width = run_width;
@@ -293,6 +360,7 @@ std::vector<Stroke> trace_hatching(const Aov& aov, const TraceOptions& o) {
           strokes.push_back(std::move(s));
         }
         run.clear();
+        run_own = false;
       };
       for (const Vertex& v : line) {
         if (!(v.ink >= o.ink_threshold) || !(v.width > 0)) {
@@ -307,6 +375,7 @@ std::vector<Stroke> trace_hatching(const Aov& aov, const TraceOptions& o) {
         }
         run_width = q;
         run.push_back(v.p);
+        run_own |= v.own;
       }
       flush();
     }

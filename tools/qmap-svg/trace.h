@@ -26,7 +26,11 @@ struct TraceOptions {
 // when the corner nearest its middle has gap g, so no spurious lines fill the jump. Segments
 // are stitched into polylines through the cell edges they share, cut where the ink (the larger
 // of the two pixels' `ink` at each point) is below ink_threshold, and split by quantised
-// width w_s / |grad d_s| (pixels). Strokes come out in the order traced (rows, top down).
+// width w_s / |grad d_s| (pixels). A stroke is dropped when its set makes none of its ink:
+// when, at every point, the pixels of that intensity with the same slabs but out of its set's
+// are inked too (the mark expression read off the layers: a set's line that only crosses
+// another set's marks, as in a band that draws one set of three). Strokes come out in the
+// order traced (rows, top down).
 std::vector<Stroke> trace_hatching(const Aov& aov, const TraceOptions& options);
 
 // Profile, inner and boundary lines: each coverage layer thresholded at line_threshold,
