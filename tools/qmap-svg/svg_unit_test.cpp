@@ -322,10 +322,11 @@ TEST(Pens, OneLayerPerInkColourLightestFirst) {
   const Conversion c = convert(a, o);
   ASSERT_TRUE(c.ok) << c.error;
   ASSERT_EQ(c.pens.size(), 2u);
-  EXPECT_EQ(hex(c.pens[0].rgb).substr(0, 2), "#9");  // the dark red lines (0.6, 0.05, 0.05)
+  // the dark red lines: linear (0.6, 0.05, 0.05) is sRGB #cb3f3f
+  EXPECT_EQ(hex(c.pens[0].rgb), "#cb3f3f");
   EXPECT_EQ(c.pens[0].kinds, (std::vector<Kind>{Kind::Profile, Kind::Inner}));
   EXPECT_EQ(c.pens[1].kinds, (std::vector<Kind>{Kind::Hatching}));
-  EXPECT_LT(c.pens[1].rgb[0], 0.15f);
+  EXPECT_EQ(hex(c.pens[1].rgb), "#3f3f3f");  // the hatching: linear 0.05
   EXPECT_NE(c.svg.find("<g id=\"layer1\" inkscape:groupmode=\"layer\" inkscape:label=\"1 #"),
             std::string::npos);
   EXPECT_NE(c.svg.find("inkscape:label=\"2 #"), std::string::npos);

@@ -86,7 +86,11 @@ void sample_colour(const Aov& aov, Stroke& s, const std::vector<Point>& pts, Cov
     for (int c = 0; c < 3; ++c) sum[c] += unpremultiplied(aov, names[c], at[k]);
     ++n;
   }
-  for (int c = 0; c < 3; ++c) s.rgb[c] = static_cast<float>(std::clamp(sum[c] / n, 0.0, 1.0));
+  // OpenEXR's colours are linear, an SVG's are sRGB
+  for (int c = 0; c < 3; ++c) {
+    const double v = std::clamp(sum[c] / n, 0.0, 1.0);
+    s.rgb[c] = static_cast<float>(v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1 / 2.4) - 0.055);
+  }
 }
 
 // Smooths a centre line traced through pixel centres (a staircase): two passes of
@@ -211,6 +215,19 @@ std::vector<Stroke> trace_hatching(const Aov& aov, const TraceOptions& o) {
         img_width[i] = grad > 0 ? static_cast<float>(w[i] / grad) : 0.0f;
       }
 
+    // where a slab plane turns edge-on to the view, |grad d| falls to 0 and w / |grad d|
+    // grows without bound over a few pixels: no stroke is wider than 3 times the set's
+    // median width on the image
+    {
+      std::vector<float> widths;
+      for (std::size_t i = 0; i < img_width.size(); ++i)
+        if (img_width[i] > 0) widths.push_back(img_width[i]);
+      if (!widths.empty()) {
+        std::nth_element(widths.begin(), widths.begin() + widths.size() / 2, widths.end());
+        const float cap = 3 * widths[widths.size() / 2];
+        for (float& v : img_width) v = std::min(v, cap);
+      }
+    }
     std::vector<Segment> segs;
     auto vertex = [&](std::size_t a, std::size_t b, double fa, double fb, double level, Point pa,
                       Point pb) {

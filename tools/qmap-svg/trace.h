@@ -26,7 +26,8 @@ struct TraceOptions {
 // when the corner nearest its middle has gap g, so no spurious lines fill the jump. Segments
 // are stitched into polylines through the cell edges they share, cut where the ink (the larger
 // of the two pixels' `ink` at each point) is below ink_threshold, and split by quantised
-// width w_s / |grad d_s| (pixels). A stroke is dropped when its set makes none of its ink:
+// width w_s / |grad d_s| (pixels; at most 3 times the set's median, as |grad d_s| falls to 0
+// where a slab plane turns edge-on to the view). A stroke is dropped when its set makes none of its ink:
 // when, at every point, the pixels of that intensity with the same slabs but out of its set's
 // are inked too (the mark expression read off the layers: a set's line that only crosses
 // another set's marks, as in a band that draws one set of three). Strokes come out in the
@@ -38,7 +39,8 @@ std::vector<Stroke> trace_hatching(const Aov& aov, const TraceOptions& options);
 // of a connected line is its area (coverage summed over it and the pixels beside it) over its
 // centre line's length.
 //
-// Each stroke's rgb is the image's colour (R, G, B over A where A > 0) at the pixels of its
+// Each stroke's rgb is the image's colour (R, G, B over A where A > 0, linear as OpenEXR's
+// are, encoded to sRGB as an SVG's colours are) at the pixels of its
 // points where its own ink (hatching: the ink where no line covers more than 0.1; a line:
 // its coverage) is within 0.05 of its largest along the stroke, averaged; NaN when no pixel
 // of it has its own ink showing (assign_pens then gives it its kind's main pen).
