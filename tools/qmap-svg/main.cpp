@@ -91,6 +91,10 @@ int main(int argc, char** argv) {
   const SvgOptions& o = args.options;
 
   struct stat st;
+  if (stat(o.output.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
+    std::cerr << "qmap-svg: " << o.output << ": is a directory (-o names the SVG file)\n";
+    return kExitTrouble;
+  }
   if (!o.force && stat(o.output.c_str(), &st) == 0) {  // before any work
     std::cerr << "qmap-svg: " << o.output << ": already exists (use --force to replace it)\n";
     return kExitTrouble;

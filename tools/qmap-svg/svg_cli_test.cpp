@@ -227,6 +227,14 @@ TEST(Errors, NeverReplacesAnOutputWithoutForce) {
   EXPECT_EQ(qmap::tool::read_text(d / "out.svg"), "mine");
   r = svg({in.string(), "-o", (d / "out.svg").string(), "--force"}, d);
   EXPECT_EQ(r.status, 0) << r.output;
+  // a directory, a folder that does not exist
+  r = svg({in.string(), "-o", d.string(), "--force"}, d);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("qmap-svg: " + d.string() + ": is a directory"), std::string::npos) << r.output;
+  r = svg({in.string(), "-o", (d / "no" / "x.svg").string()}, d);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("qmap-svg: " + (d / "no" / "x.svg").string() + ": cannot create a file in "),
+            std::string::npos) << r.output;
   EXPECT_EQ(qmap::tool::read_text(d / "out.svg").substr(0, 5), "<?xml");
   for (const auto& e : fs::directory_iterator(d))
     EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
