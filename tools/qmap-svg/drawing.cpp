@@ -6,7 +6,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <map>
 #include <numeric>
+#include <utility>
 
 namespace qsvg {
 
@@ -104,6 +106,50 @@ double colour_distance(const Rgb& a, const Rgb& b) {
 std::vector<Pen> assign_pens(std::vector<Stroke>& strokes,
                              const std::array<std::optional<Rgb>, kKinds>& fixed,
                              double tolerance) {
+  std::vector<double> len(strokes.size());
+  for (std::size_t i = 0; i < strokes.size(); ++i) len[i] = std::max(strokes[i].length(), 1e-3);
+
+  // One ink colour per kind and object: the length-weighted median, channel by channel, of its
+  // strokes' colours (a Q-map's in colour, or a line's, seen through the light where the ink
+  // is not opaque).
+  struct Group {
+    int kind = 0;
+    double length = 0;
+    std::vector<std::pair<float, double>> channel[3];  // (value, length)
+    Rgb rgb{0, 0, 0};
+    bool coloured = false;
+    int cluster = -1;
+  };
+  std::map<std::pair<int, int>, Group> groups;
+  std::vector<Group*> group_of(strokes.size(), nullptr);
+  for (std::size_t i = 0; i < strokes.size(); ++i) {
+    const int kind = static_cast<int>(strokes[i].kind);
+    if (fixed[kind]) continue;
+    Group& g = groups[{kind, strokes[i].object}];
+    g.kind = kind;
+    g.length += len[i];
+    group_of[i] = &g;
+    if (std::isnan(strokes[i].rgb[0])) continue;
+    for (int c = 0; c < 3; ++c) g.channel[c].push_back({strokes[i].rgb[c], len[i]});
+  }
+  for (auto& [key, g] : groups) {
+    if (g.channel[0].empty()) continue;
+    for (int c = 0; c < 3; ++c) {
+      auto& v = g.channel[c];
+      std::sort(v.begin(), v.end());
+      double total = 0, half = 0;
+      for (const auto& [value, w] : v) total += w;
+      for (const auto& [value, w] : v) {
+        half += w;
+        if (half >= total / 2) {
+          g.rgb[c] = value;
+          break;
+        }
+      }
+    }
+    g.coloured = true;
+  }
+
   struct Cluster {
     Rgb key;
     double sum[3] = {0, 0, 0};
@@ -128,21 +174,18 @@ std::vector<Pen> assign_pens(std::vector<Stroke>& strokes,
     }
     of[i] = found;
   }
-  // the image's colours, by length: the long strokes set the pens
-  std::vector<std::size_t> by_length(strokes.size());
-  std::iota(by_length.begin(), by_length.end(), 0);
-  std::vector<double> len(strokes.size());
-  for (std::size_t i = 0; i < strokes.size(); ++i) len[i] = strokes[i].length();
+  // the groups' colours, the longest first: colours within `tolerance` of a pen's share it
+  std::vector<Group*> by_length;
+  for (auto& [key, g] : groups) by_length.push_back(&g);
   std::stable_sort(by_length.begin(), by_length.end(),
-                   [&](std::size_t a, std::size_t b) { return len[a] > len[b]; });
-  for (std::size_t i : by_length) {
-    if (of[i] >= 0 || std::isnan(strokes[i].rgb[0])) continue;
-    const Rgb c{strokes[i].rgb[0], strokes[i].rgb[1], strokes[i].rgb[2]};
+                   [](const Group* a, const Group* b) { return a->length > b->length; });
+  for (Group* g : by_length) {
+    if (!g->coloured) continue;
     int best = -1;
     double best_d = tolerance;
     for (std::size_t k = 0; k < clusters.size(); ++k) {
       if (clusters[k].fixed) continue;
-      const double dist = colour_distance(c, clusters[k].key);
+      const double dist = colour_distance(g->rgb, clusters[k].key);
       if (dist <= best_d) {
         best_d = dist;
         best = static_cast<int>(k);
@@ -150,56 +193,40 @@ std::vector<Pen> assign_pens(std::vector<Stroke>& strokes,
     }
     if (best < 0) {
       Cluster cl;
-      cl.key = c;
+      cl.key = g->rgb;
       clusters.push_back(cl);
       best = static_cast<int>(clusters.size()) - 1;
     }
-    of[i] = best;
-    const double w = std::max(len[i], 1e-3);
-    for (int ch = 0; ch < 3; ++ch) clusters[best].sum[ch] += w * c[ch];
-    clusters[best].weight += w;
+    g->cluster = best;
+    for (int ch = 0; ch < 3; ++ch) clusters[best].sum[ch] += g->length * g->rgb[ch];
+    clusters[best].weight += g->length;
   }
-  // a colour that draws less than 3% of the image's own colours is the mixing of an ink with
-  // the paper (or another ink) at pixels the marks only partly cover: its strokes go to the
-  // pen that draws most of their kind, as those without a colour
-  double total = 0;
-  for (const Cluster& cl : clusters)
-    if (!cl.fixed) total += cl.weight;
-  {
-    std::vector<Cluster> kept;
-    std::vector<int> new_id(clusters.size(), -1);
+  // groups without a colour of their own (their ink is covered by lines everywhere): the pen
+  // that draws most of their kind, else a black one
+  for (Group* g : by_length) {
+    if (g->coloured) continue;
+    std::vector<double> kind_len(clusters.size(), 0);
+    for (const Group* h : by_length)
+      if (h->coloured && h->kind == g->kind) kind_len[h->cluster] += h->length;
+    int best = -1;
     for (std::size_t k = 0; k < clusters.size(); ++k)
-      if (clusters[k].fixed || clusters[k].weight >= 0.03 * total) {
-        new_id[k] = static_cast<int>(kept.size());
-        kept.push_back(clusters[k]);
-      }
-    for (int& o : of)
-      if (o >= 0) o = new_id[o];
-    clusters = std::move(kept);
-  }
-  // strokes without a colour of their own: the pen that draws most of their kind
-  {
-    std::vector<std::vector<double>> kind_len(kKinds, std::vector<double>(clusters.size(), 0));
-    for (std::size_t i = 0; i < strokes.size(); ++i)
-      if (of[i] >= 0) kind_len[static_cast<int>(strokes[i].kind)][of[i]] += len[i];
-    for (std::size_t i = 0; i < strokes.size(); ++i) {
-      if (of[i] >= 0) continue;
-      const auto& kl = kind_len[static_cast<int>(strokes[i].kind)];
-      int best = -1;
+      if (kind_len[k] > 0 && (best < 0 || kind_len[k] > kind_len[best])) best = static_cast<int>(k);
+    if (best < 0) {
       for (std::size_t k = 0; k < clusters.size(); ++k)
-        if (kl[k] > 0 && (best < 0 || kl[k] > kl[best])) best = static_cast<int>(k);
-      if (best < 0) {  // the only ones of their kind: one more pen, black
+        if (clusters[k].key == Rgb{0, 0, 0}) best = static_cast<int>(k);
+      if (best < 0) {
         Cluster cl;
         cl.key = {0, 0, 0};
         cl.fixed = true;
         clusters.push_back(cl);
         best = static_cast<int>(clusters.size()) - 1;
-        for (auto& v : kind_len) v.push_back(0);
       }
-      kind_len[static_cast<int>(strokes[i].kind)][best] += std::max(len[i], 1e-3);
-      of[i] = best;
     }
+    g->cluster = best;
   }
+  for (std::size_t i = 0; i < strokes.size(); ++i)
+    if (of[i] < 0) of[i] = group_of[i]->cluster;
+
   std::vector<Pen> pens(clusters.size());
   for (std::size_t k = 0; k < clusters.size(); ++k) {
     if (clusters[k].fixed || clusters[k].weight <= 0) pens[k].rgb = clusters[k].key;
@@ -227,6 +254,7 @@ std::vector<Pen> assign_pens(std::vector<Stroke>& strokes,
     p.length_px += len[i];
     if (std::find(p.kinds.begin(), p.kinds.end(), s.kind) == p.kinds.end()) p.kinds.push_back(s.kind);
   }
+  // a pen that draws nothing (a fixed colour of a kind without strokes cannot be one)
   for (Pen& p : sorted) std::sort(p.kinds.begin(), p.kinds.end());
   return sorted;
 }

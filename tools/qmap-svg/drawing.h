@@ -48,13 +48,14 @@ struct Pen {
 };
 
 // Gives every stroke its pen (Stroke::layer): a kind with a colour in `fixed` is drawn in that
-// colour; the others in the colour the image has where they are (Stroke::rgb), colours within
-// `tolerance` (Euclidean, RGB in 0..1) of a pen's being drawn with that pen. Pens are ordered
-// lightest first (Rec. 709 luminance), as a plotter draws them; each pen's colour is the mean
-// of its strokes' (or the fixed one).
+// colour. The others: each kind on each object (Stroke::object; lines: one per kind) has one
+// ink colour, the length-weighted median of its strokes' colours (Stroke::rgb), and inks
+// within `tolerance` (Euclidean, sRGB in 0..1) of a pen's colour share that pen, the longest
+// first. Pens are ordered lightest first (Rec. 709 luminance), as a plotter draws them; a
+// pen's colour is the length-weighted mean of its inks' (or the fixed one).
 std::vector<Pen> assign_pens(std::vector<Stroke>& strokes,
                              const std::array<std::optional<Rgb>, kKinds>& fixed,
-                             double tolerance = 0.2);
+                             double tolerance = 0.25);
 
 // The whole SVG document. pen_width_mm > 0 draws every stroke that wide; else each stroke has
 // its own width (scaled to mm). `comment` goes into an XML comment at the top.

@@ -24,6 +24,7 @@ struct Stroke {
   Kind kind = Kind::Hatching;
   float rgb[3] = {0, 0, 0};   // the image's colour where the stroke's ink is
   int layer = 0;              // the pen (SVG layer) it is drawn with, 0-based
+  int object = -1;            // hatching: the object (id layer) it lies on; -1 for lines
 
   double length() const;
   bool closed() const { return points.size() > 2 && points.front() == points.back(); }

@@ -1,9 +1,10 @@
 // qmap-svg on real renders: povray-qmap writes the AOV layers (+QAV FILE.exr, the reference
 // manual's AOV section) of the demo still life, a mesh scene and an isosurface scene; their
 // SVG, rasterised by rsvg-convert at the render's size, matches the raster ink. Each test
-// skips while the povray-qmap it runs has no AOV output.
+// skips while the povray-qmap it runs (the build's, or $QMAP_SVG_POVRAY) has no AOV output.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <iostream>
 
 #include "svg_test_support.h"
@@ -20,12 +21,18 @@ struct Rendered {
   fs::path dir, aov;
 };
 
+// The povray-qmap to run: $QMAP_SVG_POVRAY, else the build's.
+std::string povray() {
+  const char* p = std::getenv("QMAP_SVG_POVRAY");
+  return p && *p ? p : QMAP_POVRAY;
+}
+
 // Renders scenes/NAME at kW x kH, one sample a pixel, with its AOV layers.
 Rendered render(const std::string& scene) {
   Rendered r;
   r.dir = work_dir(QMAP_SVG_RENDER_WORK_DIR);
   r.aov = r.dir / "layers.exr";
-  const ToolRun run_ = run({QMAP_POVRAY, "+I" + std::string(QMAP_SCENE_DIR) + "/" + scene,
+  const ToolRun run_ = run({povray(), "+I" + std::string(QMAP_SCENE_DIR) + "/" + scene,
                             "+O" + (r.dir / "render.png").string(), "+W" + std::to_string(kW),
                             "+H" + std::to_string(kH), "-D", "-GA", "+L" QMAP_INCLUDE_DIR,
                             "+QAV" + r.aov.string()},
@@ -41,7 +48,7 @@ Rendered render(const std::string& scene) {
 
 void expect_drawing_matches(const std::string& scene) {
   const Rendered r = render(scene);
-  if (!r.supported) GTEST_SKIP() << "povray-qmap (" << QMAP_POVRAY << ") writes no AOV layers (+QAV)";
+  if (!r.supported) GTEST_SKIP() << "povray-qmap (" << povray() << ") writes no AOV layers (+QAV)";
   Aov aov;
   std::string error;
   ASSERT_TRUE(read_aov(r.aov.string(), aov, error)) << error;

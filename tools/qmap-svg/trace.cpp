@@ -18,6 +18,7 @@ struct Vertex {
   float ink = 0;    // the larger ink of the two pixels of its cell edge
   float width = 0;  // slab width on the image, pixels
   bool own = true;  // its set's slab makes ink here (MarkTable::needed)
+  int object = -1;  // the id of its pixels
 };
 
 // Where a segment's end lies: a cell edge (2 (y W + x) for the edge from pixel (x, y) to
@@ -235,6 +236,7 @@ std::vector<Stroke> trace_hatching(const Aov& aov, const TraceOptions& o) {
       Vertex v;
       v.p = {pa.x + t * (pb.x - pa.x), pa.y + t * (pb.y - pa.y)};
       v.ink = std::max(ink[a], ink[b]);
+      v.object = id ? static_cast<int>((*id)[a]) : -1;
       v.width = static_cast<float>((1 - t) * img_width[a] + t * img_width[b]);
       // the set is needed at the vertex when it is at one of its inked pixels
       const bool ia = ink[a] >= o.ink_threshold, ib = ink[b] >= o.ink_threshold;
@@ -366,6 +368,7 @@ std::vector<Stroke> trace_hatching(const Aov& aov, const TraceOptions& o) {
         if (run.size() >= 2 && run_own) {
           Stroke s;
           s.kind = Kind::Hatching;
+          s.object = line.front().object;
           s.width = run_width;
           s.points = run;
           sample_colour(aov, s, run, [&](std::size_t i) {
