@@ -7,7 +7,8 @@
 # and prints its --stats (layers, strokes, pen-up travel before and after ordering).
 # Wall time and the CPU time of the process (user + sys, which other work on a loaded
 # machine does not inflate as much). Never a timed test: a measurement to report.
-# Needs a built tree (build/bin/qmap-svg, qmap-svg-testdata; povray-qmap for the demo).
+# Needs a built tree (build/bin/qmap-svg, qmap-svg-testdata; povray-qmap for the demo,
+# or the one $QMAP_SVG_POVRAY names).
 #   bench/svg.sh [WIDTH HEIGHT RUNS]     default 1280 960 3
 set -eu
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -36,7 +37,7 @@ bench() {  # name file.exr
 "$build/bin/qmap-svg-testdata" "$out" "${w}x${h}"
 bench sphere "$out/sphere.exr"
 
-pov="$build/bin/povray-qmap"
+pov=${QMAP_SVG_POVRAY:-$build/bin/povray-qmap}   # another povray-qmap: QMAP_SVG_POVRAY=...
 if [ -x "$pov" ] && "$pov" +I"$root/scenes/demo_still_life.pov" +O"$out/demo.png" +W"$w" +H"$h" \
      -D -GA +L"$root/include_files" +QAV"$out/demo.exr" > "$out/render.log" 2>&1 &&
    [ -s "$out/demo.exr" ]; then

@@ -14,7 +14,8 @@ out=$build/svg-picture
 rm -rf "$out"; mkdir -p "$out"
 export HOME="$build/povray-home"   # povray.conf that permits the tree
 w=640 h=480
-if "$build/bin/povray-qmap" +I"$root/scenes/demo_still_life.pov" +O"$out/raster.png" +W$w +H$h \
+pov=${QMAP_SVG_POVRAY:-$build/bin/povray-qmap}   # another povray-qmap: QMAP_SVG_POVRAY=...
+if "$pov" +I"$root/scenes/demo_still_life.pov" +O"$out/raster.png" +W$w +H$h \
      -D -GA +L"$root/include_files" +QAV"$out/layers.exr" > "$out/render.log" 2>&1 &&
    [ -s "$out/layers.exr" ]; then
   echo "svg-picture: the demo still life, ${w}x${h}, with its AOV layers"
