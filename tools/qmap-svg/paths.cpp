@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <unordered_map>
@@ -88,11 +89,14 @@ class EndGrid {
 
  private:
   long cell_of(double v) const { return static_cast<long>(std::floor(v / cell_)); }
-  static long long pack(long x, long y) { return (static_cast<long long>(x) << 32) ^ (y & 0xffffffffLL); }
-  long long key(Point p) const { return pack(cell_of(p.x), cell_of(p.y)); }
+  static std::uint64_t pack(long x, long y) {  // two 32-bit cell numbers (negative ones too)
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) << 32) |
+           static_cast<std::uint32_t>(y);
+  }
+  std::uint64_t key(Point p) const { return pack(cell_of(p.x), cell_of(p.y)); }
   double cell_;
   long max_ring_ = 1L << 20;
-  std::unordered_map<long long, std::vector<std::size_t>> cells_;
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells_;
   std::unordered_map<std::size_t, Point> where_;
 };
 
