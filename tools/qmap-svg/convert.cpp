@@ -31,6 +31,8 @@ Conversion convert(const Aov& aov, const SvgOptions& o) {
   to.ink_threshold = o.ink_threshold;
   to.simplify = o.simplify_px;
   to.min_width = o.min_width_px;
+  // one pen width for all: nothing to split a stroke for where its slab's width changes
+  if (o.pen_width_mm > 0) to.width_step = 1e30;
   std::vector<Stroke> strokes;
   if (o.hatching) strokes = trace_hatching(aov, to);
   if (o.lines) {

@@ -159,6 +159,8 @@ TEST(Sphere, SheetLayersAndPenWidth) {
   ASSERT_EQ(g.layer_strokes, (std::vector<std::string>{"#0000ff", "#000000"}));
   EXPECT_NE(text.find("stroke-width=\"0.3\">"), std::string::npos);
   for (const Stroke& s : g.strokes) EXPECT_EQ(s.width, 0) << "a stroke of its own width";
+  // one width for all: no stroke is split where its slab's width changes
+  EXPECT_LT(g.strokes.size(), f.strokes.size());
 }
 
 TEST(Errors, MissingOrBadLayersAreNamed) {
