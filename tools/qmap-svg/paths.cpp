@@ -205,6 +205,16 @@ std::vector<Stroke> order(std::vector<Stroke> strokes, Point home) {
       grid.remove(2 * j + 1);
       Stroke s = std::move(strokes[j]);
       if (e % 2 == 1) std::reverse(s.points.begin(), s.points.end());
+      if (s.closed()) {  // a loop starts (and ends) at its point nearest the pen
+        std::size_t near = 0;
+        for (std::size_t k = 1; k + 1 < s.points.size(); ++k)
+          if (distance(at, s.points[k]) < distance(at, s.points[near])) near = k;
+        if (near > 0) {
+          s.points.pop_back();
+          std::rotate(s.points.begin(), s.points.begin() + near, s.points.end());
+          s.points.push_back(s.points.front());
+        }
+      }
       at = s.points.back();
       out.push_back(std::move(s));
     }

@@ -38,8 +38,8 @@ void simplify(std::vector<Point>& points, double tolerance);
 std::vector<Stroke> join(std::vector<Stroke> strokes, double tolerance);
 
 // Reorders (and reverses, where that is shorter) the strokes of each layer by greedy nearest
-// neighbour from `home`, the pen's resting point. Layers stay in their order, each starting
-// from home.
+// neighbour from `home`, the pen's resting point; a closed stroke then starts at its point
+// nearest the pen. Layers stay in their order, each starting from home.
 std::vector<Stroke> order(std::vector<Stroke> strokes, Point home);
 
 // Pen-up travel in pixels: from home to the first stroke of each layer, and from each stroke's

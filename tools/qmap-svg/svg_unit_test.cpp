@@ -309,6 +309,20 @@ TEST(Paths, GreedyOrderShortensTravelAndKeepsEveryStroke) {
   EXPECT_NEAR(len_before, len_after, 1e-6);
 }
 
+TEST(Paths, ALoopStartsNearestThePen) {
+  Stroke loop, dash;
+  dash.points = std::vector<Point>{{0, 0}, {1, 0}};
+  // nearest the dash's end (1, 0): (50, 10)
+  loop.points = std::vector<Point>{{50, 50}, {60, 50}, {60, 10}, {50, 10}, {50, 50}};
+  const auto o = order({loop, dash}, {0, 0});
+  ASSERT_EQ(o.size(), 2u);
+  ASSERT_TRUE(o[1].closed());
+  EXPECT_EQ(o[1].points.front(), (Point{50, 10}));
+  EXPECT_EQ(o[1].points.size(), 5u);
+  EXPECT_NEAR(o[1].length(), loop.length(), 1e-9);
+  EXPECT_NEAR(pen_up_travel(o, {0, 0}), distance({1, 0}, {50, 10}), 1e-9);
+}
+
 TEST(Paths, SimplifyKeepsCorners) {
   std::vector<Point> p = {{0, 0}, {1, 0.01}, {2, 0}, {2, 1}, {2.01, 2}, {2, 3}};
   simplify(p, 0.1);
