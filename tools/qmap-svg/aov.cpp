@@ -2,6 +2,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <sstream>
@@ -14,7 +15,8 @@ std::vector<float>& Aov::add(const std::string& name) {
   return plane;
 }
 
-bool read_aov(const std::string& path, Aov& aov, std::string& error) {
+bool read_aov(const std::string& path, Aov& aov, std::string& error,
+              const std::vector<std::string>* only) {
   auto in = OIIO::ImageInput::open(path);
   if (!in) {
     std::string why = OIIO::geterror();
@@ -27,22 +29,38 @@ bool read_aov(const std::string& path, Aov& aov, std::string& error) {
     error = path + ": not a 2D image";
     return false;
   }
-  const int nch = spec.nchannels;
-  std::vector<float> pixels(static_cast<std::size_t>(spec.width) * spec.height * nch);
-  if (!in->read_image(0, 0, 0, nch, OIIO::TypeDesc::FLOAT, pixels.data())) {
-    error = path + ": cannot read image (" + in->geterror() + ")";
-    return false;
-  }
   aov = Aov();
   aov.width = spec.width;
   aov.height = spec.height;
-  const std::size_t n = static_cast<std::size_t>(spec.width) * spec.height;
+  const int nch = spec.nchannels;
+  // the channels kept, and where each goes
+  std::vector<std::vector<float>*> plane(nch, nullptr);
   for (int c = 0; c < nch; ++c) {
-    std::string name = c < static_cast<int>(spec.channelnames.size()) ? spec.channelnames[c]
-                                                                       : "channel" + std::to_string(c);
-    auto& plane = aov.channels[name];
-    plane.resize(n);
-    for (std::size_t i = 0; i < n; ++i) plane[i] = pixels[i * nch + c];
+    const std::string name = c < static_cast<int>(spec.channelnames.size())
+                                 ? spec.channelnames[c]
+                                 : "channel" + std::to_string(c);
+    if (only && std::find(only->begin(), only->end(), name) == only->end()) continue;
+    plane[c] = &aov.add(name);
+  }
+  // a band of rows at a time: the file's channels interleaved, then each kept one copied out
+  const int band = 64;
+  const int y0 = spec.y;
+  std::vector<float> rows(static_cast<std::size_t>(spec.width) * band * nch);
+  for (int y = 0; y < spec.height; y += band) {
+    const int n = std::min(band, spec.height - y);
+    if (!in->read_scanlines(0, 0, y0 + y, y0 + y + n, 0, 0, nch, OIIO::TypeDesc::FLOAT,
+                            rows.data())) {
+      error = path + ": cannot read image (" + in->geterror() + ")";
+      return false;
+    }
+    const std::size_t count = static_cast<std::size_t>(spec.width) * n;
+    const std::size_t base = static_cast<std::size_t>(y) * spec.width;
+    for (int c = 0; c < nch; ++c) {
+      if (!plane[c]) continue;
+      float* out = plane[c]->data() + base;
+      const float* src = rows.data() + c;
+      for (std::size_t i = 0; i < count; ++i) out[i] = src[i * nch];
+    }
   }
   return true;
 }
@@ -73,6 +91,14 @@ bool write_aov(const std::string& path, const Aov& aov, std::string& error) {
     return false;
   }
   return true;
+}
+
+const std::vector<std::string>& used_channels() {
+  static const std::vector<std::string> names = {
+      "R",      "G",      "B",      "A",      "I",      "ink",          "qmap1.ink",
+      "id",     "d1",     "d2",     "d3",     "gap1",   "gap2",         "gap3",
+      "width1", "width2", "width3", "line.profile", "line.inner", "line.boundary"};
+  return names;
 }
 
 int slab_sets(const Aov& aov) {

@@ -21,8 +21,13 @@ struct Aov {
   std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * width + x; }
 };
 
-// Reads every channel of `path` as float. On failure `error` is "PATH: cannot read ..."
-bool read_aov(const std::string& path, Aov& aov, std::string& error);
+// Reads the channels of `path` as float: every one, or those named in `only` that it has.
+// On failure `error` is "PATH: cannot read ..."
+bool read_aov(const std::string& path, Aov& aov, std::string& error,
+              const std::vector<std::string>* only = nullptr);
+// The channels qmap-svg uses (R, G, B, A, I, ink, qmap1.ink, id, dN, gapN, widthN and the
+// three line layers).
+const std::vector<std::string>& used_channels();
 // Writes `aov` as a float OpenEXR (the tests' and the benchmark's synthetic inputs).
 bool write_aov(const std::string& path, const Aov& aov, std::string& error);
 

@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   Aov aov;
   std::string error;
-  if (!read_aov(o.input, aov, error)) {
+  if (!read_aov(o.input, aov, error, &used_channels())) {
     std::cerr << "qmap-svg: " << error << "\n";
     return kExitTrouble;
   }
