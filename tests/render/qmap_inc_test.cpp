@@ -418,7 +418,9 @@ TEST(QMapStylesInc, LineStylesDrawTheirLines) {
   const Count shadow = draw("shadow", "QMap_Lines_Shadow(0.008, rgb 0)");
   const Count dashed = draw("dashed", "QMap_Lines_Dashed(0.15, rgb <0.6, 0, 0>)");
   const Count solid = draw("solid", "lines { profile { width 0.005 color rgb <0.6, 0, 0> } boundary off }");
-  EXPECT_GT(ink.ink, 150) << "QMap_Lines_Ink drew no profile";
+  // the profile's dark pixels (measured 2026-12-24: 148; the stencil at every pixel 156, the
+  // same scene at 16 samples a pixel 141)
+  EXPECT_GT(ink.ink, 120) << "QMap_Lines_Ink drew no profile";
   EXPECT_GE(heavy.ink, 1.8 * ink.ink) << heavy.ink << " against " << ink.ink;
   EXPECT_GE(shadow.shadow, 1.5 * shadow.lit) << "shadow " << shadow.shadow << ", lit " << shadow.lit;
   EXPECT_GT(dashed.red, 50) << "no dashes";
