@@ -53,6 +53,7 @@ set(QMAP_SOURCES
   src/screen.cpp
   src/tone.cpp
   src/blend.cpp
+  src/aov.cpp
   src/version.cpp
 )
 add_library(qmap STATIC ${QMAP_SOURCES})
@@ -170,6 +171,7 @@ if(QMAP_BUILD_TESTS)
     src/isa_test.cpp
     src/tone_test.cpp
     src/blend_test.cpp
+    src/aov_test.cpp
   )
   target_link_libraries(qmap_tests PRIVATE qmap::qmap GTest::gtest_main Threads::Threads)
   target_compile_definitions(qmap_tests PRIVATE QMAP_TEST_LIBRARY_VERSION="${PROJECT_VERSION}"

@@ -257,6 +257,7 @@ LineStyle LineStyle::transformed(const Transform& t) const {
 }
 
 Rgb LineStyle::composite(const Rgb& light, const LineCoverage& c) const {
+    detail::aovRecordLines(c.coverage.data());  // a camera hit's AOVs (qmap/aov.h), when recorded
     Rgb out = light;
     const LineKind order[kLineKinds] = {LineKind::Boundary, LineKind::Inner, LineKind::Profile};
     for (LineKind k : order) {

@@ -26,9 +26,15 @@
 
 namespace qmap {
 
+struct AovSample;  // qmap/aov.h
+
 namespace detail {
 struct Tables;
 struct Band;
+// AOVs (qmap/aov.h): LineStyle::composite hands each kind's coverage (profile,
+// inner, boundary) to the calling thread's AovSample, when it has one whose
+// lines are armed.
+void aovRecordLines(const double* coverage);
 }
 
 // What the renderer knows about one shading point.
@@ -50,6 +56,10 @@ struct ShadeInput {
     // The renderer's own state for this point's thread, handed to pattern
     // evaluators (PatternEvaluator::value); null when it has none.
     void* context = nullptr;
+    // AOVs (qmap/aov.h): the sample that Stack::shade records this point
+    // into, for a camera ray's own hit when the renderer writes AOVs; null
+    // (the default) records nothing.
+    AovSample* aov = nullptr;
 };
 
 // The point's new colour: premultiplied, alpha = opacity. With alpha = 1 the
@@ -147,6 +157,13 @@ public:
         if (!in1 && !out1 && in_->constant() && out_->constant()) return *y = mix(in_->result().y, out_->result().y, P), true;
         return false;
     }
+
+    // AOVs (qmap/aov.h): each slab set's d (Eq. 13) at the point, and the
+    // gap and width in force there (Eq. 8-10, screen_gap's octave, tone's
+    // factor for the share S, NaN when not tone-true), into d, g, w (NaN for
+    // absent sets, d NaN without an image of N); returns the band k of Eq. 8
+    // for I of the first slab set's gap (0 without a slab set).
+    int aovSlabs(const ShadeInput& in, double I, double S, double* d, double* g, double* w) const;
 
     // Memory held by the shared tables, in bytes (for reports).
     std::size_t tableBytes() const;

@@ -54,6 +54,7 @@ public:
     // Fig. 12 for one point, on the path activeIsa() names (qmap/isa.h):
     // inline, so that the caller calls the path's code directly.
     ShadeResult shade(const ShadeInput& in) const {
+        if (in.aov) return shadeRecorded(in);  // a camera hit's AOVs (qmap/aov.h): the same result, recorded
         if (tone_) return shadeTone(in);  // a tone-true Q-map (QMap::toneComposite), out of line, baseline
         return detail::shadeEntry.load(std::memory_order_relaxed)(*this, in);
     }
@@ -68,6 +69,7 @@ public:
     std::string toString() const;
 private:
     ShadeResult shadeTone(const ShadeInput& in) const;  // some Q-map is tone-true
+    ShadeResult shadeRecorded(const ShadeInput& in) const;  // in.aov set (src/aov.cpp), baseline
     std::vector<QMap> maps_;
     bool tone_ = false;  // some Q-map is tone-true (a QMap's mode is fixed when it is built)
     std::shared_ptr<const LineStyle> lines_;

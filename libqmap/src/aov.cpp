@@ -1,0 +1,127 @@
+// AOVs of a camera ray's hit (qmap/aov.h): Stack::shade recorded, the first
+// Q-map's slab sets at the point, and the lines' coverage per kind.
+#include <qmap/aov.h>
+
+#include <qmap/adaptation.h>
+#include <qmap/stack.h>
+
+#include "tables.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace qmap {
+
+namespace detail {
+thread_local AovSample* aovTarget = nullptr;
+
+void aovRecordLines(const double* coverage) {
+    AovSample* s = aovTarget;
+    if (s == nullptr || !s->linesArmed) return;
+    for (int k = 0; k < 3; ++k) s->lines[k] = coverage[k];
+}
+}  // namespace detail
+
+void AovSample::clear() { *this = AovSample(); }
+
+// The slab sets of this Q-map at the point (qmap/aov.h): the steps of the
+// general path, M (Eq. 1, 4, with A where the frame adapts), R (Eq. 5) and N
+// (Eq. 7, its first image), then each set's d (Eq. 13) and, from I's band,
+// g (Eq. 8) and w (Eq. 9) times Eq. 10's |n x m| (through R's bending) and,
+// for tone-true marks, the factor that reaches the share S (section 5.10).
+int QMap::aovSlabs(const ShadeInput& in, double I, double S, double* d, double* g, double* w) const {
+    const detail::Tables& t = *tables_;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (int s = 0; s < 3; ++s) d[s] = g[s] = w[s] = nan;
+    const int sets = t.slabs.count();
+    const double gapBands = params_.slabSets.empty() || !params_.slabSets[0].gapBands
+                                ? params_.gap.bands
+                                : *params_.slabSets[0].gapBands;
+    const int k = sets > 0 ? static_cast<int>(band(gapBands, I)) : 0;
+    if (sets == 0) return k;
+    detail::Band scratch;
+    detail::Band b = t.band(I, scratch);
+    if (tone() && std::isfinite(S)) toneBand(b, in.position, in.normal, I, S);
+    const Vec3 y = toQMapSpace(in.position, I);                                      // Eq. 1, 4
+    const Vec3 nq = normalToQMapSpace(in.normal, I);
+    const Vec3 z = squiggle(y, I);                                                   // Eq. 5
+    Vec3 images[kMaxImages], normals[kMaxImages];
+    const int found = fracture(z, nq, I, images, normals);                          // Eq. 7
+    double change[SlabSets::kMaxSets] = {};
+    const bool bends = t.widthAdjust && widthChange(y, nq, I, change);
+    ScreenOctave octave[SlabSets::kMaxSets];
+    const bool screen = screenOctaves(in, octave);
+    Vec3 n = nq;
+    if (found > 0) {
+        const double len = glm::length(normals[0]);
+        if (len > 0.0) n = normals[0] / len;
+    }
+    for (int s = 0; s < sets; ++s) {
+        const SlabSet& set = t.slabs[s];
+        if (found > 0) d[s] = glm::dot(images[0], set.normal) - set.originDotNormal;  // Eq. 13
+        const double scale = screen ? octave[s].scale : 1.0;                         // screen_gap's octave
+        g[s] = b.slabs.g[s] * scale;                                                  // Eq. 8
+        double width = b.slabs.w[s] * scale;                                          // Eq. 9
+        if (t.widthAdjust) {                                                          // Eq. 10
+            const double c = glm::dot(n, set.normal);
+            const double sine = std::sqrt(std::max(0.0, 1.0 - c * c));                // |n x m|
+            width *= bends ? std::max(0.0, sine + change[s]) : sine;                  // through R
+        }
+        w[s] = width;
+    }
+    return k;
+}
+
+// Fig. 12 for one point as Stack::shadeTone computes it (the baseline path,
+// which gives the same bits as every path), with each Q-map's coverage kept.
+ShadeResult Stack::shadeRecorded(const ShadeInput& in) const {
+    AovSample& s = *in.aov;
+    if (s.shaded) {  // not the hit's first shading (a texture_map's next sub-texture): unrecorded
+        ShadeInput plain = in;
+        plain.aov = nullptr;
+        return shade(plain);
+    }
+    s.shaded = true;
+    s.light = in.light;
+    const double I = intensity(in.light);
+    s.intensity = I;
+    s.qmaps = static_cast<int>(maps_.size());
+    s.linesArmed = lines_ != nullptr;  // this hit's lines come next (LineStyle::composite)
+    for (double& c : s.lines) c = 0.0;
+    if (maps_.empty()) return premultiply(in.light, 1.0);
+    const QMapParams& first = maps_.front().params();
+    const Colour L = premultiply(in.light, first.lightOpacity);
+    const Colour D = premultiply(in.diffuse, first.diffuseOpacity.value_or(in.diffuseOpacity));
+    Channels p{L, D};
+    double paper = 1.0;  // prod_i (1 - c_i)
+    double firstShare = std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t i = 0; i < maps_.size(); ++i) {
+        const QMap& m = maps_[i];
+        double P = 0.0;
+        if (m.tone()) {  // QMap::toneComposite, step by step
+            const Channels pin = m.composite(1.0, I, p, L, D), pout = m.composite(0.0, I, p, L, D);
+            if (m.caseIndependent()) {
+                p = pout;
+            } else {
+                const double S = m.toneShare(I, in.light, pin.y, pout.y);
+                if (i == 0) firstShare = S;
+                P = m.toneCoverage(in, I, S);
+                p = P >= 1.0 ? pin : P <= 0.0 ? pout : Channels{mix(pin.x, pout.x, P), mix(pin.y, pout.y, P)};
+            }
+        } else {
+            P = m.caseIndependent() ? 0.0 : m.coverage(in, I);
+            p = m.composite(P, I, p, L, D);
+        }
+        const double c = P < 0.0 ? 0.0 : P > 1.0 ? 1.0 : P;
+        if (i < static_cast<std::size_t>(kAovMaxQMaps)) s.ink[i] = c;
+        paper *= 1.0 - c;
+    }
+    s.stackInk = 1.0 - paper;
+    s.band = maps_.front().aovSlabs(in, I, firstShare, s.d, s.gap, s.width);
+    return p.y;
+}
+
+}  // namespace qmap
