@@ -103,3 +103,6 @@ add_test(NAME scripts.stroke_texture
          COMMAND python3 ${QMAP_TOP_DIR}/scripts/gen-stroke-texture.py --check
                  ${QMAP_TOP_DIR}/include_files/qmap_strokes.png)
 set_tests_properties(scripts.stroke_texture PROPERTIES LABELS unit)
+
+# AOV output (issue 32): aov_test.cpp reads the OpenEXR layers of scenes/aov.pov (OpenImageIO).
+target_sources(qmap_render_test PRIVATE aov_test.cpp)
