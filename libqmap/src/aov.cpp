@@ -27,12 +27,25 @@ void aovRecordLines(const double* coverage) {
 
 void AovSample::clear() { *this = AovSample(); }
 
+namespace {
+// R and N (Eq. 5, 7) for the slab AOVs: the first image of the squiggled
+// point and its unit normal; false where N gives the point no image.
+bool aovWarp(const QMap& m, const Vec3& y, const Vec3& nq, double I, Vec3& x, Vec3& n) {
+    Vec3 images[QMap::kMaxImages], normals[QMap::kMaxImages];
+    if (m.fracture(m.squiggle(y, I), nq, I, images, normals) == 0) return false;
+    x = images[0];
+    const double len = glm::length(normals[0]);
+    n = len > 0.0 ? normals[0] / len : nq;
+    return true;
+}
+}  // namespace
+
 // The slab sets of this Q-map at the point (qmap/aov.h): the steps of the
 // general path, M (Eq. 1, 4, with A where the frame adapts), R (Eq. 5) and N
 // (Eq. 7, its first image), then each set's d (Eq. 13) and, from I's band,
 // g (Eq. 8) and w (Eq. 9) times Eq. 10's |n x m| (through R's bending) and,
 // for tone-true marks, the factor that reaches the share S (section 5.10).
-int QMap::aovSlabs(const ShadeInput& in, double I, double S, double* d, double* g, double* w) const {
+int QMap::aovSlabs(const ShadeInput& in, double I, double widthScale, double* d, double* g, double* w) const {
     const detail::Tables& t = *tables_;
     const double nan = std::numeric_limits<double>::quiet_NaN();
     for (int s = 0; s < 3; ++s) d[s] = g[s] = w[s] = nan;
@@ -40,31 +53,33 @@ int QMap::aovSlabs(const ShadeInput& in, double I, double S, double* d, double* 
     const double gapBands = params_.slabSets.empty() || !params_.slabSets[0].gapBands
                                 ? params_.gap.bands
                                 : *params_.slabSets[0].gapBands;
-    const int k = sets > 0 ? static_cast<int>(band(gapBands, I)) : 0;
+    // Eq. 8's band, as qmap::band computes it: min(floor(n I), n - 1), 0 for n = 0
+    const double Ic = I > 0.0 ? (I < 1.0 ? I : 1.0) : 0.0;
+    const int k = sets > 0 && gapBands > 0.0 ? static_cast<int>(std::min(std::floor(gapBands * Ic), gapBands - 1.0)) : 0;
     if (sets == 0) return k;
     detail::Band scratch;
-    detail::Band b = t.band(I, scratch);
-    if (tone() && std::isfinite(S)) toneBand(b, in.position, in.normal, I, S);
-    const Vec3 y = toQMapSpace(in.position, I);                                      // Eq. 1, 4
-    const Vec3 nq = normalToQMapSpace(in.normal, I);
-    const Vec3 z = squiggle(y, I);                                                   // Eq. 5
-    Vec3 images[kMaxImages], normals[kMaxImages];
-    const int found = fracture(z, nq, I, images, normals);                          // Eq. 7
+    const detail::Band& b = t.band(I, scratch);
+    // Eq. 1, 4 (with A where the frame adapts); R and N where there are
+    const Vec3 y = t.frameAdapts ? toQMapSpace(in.position, I) : toQMapSpace(in.position);
+    const bool plain = t.plain && !t.adaptive;
+    const Vec3 nq = (plain && !t.widthAdjust) ? Vec3(0.0)  // Eq. 10 off: the normal is not read
+                    : t.frameAdapts ? normalToQMapSpace(in.normal, I) : normalToQMapSpace(in.normal);
+    Vec3 x = y, n = nq;  // the point and its normal after R and N's first image
+    bool found = true;
     double change[SlabSets::kMaxSets] = {};
-    const bool bends = t.widthAdjust && widthChange(y, nq, I, change);
+    bool bends = false;
+    if (!plain) {
+        found = aovWarp(*this, y, nq, I, x, n);                                     // Eq. 5, 7
+        bends = t.widthAdjust && widthChange(y, nq, I, change);
+    }
     ScreenOctave octave[SlabSets::kMaxSets];
     const bool screen = screenOctaves(in, octave);
-    Vec3 n = nq;
-    if (found > 0) {
-        const double len = glm::length(normals[0]);
-        if (len > 0.0) n = normals[0] / len;
-    }
     for (int s = 0; s < sets; ++s) {
         const SlabSet& set = t.slabs[s];
-        if (found > 0) d[s] = glm::dot(images[0], set.normal) - set.originDotNormal;  // Eq. 13
+        if (found) d[s] = glm::dot(x, set.normal) - set.originDotNormal;              // Eq. 13
         const double scale = screen ? octave[s].scale : 1.0;                         // screen_gap's octave
         g[s] = b.slabs.g[s] * scale;                                                  // Eq. 8
-        double width = b.slabs.w[s] * scale;                                          // Eq. 9
+        double width = b.slabs.w[s] * scale * widthScale;                             // Eq. 9 (tone: times k)
         if (t.widthAdjust) {                                                          // Eq. 10
             const double c = glm::dot(n, set.normal);
             const double sine = std::sqrt(std::max(0.0, 1.0 - c * c));                // |n x m|
@@ -97,7 +112,7 @@ ShadeResult Stack::shadeRecorded(const ShadeInput& in) const {
     const Colour D = premultiply(in.diffuse, first.diffuseOpacity.value_or(in.diffuseOpacity));
     Channels p{L, D};
     double paper = 1.0;  // prod_i (1 - c_i)
-    double firstShare = std::numeric_limits<double>::quiet_NaN();
+    double firstScale = 1.0;  // the first Q-map's tone factor k on its widths
     for (std::size_t i = 0; i < maps_.size(); ++i) {
         const QMap& m = maps_[i];
         double P = 0.0;
@@ -107,8 +122,7 @@ ShadeResult Stack::shadeRecorded(const ShadeInput& in) const {
                 p = pout;
             } else {
                 const double S = m.toneShare(I, in.light, pin.y, pout.y);
-                if (i == 0) firstShare = S;
-                P = m.toneCoverage(in, I, S);
+                P = m.toneCoverage(in, I, S, i == 0 ? &firstScale : nullptr);
                 p = P >= 1.0 ? pin : P <= 0.0 ? pout : Channels{mix(pin.x, pout.x, P), mix(pin.y, pout.y, P)};
             }
         } else {
@@ -120,7 +134,7 @@ ShadeResult Stack::shadeRecorded(const ShadeInput& in) const {
         paper *= 1.0 - c;
     }
     s.stackInk = 1.0 - paper;
-    s.band = maps_.front().aovSlabs(in, I, firstShare, s.d, s.gap, s.width);
+    s.band = maps_.front().aovSlabs(in, I, firstScale, s.d, s.gap, s.width);
     return p.y;
 }
 

@@ -842,10 +842,13 @@ void QMap::toneBand(detail::Band& b, const Vec3& p, const Vec3& n, double I, dou
     b.thresholdScale = k;
 }
 
-double QMap::toneCoverage(const ShadeInput& in, double I, double S) const {
+double QMap::toneCoverage(const ShadeInput& in, double I, double S) const { return toneCoverage(in, I, S, nullptr); }
+
+double QMap::toneCoverage(const ShadeInput& in, double I, double S, double* widthScale) const {
     Band scratch;
     Band b = tables_->band(I, scratch);
     toneBand(b, in.position, in.normal, I, S);
+    if (widthScale) *widthScale = b.thresholdScale;  // the factor k on the band's widths
     return coverage(in, I, &b);
 }
 

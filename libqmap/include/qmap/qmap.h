@@ -144,6 +144,8 @@ public:
     // Y'_out (premultiplied), and G's coverage with the widths solved for S.
     double toneShare(double I, const Rgb& light, const Colour& yIn, const Colour& yOut) const;
     double toneCoverage(const ShadeInput& in, double I, double S) const;
+    // The same, and the factor k it scaled I's band's widths by (AOVs, qmap/aov.h).
+    double toneCoverage(const ShadeInput& in, double I, double S, double* widthScale) const;
 
     // True when the in and out cases composite alike, whatever the coverage
     // (e.g. photorealism): coverage() need not be computed.
@@ -159,11 +161,11 @@ public:
     }
 
     // AOVs (qmap/aov.h): each slab set's d (Eq. 13) at the point, and the
-    // gap and width in force there (Eq. 8-10, screen_gap's octave, tone's
-    // factor for the share S, NaN when not tone-true), into d, g, w (NaN for
-    // absent sets, d NaN without an image of N); returns the band k of Eq. 8
-    // for I of the first slab set's gap (0 without a slab set).
-    int aovSlabs(const ShadeInput& in, double I, double S, double* d, double* g, double* w) const;
+    // gap and width in force there (Eq. 8-10, screen_gap's octave, times
+    // widthScale: tone's factor k, 1 when not tone-true), into d, g, w (NaN
+    // for absent sets, d NaN without an image of N); returns the band k of
+    // Eq. 8 for I of the first slab set's gap (0 without a slab set).
+    int aovSlabs(const ShadeInput& in, double I, double widthScale, double* d, double* g, double* w) const;
 
     // Memory held by the shared tables, in bytes (for reports).
     std::size_t tableBytes() const;
