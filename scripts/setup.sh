@@ -37,6 +37,7 @@ PKGS=(
   povray povray-includes povray-examples
   autoconf automake autoconf-archive dpkg-dev quilt
   libopenimageio-dev openimageio-tools
+  libopenexr-dev   # AOV output, +QAV (render-qmap-aov.patch); povray build-depends on it too
   libcgal-dev libcgal-demo
   fonts-dejavu-core
   faketime
