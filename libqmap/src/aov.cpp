@@ -25,7 +25,11 @@ void aovRecordLines(const double* coverage) {
 }
 }  // namespace detail
 
-void AovSample::clear() { *this = AovSample(); }
+void AovSample::clear() {  // per pixel: only what says whether the rest was written
+    shaded = false;
+    linesArmed = false;
+    lines[0] = lines[1] = lines[2] = 0.0;
+}
 
 namespace {
 // R and N (Eq. 5, 7) for the slab AOVs: the first image of the squiggled
@@ -106,7 +110,13 @@ ShadeResult Stack::shadeRecorded(const ShadeInput& in) const {
     s.qmaps = static_cast<int>(maps_.size());
     s.linesArmed = lines_ != nullptr;  // this hit's lines come next (LineStyle::composite)
     for (double& c : s.lines) c = 0.0;
-    if (maps_.empty()) return premultiply(in.light, 1.0);
+    for (double& c : s.ink) c = 0.0;
+    s.stackInk = 0.0;
+    if (maps_.empty()) {
+        s.band = -1;
+        for (int k = 0; k < 3; ++k) s.d[k] = s.gap[k] = s.width[k] = kAovNaN;
+        return premultiply(in.light, 1.0);
+    }
     const QMapParams& first = maps_.front().params();
     const Colour L = premultiply(in.light, first.lightOpacity);
     const Colour D = premultiply(in.diffuse, first.diffuseOpacity.value_or(in.diffuseOpacity));

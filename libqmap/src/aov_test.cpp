@@ -53,11 +53,19 @@ TEST(Aov, RecordingChangesNoResult) {
     stacks.emplace_back(std::vector<QMap>{});
     std::mt19937 rng(7);
     int inked = 0;
+    AovSample reused;
+    reused.shaded = true;
+    for (double& c : reused.ink) c = 0.75;  // what a deeper stack left
+    reused.band = 5;
     for (const Stack& stack : stacks) {
         for (int i = 0; i < 2000; ++i) {
             ShadeInput in = point(rng);
             const Colour plain = stack.shade(in);
             AovSample s;
+            if (i % 2 == 1) {  // a sample used before, cleared, records as a new one
+                s = reused;
+                s.clear();
+            }
             in.aov = &s;
             const Colour recorded = stack.shade(in);
             ASSERT_TRUE(sameBits(plain, recorded)) << stack.toString() << " point " << i;
@@ -72,6 +80,7 @@ TEST(Aov, RecordingChangesNoResult) {
             }
             EXPECT_DOUBLE_EQ(s.stackInk, 1.0 - paper);
             inked += s.stackInk > 0.5;
+            for (int k = s.qmaps; k < kAovMaxQMaps; ++k) ASSERT_EQ(s.ink[k], 0.0);
             if (stack.empty()) {
                 EXPECT_EQ(s.band, -1);
                 EXPECT_TRUE(std::isnan(s.d[0]) && std::isnan(s.gap[0]) && std::isnan(s.width[0]));
@@ -84,6 +93,7 @@ TEST(Aov, RecordingChangesNoResult) {
             other.aov = nullptr;
             ASSERT_TRUE(sameBits(again, stack.shade(other)));
             EXPECT_EQ(s.stackInk, ink);
+            reused = s;
         }
     }
     EXPECT_GT(inked, 1000);  // the marks lay ink somewhere

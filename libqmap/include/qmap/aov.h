@@ -54,7 +54,9 @@ struct AovSample {
     bool linesArmed = false;
     double lines[3] = {0.0, 0.0, 0.0};
 
-    void clear();  // as constructed: nothing recorded, NaN slabs
+    // Ready for the next hit: nothing recorded, lines not armed. The fields
+    // Stack::shade fills (light .. width) are valid only when `shaded`.
+    void clear();
 };
 
 // The sample that line compositing on the calling thread records into, or
