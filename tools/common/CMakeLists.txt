@@ -1,9 +1,11 @@
 # qmap_tool_common: what the command-line tools (and the render tests) share, in namespace
 # qmap::tool: the command-line parser (args.h), running a program (process.h), whole files
-# as strings (text_file.h) and the main() of the CLI tests' data writers (testdata.h).
+# as strings (text_file.h), writing a file whole or not at all (atomic_file.h) and the main()
+# of the CLI tests' data writers (testdata.h).
 # Headers are included as "common/<name>.h". No dependency beyond C++17 and POSIX.
 add_library(qmap_tool_common STATIC
   args.cpp
+  atomic_file.cpp
   process.cpp
   text_file.cpp
   testdata.cpp)
@@ -15,6 +17,7 @@ target_compile_definitions(qmap_tool_common PRIVATE QMAP_PROJECT_VERSION="${PROJ
 if(QMAP_BUILD_TESTS AND TARGET GTest::gtest_main)
   add_executable(qmap_tool_common_tests
     args_test.cpp
+    atomic_file_test.cpp
     process_test.cpp
     text_file_test.cpp
     testdata_test.cpp)

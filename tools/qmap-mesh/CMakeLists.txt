@@ -7,7 +7,6 @@ add_library(qmap_mesh_core STATIC
   pov_writer.cpp
   mesh_args.cpp
   mesh_convert.cpp
-  atomic_file.cpp
   volume.cpp)
 target_include_directories(qmap_mesh_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(qmap_mesh_core PUBLIC qmap_tool_common)

@@ -1,10 +1,11 @@
 // qmap-mesh: OFF/OBJ/PLY/STL -> POV-Ray mesh2 with crease normals, and
 // optionally the profile and inner edges seen from an eye point.
+#include <cstring>
 #include <iostream>
 #include <sstream>
 #include <string>
 
-#include "atomic_file.h"
+#include "common/atomic_file.h"
 #include "mesh_args.h"
 #include "mesh_convert.h"
 #include "mesh_io.h"
@@ -12,6 +13,22 @@
 #include "volume.h"
 
 namespace {
+
+// The output, whole or not at all, replacing the file there; false with error naming it.
+bool write_output(const std::string& path, const std::string& content, std::string& error) {
+  using Failure = qmap::tool::AtomicWrite::Failure;
+  const qmap::tool::AtomicWrite w = qmap::tool::write_file_atomically(path, content, true);
+  const std::string why = w.error_number ? std::string(" (") + std::strerror(w.error_number) + ")" : "";
+  switch (w.failure) {
+    case Failure::None: return true;
+    case Failure::NamesDirectory: error = path + ": output path names a directory"; break;
+    case Failure::Create: error = path + ": cannot create a temporary file in " + w.dir + why; break;
+    case Failure::Write: error = path + ": write failed" + why; break;
+    case Failure::Exists:
+    case Failure::Move: error = path + ": cannot replace the file" + why; break;
+  }
+  return false;
+}
 
 // qmap-mesh --volume: an .inr volume -> its cuberille (see volume.h).
 int volume_main(const qmesh::MeshOptions& o) {
@@ -30,7 +47,7 @@ int volume_main(const qmesh::MeshOptions& o) {
   std::ostringstream os;
   write_voxel_include(os, o.name, m, in.volume, o.iso, o.voxel_size, o.input);
   std::string error;
-  if (!write_file_atomically(o.output, os.str(), error)) {
+  if (!write_output(o.output, os.str(), error)) {
     std::cerr << "qmap-mesh: " << error << "\n";
     return 1;
   }
@@ -73,7 +90,7 @@ int main(int argc, char** argv) {
               << " non-manifold edges are neither profile nor inner edges\n";
 
   std::string error;
-  if (!write_file_atomically(o.output, content, error)) {
+  if (!write_output(o.output, content, error)) {
     std::cerr << "qmap-mesh: " << error << "\n";
     return 1;
   }

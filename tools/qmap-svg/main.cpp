@@ -1,18 +1,14 @@
 // qmap-svg: povray-qmap's AOV layers (OpenEXR) to an SVG drawing for a pen plotter.
-#include <fcntl.h>
 #include <sys/stat.h>
-#include <unistd.h>
 
-#include <cerrno>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <string>
-#include <vector>
 
 #include "aov.h"
+#include "common/atomic_file.h"
 #include "convert.h"
 #include "svg_args.h"
 
@@ -20,67 +16,20 @@ namespace {
 
 using namespace qsvg;
 
-// Writes `content` beside `path` and moves it there: replacing an existing file only when
-// `force`, and never leaving a partial file or a temporary one behind.
-bool write_output(const std::string& path, const std::string& content, bool force,
-                  std::string& error) {
-  const auto slash = path.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
-  const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
-  if (base.empty()) {
-    error = path + ": the output names a directory";
-    return false;
+// The SVG, whole or not at all: replacing an existing file only when `force`.
+bool write_output(const std::string& path, const std::string& content, bool force, std::string& error) {
+  using Failure = qmap::tool::AtomicWrite::Failure;
+  const qmap::tool::AtomicWrite w = qmap::tool::write_file_atomically(path, content, force);
+  const std::string why = std::string(" (") + std::strerror(w.error_number) + ")";
+  switch (w.failure) {
+    case Failure::None: return true;
+    case Failure::NamesDirectory: error = path + ": the output names a directory"; break;
+    case Failure::Create: error = path + ": cannot create a file in " + w.dir + why; break;
+    case Failure::Exists: error = path + ": already exists (use --force to replace it)"; break;
+    case Failure::Write:
+    case Failure::Move: error = path + ": cannot write" + why; break;
   }
-  std::string tmpl = dir + "." + base + ".tmp-XXXXXX";
-  std::vector<char> name(tmpl.begin(), tmpl.end());
-  name.push_back('\0');
-  const int fd = mkstemp(name.data());
-  if (fd < 0) {
-    error = path + ": cannot create a file in " + (dir.empty() ? "." : dir) + " (" +
-            std::strerror(errno) + ")";
-    return false;
-  }
-  const std::string tmp(name.data());
-  const mode_t mask = umask(0);
-  umask(mask);
-  fchmod(fd, 0666 & ~mask);
-  const char* p = content.data();
-  std::size_t left = content.size();
-  bool ok = true;
-  while (left > 0) {
-    const ssize_t n = write(fd, p, left);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      ok = false;
-      break;
-    }
-    p += n;
-    left -= static_cast<std::size_t>(n);
-  }
-  if (close(fd) != 0) ok = false;
-  if (!ok) {
-    error = path + ": cannot write (" + std::strerror(errno) + ")";
-    unlink(tmp.c_str());
-    return false;
-  }
-  if (force) {
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-      error = path + ": cannot write (" + std::strerror(errno) + ")";
-      unlink(tmp.c_str());
-      return false;
-    }
-    return true;
-  }
-  // link() fails on an existing name: a file that appeared meanwhile is not replaced either
-  if (link(tmp.c_str(), path.c_str()) != 0) {
-    const int e = errno;
-    unlink(tmp.c_str());
-    error = e == EEXIST ? path + ": already exists (use --force to replace it)"
-                        : path + ": cannot write (" + std::strerror(e) + ")";
-    return false;
-  }
-  unlink(tmp.c_str());
-  return true;
+  return false;
 }
 
 }  // namespace
