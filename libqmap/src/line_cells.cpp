@@ -160,9 +160,10 @@ const double kCornerU[4] = {0.0, 1.0, 1.0, 0.0}, kCornerV[4] = {0.0, 0.0, 1.0, 1
 
 // A square's split: where the edge crosses its two marked sides (`sides`' bits), and which
 // corners lie on either side of the segment between; state -1 where the segment does not
-// part the corners as the marked sides do (the square is not one edge's), or a corner is
-// a surface seen edge-on (a floor near its horizon: the stencil's rays, parallel to the
-// pixel's, see it otherwise than the camera rays the crossings come from).
+// part the corners as the marked sides do (the square is not one edge's), where a corner's
+// normal or depth is unknown, or where a corner is a surface seen edge-on whose hits recede
+// fast around it (a floor near its horizon: the stencil's rays, parallel to the pixel's,
+// see it otherwise than the camera rays the crossings come from).
 void makeSplit(LineSplit& sp, const LineCell* const corner[4], unsigned sides, const LineEdgeWindow& marks,
                LineCrossings& crossings, const LineCellView& view, int i0, int j0) {
     sp.state = -1;
