@@ -15,16 +15,13 @@ w=${1:-320}; h=${2:-240}
 out="$build/bench-aov"; mkdir -p "$out"
 export HOME="$build/povray-home"   # povray.conf that permits the tree (cmake/QMapPovrayHome.cmake)
 
+. "$root/bench/render_phase.sh"
 render_ir() {  # aov(0|1) scene declares... -> the render phase's instructions
   aov=$1; scene=$2; shift 2
-  cg="$out/cg.out"
   extra=""
   [ "$aov" = 1 ] && extra="+QAV$out/layers.exr"
-  valgrind --tool=callgrind --callgrind-out-file="$cg" "$pov" +I"$scene" +O"$out/render.png" \
-    +W"$w" +H"$h" +WT1 -A -D -GA +L"$root/include_files" $extra "$@" >/dev/null 2>&1
-  callgrind_annotate --inclusive=yes --threshold=100 "$cg" 2>/dev/null | awk '
-    /pov::TraceTask::Run\(\) \[/ && !t { gsub(",", "", $1); t = $1 }
-    END { print (t ? t : 0) }'
+  render_phase_instructions "$out/cg.out" "$pov" +I"$scene" +O"$out/render.png" \
+    +W"$w" +H"$h" +WT1 -A -D -GA +L"$root/include_files" $extra "$@"
 }
 row() {  # name scene declares...
   name=$1; scene=$2; shift 2

@@ -26,14 +26,12 @@ stats() {  # scene lines mode declares... -> the statistics text of one render
 }
 trace_time() { sed -n 's/.*Trace Time:.*(\([0-9.]*\) seconds).*/\1/p'; }
 field() { sed -n "s/^$1: *\([0-9]*\).*/\1/p" | head -n 1; }
+. "$root/bench/render_phase.sh"
 render_ir() {  # lines mode scene declares... -> the render phase's instructions
   lines=$1; mode=$2; scene=$3; shift 3
-  cg="$out/cg.out"
-  QMAP_LINES=$mode valgrind --tool=callgrind --callgrind-out-file="$cg" "$pov" +I"$scene" +O"$out/render.png" \
-    +W"$w" +H"$h" +WT1 -A -D -GA +L"$root/include_files" Declare=Lines="$lines" "$@" >/dev/null 2>&1
-  callgrind_annotate --inclusive=yes --threshold=100 "$cg" 2>/dev/null | awk '
-    /pov::TraceTask::Run\(\) \[/ && !t { gsub(",", "", $1); t = $1 }
-    END { print (t ? t : 0) }'
+  (QMAP_LINES=$mode; export QMAP_LINES
+   render_phase_instructions "$out/cg.out" "$pov" +I"$scene" +O"$out/render.png" \
+     +W"$w" +H"$h" +WT1 -A -D -GA +L"$root/include_files" Declare=Lines="$lines" "$@")
 }
 ratio() { echo "$1 / $2" | bc -l; }
 row_ir() {  # name scene declares...

@@ -17,13 +17,11 @@ pov=$build/bin/povray-qmap
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 W=160 H=120
+. "$root/bench/render_phase.sh"
 ir() {  # ir ISA SCENE DECLARES... -> the render phase's instructions
   local isa=$1 scene=$2; shift 2
-  local cg=$work/cg.$RANDOM
-  (cd "$work" && QMAP_ISA=$isa valgrind --tool=callgrind --callgrind-out-file="$cg" "$pov" +I"$scene" \
-     +O"$work/out.png" +W$W +H$H -D -GA +WT1 "$@" > /dev/null 2>&1)
-  callgrind_annotate --inclusive=yes --threshold=100 "$cg" 2>/dev/null |
-    awk '/pov::TraceTask::Run/ && !done { gsub(",", "", $1); print $1; done = 1 }'
+  (cd "$work" && export QMAP_ISA=$isa &&
+   render_phase_instructions "$work/cg.$RANDOM" "$pov" +I"$scene" +O"$work/out.png" +W$W +H$H -D -GA +WT1 "$@")
 }
 {
   echo "# Tone-true marks: cost (bench/tone.sh, $(date -u +%Y-%m-%d), ${W}x${H}, +WT1)"
