@@ -213,14 +213,11 @@ Vec3 ringOffset(const Vec3& d, int j, int K) { return ringOffset(ringFrame(d), j
 
 double lineRingCos(int K) { return std::cos(kLinePi / static_cast<double>(K)); }
 
-bool LineStyle::anyEdge(const LineHit& centre, const Vec3& d, const LineHit* ring, int count, double R) const {
-    if (!centre.hit || ring == nullptr) return false;
-    const Vec3 nc = lineUnitToward(centre.normal, d);
-    for (int j = 0; j < count; ++j) {
-        const LineFlags f = classifyToward(centre, nc, ring[j], d, R, cosCrease_);
-        if (f.profile || f.inner || f.boundary) return true;
-    }
-    return false;
+LineClassifier::LineClassifier(const LineStyle& style, const LineHit& centre, const Vec3& d)
+    : centre_(centre), direction_(d), toward_(lineUnitToward(centre.normal, d)), cosCrease_(style.cosCrease()) {}
+
+LineFlags LineClassifier::operator()(const LineHit& s, double R) const {
+    return classifyToward(centre_, toward_, s, direction_, R, cosCrease_);
 }
 
 // ---- LineStyle --------------------------------------------------------------------
@@ -247,20 +244,13 @@ double LineStyle::maxRadiusFraction() const {
     return r;
 }
 
-LineCoverage LineStyle::coverage(const LineHit& centre, const Vec3& d, const LineHit* const ring[kLineKinds],
-                                 const double extent[kLineKinds], double pixelWorld) const {
+LineCoverage LineStyle::coverage(const int flagged[kLineKinds], const double extent[kLineKinds],
+                                 double pixelWorld) const {
     LineCoverage out;
-    if (!centre.hit) return out;
-    const Vec3 nc = lineUnitToward(centre.normal, d);
     for (int k = 0; k < kLineKinds; ++k) {
         const double R = extent[k];
-        if (ring[k] == nullptr || !(R > 0.0) || !enabled(static_cast<LineKind>(k))) continue;
-        int flagged = 0;
-        for (int j = 0; j < samples_; ++j) {
-            const LineFlags f = classifyToward(centre, nc, ring[k][j], d, R, cosCrease_);
-            flagged += (k == 0 ? f.profile : (k == 1 ? f.inner : f.boundary)) ? 1 : 0;
-        }
-        out.coverage[k] = lineCoverage(static_cast<double>(flagged) / samples_, R, R, pixelWorld);
+        if (flagged[k] < 0 || !(R > 0.0) || !enabled(static_cast<LineKind>(k))) continue;
+        out.coverage[k] = lineCoverage(static_cast<double>(flagged[k]) / samples_, R, R, pixelWorld);
     }
     return out;
 }

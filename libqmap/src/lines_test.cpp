@@ -268,7 +268,8 @@ TEST(LinesDraw, CubeEdgesInnerAndNoLineOnFaces) {
 
 TEST(LinesDraw, NarrowerRingsOnlyNearAnEdge) {
     // Profile and inner lines of different reach: on a face, far from any
-    // edge, only the first look (4 rays); near the crease, the look and two rings.
+    // edge, only the first look (4 rays); near the crease, the look up to its
+    // first ray across the crease (the third here) and two rings of 8.
     LineStyleParams p;
     p.profile.width.value = 0.01;  // reach 0.02 world
     p.inner.width.value = 0.01;    // reach 0.01 world
@@ -288,7 +289,7 @@ TEST(LinesDraw, NarrowerRingsOnlyNearAnEdge) {
     const LineHit near = trace(Vec3(-0.005, 0, 0), kView);
     traced = 0;
     const Rgb out = drawLines(style, near, kView, near.point.z, Rgb{1, 1, 1}, 0.005, 400, trace);
-    EXPECT_EQ(traced, 20);
+    EXPECT_EQ(traced, 3 + 8 + 8);
     EXPECT_LT(out.r, 0.5);
 }
 

@@ -28,7 +28,6 @@
 
 #include <array>
 #include <memory>
-#include <new>
 #include <string>
 #include <vector>
 
@@ -156,17 +155,14 @@ public:
     // The widest reach of any kind at any light, as a fraction of the image width.
     double maxRadiusFraction() const;
 
-    // The line coverage of each kind: ring[kind] holds samples() stencil
-    // hits traced at that kind's extent[kind] (world units; 0: off, and the
-    // ring is not read) around the centre. Kinds with equal extents may share
-    // one ring. pixelWorld is the pixel's footprint at the centre hit, for
-    // the anti-aliasing.
-    LineCoverage coverage(const LineHit& centre, const Vec3& direction, const LineHit* const ring[kLineKinds],
-                          const double extent[kLineKinds], double pixelWorld) const;
+    // The line coverage of each kind from its ring: flagged[kind] of the samples()
+    // stencil hits traced at that kind's extent[kind] (world units) around the centre
+    // flag it (-1 or extent 0: no ring, nothing drawn). pixelWorld is the pixel's
+    // footprint at the centre hit, for the anti-aliasing.
+    LineCoverage coverage(const int flagged[kLineKinds], const double extent[kLineKinds], double pixelWorld) const;
 
-    // Whether any sample of a ring of radius R flags a line of any kind
-    // (enabled or not): drawLines then traces the narrower kinds' rings.
-    bool anyEdge(const LineHit& centre, const Vec3& direction, const LineHit* ring, int count, double R) const;
+    // classify() with the style's crease angle
+    double cosCrease() const { return cosCrease_; }
 
     // The lines over the surface's light L (straight, opaque): boundary, then
     // inner, then profile on top, each `colour` over what is below with
@@ -198,17 +194,19 @@ private:
     bool on_[kLineKinds] = {false, false, false};  // enabled, with a width
 };
 
-namespace detail {
-// Room for n LineHits that are constructed only when written: zeroing whole
-// rings of kMaxLineSamples hits at every shading point would cost more than
-// the classification (LineHit has default member initialisers).
-template <int N>
-struct LineHitStore {
-    alignas(LineHit) unsigned char bytes[N * sizeof(LineHit)];
-    LineHit* data() { return std::launder(reinterpret_cast<LineHit*>(bytes)); }
-    void set(int i, const LineHit& h) { new (bytes + i * sizeof(LineHit)) LineHit(h); }
+// Classifies stencil hits against one centre hit (classify, with a style's crease
+// angle), with the centre's normal turned toward the viewer once.
+class LineClassifier {
+public:
+    LineClassifier(const LineStyle& style, const LineHit& centre, const Vec3& direction);
+    // the flags of stencil hit s on a ring of radius R
+    LineFlags operator()(const LineHit& s, double R) const;
+
+private:
+    const LineHit& centre_;
+    Vec3 direction_, toward_;
+    double cosCrease_;
 };
-}  // namespace detail
 
 // The whole of one shading point, for renderers that can trace a ray on
 // demand: trace(origin, direction) returns a LineHit. `direction` is the
@@ -234,8 +232,6 @@ Rgb drawLines(const LineStyle& style, const LineHit& centre, const Vec3& directi
     if (!(mask > 0.0)) return light;
     const double I = intensity(light);  // what the widths adapt to (Eq. 9)
     const int K = style.samples();
-    detail::LineHitStore<kMaxLineSamples> rings[kLineKinds];  // written before they are read
-    const LineHit* ring[kLineKinds] = {nullptr, nullptr, nullptr};
     double extent[kLineKinds] = {0.0, 0.0, 0.0};
     int widest = -1;
     for (int k = 0; k < kLineKinds; ++k) {
@@ -259,39 +255,56 @@ Rgb drawLines(const LineStyle& style, const LineHit& centre, const Vec3& directi
         return centre.point + offset * R - direction * back;
     };
     const RingFrame frame = ringFrame(direction);
-    auto traceRing = [&](int k) {
+    const LineClassifier classifyHit(style, centre, direction);
+    Vec3 offsets[kMaxLineSamples];  // the rings' samples across the ray (after the first look)
+    // Each stencil hit is classified once, as it is traced: counts[k][m] of ring k's
+    // samples flag kind m; traced[k], ring k (kind k's extent) has been traced.
+    int counts[kLineKinds][kLineKinds] = {};
+    bool traced[kLineKinds] = {false, false, false};
+    auto traceRing = [&](int k) {  // whether any sample flags a line of any kind (enabled or not)
+        bool any = false;
         for (int j = 0; j < K; ++j) {
-            const Vec3 o = ringOffset(frame, j, K);
-            rings[k].set(j, trace(start(o, extent[k]), direction));
+            const LineFlags f = classifyHit(trace(start(offsets[j], extent[k]), direction), extent[k]);
+            counts[k][0] += f.profile, counts[k][1] += f.inner, counts[k][2] += f.boundary;
+            any = any || f.profile || f.inner || f.boundary;
         }
-        ring[k] = rings[k].data();
+        traced[k] = true;
+        return any;
     };
     // A first look with half the samples, on a ring wide enough that any
     // straight edge within the widest reach R crosses one of its samples
     // (R / cos(pi / Kp)): where it sees no edge, there are no lines and
-    // nothing more is traced.
+    // nothing more is traced. It stops at the first sample that sees one.
     const int Kp = K / 2 >= 4 ? K / 2 : K;
     if (Kp < K) {
         const double Rp = extent[widest] / lineRingCos(Kp);
-        detail::LineHitStore<kMaxLineSamples> look;
-        for (int j = 0; j < Kp; ++j) look.set(j, trace(start(ringOffset(frame, j, Kp), Rp), direction));
-        if (!style.anyEdge(centre, direction, look.data(), Kp, Rp)) return light;
+        bool seen = false;
+        for (int j = 0; j < Kp && !seen; ++j) {
+            const LineFlags f = classifyHit(trace(start(ringOffset(frame, j, Kp), Rp), direction), Rp);
+            seen = f.profile || f.inner || f.boundary;
+        }
+        if (!seen) return light;
     }
-    traceRing(widest);
     // A narrower kind's own ring is traced only when the widest ring sees an
     // edge of any kind: an edge within a reach e < R cos(pi / K) of the
     // centre crosses at least one sample of the ring of radius R.
-    const bool edgeNear = style.anyEdge(centre, direction, ring[widest], K, extent[widest]);
+    for (int j = 0; j < K; ++j) offsets[j] = ringOffset(frame, j, K);
+    const bool edgeNear = traceRing(widest);
     const double skipBelow = extent[widest] * lineRingCos(K);
     for (int k = 0; k < kLineKinds; ++k) {
         if (k == widest || !(extent[k] > 0.0)) continue;
-        for (int m = 0; m < kLineKinds; ++m)
-            if (ring[m] != nullptr && extent[m] == extent[k]) ring[k] = ring[m];
-        if (ring[k] != nullptr) continue;
+        for (int m = 0; m < kLineKinds; ++m)  // kinds with equal extents share one ring
+            if (traced[m] && extent[m] == extent[k]) {
+                for (int n = 0; n < kLineKinds; ++n) counts[k][n] = counts[m][n];
+                traced[k] = true;
+            }
+        if (traced[k]) continue;
         if (!edgeNear && extent[k] < skipBelow) continue;  // no line of kind k here
         traceRing(k);
     }
-    LineCoverage c = style.coverage(centre, direction, ring, extent, pixelWorld);
+    int flagged[kLineKinds];
+    for (int k = 0; k < kLineKinds; ++k) flagged[k] = traced[k] ? counts[k][k] : -1;
+    LineCoverage c = style.coverage(flagged, extent, pixelWorld);
     if (mask < 1.0)
         for (double& v : c.coverage) v *= mask;
     return style.composite(light, c);
