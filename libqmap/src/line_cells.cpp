@@ -63,7 +63,7 @@ unsigned lineEdgeBetween(const LineCell& a, const LineCell& b) {
     // continuity) and the normals within the pair angle: nothing starts here.
     if (same) {
         const Vec3 diff = b.hit.point - a.hit.point;
-        const double tol = kContinuity * std::fmin(a.pixelWorld, b.pixelWorld);
+        const double tol = kContinuity * std::min(a.pixelWorld, b.pixelWorld);  // not fmin: a call to libm
         if (std::fabs(glm::dot(diff, a.facing)) <= tol && std::fabs(glm::dot(diff, b.facing)) <= tol &&
             glm::dot(a.facing, b.facing) >= cosPair)
             return 0;
@@ -247,18 +247,6 @@ const LineHit* LineCellView::sample(const Vec3& lateral, double pixelWorld) cons
         if (best < 0 || d < bestD) best = k, bestD = d;
     }
     return best < 0 ? nullptr : stand(*corner[best]);
-}
-
-bool LineEdgeWindow::anyMarkWithin(int x, int y, int half, unsigned bits) const {
-    const int i0 = std::max(0, x - half - x0_), i1 = std::min(w_, x + half + 1 - x0_);
-    const int j0 = std::max(0, y - half - y0_), j1 = std::min(h_, y + half + 1 - y0_);
-    if (i0 >= i1 || j0 >= j1) return false;
-    for (int b = 0; b < 2; ++b) {
-        if (!((bits >> b) & 1u)) continue;
-        const std::vector<int32_t>& s = sums_[b];
-        if (s[at(i1, j1)] - s[at(i0, j1)] - s[at(i1, j0)] + s[at(i0, j0)] > 0) return true;
-    }
-    return false;
 }
 
 int LineEdgeWindow::marked() const {

@@ -111,6 +111,45 @@ TEST(LineCells, WindowMarksTheRimOnly) {
             EXPECT_EQ(part.anyMarkWithin(x, y, 2), win.anyMarkWithin(x, y, 2)) << x << ", " << y;
 }
 
+// Windows that share a LinePairCache make each pair once: the first fills the cache with
+// lineEdgeBetween's bits, the marks are the same as without it, and a later window takes
+// the cached bits (here a planted one) instead of making them again.
+TEST(LineCells, WindowsShareTheirPairsThroughTheCache) {
+    const int W = 48, H = 40;
+    std::vector<LineCell> cells(W * H);
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x)
+            if (std::hypot(x + 0.5 - 24, y + 0.5 - 20) < 12) {
+                cells[y * W + x] = planeCell(x * 0.01, y * 0.01, 5, &kA);
+                recordLineStyle(cells[y * W + x], defaultStyle(), 1.0, 640, 1.0);
+            }
+    auto cellAt = [&](int x, int y) -> const LineCell& { return cells[y * W + x]; };
+    LinePairCache cache;
+    cache.reset(cells.size());
+    auto pairsAt = [&](int x, int y) { return cache.at(static_cast<size_t>(y) * W + x); };
+    LineEdgeWindow plain, first;
+    plain.build(0, 0, W, H, cellAt);
+    first.build(0, 0, W, H, cellAt, pairsAt);
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            EXPECT_EQ(first.anyMarkWithin(x, y, 0), plain.anyMarkWithin(x, y, 0)) << x << ", " << y;
+            for (int dir = 0; dir < 2; ++dir) {
+                const bool inside = dir == 0 ? x + 1 < W : y + 1 < H;
+                const unsigned cached = cache.at(static_cast<size_t>(y) * W + x)[dir].load();
+                if (inside)
+                    EXPECT_EQ(cached, lineEdgeBetween(cells[y * W + x], dir == 0 ? cells[y * W + x + 1] : cells[(y + 1) * W + x]));
+                else
+                    EXPECT_EQ(cached, LinePairCache::kPairUnknown) << "a pair out of the window is not made";
+            }
+        }
+    EXPECT_FALSE(first.anyMarkWithin(4, 4, 1)) << "the background's corner";
+    cache.at(static_cast<size_t>(4) * W + 4)[0].store(kMayOther);  // planted: an edge there
+    LineEdgeWindow later;
+    later.build(2, 2, 10, 10, cellAt, pairsAt);
+    EXPECT_TRUE(later.anyMarkWithin(4, 4, 0, kMayOther)) << "the cached bits, not made again";
+    EXPECT_EQ(cache.at(cells.size()), nullptr);
+}
+
 // A stencil sample lands on the cell at its offset on the image (right and up, rows growing
 // downward); it stands for the sample only where no mark lies within a pixel of that cell.
 TEST(LineCells, ViewTakesASampleFromItsCellWhereNoEdgeIsNear) {

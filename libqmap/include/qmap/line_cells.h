@@ -20,8 +20,10 @@
 #include <qmap/vec.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <vector>
 
@@ -71,15 +73,42 @@ void setLineNormal(LineCell& cell, const Vec3& normal);
 // inner line). Both bits where a normal is unknown (a surface without lines).
 unsigned lineEdgeBetween(const LineCell& a, const LineCell& b);
 
+// lineEdgeBetween's bits of the pairs of a block's cells (each cell's pair with its right
+// and with its lower neighbour), each made by the first window that needs it: windows
+// overlap, and a pair's bits are a pure function of its two cells, so any thread's are
+// the same (a relaxed atomic byte each; kPairUnknown until made).
+class LinePairCache {
+public:
+    static constexpr uint8_t kPairUnknown = 0xff;
+    void reset(size_t cells) {
+        n_ = cells;
+        bits_.reset(new std::atomic<uint8_t>[2 * cells]);
+        for (size_t i = 0; i < 2 * cells; ++i) bits_[i].store(kPairUnknown, std::memory_order_relaxed);
+    }
+    void clear() { bits_.reset(), n_ = 0; }
+    // cell i's two pairs: [0] to the right, [1] below; null past the cells reset() made
+    std::atomic<uint8_t>* at(size_t i) const { return i < n_ ? &bits_[2 * i] : nullptr; }
+
+private:
+    std::unique_ptr<std::atomic<uint8_t>[]> bits_;
+    size_t n_ = 0;
+};
+
 // The cells of a window of pixels [x0, x0 + w) x [y0, y0 + h) with the marks of
 // lineEdgeBetween between each cell and its right and lower neighbours (both cells
 // of a pair are marked, with the pair's bits), and their prefix sums, one per bit:
 // whether a mark lies in a square around a pixel is then four reads.
 class LineEdgeWindow {
 public:
-    // cellAt(x, y) -> const LineCell& for every pixel of the window (image coordinates).
+    // cellAt(x, y) -> const LineCell& for every pixel of the window (image coordinates);
+    // pairsAt(x, y) -> the cell's two pairs in a LinePairCache (LinePairCache::at), or
+    // null where the cell has none (its pairs are then made here).
     template <class CellAt>
     void build(int x0, int y0, int w, int h, CellAt&& cellAt) {
+        build(x0, y0, w, h, cellAt, [](int, int) -> std::atomic<uint8_t>* { return nullptr; });
+    }
+    template <class CellAt, class PairsAt>
+    void build(int x0, int y0, int w, int h, CellAt&& cellAt, PairsAt&& pairsAt) {
         x0_ = x0, y0_ = y0, w_ = w, h_ = h;
         marks_.assign(static_cast<size_t>(w) * h, 0);
         pairs_.assign(static_cast<size_t>(w) * h, 0);
@@ -87,13 +116,23 @@ public:
             for (int i = 0; i < w; ++i) {
                 const LineCell& c = cellAt(x0 + i, y0 + j);
                 const size_t n = static_cast<size_t>(j) * w + i;
+                std::atomic<uint8_t>* const known = (i + 1 < w || j + 1 < h) ? pairsAt(x0 + i, y0 + j) : nullptr;
+                auto between = [&](int dir, const LineCell& o) -> unsigned {
+                    if (known == nullptr) return lineEdgeBetween(c, o);
+                    uint8_t m = known[dir].load(std::memory_order_relaxed);
+                    if (m == LinePairCache::kPairUnknown) {
+                        m = static_cast<uint8_t>(lineEdgeBetween(c, o));
+                        known[dir].store(m, std::memory_order_relaxed);
+                    }
+                    return m;
+                };
                 if (i + 1 < w)
-                    if (const unsigned m = lineEdgeBetween(c, cellAt(x0 + i + 1, y0 + j))) {
+                    if (const unsigned m = between(0, cellAt(x0 + i + 1, y0 + j))) {
                         mark(i, j, m), mark(i + 1, j, m);
                         pairs_[n] |= static_cast<uint8_t>(m);
                     }
                 if (j + 1 < h)
-                    if (const unsigned m = lineEdgeBetween(c, cellAt(x0 + i, y0 + j + 1))) {
+                    if (const unsigned m = between(1, cellAt(x0 + i, y0 + j + 1))) {
                         mark(i, j, m), mark(i, j + 1, m);
                         pairs_[n] |= static_cast<uint8_t>(m << 2);
                     }
@@ -105,18 +144,27 @@ public:
                 squares_[n] = static_cast<uint8_t>(((pairs_[n] & 3u) != 0) | (((pairs_[n + 1] >> 2) != 0) << 1) |
                                                    (((pairs_[n + w] & 3u) != 0) << 2) | (((pairs_[n] >> 2) != 0) << 3));
             }
-        for (int b = 0; b < 2; ++b) {
-            std::vector<int32_t>& s = sums_[b];
-            s.assign(static_cast<size_t>(w + 1) * (h + 1), 0);
-            for (int j = 0; j < h; ++j)
-                for (int i = 0; i < w; ++i)
-                    s[at(i + 1, j + 1)] = ((marks_[static_cast<size_t>(j) * w + i] >> b) & 1u) + s[at(i, j + 1)] +
-                                          s[at(i + 1, j)] - s[at(i, j)];
-        }
+        // both bits' sums in one word, kMayProfile's in the low half: the halves' sums
+        // of a rectangle come out exact from the wrapping arithmetic of four reads
+        sums_.assign(static_cast<size_t>(w + 1) * (h + 1), 0);
+        for (int j = 0; j < h; ++j)
+            for (int i = 0; i < w; ++i) {
+                const unsigned m = marks_[static_cast<size_t>(j) * w + i];
+                sums_[at(i + 1, j + 1)] = (uint64_t{m & 1u} | (uint64_t{(m >> 1) & 1u} << 32)) + sums_[at(i, j + 1)] +
+                                          sums_[at(i + 1, j)] - sums_[at(i, j)];
+            }
     }
     // Any mark with one of `bits` within `half` pixels (a square, clipped to the
     // window) of pixel (x, y).
-    bool anyMarkWithin(int x, int y, int half, unsigned bits = kMayProfile | kMayOther) const;
+    bool anyMarkWithin(int x, int y, int half, unsigned bits = kMayProfile | kMayOther) const {
+        const int i0 = std::max(0, x - half - x0_), i1 = std::min(w_, x + half + 1 - x0_);
+        const int j0 = std::max(0, y - half - y0_), j1 = std::min(h_, y + half + 1 - y0_);
+        if (i0 >= i1 || j0 >= j1) return false;
+        const uint64_t n = sums_[at(i1, j1)] - sums_[at(i0, j1)] - sums_[at(i1, j0)] + sums_[at(i0, j0)];
+        const uint64_t want = ((bits & kMayProfile) ? uint64_t{0xffffffffu} : 0u) |
+                              ((bits & kMayOther) ? uint64_t{0xffffffffu} << 32 : 0u);
+        return (n & want) != 0;
+    }
     int marked() const;  // how many cells are marked
     // lineEdgeBetween's bits of the pair from (x, y) to its right neighbour (dir 0)
     // or to the one below it (dir 1); 0 outside the window.
@@ -140,7 +188,7 @@ private:
     std::vector<uint8_t> marks_;
     std::vector<uint8_t> pairs_;    // per cell: its right pair's bits, and its lower pair's << 2
     std::vector<uint8_t> squares_;  // per cell: the marked sides of the square it is the top left of
-    std::vector<int32_t> sums_[2];  // per bit
+    std::vector<uint64_t> sums_;    // marked cells above and left of each corner: kMayProfile's | kMayOther's << 32
 };
 
 // Where an edge crosses a marked pair of neighbouring cells a and b, as t in (0, 1)
