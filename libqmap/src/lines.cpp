@@ -6,6 +6,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -24,11 +25,11 @@ std::string lineGot(double v) { return " (got " + detail::number(v) + ")"; }
 // lateral offset across the ray: tan of its angle to the view, at most kMaxSlope.
 double lineSlope(const Vec3& n, const Vec3& d) {
     const double c = std::fabs(glm::dot(n, d));
-    const double s = std::sqrt(std::fmax(0.0, 1.0 - c * c));
+    const double s = std::sqrt(std::max(0.0, 1.0 - c * c));  // std::max, not fmax: a call to libm
     return (c * kMaxSlope > s) ? s / c : kMaxSlope;
 }
 
-Vec3 lineUnitToward(const Vec3& n, const Vec3& d) {  // unit, facing against d (toward the viewer)
+inline Vec3 lineUnitToward(const Vec3& n, const Vec3& d) {  // unit, facing against d (toward the viewer)
     const double l = glm::length(n);
     if (!(l > 0.0)) return -d;
     const Vec3 u = n / l;
@@ -145,7 +146,7 @@ LineFlags classifyToward(const LineHit& c, const Vec3& nc, const LineHit& s, con
     const double tol = kContinuity * r;
     const bool planes = std::fabs(glm::dot(diff, nc)) <= tol && std::fabs(glm::dot(diff, ns)) <= tol;
     const bool continuous =
-        planes || std::fabs(depth) <= tol + std::fmax(lineSlope(nc, d), lineSlope(ns, d)) * glm::length(diff - depth * d);
+        planes || std::fabs(depth) <= tol + std::max(lineSlope(nc, d), lineSlope(ns, d)) * glm::length(diff - depth * d);
     if (!continuous) {
         f.profile = depth > 0.0;  // drawn on the near side only
         return f;
