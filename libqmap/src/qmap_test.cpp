@@ -1,4 +1,5 @@
 // One Q-map's data path and the stack's compositing (Eq. 1-14, Fig. 12).
+#include <qmap/aov.h>
 #include <qmap/qmap.h>
 #include <qmap/stack.h>
 #include <qmap/version.h>
@@ -87,6 +88,18 @@ TEST(QMap, ParamsPrintReadably) {
 TEST(Stack, EmptyReturnsTheLightOpaque) {
     const Stack s;
     EXPECT_EQ(s.shade(input(Vec3(0.1), Rgb{0.3, 1.7, 0.2})), (Colour{0.3, 1.7, 0.2, 1.0}));
+}
+
+// A finish with lines only has a stack without Q-maps: the renderer skips its shade()
+// (which returns L), except where a camera hit's AOVs are recorded (L, I).
+TEST(Stack, ShadesOnlyWithQMapsOrAovs) {
+    EXPECT_FALSE(Stack().shades());
+    EXPECT_TRUE(Stack({QMap(QMapParams{})}).shades());
+    AovSample sample;
+    setAovTarget(&sample);
+    EXPECT_TRUE(Stack().shades());
+    setAovTarget(nullptr);
+    EXPECT_FALSE(Stack().shades());
 }
 
 TEST(Stack, BlackAndWhiteByDefault) {  // C_in black, C_out white, A_ALONE everywhere

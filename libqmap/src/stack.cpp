@@ -2,6 +2,7 @@
 // blocks in order.
 #include <qmap/stack.h>
 
+#include <qmap/aov.h>
 #include <qmap/isa.h>
 #include <qmap/lines.h>
 
@@ -29,6 +30,8 @@ bool Stack::usesFootprint() const {
         if (m.usesFootprint()) return true;
     return false;
 }
+
+bool Stack::shades() const { return !maps_.empty() || aovTarget() != nullptr; }
 
 // The dispatch (qmap/isa.h): which path's entry shadeEntry holds.
 namespace {

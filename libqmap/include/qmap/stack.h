@@ -46,6 +46,10 @@ public:
 
     void transform(const Transform& t);  // every Q-map's frame, and the line style's Q-map
     bool usesFootprint() const;          // any Q-map's does, or there is a line style
+    // Whether shade() can change or record anything: false for a stack without Q-maps (a
+    // finish with lines only) while this thread records no AOVs (qmap/aov.h), since shade()
+    // then returns L, opaque; the renderer need not make its input.
+    bool shades() const;
 
     // The finish's line style (lines.h), or null; shared and immutable.
     void setLines(std::shared_ptr<const LineStyle> lines) { lines_ = std::move(lines); }
