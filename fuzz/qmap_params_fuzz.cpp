@@ -321,6 +321,7 @@ struct Planes {
         }
         return best;
     }
+    LineHit operator()(const StencilRay& ray) const { return (*this)(ray.origin(), ray.direction()); }  // drawLines'
 };
 
 bool finite(const Colour& c) {

@@ -214,6 +214,16 @@ Vec3 ringOffset(const Vec3& d, int j, int K) { return ringOffset(ringFrame(d), j
 
 double lineRingCos(int K) { return std::cos(kLinePi / static_cast<double>(K)); }
 
+Vec3 StencilRay::origin() const {
+    const Vec3 towardEye = glm::dot(centre_.normal, direction_) > 0.0 ? -centre_.normal : centre_.normal;
+    const double facing = -glm::dot(direction_, towardEye);  // cos of the view angle, >= 0
+    double back = 4.0 * kMaxSlope * radius_;
+    const double below = -glm::dot(offset_, towardEye) * radius_;  // > 0: offset into the surface
+    if (below > 0.0 && back * facing < 1.01 * below) back = facing > 0.0 ? 1.01 * below / facing : depth_;
+    if (back > 0.99 * depth_) back = 0.99 * depth_;
+    return centre_.point + offset_ * radius_ - direction_ * back;
+}
+
 LineClassifier::LineClassifier(const LineStyle& style, const LineHit& centre, const Vec3& d)
     : centre_(centre), direction_(d), toward_(lineUnitToward(centre.normal, d)), cosCrease_(style.cosCrease()) {}
 

@@ -200,6 +200,37 @@ std::optional<LineHit> traceSphere(const Vec3& o, const Vec3& d) {
     return hitAt(A, p, p - c);
 }
 
+// A stencil ray lies across the centre ray by its lateral offset and starts 4 kMaxSlope
+// radii before the hit; on a surface seen at a grazing angle, a sample offset into it
+// starts farther back, in front of the tangent plane, and never farther than 0.99 of the
+// centre ray's length.
+TEST(LinesDraw, StencilRaysStartInFrontOfTheTangentPlane) {
+    const Vec3 d(0, 0, 1);
+    const LineHit faceOn = hitAt(A, Vec3(0, 0, 5), Vec3(0, 0, -1));
+    const Vec3 right(1, 0, 0);
+    const StencilRay r(faceOn, d, 5.0, right, 0.01);
+    EXPECT_EQ(r.lateral(), Vec3(0.01, 0, 0));
+    EXPECT_EQ(r.direction(), d);
+    const Vec3 o = r.origin();
+    EXPECT_NEAR(o.x, 0.01, 1e-12);
+    EXPECT_NEAR(o.z, 5.0 - 4.0 * kMaxSlope * 0.01, 1e-12);
+    // a floor y = -1 seen nearly edge-on (normal 89.9 degrees from the view), the sample
+    // offset down into it
+    const double a = (90.0 - 0.1) * M_PI / 180.0;
+    const Vec3 n(0, std::sin(a), -std::cos(a));
+    const LineHit floor = hitAt(A, Vec3(0, -1, 50), n);
+    const Vec3 down(0, -1, 0);
+    const Vec3 g = StencilRay(floor, d, 50.0, down, 0.01).origin();
+    EXPECT_GT(glm::dot(g - floor.point, n), 0.0) << "in front of the floor's plane";
+    EXPECT_GE(g.z, 50.0 - 0.99 * 50.0 - 1e-12) << "no farther back than 0.99 of the ray";
+}
+
+// drawLines' tracer (StencilRay) from one of a ray's origin and direction
+template <class F>
+auto rays(F& trace) {
+    return [&trace](const StencilRay& r) { return trace(r.origin(), r.direction()); };
+}
+
 TEST(LinesDraw, SphereProfileIsABandInsideTheSilhouette) {
     LineStyleParams p;
     p.inner.enabled = p.boundary.enabled = false;
@@ -216,7 +247,7 @@ TEST(LinesDraw, SphereProfileIsABandInsideTheSilhouette) {
             const Vec3 o(rho * 0.6, rho * 0.8, 0.0);
             const LineHit c = *traceSphere(o, kView);
             const double t = c.point.z;
-            const Rgb out = drawLines(style, c, kView, t, Rgb{1, 1, 1}, pixel, imageWidth, trace);
+            const Rgb out = drawLines(style, c, kView, t, Rgb{1, 1, 1}, pixel, imageWidth, rays(trace));
             if (rho < 1.0 - 0.02 - pixel) {
                 EXPECT_EQ(out.r, 1.0) << rho;  // outside the band: untouched
             }
@@ -251,7 +282,7 @@ TEST(LinesDraw, CubeEdgesInnerAndNoLineOnFaces) {
             int drawn = 0;
             for (double u = -0.5; u <= 0.5; u += 0.001) {
                 const LineHit c = trace(across * u, kView);
-                const Rgb out = drawLines(style, c, kView, c.point.z, Rgb{1, 1, 1}, 0.005, 400, trace);
+                const Rgb out = drawLines(style, c, kView, c.point.z, Rgb{1, 1, 1}, 0.005, 400, rays(trace));
                 if (std::fabs(u) > 0.01 + 0.005) {
                     EXPECT_EQ(out.r, 1.0) << u << " " << withProfile << " " << alpha;
                 }
@@ -284,11 +315,11 @@ TEST(LinesDraw, NarrowerRingsOnlyNearAnEdge) {
     };
     const LineHit far = trace(Vec3(-0.3, 0, 0), kView);
     traced = 0;
-    drawLines(style, far, kView, far.point.z, Rgb{1, 1, 1}, 0.005, 400, trace);
+    drawLines(style, far, kView, far.point.z, Rgb{1, 1, 1}, 0.005, 400, rays(trace));
     EXPECT_EQ(traced, 4);
     const LineHit near = trace(Vec3(-0.005, 0, 0), kView);
     traced = 0;
-    const Rgb out = drawLines(style, near, kView, near.point.z, Rgb{1, 1, 1}, 0.005, 400, trace);
+    const Rgb out = drawLines(style, near, kView, near.point.z, Rgb{1, 1, 1}, 0.005, 400, rays(trace));
     EXPECT_EQ(traced, 3 + 8 + 8);
     EXPECT_LT(out.r, 0.5);
 }
@@ -347,13 +378,13 @@ TEST(LinesQMap, ZeroMaskTracesNothingAndDrawsNothing) {
         return LineHit{};  // every stencil ray misses: a full profile
     };
     const LineHit c = hitAt(A, Vec3(0, 0, 5), Vec3(0, 0, -1));
-    const Rgb off = drawLines(style, c, kView, 5.0, Rgb{1, 1, 1}, 0.005, 400, trace, 0.0);
+    const Rgb off = drawLines(style, c, kView, 5.0, Rgb{1, 1, 1}, 0.005, 400, rays(trace), 0.0);
     EXPECT_EQ(traced, 0);
     EXPECT_EQ(off.r, 1.0);
-    const Rgb on = drawLines(style, c, kView, 5.0, Rgb{1, 1, 1}, 0.005, 400, trace, 1.0);
+    const Rgb on = drawLines(style, c, kView, 5.0, Rgb{1, 1, 1}, 0.005, 400, rays(trace), 1.0);
     EXPECT_GT(traced, 0);
     EXPECT_EQ(on.r, 0.0);
-    const Rgb half = drawLines(style, c, kView, 5.0, Rgb{1, 1, 1}, 0.005, 400, trace, 0.5);
+    const Rgb half = drawLines(style, c, kView, 5.0, Rgb{1, 1, 1}, 0.005, 400, rays(trace), 0.5);
     EXPECT_NEAR(half.r, 0.5, 1e-12);
 }
 

@@ -208,20 +208,45 @@ private:
     double cosCrease_;
 };
 
+// One stencil ray, as drawLines hands it to the tracer: parallel to the centre ray
+// (direction()), offset across it by lateral() = offset * radius (world units; offset
+// is a unit vector across the ray), starting at origin(), which is made only when
+// asked (a tracer that finds the hit elsewhere, in image space, never needs it):
+// 4 kMaxSlope radii before the centre hit, or farther where that start would lie
+// behind the centre's tangent plane (a sample offset into a surface seen at a grazing
+// angle: a floor near its horizon), so that the ray still meets that surface; never
+// more than 0.99 centreDepth. A sample that cannot start in front of the plane
+// within that (the plane's horizon is within its reach) sees past it.
+class StencilRay {
+public:
+    StencilRay(const LineHit& centre, const Vec3& direction, double centreDepth, const Vec3& offset, double radius)
+        : centre_(centre), direction_(direction), depth_(centreDepth), offset_(offset), radius_(radius) {}
+    Vec3 lateral() const { return offset_ * radius_; }
+    const Vec3& direction() const { return direction_; }
+    Vec3 origin() const;
+
+private:
+    const LineHit& centre_;
+    const Vec3& direction_;
+    double depth_;
+    const Vec3& offset_;
+    double radius_;
+};
+
 // The whole of one shading point, for renderers that can trace a ray on
-// demand: trace(origin, direction) returns a LineHit. `direction` is the
+// demand: trace(const StencilRay&) returns the LineHit the ray finds (or a
+// reference to one that stays valid until the next call). `direction` is the
 // centre ray's unit direction and centreDepth the distance the centre ray
 // travelled to its hit. Each kind that is on gets a ring of samples() rays
 // at its own extent (kinds with equal extents share one), since one ring
 // wider than a line cannot place the line's edge: with 8 samples the drawn
 // width would jump with the edge's direction. A first look with half the
 // samples (when samples() >= 8) decides whether there is any edge near; then
-// the widest ring is traced, and the narrower ones only where it sees an edge. The stencil rays start
-// 4 kMaxSlope ring radii before the centre hit (at most 0.99 centreDepth),
-// so that surfaces the centre ray has already crossed (the glass a refracted
-// ray left) are not hit again, and farther where that start would lie behind
-// the centre's tangent plane (so a floor's horizon is a profile no wider
-// than a sphere's). imageWidth is the image's width in units of
+// the widest ring is traced, and the narrower ones only where it sees an edge.
+// The stencil rays start before the centre hit (StencilRay::origin), so that
+// surfaces the centre ray has already crossed (the glass a refracted ray left)
+// are not hit again, and a floor's horizon is a profile no wider than a
+// sphere's. imageWidth is the image's width in units of
 // the ray's footprint pixelWorld (pixels; more for the supersamples of +A).
 //
 // mask (0..1) scales every kind's coverage: LineStyle::mask() for Q-mapped
@@ -239,20 +264,8 @@ Rgb drawLines(const LineStyle& style, const LineHit& centre, const Vec3& directi
         if (extent[k] > 0.0 && (widest < 0 || extent[k] > extent[widest])) widest = k;
     }
     if (widest < 0) return light;
-    // Where a stencil ray starts: 4 kMaxSlope radii before the centre hit, or
-    // farther where that start would lie behind the centre's tangent plane (a
-    // sample offset into a surface seen at a grazing angle: a floor near its
-    // horizon), so that the ray still meets that surface; never more than
-    // 0.99 centreDepth. A sample that cannot start in front of the plane
-    // within that (the plane's horizon is within its reach) sees past it.
-    const Vec3 towardEye = dot(centre.normal, direction) > 0.0 ? -centre.normal : centre.normal;
-    const double facing = -dot(direction, towardEye);  // cos of the view angle, >= 0
-    auto start = [&](const Vec3& offset, double R) {
-        double back = 4.0 * kMaxSlope * R;
-        const double below = -dot(offset, towardEye) * R;  // > 0: offset into the surface
-        if (below > 0.0 && back * facing < 1.01 * below) back = facing > 0.0 ? 1.01 * below / facing : centreDepth;
-        if (back > 0.99 * centreDepth) back = 0.99 * centreDepth;
-        return centre.point + offset * R - direction * back;
+    auto stencil = [&](const Vec3& offset, double R) -> decltype(auto) {  // a LineHit, or a reference to one
+        return trace(StencilRay(centre, direction, centreDepth, offset, R));
     };
     const RingFrame frame = ringFrame(direction);
     const LineClassifier classifyHit(style, centre, direction);
@@ -264,7 +277,7 @@ Rgb drawLines(const LineStyle& style, const LineHit& centre, const Vec3& directi
     auto traceRing = [&](int k) {  // whether any sample flags a line of any kind (enabled or not)
         bool any = false;
         for (int j = 0; j < K; ++j) {
-            const LineFlags f = classifyHit(trace(start(offsets[j], extent[k]), direction), extent[k]);
+            const LineFlags f = classifyHit(stencil(offsets[j], extent[k]), extent[k]);
             counts[k][0] += f.profile, counts[k][1] += f.inner, counts[k][2] += f.boundary;
             any = any || f.profile || f.inner || f.boundary;
         }
@@ -280,7 +293,8 @@ Rgb drawLines(const LineStyle& style, const LineHit& centre, const Vec3& directi
         const double Rp = extent[widest] / lineRingCos(Kp);
         bool seen = false;
         for (int j = 0; j < Kp && !seen; ++j) {
-            const LineFlags f = classifyHit(trace(start(ringOffset(frame, j, Kp), Rp), direction), Rp);
+            const Vec3 offset = ringOffset(frame, j, Kp);
+            const LineFlags f = classifyHit(stencil(offset, Rp), Rp);
             seen = f.profile || f.inner || f.boundary;
         }
         if (!seen) return light;
