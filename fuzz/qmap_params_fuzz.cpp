@@ -410,8 +410,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                 const Rgb light = straight(r);
                 const double pixel = r.flag() ? r.any() : r.in(1e-4, 0.05), width = r.in(1.0, 4000.0);
                 const double mask = r.flag() ? r.in(0.0, 1.0) : 1.0;
-                const Rgb c = drawLines(style, centre, direction, depth, light, pixel, width, planes, mask);
-                const Rgb again = drawLines(style, centre, direction, depth, light, pixel, width, planes, mask);
+                const unsigned kinds = r.flag() ? r.byte() % 8u : kAllLineKinds;  // the kinds said to be near
+                const Rgb c = drawLines(style, centre, direction, depth, light, pixel, width, planes, mask, kinds);
+                const Rgb again = drawLines(style, centre, direction, depth, light, pixel, width, planes, mask, kinds);
                 if (std::memcmp(&c, &again, sizeof c) != 0) fail("drawLines is not deterministic", lp.toString());
                 if (std::isfinite(light.r) && std::isfinite(light.g) && std::isfinite(light.b) &&
                     !(std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b)))

@@ -103,6 +103,19 @@ TEST(LineCells, WindowMarksTheRimOnly) {
     EXPECT_FALSE(win.anyMarkWithin(2, 2, 3)) << "the background's corner";
     EXPECT_TRUE(win.anyMarkWithin(32, 12, 0, kMayProfile)) << "the rim is a profile";
     EXPECT_FALSE(win.anyMarkWithin(32, 12, 2, kMayOther)) << "and no inner or boundary line";
+    // The kinds near a pixel: the profile on the rim, within its reach (4 px: its square's
+    // half side is 5); none in the middle; never an inner or a boundary line
+    const unsigned profile = 1u << static_cast<int>(LineKind::Profile);
+    LineCell& rim = cells[17 * W + 32];
+    ASSERT_TRUE(rim.lined);
+    rim.reachProfile = 4.0f, rim.reachOther = 2.0f;
+    EXPECT_EQ(lineReachHalf(4.0), 5);
+    EXPECT_EQ(lineKindsNear(win, rim, 32, 17), profile) << "4 px inside the rim";
+    LineCell& middle = cells[32 * W + 32];
+    middle.reachProfile = 4.0f, middle.reachOther = 2.0f;
+    EXPECT_EQ(lineKindsNear(win, middle, 32, 32), 0u);
+    middle.reachProfile = 0.0f, middle.reachOther = 0.0f;
+    EXPECT_EQ(lineKindsNear(win, cells[2 * W + 32], 32, 2), 0u) << "the background, 10 px off the rim, draws no line";
     // A window offset in the image: the same marks at the same pixels
     LineEdgeWindow part;
     part.build(10, 8, 40, 30, [&](int x, int y) -> const LineCell& { return cells[y * W + x]; });

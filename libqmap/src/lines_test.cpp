@@ -324,6 +324,42 @@ TEST(LinesDraw, NarrowerRingsOnlyNearAnEdge) {
     EXPECT_LT(out.r, 0.5);
 }
 
+// The kinds a renderer says may be near are the only ones drawn: near the crease, with the
+// inner line's kind only, its ring alone is traced after the first look and the line is
+// drawn; with the profile's only, nothing is (a crease is no profile); with none, no ray.
+TEST(LinesDraw, OnlyTheKindsSaidToBeNearAreTraced) {
+    LineStyleParams p;
+    p.profile.width.value = 0.01;  // reach 0.02 world
+    p.inner.width.value = 0.01;    // reach 0.01 world
+    p.boundary.enabled = false;
+    const LineStyle style(p);
+    int traced = 0;
+    auto trace = [&traced](const Vec3& o, const Vec3&) {
+        ++traced;
+        const double x = o.x;
+        const Vec3 n = x < 0 ? glm::normalize(Vec3(1, 0, -1)) : glm::normalize(Vec3(-1, 0, -1));
+        return hitAt(A, Vec3(x, o.y, 5.0 + std::fabs(x)), n);
+    };
+    const LineHit near = trace(Vec3(-0.005, 0, 0), kView);
+    const unsigned inner = 1u << static_cast<int>(LineKind::Inner), profile = 1u << static_cast<int>(LineKind::Profile);
+    traced = 0;
+    const Rgb all = drawLines(style, near, kView, near.point.z, Rgb{1, 1, 1}, 0.005, 400, rays(trace));
+    const int tracedAll = traced;
+    traced = 0;
+    const Rgb onlyInner = drawLines(style, near, kView, near.point.z, Rgb{1, 1, 1}, 0.005, 400, rays(trace), 1.0, inner);
+    EXPECT_LE(traced, 4 + 8);
+    EXPECT_LT(traced, tracedAll);
+    EXPECT_EQ(onlyInner.r, all.r) << "the same inner line";
+    EXPECT_LT(onlyInner.r, 0.5);
+    traced = 0;
+    const Rgb onlyProfile = drawLines(style, near, kView, near.point.z, Rgb{1, 1, 1}, 0.005, 400, rays(trace), 1.0, profile);
+    EXPECT_EQ(onlyProfile.r, 1.0) << "a crease is no profile";
+    traced = 0;
+    const Rgb none = drawLines(style, near, kView, near.point.z, Rgb{1, 1, 1}, 0.005, 400, rays(trace), 1.0, 0u);
+    EXPECT_EQ(traced, 0);
+    EXPECT_EQ(none.r, 1.0);
+}
+
 // ---- Q-mapped lines -----------------------------------------------------------
 
 QMap dashes() {  // in on half of every unit along y (object space), binary

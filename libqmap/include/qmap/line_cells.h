@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -191,6 +192,25 @@ private:
     std::vector<uint64_t> sums_;    // marked cells above and left of each corner: kMayProfile's | kMayOther's << 32
 };
 
+// How far from a pixel (a square's half side) a marked cell may lie for the pixel to
+// get a line of reach R pixels: the stencil's ring of radius R draws a line only where
+// one of its samples lies across the edge, nearer than R, and a marked cell lies within
+// a pixel of it.
+inline int lineReachHalf(double reach) { return static_cast<int>(std::floor(reach + 1.0)); }
+
+// The kinds of line (drawLines' kinds: bit k for LineKind k) whose edges may be near
+// pixel (x, y) of the window, whose cell is c: the profile where a kMayProfile mark lies
+// within the square of its reach (lineReachHalf), inner and boundary lines where a
+// kMayOther mark lies within theirs. 0: no line is near, and the pixel keeps its colour.
+inline unsigned lineKindsNear(const LineEdgeWindow& window, const LineCell& c, int x, int y) {
+    unsigned kinds = 0;
+    if (c.reachProfile > 0.0f && window.anyMarkWithin(x, y, lineReachHalf(c.reachProfile), kMayProfile))
+        kinds |= 1u << static_cast<int>(LineKind::Profile);
+    if (c.reachOther > 0.0f && window.anyMarkWithin(x, y, lineReachHalf(c.reachOther), kMayOther))
+        kinds |= (1u << static_cast<int>(LineKind::Inner)) | (1u << static_cast<int>(LineKind::Boundary));
+    return kinds;
+}
+
 // Where an edge crosses a marked pair of neighbouring cells a and b, as t in (0, 1)
 // from a's pixel centre to b's. An inner or a boundary line between two hits whose
 // normals are known (a crease, or two objects meeting) lies where the two tangent
@@ -258,6 +278,9 @@ struct LineCellView {
     LineCrossings* crossings = nullptr;      // null: a square with a marked pair is traced
     int x = 0, y = 0;                        // the pixel
     Vec3 right{1.0, 0.0, 0.0}, up{0.0, 1.0, 0.0};  // unit; image rows grow downward
+    // the kinds of line (drawLines' kinds) whose edges the window marks within the
+    // pixel's reach of each (lineKindsNear)
+    unsigned kinds = kAllLineKinds;
 
     const LineHit* sample(const Vec3& lateral, double pixelWorld) const;
 };

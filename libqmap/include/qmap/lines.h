@@ -250,16 +250,22 @@ private:
 // the ray's footprint pixelWorld (pixels; more for the supersamples of +A).
 //
 // mask (0..1) scales every kind's coverage: LineStyle::mask() for Q-mapped
-// lines, 1 otherwise; where it is 0 no stencil ray is traced.
+// lines, 1 otherwise; where it is 0 no stencil ray is traced. kinds (bit k for
+// LineKind k) are the kinds whose lines may be near, as a renderer that knows
+// more than the stencil tells it (image space: the window's marks within each
+// kind's reach); the others are drawn as off, and their rings not traced.
+constexpr unsigned kAllLineKinds = 7u;
 template <class Tracer>
 Rgb drawLines(const LineStyle& style, const LineHit& centre, const Vec3& direction, double centreDepth,
-              const Rgb& light, double pixelWorld, double imageWidth, Tracer&& trace, double mask = 1.0) {
+              const Rgb& light, double pixelWorld, double imageWidth, Tracer&& trace, double mask = 1.0,
+              unsigned kinds = kAllLineKinds) {
     if (!(mask > 0.0)) return light;
     const double I = intensity(light);  // what the widths adapt to (Eq. 9)
     const int K = style.samples();
     double extent[kLineKinds] = {0.0, 0.0, 0.0};
     int widest = -1;
     for (int k = 0; k < kLineKinds; ++k) {
+        if (!((kinds >> k) & 1u)) continue;
         extent[k] = style.radiusPixels(static_cast<LineKind>(k), I, imageWidth) * pixelWorld;
         if (extent[k] > 0.0 && (widest < 0 || extent[k] > extent[widest])) widest = k;
     }
