@@ -224,21 +224,25 @@ const LineHit* LineCellView::sample(const Vec3& lateral, double pixelWorld) cons
     if (j0 > sy) --j0;
     const double u = sx - i0, v = sy - j0;
     const LineCell* const* row = cells + static_cast<size_t>(j0 - y0) * w + (i0 - x0);
-    const LineCell* const corner[4] = {row[0], row[1], row[w + 1], row[w]};  // around the square
     auto stand = [](const LineCell& c) -> const LineHit* {
         return c.hit.hit && !c.hasNormal ? nullptr : &c.hit;  // a surface without lines: its normal is unknown
     };
+    const int nearest = u < 0.5 ? (v < 0.5 ? 0 : 3) : (v < 0.5 ? 1 : 2);  // the corner of the sample's quarter
     const unsigned sides = marks->square(i0, j0);
-    if (sides == 0) return stand(*corner[u < 0.5 ? (v < 0.5 ? 0 : 3) : (v < 0.5 ? 1 : 2)]);
+    const int cornerAt[4] = {0, 1, w + 1, w};  // corner k in the rows from the top left
+    if (sides == 0) return stand(*row[cornerAt[nearest]]);
     // one edge through the square (two marked sides): the nearest corner on the sample's side
     if (crossings == nullptr || (sides != 3u && sides != 5u && sides != 6u && sides != 9u && sides != 10u && sides != 12u))
         return nullptr;
+    const LineCell* const corner[4] = {row[0], row[1], row[w + 1], row[w]};
     LineSplit& sp = crossings->split(i0, j0);
     if (sp.state == 0) makeSplit(sp, corner, sides, *marks, *crossings, *this, i0, j0);
     if (sp.state < 0) return nullptr;
     const double a = (sp.u[1] - sp.u[0]) * (v - sp.v[0]) - (sp.v[1] - sp.v[0]) * (u - sp.u[0]);
     if (a == 0.0) return nullptr;  // on the edge
     const unsigned side = a > 0.0 ? sp.positive : (~sp.positive & 15u);
+    // the quarter's corner is the nearest of all, strictly off the quarters' borders
+    if (((side >> nearest) & 1u) && u != 0.5 && v != 0.5) return stand(*corner[nearest]);
     int best = -1;
     double bestD = 0.0;
     for (int k = 0; k < 4; ++k) {

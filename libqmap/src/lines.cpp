@@ -185,34 +185,30 @@ RingFrame ringFrame(const Vec3& d) {
 
 namespace {
 double ringAngle(int j, int K) { return 2.0 * kLinePi * (static_cast<double>(j) + 0.5) / static_cast<double>(K); }
-
-// cos and sin of every ring's angles, for rings of up to kMaxLineSamples (made once)
-struct RingTables {
-    std::vector<double> c, s;  // ring K's sample j at K * (K - 1) / 2 + j
-    RingTables() {
-        for (int K = 1; K <= kMaxLineSamples; ++K)
-            for (int j = 0; j < K; ++j) c.push_back(std::cos(ringAngle(j, K))), s.push_back(std::sin(ringAngle(j, K)));
-    }
-};
-const RingTables& ringTables() {
-    static const RingTables t;
-    return t;
-}
 }  // namespace
 
-Vec3 ringOffset(const RingFrame& f, int j, int K) {
-    if (K >= 1 && K <= kMaxLineSamples && j >= 0 && j < K) {
-        const RingTables& t = ringTables();
-        const size_t at = static_cast<size_t>(K) * (K - 1) / 2 + j;
-        return f.u * t.c[at] + f.v * t.s[at];
+namespace detail {
+RingTables::RingTables() {
+    for (int K = 1; K <= kMaxLineSamples; ++K) {
+        for (int j = 0; j < K; ++j) {
+            c[K * (K - 1) / 2 + j] = std::cos(ringAngle(j, K));
+            s[K * (K - 1) / 2 + j] = std::sin(ringAngle(j, K));
+        }
+        halfStep[K] = lineRingCosComputed(K);
     }
+    halfStep[0] = 0.0;
+}
+const RingTables ringTables;
+
+Vec3 ringOffsetComputed(const RingFrame& f, int j, int K) {
     const double phi = ringAngle(j, K);
     return f.u * std::cos(phi) + f.v * std::sin(phi);
 }
 
-Vec3 ringOffset(const Vec3& d, int j, int K) { return ringOffset(ringFrame(d), j, K); }
+double lineRingCosComputed(int K) { return std::cos(kLinePi / static_cast<double>(K)); }
+}  // namespace detail
 
-double lineRingCos(int K) { return std::cos(kLinePi / static_cast<double>(K)); }
+Vec3 ringOffset(const Vec3& d, int j, int K) { return ringOffset(ringFrame(d), j, K); }
 
 Vec3 StencilRay::origin() const {
     const Vec3 towardEye = glm::dot(centre_.normal, direction_) > 0.0 ? -centre_.normal : centre_.normal;

@@ -120,11 +120,31 @@ struct RingFrame {
     Vec3 u{1.0, 0.0, 0.0}, v{0.0, 1.0, 0.0};
 };
 RingFrame ringFrame(const Vec3& direction);
-Vec3 ringOffset(const RingFrame& frame, int j, int K);
+
+namespace detail {
+// cos and sin of every ring's sample angles, for rings of 1..kMaxLineSamples (ring
+// K's sample j at K (K - 1) / 2 + j), and cos(pi / K) at K; made before main.
+struct RingTables {
+    static constexpr int kEntries = kMaxLineSamples * (kMaxLineSamples + 1) / 2;
+    double c[kEntries], s[kEntries], halfStep[kMaxLineSamples + 1];
+    RingTables();
+};
+extern const RingTables ringTables;
+Vec3 ringOffsetComputed(const RingFrame& frame, int j, int K);  // any j, K
+double lineRingCosComputed(int K);
+}  // namespace detail
+
+inline Vec3 ringOffset(const RingFrame& frame, int j, int K) {
+    if (K < 1 || K > kMaxLineSamples || j < 0 || j >= K) return detail::ringOffsetComputed(frame, j, K);
+    const int at = K * (K - 1) / 2 + j;
+    return frame.u * detail::ringTables.c[at] + frame.v * detail::ringTables.s[at];
+}
 Vec3 ringOffset(const Vec3& direction, int j, int K);
 
 // cos(pi / K): see drawLines.
-double lineRingCos(int K);
+inline double lineRingCos(int K) {
+    return K >= 1 && K <= kMaxLineSamples ? detail::ringTables.halfStep[K] : detail::lineRingCosComputed(K);
+}
 
 struct LineCoverage {
     std::array<double, kLineKinds> coverage{};  // per LineKind, in [0, 1]
