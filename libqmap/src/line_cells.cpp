@@ -15,27 +15,39 @@ constexpr double kCellGrazing = 0.05;  // |cos| of the angle between a cell's ra
 }
 
 void recordLineStyle(LineCell& cell, const LineStyle& style, double I, double imageWidth, double mask) {
-    double profile = style.radiusPixels(LineKind::Profile, I, imageWidth);
-    const double inner = style.radiusPixels(LineKind::Inner, I, imageWidth);
-    double other = std::max(inner, style.radiusPixels(LineKind::Boundary, I, imageWidth));
-    if (!(mask > 0.0)) profile = other = 0.0;  // Q-mapped lines out here: nothing is drawn at this pixel
-    const double reach = std::max(profile, other);  // the widest kind's
-    const double angle = style.params().creaseAngle * kCellPi / 180.0;
-    // the inner line's own reach (as wide as the boundary's or narrower) over which it turns;
-    // its cos is kept from the thread's last cell, which mostly has the same (a line's width
-    // adapts to the light in bands)
-    const double pair = angle / (std::max(reach, inner) + 1.0);
-    thread_local double lastPair = 0.0;
-    thread_local float lastCos = 1.0f;
-    if (pair != lastPair) lastPair = pair, lastCos = static_cast<float>(std::cos(pair));
+    // The reaches and the pair angle's cos of the thread's last cell, kept: they depend only
+    // on the style (its serial), the image's width, whether the Q-mapped lines are out here,
+    // and, where a width adapts to the light, I; neighbouring cells mostly have the same.
+    struct Last {
+        uint64_t serial = 0;
+        double I = 0.0, imageWidth = 0.0;
+        bool out = false;
+        float profile = 0.0f, other = 0.0f, cosPair = 1.0f;
+    };
+    thread_local Last last;
+    const bool out = !(mask > 0.0);  // Q-mapped lines out here: nothing is drawn at this pixel
+    if (style.serial() != last.serial || imageWidth != last.imageWidth || out != last.out ||
+        (style.widthsAdapt() && !(I == last.I))) {
+        double profile = style.radiusPixels(LineKind::Profile, I, imageWidth);
+        const double inner = style.radiusPixels(LineKind::Inner, I, imageWidth);
+        double other = std::max(inner, style.radiusPixels(LineKind::Boundary, I, imageWidth));
+        if (out) profile = other = 0.0;
+        const double reach = std::max(profile, other);  // the widest kind's
+        const double angle = style.params().creaseAngle * kCellPi / 180.0;
+        // the inner line's own reach (as wide as the boundary's or narrower) over which it turns
+        const double pair = angle / (std::max(reach, inner) + 1.0);
+        last.serial = style.serial(), last.I = I, last.imageWidth = imageWidth, last.out = out;
+        last.profile = static_cast<float>(profile), last.other = static_cast<float>(other);
+        last.cosPair = static_cast<float>(std::cos(pair));
+    }
     if (cell.lined) {  // a second layer of the same texture: the wider reaches, the finer angle
-        cell.reachProfile = std::max(cell.reachProfile, static_cast<float>(profile));
-        cell.reachOther = std::max(cell.reachOther, static_cast<float>(other));
-        cell.cosPair = std::max(cell.cosPair, lastCos);
+        cell.reachProfile = std::max(cell.reachProfile, last.profile);
+        cell.reachOther = std::max(cell.reachOther, last.other);
+        cell.cosPair = std::max(cell.cosPair, last.cosPair);
     } else {
-        cell.reachProfile = static_cast<float>(profile);
-        cell.reachOther = static_cast<float>(other);
-        cell.cosPair = lastCos;
+        cell.reachProfile = last.profile;
+        cell.reachOther = last.other;
+        cell.cosPair = last.cosPair;
     }
     cell.lined = true;
 }

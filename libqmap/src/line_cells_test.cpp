@@ -81,6 +81,41 @@ TEST(LineCells, QMappedLinesOutHereReachNothing) {
     EXPECT_EQ(a.reach(), 0.0f);
 }
 
+// A cell's reaches are its style's at its light, whatever the cell recorded before it on the
+// thread (recordLineStyle keeps the last style's): two styles in turn, a width that adapts to
+// the light (Eq. 9) at two lights, and Q-mapped lines out (mask 0) and in again.
+TEST(LineCells, RecordLineStyleGivesEachCellItsStylesReaches) {
+    LineStyleParams thin, adaptive;
+    thin.profile.width.value = 0.002;
+    adaptive.profile.width = Adaptive{0.01, 2.0, 4.0};
+    const LineStyle a(thin), b(adaptive), copy(b);
+    EXPECT_FALSE(a.widthsAdapt());
+    EXPECT_TRUE(b.widthsAdapt());
+    EXPECT_NE(a.serial(), b.serial());
+    EXPECT_EQ(copy.serial(), b.serial());
+    struct Case { const LineStyle* style; double I, mask; };
+    const Case cases[] = {{&a, 0.5, 1.0}, {&b, 0.1, 1.0}, {&a, 0.5, 1.0}, {&b, 0.9, 1.0}, {&b, 0.9, 0.0},
+                          {&copy, 0.9, 1.0}, {&b, 0.1, 1.0}, {&a, 0.7, 0.0}, {&a, 0.7, 1.0}};
+    for (const Case& c : cases) {
+        LineCell cell;
+        recordLineStyle(cell, *c.style, c.I, 640, c.mask);
+        const double profile = c.mask > 0.0 ? c.style->radiusPixels(LineKind::Profile, c.I, 640) : 0.0;
+        const double other = c.mask > 0.0 ? std::max(c.style->radiusPixels(LineKind::Inner, c.I, 640),
+                                                      c.style->radiusPixels(LineKind::Boundary, c.I, 640))
+                                          : 0.0;
+        EXPECT_EQ(cell.reachProfile, static_cast<float>(profile)) << c.I << " " << c.mask;
+        EXPECT_EQ(cell.reachOther, static_cast<float>(other)) << c.I << " " << c.mask;
+        const double pair = c.style->params().creaseAngle * M_PI / 180.0 /
+                            (std::max({profile, other, c.style->radiusPixels(LineKind::Inner, c.I, 640)}) + 1.0);
+        EXPECT_EQ(cell.cosPair, static_cast<float>(std::cos(pair))) << c.I << " " << c.mask;
+    }
+    LineCell cell;  // another image width
+    recordLineStyle(cell, a, 0.5, 320, 1.0);
+    EXPECT_EQ(cell.reachProfile, static_cast<float>(a.radiusPixels(LineKind::Profile, 0.5, 320)));
+    EXPECT_NE(b.radiusPixels(LineKind::Profile, 0.1, 640), b.radiusPixels(LineKind::Profile, 0.9, 640))
+        << "the adaptive width changes with the light";
+}
+
 // A disc of radius 20 px of object A, centred at (32, 32), over the background: marks lie
 // only along its rim, and a pixel sees one within `half` exactly where the rim is that near.
 TEST(LineCells, WindowMarksTheRimOnly) {

@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -229,7 +230,12 @@ LineFlags LineClassifier::operator()(const LineHit& s, double R) const {
 
 // ---- LineStyle --------------------------------------------------------------------
 
-LineStyle::LineStyle(const LineStyleParams& params) : params_(params) {
+namespace {
+std::atomic<uint64_t> nextLineStyleSerial{1};
+}
+
+LineStyle::LineStyle(const LineStyleParams& params)
+    : params_(params), serial_(nextLineStyleSerial.fetch_add(1, std::memory_order_relaxed)) {
     const std::vector<Problem> problems = validate(params_);
     if (!problems.empty()) throw std::invalid_argument(sentences(problems));
     samples_ = static_cast<int>(params_.samples);
@@ -238,6 +244,7 @@ LineStyle::LineStyle(const LineStyleParams& params) : params_(params) {
         const LineKindParams& p = params_.kind(static_cast<LineKind>(k));
         width_[k] = AdaptiveTable(p.width, AdaptiveTable::Sign::Down);
         on_[k] = p.enabled && p.width.value > 0.0;
+        widthsAdapt_ = widthsAdapt_ || (on_[k] && !width_[k].constant());
     }
 }
 

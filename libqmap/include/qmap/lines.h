@@ -27,6 +27,7 @@
 #include <qmap/vec.h>
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -161,6 +162,12 @@ public:
     const LineStyleParams& params() const { return params_; }
     int samples() const { return samples_; }
     bool enabled(LineKind k) const { return on_[static_cast<int>(k)]; }
+    // A number of this style's widths and crease angle, shared by its copies only (a
+    // cache's key: two styles with one serial draw the same reaches at the same light).
+    uint64_t serial() const { return serial_; }
+    // Whether some kind's width adapts to the light (Eq. 9: width_bands with a
+    // width_base other than 1): radiusPixels depends on I only then.
+    bool widthsAdapt() const { return widthsAdapt_; }
 
     // How far a kind's line reaches from its edge, in pixels, for the
     // light's intensity I (Eq. 9) and an image `imageWidth` pixels wide: a
@@ -212,6 +219,8 @@ private:
     double cosCrease_ = 0.5;
     AdaptiveTable width_[kLineKinds];
     bool on_[kLineKinds] = {false, false, false};  // enabled, with a width
+    bool widthsAdapt_ = false;
+    uint64_t serial_ = 0;
 };
 
 // Classifies stencil hits against one centre hit (classify, with a style's crease
