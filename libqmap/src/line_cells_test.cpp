@@ -145,6 +145,10 @@ TEST(LineCells, WindowMarksTheRimOnly) {
     ASSERT_TRUE(rim.lined);
     rim.reachProfile = 4.0f, rim.reachOther = 2.0f;
     EXPECT_EQ(lineReachHalf(4.0), 5);
+    EXPECT_EQ(lineReachHalf(3.2), 4);
+    EXPECT_EQ(lineReachHalf(0.0), 1);
+    EXPECT_EQ(lineReachHalf(-0.5), 0);
+    EXPECT_EQ(lineReachHalf(-1.5), -1);
     EXPECT_EQ(lineKindsNear(win, rim, 32, 17), profile) << "4 px inside the rim";
     LineCell& middle = cells[32 * W + 32];
     middle.reachProfile = 4.0f, middle.reachOther = 2.0f;

@@ -196,7 +196,10 @@ private:
 // get a line of reach R pixels: the stencil's ring of radius R draws a line only where
 // one of its samples lies across the edge, nearer than R, and a marked cell lies within
 // a pixel of it.
-inline int lineReachHalf(double reach) { return static_cast<int>(std::floor(reach + 1.0)); }
+inline int lineReachHalf(double reach) {
+    // floor: the conversion truncates a reach >= 0 (std::floor takes some 20 instructions without SSE4.1)
+    return reach >= 0.0 ? static_cast<int>(reach + 1.0) : static_cast<int>(std::floor(reach + 1.0));
+}
 
 // The kinds of line (drawLines' kinds: bit k for LineKind k) whose edges may be near
 // pixel (x, y) of the window, whose cell is c: the profile where a kMayProfile mark lies
