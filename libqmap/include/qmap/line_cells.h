@@ -138,13 +138,6 @@ public:
                         pairs_[n] |= static_cast<uint8_t>(m << 2);
                     }
             }
-        squares_.assign(static_cast<size_t>(w) * h, 0);
-        for (int j = 0; j + 1 < h; ++j)
-            for (int i = 0; i + 1 < w; ++i) {
-                const size_t n = static_cast<size_t>(j) * w + i;
-                squares_[n] = static_cast<uint8_t>(((pairs_[n] & 3u) != 0) | (((pairs_[n + 1] >> 2) != 0) << 1) |
-                                                   (((pairs_[n + w] & 3u) != 0) << 2) | (((pairs_[n] >> 2) != 0) << 3));
-            }
         // both bits' sums in one word, kMayProfile's in the low half: the halves' sums
         // of a rectangle come out exact from the wrapping arithmetic of four reads
         sums_.assign(static_cast<size_t>(w + 1) * (h + 1), 0);
@@ -178,8 +171,10 @@ public:
     // bit k for the side from corner k to corner k + 1 (top, right, bottom, left).
     unsigned square(int x, int y) const {
         const int i = x - x0_, j = y - y0_;
-        if (i < 0 || j < 0 || i >= w_ || j >= h_) return 0;
-        return squares_[static_cast<size_t>(j) * w_ + i];
+        if (i < 0 || j < 0 || i + 1 >= w_ || j + 1 >= h_) return 0;
+        const size_t n = static_cast<size_t>(j) * w_ + i;
+        return ((pairs_[n] & 3u) != 0) | (((pairs_[n + 1] >> 2) != 0) << 1) | (((pairs_[n + w_] & 3u) != 0) << 2) |
+               (((pairs_[n] >> 2) != 0) << 3);
     }
 
 private:
@@ -188,7 +183,6 @@ private:
     int x0_ = 0, y0_ = 0, w_ = 0, h_ = 0;
     std::vector<uint8_t> marks_;
     std::vector<uint8_t> pairs_;    // per cell: its right pair's bits, and its lower pair's << 2
-    std::vector<uint8_t> squares_;  // per cell: the marked sides of the square it is the top left of
     std::vector<uint64_t> sums_;    // marked cells above and left of each corner: kMayProfile's | kMayOther's << 32
 };
 
