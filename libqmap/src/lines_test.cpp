@@ -297,30 +297,40 @@ TEST(LinesDraw, CubeEdgesInnerAndNoLineOnFaces) {
     }
 }
 
-TEST(LinesDraw, NarrowerRingsOnlyNearAnEdge) {
-    // Profile and inner lines of different reach: on a face, far from any
-    // edge, only the first look (4 rays); near the crease, the look up to its
-    // first ray across the crease (the third here) and two rings of 8.
-    LineStyleParams p;
-    p.profile.width.value = 0.01;  // reach 0.02 world
-    p.inner.width.value = 0.01;    // reach 0.01 world
-    p.boundary.enabled = false;
-    const LineStyle style(p);
+// Profile and inner lines of different reach (0.02 and 0.01 world) and a crease along
+// x = 0 (the faces z = 5 + |x|), traced by counting rays.
+struct Crease {
+    const LineStyle style{params()};
     int traced = 0;
-    auto trace = [&traced](const Vec3& o, const Vec3&) {
+    static LineStyleParams params() {
+        LineStyleParams p;
+        p.profile.width.value = 0.01;  // reach 0.02 world
+        p.inner.width.value = 0.01;    // reach 0.01 world
+        p.boundary.enabled = false;
+        return p;
+    }
+    LineHit operator()(const Vec3& o, const Vec3&) {
         ++traced;
-        const double x = o.x;
-        const Vec3 n = x < 0 ? glm::normalize(Vec3(1, 0, -1)) : glm::normalize(Vec3(-1, 0, -1));
-        return hitAt(A, Vec3(x, o.y, 5.0 + std::fabs(x)), n);
-    };
-    const LineHit far = trace(Vec3(-0.3, 0, 0), kView);
-    traced = 0;
-    drawLines(style, far, kView, far.point.z, Rgb{1, 1, 1}, 0.005, 400, rays(trace));
-    EXPECT_EQ(traced, 4);
-    const LineHit near = trace(Vec3(-0.005, 0, 0), kView);
-    traced = 0;
-    const Rgb out = drawLines(style, near, kView, near.point.z, Rgb{1, 1, 1}, 0.005, 400, rays(trace));
-    EXPECT_EQ(traced, 3 + 8 + 8);
+        const Vec3 n = o.x < 0 ? glm::normalize(Vec3(1, 0, -1)) : glm::normalize(Vec3(-1, 0, -1));
+        return hitAt(A, Vec3(o.x, o.y, 5.0 + std::fabs(o.x)), n);
+    }
+    // the lines at the surface point seen through (x, 0), with the given kinds, counting
+    // only their rays
+    Rgb draw(double x, unsigned kinds = kAllLineKinds) {
+        const LineHit c = (*this)(Vec3(x, 0, 0), kView);
+        traced = 0;
+        return drawLines(style, c, kView, c.point.z, Rgb{1, 1, 1}, 0.005, 400, rays(*this), 1.0, kinds);
+    }
+};
+
+TEST(LinesDraw, NarrowerRingsOnlyNearAnEdge) {
+    // On a face, far from any edge, only the first look (4 rays); near the crease, the
+    // look up to its first ray across the crease (the third here) and two rings of 8.
+    Crease crease;
+    crease.draw(-0.3);
+    EXPECT_EQ(crease.traced, 4);
+    const Rgb out = crease.draw(-0.005);
+    EXPECT_EQ(crease.traced, 3 + 8 + 8);
     EXPECT_LT(out.r, 0.5);
 }
 
@@ -328,35 +338,18 @@ TEST(LinesDraw, NarrowerRingsOnlyNearAnEdge) {
 // inner line's kind only, its ring alone is traced after the first look and the line is
 // drawn; with the profile's only, nothing is (a crease is no profile); with none, no ray.
 TEST(LinesDraw, OnlyTheKindsSaidToBeNearAreTraced) {
-    LineStyleParams p;
-    p.profile.width.value = 0.01;  // reach 0.02 world
-    p.inner.width.value = 0.01;    // reach 0.01 world
-    p.boundary.enabled = false;
-    const LineStyle style(p);
-    int traced = 0;
-    auto trace = [&traced](const Vec3& o, const Vec3&) {
-        ++traced;
-        const double x = o.x;
-        const Vec3 n = x < 0 ? glm::normalize(Vec3(1, 0, -1)) : glm::normalize(Vec3(-1, 0, -1));
-        return hitAt(A, Vec3(x, o.y, 5.0 + std::fabs(x)), n);
-    };
-    const LineHit near = trace(Vec3(-0.005, 0, 0), kView);
+    Crease crease;
     const unsigned inner = 1u << static_cast<int>(LineKind::Inner), profile = 1u << static_cast<int>(LineKind::Profile);
-    traced = 0;
-    const Rgb all = drawLines(style, near, kView, near.point.z, Rgb{1, 1, 1}, 0.005, 400, rays(trace));
-    const int tracedAll = traced;
-    traced = 0;
-    const Rgb onlyInner = drawLines(style, near, kView, near.point.z, Rgb{1, 1, 1}, 0.005, 400, rays(trace), 1.0, inner);
-    EXPECT_LE(traced, 4 + 8);
-    EXPECT_LT(traced, tracedAll);
+    const Rgb all = crease.draw(-0.005);
+    const int tracedAll = crease.traced;
+    const Rgb onlyInner = crease.draw(-0.005, inner);
+    EXPECT_LE(crease.traced, 4 + 8);
+    EXPECT_LT(crease.traced, tracedAll);
     EXPECT_EQ(onlyInner.r, all.r) << "the same inner line";
     EXPECT_LT(onlyInner.r, 0.5);
-    traced = 0;
-    const Rgb onlyProfile = drawLines(style, near, kView, near.point.z, Rgb{1, 1, 1}, 0.005, 400, rays(trace), 1.0, profile);
-    EXPECT_EQ(onlyProfile.r, 1.0) << "a crease is no profile";
-    traced = 0;
-    const Rgb none = drawLines(style, near, kView, near.point.z, Rgb{1, 1, 1}, 0.005, 400, rays(trace), 1.0, 0u);
-    EXPECT_EQ(traced, 0);
+    EXPECT_EQ(crease.draw(-0.005, profile).r, 1.0) << "a crease is no profile";
+    const Rgb none = crease.draw(-0.005, 0u);
+    EXPECT_EQ(crease.traced, 0);
     EXPECT_EQ(none.r, 1.0);
 }
 
