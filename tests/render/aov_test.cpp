@@ -29,8 +29,6 @@
 //    the I/O restrictions' message, and nothing is written.
 #include <gtest/gtest.h>
 
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -59,28 +57,18 @@ struct Exr {
 };
 
 Exr read_exr(const fs::path& file) {
+  const FloatImage img = read_float_image(file);
   Exr e;
-  auto in = OIIO::ImageInput::open(file.string());
-  if (!in) {
-    e.error = "cannot open " + file.string() + ": " + OIIO::geterror();
-    return e;
+  e.width = img.width;
+  e.height = img.height;
+  e.error = img.error;
+  if (!img.valid()) return e;
+  e.names = img.names;
+  for (int c = 0; c < img.channels; ++c) {
+    std::vector<float>& v = e.layer[img.names[c]];
+    v.resize(size_t(img.width) * img.height);
+    for (size_t p = 0; p < v.size(); ++p) v[p] = img.data[p * img.channels + c];
   }
-  const OIIO::ImageSpec& spec = in->spec();
-  e.width = spec.width;
-  e.height = spec.height;
-  std::vector<float> all(size_t(spec.width) * spec.height * spec.nchannels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, all.data())) {
-    e.error = "cannot read " + file.string() + ": " + in->geterror();
-    return e;
-  }
-  for (int c = 0; c < spec.nchannels; ++c) {
-    const std::string name = spec.channelnames[c];
-    e.names.push_back(name);
-    std::vector<float>& v = e.layer[name];
-    v.resize(size_t(spec.width) * spec.height);
-    for (size_t p = 0; p < v.size(); ++p) v[p] = all[p * spec.nchannels + c];
-  }
-  in->close();
   return e;
 }
 

@@ -23,8 +23,6 @@
 #include <sstream>
 #include <tuple>
 
-#include <OpenImageIO/imageio.h>
-
 #include "figure_render.h"
 #include "image_compare.h"
 #include "povray_runner.h"
@@ -39,29 +37,13 @@ bool have_scene_meshes() { return !std::string(QMAP_SCENE_MESH_DIR_DEFAULT).empt
 // ---- following surface points between two frames ------------------------------------------
 // A coordinate render (16-bit PNG, read as floats): r, g, b = (X - lo) / (hi - lo) per axis;
 // black is no object.
-struct Coordinates {
-  int width = 0, height = 0, channels = 0;
-  std::vector<float> data;
-  std::string error;
-  bool valid() const { return error.empty() && width > 0; }
-};
+using Coordinates = FloatImage;
 
 Coordinates read_coordinates(const fs::path& file) {
-  Coordinates c;
-  auto in = OIIO::ImageInput::open(file.string());
-  if (!in) {
-    c.error = "cannot open " + file.string() + ": " + OIIO::geterror();
-    return c;
-  }
-  const OIIO::ImageSpec& spec = in->spec();
-  c.width = spec.width;
-  c.height = spec.height;
-  c.channels = spec.nchannels;
-  c.data.resize(size_t(c.width) * c.height * c.channels);
-  if (c.channels < 3 || spec.format != OIIO::TypeDesc::UINT16 ||
-      !in->read_image(0, 0, 0, c.channels, OIIO::TypeDesc::FLOAT, c.data.data()))
-    c.error = "cannot read " + file.string() + " as 16-bit RGB: " + in->geterror();
-  in->close();
+  Coordinates c = read_float_image(file);
+  if (c.valid() && (c.channels < 3 || c.format != "uint16"))
+    c.error = "cannot read " + file.string() + " as 16-bit RGB: " + std::to_string(c.channels) + " channels of " +
+              c.format;
   return c;
 }
 

@@ -19,23 +19,41 @@ bool Image::is_rgb(int x, int y, int r, int g, int b) const {
   return p[0] == r && p[1] == g && p[2] == b;
 }
 
-Image read_image(const std::filesystem::path& file) {
-  Image img;
+namespace {
+// Reads every channel of `file` as `type` into img.data (img: an Image or a FloatImage),
+// after seen(spec) has taken what else it needs of the file's header.
+template <class Img, class Seen>
+void read_whole(const std::filesystem::path& file, OIIO::TypeDesc type, Img& img, Seen&& seen) {
   auto in = OIIO::ImageInput::open(file.string());
   if (!in) {
     img.error = "cannot open " + file.string() + ": " + OIIO::geterror();
-    return img;
+    return;
   }
   const OIIO::ImageSpec& spec = in->spec();
   img.width = spec.width;
   img.height = spec.height;
   img.channels = spec.nchannels;
+  seen(spec);
   img.data.resize(size_t(img.width) * img.height * img.channels);
-  if (img.channels < 3 ||
-      !in->read_image(0, 0, 0, img.channels, OIIO::TypeDesc::UINT8, img.data.data())) {
+  if (!in->read_image(0, 0, 0, img.channels, type, img.data.data()))
     img.error = "cannot read " + file.string() + ": " + in->geterror();
-  }
   in->close();
+}
+}  // namespace
+
+Image read_image(const std::filesystem::path& file) {
+  Image img;
+  read_whole(file, OIIO::TypeDesc::UINT8, img, [](const OIIO::ImageSpec&) {});
+  if (img.error.empty() && img.channels < 3) img.error = "cannot read " + file.string() + ": not RGB";
+  return img;
+}
+
+FloatImage read_float_image(const std::filesystem::path& file) {
+  FloatImage img;
+  read_whole(file, OIIO::TypeDesc::FLOAT, img, [&img](const OIIO::ImageSpec& spec) {
+    img.names.assign(spec.channelnames.begin(), spec.channelnames.end());
+    img.format = spec.format.c_str();
+  });
   return img;
 }
 

@@ -25,6 +25,21 @@ struct Image {
 
 Image read_image(const std::filesystem::path& file);
 
+// A whole image read as 32-bit floats (a 16-bit PNG, the layers of an OpenEXR file), with
+// its channels' names and the format of its samples in the file ("uint16", "float", ...).
+struct FloatImage {
+  int width = 0, height = 0, channels = 0;
+  std::vector<std::string> names;
+  std::string format;
+  std::vector<float> data;  // row-major, channels interleaved
+  std::string error;        // why reading failed; empty on success
+
+  bool valid() const { return error.empty() && width > 0 && height > 0; }
+  const float* at(int x, int y) const { return &data[(size_t(y) * width + x) * channels]; }
+};
+
+FloatImage read_float_image(const std::filesystem::path& file);
+
 struct ImageDiff {
   bool comparable = false;    // same size and channel count, both valid
   std::string why_not;        // when !comparable
