@@ -333,30 +333,25 @@ std::vector<Stroke> trace_hatching(const Aov& aov, const TraceOptions& o) {
       used[si] = 1;
       std::deque<Vertex> line = {segs[si].v[0], segs[si].v[1]};
       EdgeKey tail = segs[si].key[1], head = segs[si].key[0];
-      bool closed = false;
-      for (std::uint32_t cur = si;;) {  // forwards from the second end
-        const std::uint32_t nx = other(tail, cur);
-        if (nx == none) break;
-        used[nx] = 1;
-        const int from = segs[nx].key[0] == tail ? 0 : 1;
-        line.push_back(segs[nx].v[1 - from]);
-        tail = segs[nx].key[1 - from];
-        cur = nx;
-        if (tail == head) {
-          closed = true;
-          break;
-        }
-      }
-      if (!closed)
-        for (std::uint32_t cur = si;;) {  // backwards from the first end
-          const std::uint32_t nx = other(head, cur);
-          if (nx == none) break;
+      // follows the segments on from the line's end `at` (its back, or its front), adding
+      // their far vertices there; true when it comes round to `stop` (the line is closed)
+      auto walk = [&](EdgeKey& at, const EdgeKey* stop, bool back) {
+        for (std::uint32_t cur = si;;) {
+          const std::uint32_t nx = other(at, cur);
+          if (nx == none) return false;
           used[nx] = 1;
-          const int from = segs[nx].key[0] == head ? 0 : 1;
-          line.push_front(segs[nx].v[1 - from]);
-          head = segs[nx].key[1 - from];
+          const int from = segs[nx].key[0] == at ? 0 : 1;
+          if (back)
+            line.push_back(segs[nx].v[1 - from]);
+          else
+            line.push_front(segs[nx].v[1 - from]);
+          at = segs[nx].key[1 - from];
           cur = nx;
+          if (stop != nullptr && at == *stop) return true;
         }
+      };
+      const bool closed = walk(tail, &head, true);  // forwards from the second end
+      if (!closed) walk(head, nullptr, false);       // backwards from the first end
       if (closed) line.back().p = line.front().p;
 
       // cut where the ink is out, split where the quantised width changes
