@@ -228,21 +228,16 @@ void makeSplit(LineSplit& sp, const LineCell* const corner[4], unsigned sides, c
 
 const LineHit* LineCellView::sample(const Vec3& lateral, double pixelWorld) const {
     if (cells == nullptr || marks == nullptr || !(pixelWorld > 0.0)) return nullptr;
-    const double inv = 1.0 / pixelWorld;
-    const double sx = x + glm::dot(lateral, right) * inv, sy = y - glm::dot(lateral, up) * inv;
-    if (!(sx >= x0 && sy >= y0 && sx < x0 + w - 1 && sy < y0 + h - 1)) return nullptr;  // NaN too
-    int i0 = static_cast<int>(sx), j0 = static_cast<int>(sy);
-    if (i0 > sx) --i0;  // floor, for the window's negative coordinates
-    if (j0 > sy) --j0;
-    const double u = sx - i0, v = sy - j0;
+    const LineCell* c = sampleCell(lateral, 1.0 / pixelWorld);
+    return c == nullptr ? nullptr : &c->hit;
+}
+
+const LineCell* LineCellView::sampleAcross(int i0, int j0, double u, double v, unsigned sides) const {
     const LineCell* const* row = cells + static_cast<size_t>(j0 - y0) * w + (i0 - x0);
-    auto stand = [](const LineCell& c) -> const LineHit* {
-        return c.hit.hit && !c.hasNormal ? nullptr : &c.hit;  // a surface without lines: its normal is unknown
+    auto stand = [](const LineCell* c) -> const LineCell* {
+        return c->hit.hit && !c->hasNormal ? nullptr : c;  // a surface without lines: its normal is unknown
     };
     const int nearest = u < 0.5 ? (v < 0.5 ? 0 : 3) : (v < 0.5 ? 1 : 2);  // the corner of the sample's quarter
-    const unsigned sides = marks->square(i0, j0);
-    const int cornerAt[4] = {0, 1, w + 1, w};  // corner k in the rows from the top left
-    if (sides == 0) return stand(*row[cornerAt[nearest]]);
     // one edge through the square (two marked sides): the nearest corner on the sample's side
     if (crossings == nullptr || (sides != 3u && sides != 5u && sides != 6u && sides != 9u && sides != 10u && sides != 12u))
         return nullptr;
@@ -254,7 +249,7 @@ const LineHit* LineCellView::sample(const Vec3& lateral, double pixelWorld) cons
     if (a == 0.0) return nullptr;  // on the edge
     const unsigned side = a > 0.0 ? sp.positive : (~sp.positive & 15u);
     // the quarter's corner is the nearest of all, strictly off the quarters' borders
-    if (((side >> nearest) & 1u) && u != 0.5 && v != 0.5) return stand(*corner[nearest]);
+    if (((side >> nearest) & 1u) && u != 0.5 && v != 0.5) return stand(corner[nearest]);
     int best = -1;
     double bestD = 0.0;
     for (int k = 0; k < 4; ++k) {
@@ -262,7 +257,7 @@ const LineHit* LineCellView::sample(const Vec3& lateral, double pixelWorld) cons
         const double d = (kCornerU[k] - u) * (kCornerU[k] - u) + (kCornerV[k] - v) * (kCornerV[k] - v);
         if (best < 0 || d < bestD) best = k, bestD = d;
     }
-    return best < 0 ? nullptr : stand(*corner[best]);
+    return best < 0 ? nullptr : stand(corner[best]);
 }
 
 int LineEdgeWindow::marked() const {

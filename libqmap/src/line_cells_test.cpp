@@ -354,6 +354,129 @@ TEST(LineCells, ViewSamplesAcrossAnEdgeFromTheCellOnTheirSide) {
     EXPECT_EQ(near->point, cells[12 * W + 10].hit.point);
 }
 
+// A scene of profiles, a crease and a boundary for drawLinesInView, at image point (x, y)
+// (pixel centres at whole coordinates, footprint 0.01, rays along +z): the background
+// left of x 5.6; object A, a plane at depth 5 facing the camera above y 10.4 and a plane
+// rising at 63 degrees below it; object B at depth 5 right of x 17.4 (above y 10.4). Column
+// 8's normal points away from the camera (either orientation is a normal), and (12, 4)
+// has none (a surface without lines there).
+LineCell creaseSceneCell(double x, double y, const LineStyle& style) {
+    const double pw = 0.01;
+    LineCell c;
+    c.direction = Vec3(0, 0, 1);
+    c.pixelWorld = pw;
+    if (x < 5.6) return c;
+    const bool lower = y >= 10.4;
+    const void* object = (x >= 17.4 && !lower) ? &kB : &kA;
+    const double k = 2.0;  // the lower plane: z = 5 + k (y - 10.4) pw
+    const double z = lower ? 5.0 + k * (y - 10.4) * pw : 5.0;
+    Vec3 n = lower ? glm::normalize(Vec3(0, k, -1)) : Vec3(0, 0, -1);
+    if (x == 8.0) n = -n;
+    c = planeCell(x * pw, -y * pw, z, object, n);
+    if (x == 12.0 && y == 4.0) {
+        c.hasNormal = false;
+        return c;
+    }
+    recordLineStyle(c, style, 1.0, 640, 1.0);
+    return c;
+}
+
+// drawLinesInView draws what drawLines draws with a tracer that asks the view first
+// (sample()), and traces the same stencil rays where the view has no cell.
+TEST(LineCells, DrawingInTheViewIsDrawingWithItsSamples) {
+    const int W = 26, H = 24;
+    const double pw = 0.01;
+    LineStyleParams params;
+    params.inner.enabled = params.boundary.enabled = true;
+    const LineStyle style(params);
+    std::vector<LineCell> cells(W * H);
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) cells[y * W + x] = creaseSceneCell(x, y, style);
+    std::vector<const LineCell*> ptrs(W * H);
+    for (int i = 0; i < W * H; ++i) ptrs[i] = &cells[i];
+    LineEdgeWindow win;
+    win.build(0, 0, W, H, [&](int x, int y) -> const LineCell& { return cells[y * W + x]; });
+    auto crossingsOf = [&](LineCrossings& c) {
+        c.reset(0, 0, W, H, [&](double x, double y, LineCell& cell) { cell = creaseSceneCell(x, y, style); });
+    };
+    LineCrossings crossingsA, crossingsB;  // one for each way of drawing: each finds its own
+    crossingsOf(crossingsA), crossingsOf(crossingsB);
+    LineCellView view;
+    view.cells = ptrs.data();
+    view.w = W, view.h = H, view.marks = &win;
+    int drawn = 0, traced = 0, tracedInView = 0, pixels = 0;
+    for (int y = 2; y < H - 2; ++y)
+        for (int x = 2; x < W - 2; ++x) {
+            const LineCell& c = cells[y * W + x];
+            if (!c.lined) continue;
+            view.x = x, view.y = y, view.kinds = lineKindsNear(win, c, x, y);
+            // a stencil ray traced: the scene's cell at the sample's image point
+            LineCell hit;
+            auto trace = [&](int& count) {
+                return [&](const StencilRay& s) -> const LineHit& {
+                    ++count;
+                    hit = creaseSceneCell(x + s.lateral().x / pw, y - s.lateral().y / pw, style);
+                    return hit.hit;
+                };
+            };
+            const Rgb light{0.9, 0.8, 0.7};
+            view.crossings = &crossingsA;
+            auto viaSample = trace(traced);
+            const Rgb a = drawLines(style, c.hit, c.direction, c.depth, light, pw, 640, [&](const StencilRay& s) -> const LineHit& {
+                if (const LineHit* h = view.sample(s.lateral(), pw)) return *h;
+                return viaSample(s);
+            }, 1.0, view.kinds);
+            view.crossings = &crossingsB;
+            const Rgb b = drawLinesInView(style, c.hit, c.direction, c.depth, light, pw, 640, view, trace(tracedInView));
+            ++pixels;
+            drawn += !(a.r == light.r && a.g == light.g && a.b == light.b);
+            EXPECT_EQ(a.r, b.r) << "at " << x << ", " << y;
+            EXPECT_EQ(a.g, b.g) << "at " << x << ", " << y;
+            EXPECT_EQ(a.b, b.b) << "at " << x << ", " << y;
+        }
+    EXPECT_GT(pixels, 200);
+    EXPECT_GT(drawn, 60) << "lines were drawn";
+    EXPECT_GT(traced, 0) << "some samples had no cell (the rim, the cell without a normal)";
+    EXPECT_EQ(tracedInView, traced);
+
+    // Cells whose own rays see their normal from the other side than the pixel's ray does:
+    // a plane seen by rays along (1, 0, 0.3), the pixel's along +z. A cell's normal toward
+    // the eye is turned toward the pixel's ray; turned the wrong way, every sample would
+    // be a crease, and lines would be drawn on the plane.
+    const Vec3 n = glm::normalize(Vec3(-1, 0, 0.9));
+    std::vector<LineCell> tilted(W * H);
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            LineCell& t = tilted[y * W + x];
+            t = planeCell(x * pw, -y * pw, 5 + x * pw / 0.9, &kA);
+            t.direction = glm::normalize(Vec3(1, 0, 0.3));
+            setLineNormal(t, n);
+            recordLineStyle(t, style, 1.0, 640, 1.0);
+            ptrs[y * W + x] = &t;
+        }
+    LineEdgeWindow flat;
+    flat.build(0, 0, W, H, [&](int x, int y) -> const LineCell& { return tilted[y * W + x]; });
+    ASSERT_EQ(flat.marked(), 0);
+    view.marks = &flat, view.crossings = nullptr, view.x = 12, view.y = 12, view.kinds = kAllLineKinds;
+    const LineCell& centre = tilted[12 * W + 12];
+    int none = 0;
+    const Rgb light{0.9, 0.8, 0.7};
+    auto untraced = [&](const StencilRay&) -> const LineHit& {
+        ++none;
+        return centre.hit;
+    };
+    const Rgb a = drawLines(style, centre.hit, Vec3(0, 0, 1), centre.depth, light, pw, 640, [&](const StencilRay& s) -> const LineHit& {
+        if (const LineHit* h = view.sample(s.lateral(), pw)) return *h;
+        return untraced(s);
+    });
+    const Rgb b = drawLinesInView(style, centre.hit, Vec3(0, 0, 1), centre.depth, light, pw, 640, view, untraced);
+    EXPECT_EQ(none, 0);
+    EXPECT_EQ(a.r, light.r) << "no line on a plane";
+    EXPECT_EQ(b.r, a.r);
+    EXPECT_EQ(b.g, a.g);
+    EXPECT_EQ(b.b, a.b);
+}
+
 TEST(LineBlockGate, ABlockIsReadyWhenItsNeighboursAreRendered) {
     LineBlockGate g(3, 3);
     g.enter();

@@ -22,21 +22,6 @@ bool lineWhole(double v) { return std::isfinite(v) && std::floor(v) == v; }
 
 std::string lineGot(double v) { return " (got " + detail::number(v) + ")"; }
 
-// The depth step a tangent plane with unit normal n allows per unit of
-// lateral offset across the ray: tan of its angle to the view, at most kMaxSlope.
-double lineSlope(const Vec3& n, const Vec3& d) {
-    const double c = std::fabs(glm::dot(n, d));
-    const double s = std::sqrt(std::max(0.0, 1.0 - c * c));  // std::max, not fmax: a call to libm
-    return (c * kMaxSlope > s) ? s / c : kMaxSlope;
-}
-
-inline Vec3 lineUnitToward(const Vec3& n, const Vec3& d) {  // unit, facing against d (toward the viewer)
-    const double l = glm::length(n);
-    if (!(l > 0.0)) return -d;
-    const Vec3 u = n / l;
-    return glm::dot(u, d) > 0.0 ? -u : u;
-}
-
 }  // namespace
 
 const char* lineKindName(LineKind k) {
@@ -141,28 +126,12 @@ LineFlags classifyToward(const LineHit& c, const Vec3& nc, const LineHit& s, con
         f.profile = true;  // against the background
         return f;
     }
-    const Vec3 ns = lineUnitToward(s.normal, d);
-    const Vec3 diff = s.point - c.point;
-    const double depth = glm::dot(diff, d);  // > 0: the stencil's surface is farther
-    const double tol = kContinuity * r;
-    const bool planes = std::fabs(glm::dot(diff, nc)) <= tol && std::fabs(glm::dot(diff, ns)) <= tol;
-    const bool continuous =
-        planes || std::fabs(depth) <= tol + std::max(lineSlope(nc, d), lineSlope(ns, d)) * glm::length(diff - depth * d);
-    if (!continuous) {
-        f.profile = depth > 0.0;  // drawn on the near side only
-        return f;
-    }
-    if (s.object != c.object) {
-        f.boundary = true;
-        return f;
-    }
-    f.inner = glm::dot(nc, ns) < cosCrease;
-    return f;
+    return detail::classifyHits(c, nc, s, detail::lineUnitToward(s.normal, d), d, r, cosCrease);
 }
 }  // namespace
 
 LineFlags classify(const LineHit& c, const LineHit& s, const Vec3& d, double r, double cosCrease) {
-    return classifyToward(c, lineUnitToward(c.normal, d), s, d, r, cosCrease);
+    return classifyToward(c, detail::lineUnitToward(c.normal, d), s, d, r, cosCrease);
 }
 
 double lineCoverage(double f, double R, double extent, double pixel) {
@@ -222,11 +191,7 @@ Vec3 StencilRay::origin() const {
 }
 
 LineClassifier::LineClassifier(const LineStyle& style, const LineHit& centre, const Vec3& d)
-    : centre_(centre), direction_(d), toward_(lineUnitToward(centre.normal, d)), cosCrease_(style.cosCrease()) {}
-
-LineFlags LineClassifier::operator()(const LineHit& s, double R) const {
-    return classifyToward(centre_, toward_, s, direction_, R, cosCrease_);
-}
+    : centre_(centre), direction_(d), toward_(detail::lineUnitToward(centre.normal, d)), cosCrease_(style.cosCrease()) {}
 
 // ---- LineStyle --------------------------------------------------------------------
 

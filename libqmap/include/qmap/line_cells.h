@@ -19,6 +19,8 @@
 #include <qmap/lines.h>
 #include <qmap/vec.h>
 
+#include <glm/geometric.hpp>
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -280,7 +282,57 @@ struct LineCellView {
     unsigned kinds = kAllLineKinds;
 
     const LineHit* sample(const Vec3& lateral, double pixelWorld) const;
+    // The cell that stands for the sample at `lateral` (sample() gives its hit), or null;
+    // inv is 1 / the pixel's footprint.
+    const LineCell* sampleCell(const Vec3& lateral, double inv) const {
+        const double sx = x + glm::dot(lateral, right) * inv, sy = y - glm::dot(lateral, up) * inv;
+        if (!(sx >= x0 && sy >= y0 && sx < x0 + w - 1 && sy < y0 + h - 1)) return nullptr;  // NaN too
+        int i0 = static_cast<int>(sx), j0 = static_cast<int>(sy);
+        if (i0 > sx) --i0;  // floor, for the window's negative coordinates
+        if (j0 > sy) --j0;
+        const double u = sx - i0, v = sy - j0;
+        const unsigned sides = marks->square(i0, j0);
+        if (sides != 0) return sampleAcross(i0, j0, u, v, sides);
+        // no edge in the square: the corner of the sample's quarter
+        const LineCell& c = *cells[static_cast<size_t>(j0 + (v < 0.5 ? 0 : 1) - y0) * w + (i0 + (u < 0.5 ? 0 : 1) - x0)];
+        return c.hit.hit && !c.hasNormal ? nullptr : &c;  // a surface without lines: its normal is unknown
+    }
+
+private:
+    // sampleCell in a square with marked sides (square coordinates u, v)
+    const LineCell* sampleAcross(int i0, int j0, double u, double v, unsigned sides) const;
 };
+
+// drawLines with a view: its samples from the view's cells where they can be
+// (LineCellView::sample), the others traced (trace, drawLines' tracer), only the kinds
+// the view finds near (kinds). The same lines as drawLines with a tracer that asks
+// sample() first, in fewer instructions: a cell's hit is classified with its unit
+// normal toward the eye, which the cell keeps (facing).
+template <class Tracer>
+Rgb drawLinesInView(const LineStyle& style, const LineHit& centre, const Vec3& direction, double centreDepth,
+                    const Rgb& light, double pixelWorld, double imageWidth, const LineCellView& view, Tracer&& trace,
+                    double mask = 1.0) {
+    const LineClassifier classifyHit(style, centre, direction);
+    const bool cells = view.cells != nullptr && view.marks != nullptr && pixelWorld > 0.0;
+    const double inv = cells ? 1.0 / pixelWorld : 0.0;
+    return drawLinesBy(
+        style, direction, light, pixelWorld, imageWidth,
+        [&](const Vec3& offset, double R) {
+            if (cells)
+                if (const LineCell* c = view.sampleCell(offset * R, inv)) {
+                    if (!c->hit.hit) return classifyHit(c->hit, R);
+                    // facing is the normal toward the cell's own ray, lineUnitToward(normal, d) turns it
+                    // toward this one: the same vector unless the normal is 0 or at right angles to d
+                    const double s = glm::dot(c->facing, direction);
+                    const Vec3& n = c->hit.normal;
+                    if (s != 0.0 && (n.x != 0.0 || n.y != 0.0 || n.z != 0.0))
+                        return classifyHit(c->hit, s < 0.0 ? c->facing : -c->facing, R);
+                    return classifyHit(c->hit, R);
+                }
+            return classifyHit(trace(StencilRay(centre, direction, centreDepth, offset, R)), R);
+        },
+        mask, view.kinds);
+}
 
 // Which blocks of a render's grid may be finished, and when. A block is rendered
 // (its cells kept), then finished (its lines decided) once it and every block around

@@ -26,7 +26,11 @@
 #include <qmap/validate.h>
 #include <qmap/vec.h>
 
+#include <glm/geometric.hpp>
+
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -104,6 +108,45 @@ constexpr double kContinuity = 2.0;
 constexpr double kMaxSlope = 8.0;  // slopes steeper than this (about 83 degrees) count as 8
 LineFlags classify(const LineHit& centre, const LineHit& stencil, const Vec3& direction, double radius,
                    double cosCrease);
+
+namespace detail {
+// The depth step a tangent plane with unit normal n allows per unit of lateral
+// offset across the ray: tan of its angle to the view, at most kMaxSlope.
+inline double lineSlope(const Vec3& n, const Vec3& d) {
+    const double c = std::fabs(glm::dot(n, d));
+    const double s = std::sqrt(std::max(0.0, 1.0 - c * c));  // std::max, not fmax: a call to libm
+    return (c * kMaxSlope > s) ? s / c : kMaxSlope;
+}
+// n as a unit vector facing against d (toward the viewer); -d where n is 0
+inline Vec3 lineUnitToward(const Vec3& n, const Vec3& d) {
+    const double l = glm::length(n);
+    if (!(l > 0.0)) return -d;
+    const Vec3 u = n / l;
+    return glm::dot(u, d) > 0.0 ? -u : u;
+}
+// classify of a stencil hit s (s.hit) against the centre c (c.hit), with both unit
+// normals toward the viewer given: nc = lineUnitToward(c.normal, d), ns likewise
+inline LineFlags classifyHits(const LineHit& c, const Vec3& nc, const LineHit& s, const Vec3& ns, const Vec3& d,
+                              double r, double cosCrease) {
+    LineFlags f;
+    const Vec3 diff = s.point - c.point;
+    const double depth = glm::dot(diff, d);  // > 0: the stencil's surface is farther
+    const double tol = kContinuity * r;
+    const bool planes = std::fabs(glm::dot(diff, nc)) <= tol && std::fabs(glm::dot(diff, ns)) <= tol;
+    const bool continuous =
+        planes || std::fabs(depth) <= tol + std::max(lineSlope(nc, d), lineSlope(ns, d)) * glm::length(diff - depth * d);
+    if (!continuous) {
+        f.profile = depth > 0.0;  // drawn on the near side only
+        return f;
+    }
+    if (s.object != c.object) {
+        f.boundary = true;
+        return f;
+    }
+    f.inner = glm::dot(nc, ns) < cosCrease;
+    return f;
+}
+}  // namespace detail
 
 // The coverage of a line from the flagged fraction f of a ring of radius R
 // around the point: for a straight edge at distance delta the fraction is
@@ -229,7 +272,23 @@ class LineClassifier {
 public:
     LineClassifier(const LineStyle& style, const LineHit& centre, const Vec3& direction);
     // the flags of stencil hit s on a ring of radius R
-    LineFlags operator()(const LineHit& s, double R) const;
+    LineFlags operator()(const LineHit& s, double R) const {
+        if (!centre_.hit) return LineFlags();
+        if (!s.hit) {
+            LineFlags f;
+            f.profile = true;  // against the background
+            return f;
+        }
+        return detail::classifyHits(centre_, toward_, s, detail::lineUnitToward(s.normal, direction_), direction_, R,
+                                    cosCrease_);
+    }
+    // the same for a hit s (s.hit) whose unit normal toward the viewer, sToward, is
+    // known (detail::lineUnitToward(s.normal, direction()))
+    LineFlags operator()(const LineHit& s, const Vec3& sToward, double R) const {
+        if (!centre_.hit) return LineFlags();
+        return detail::classifyHits(centre_, toward_, s, sToward, direction_, R, cosCrease_);
+    }
+    const Vec3& direction() const { return direction_; }
 
 private:
     const LineHit& centre_;
@@ -284,10 +343,13 @@ private:
 // more than the stencil tells it (image space: the window's marks within each
 // kind's reach); the others are drawn as off, and their rings not traced.
 constexpr unsigned kAllLineKinds = 7u;
-template <class Tracer>
-Rgb drawLines(const LineStyle& style, const LineHit& centre, const Vec3& direction, double centreDepth,
-              const Rgb& light, double pixelWorld, double imageWidth, Tracer&& trace, double mask = 1.0,
-              unsigned kinds = kAllLineKinds) {
+
+// drawLines' rings over `light`, each sample's flags given by flagsOf(offset, R): the
+// flags (classify, against the centre) of the stencil sample offset across the ray by
+// offset * R (offset a unit vector, R the ring's radius in world units).
+template <class FlagsOf>
+Rgb drawLinesBy(const LineStyle& style, const Vec3& direction, const Rgb& light, double pixelWorld, double imageWidth,
+                FlagsOf&& flagsOf, double mask = 1.0, unsigned kinds = kAllLineKinds) {
     if (!(mask > 0.0)) return light;
     const double I = intensity(light);  // what the widths adapt to (Eq. 9)
     const int K = style.samples();
@@ -299,11 +361,7 @@ Rgb drawLines(const LineStyle& style, const LineHit& centre, const Vec3& directi
         if (extent[k] > 0.0 && (widest < 0 || extent[k] > extent[widest])) widest = k;
     }
     if (widest < 0) return light;
-    auto stencil = [&](const Vec3& offset, double R) -> decltype(auto) {  // a LineHit, or a reference to one
-        return trace(StencilRay(centre, direction, centreDepth, offset, R));
-    };
     const RingFrame frame = ringFrame(direction);
-    const LineClassifier classifyHit(style, centre, direction);
     Vec3 offsets[kMaxLineSamples];  // the rings' samples across the ray (after the first look)
     // Each stencil hit is classified once, as it is traced: counts[k][m] of ring k's
     // samples flag kind m; traced[k], ring k (kind k's extent) has been traced.
@@ -312,7 +370,7 @@ Rgb drawLines(const LineStyle& style, const LineHit& centre, const Vec3& directi
     auto traceRing = [&](int k) {  // whether any sample flags a line of any kind (enabled or not)
         bool any = false;
         for (int j = 0; j < K; ++j) {
-            const LineFlags f = classifyHit(stencil(offsets[j], extent[k]), extent[k]);
+            const LineFlags f = flagsOf(offsets[j], extent[k]);
             counts[k][0] += f.profile, counts[k][1] += f.inner, counts[k][2] += f.boundary;
             any = any || f.profile || f.inner || f.boundary;
         }
@@ -329,7 +387,7 @@ Rgb drawLines(const LineStyle& style, const LineHit& centre, const Vec3& directi
         bool seen = false;
         for (int j = 0; j < Kp && !seen; ++j) {
             const Vec3 offset = ringOffset(frame, j, Kp);
-            const LineFlags f = classifyHit(stencil(offset, Rp), Rp);
+            const LineFlags f = flagsOf(offset, Rp);
             seen = f.profile || f.inner || f.boundary;
         }
         if (!seen) return light;
@@ -357,6 +415,20 @@ Rgb drawLines(const LineStyle& style, const LineHit& centre, const Vec3& directi
     if (mask < 1.0)
         for (double& v : c.coverage) v *= mask;
     return style.composite(light, c);
+}
+
+// drawLines as described above: each sample traced (trace) and classified.
+template <class Tracer>
+Rgb drawLines(const LineStyle& style, const LineHit& centre, const Vec3& direction, double centreDepth,
+              const Rgb& light, double pixelWorld, double imageWidth, Tracer&& trace, double mask = 1.0,
+              unsigned kinds = kAllLineKinds) {
+    const LineClassifier classifyHit(style, centre, direction);
+    return drawLinesBy(
+        style, direction, light, pixelWorld, imageWidth,
+        [&](const Vec3& offset, double R) {
+            return classifyHit(trace(StencilRay(centre, direction, centreDepth, offset, R)), R);
+        },
+        mask, kinds);
 }
 
 }  // namespace qmap
