@@ -5,40 +5,12 @@
 
 #include "isa_path.h"  // QMAP_ISA_BEGIN
 
+#include <qmap/detail/inline.h>  // QMAP_NOINLINE, QMAP_ALWAYS_INLINE, QMAP_FLATTEN, QMAP_LAMBDA_INLINE
+
 #include <cmath>
 #include <cstdint>
 #if defined(__SSE2__) && defined(__x86_64__)
 #include <emmintrin.h>
-#endif
-
-// The far side of a hot function: out of line, so that the near side does
-// not pay for its registers.
-#if defined(__GNUC__)
-#define QMAP_NOINLINE __attribute__((noinline))
-#else
-#define QMAP_NOINLINE
-#endif
-// A small function of the hot path that must stay inlined: GCC's budget for
-// inlining is the whole unit's (src/shade_path.cpp holds the data path), so
-// that code added anywhere in it can otherwise move it out of line.
-#if defined(__GNUC__)
-#define QMAP_ALWAYS_INLINE __attribute__((always_inline)) inline
-#else
-#define QMAP_ALWAYS_INLINE inline
-#endif
-
-// A shading path's entry point that inlines the whole data path below it
-// (M, R, N, G, the compositing), except the far paths marked QMAP_NOINLINE.
-#if defined(__GNUC__)
-#define QMAP_FLATTEN __attribute__((flatten))
-#else
-#define QMAP_FLATTEN
-#endif
-// The same as QMAP_ALWAYS_INLINE for a lambda of the hot path: [&](auto x) QMAP_LAMBDA_INLINE { ... }.
-#if defined(__GNUC__)
-#define QMAP_LAMBDA_INLINE __attribute__((always_inline))
-#else
-#define QMAP_LAMBDA_INLINE
 #endif
 
 namespace qmap::detail {

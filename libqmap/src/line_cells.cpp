@@ -2,6 +2,8 @@
 // window's marks and the block gate.
 #include <qmap/line_cells.h>
 
+#include <qmap/detail/inline.h>  // QMAP_LAMBDA_INLINE
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -258,6 +260,31 @@ const LineCell* LineCellView::sampleAcross(int i0, int j0, double u, double v, u
         if (best < 0 || d < bestD) best = k, bestD = d;
     }
     return best < 0 ? nullptr : stand(corner[best]);
+}
+
+Rgb drawLinesInView(const LineStyle& style, const LineHit& centre, const Vec3& direction, double centreDepth,
+                    const Rgb& light, double pixelWorld, double imageWidth, const LineCellView& view,
+                    LineStencilTracer trace, double mask) {
+    const LineClassifier classifyHit(style, centre, direction);
+    const bool cells = view.cells != nullptr && view.marks != nullptr && pixelWorld > 0.0;
+    const double inv = cells ? 1.0 / pixelWorld : 0.0;
+    return drawLinesBy(
+        style, direction, light, pixelWorld, imageWidth,
+        [&](const Vec3& offset, double R) QMAP_LAMBDA_INLINE {
+            if (cells)
+                if (const LineCell* c = view.sampleCell(offset * R, inv)) {
+                    if (!c->hit.hit) return classifyHit(c->hit, R);
+                    // facing is the normal toward the cell's own ray, lineUnitToward(normal, d) turns it
+                    // toward this one: the same vector unless the normal is 0 or at right angles to d
+                    const double s = glm::dot(c->facing, direction);
+                    const Vec3& n = c->hit.normal;
+                    if (s != 0.0 && (n.x != 0.0 || n.y != 0.0 || n.z != 0.0))
+                        return classifyHit(c->hit, s < 0.0 ? c->facing : -c->facing, R);
+                    return classifyHit(c->hit, R);
+                }
+            return classifyHit(trace(StencilRay(centre, direction, centreDepth, offset, R)), R);
+        },
+        mask, view.kinds);
 }
 
 int LineEdgeWindow::marked() const {

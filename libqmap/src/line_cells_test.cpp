@@ -427,7 +427,9 @@ TEST(LineCells, DrawingInTheViewIsDrawingWithItsSamples) {
                 return viaSample(s);
             }, 1.0, view.kinds);
             view.crossings = &crossingsB;
-            const Rgb b = drawLinesInView(style, c.hit, c.direction, c.depth, light, pw, 640, view, trace(tracedInView));
+            const auto viaView = trace(tracedInView);
+            const Rgb b = drawLinesInView(style, c.hit, c.direction, c.depth, light, pw, 640, view,
+                                          LineStencilTracer::of(viaView));
             ++pixels;
             drawn += !(a.r == light.r && a.g == light.g && a.b == light.b);
             EXPECT_EQ(a.r, b.r) << "at " << x << ", " << y;
@@ -469,7 +471,8 @@ TEST(LineCells, DrawingInTheViewIsDrawingWithItsSamples) {
         if (const LineHit* h = view.sample(s.lateral(), pw)) return *h;
         return untraced(s);
     });
-    const Rgb b = drawLinesInView(style, centre.hit, Vec3(0, 0, 1), centre.depth, light, pw, 640, view, untraced);
+    const Rgb b = drawLinesInView(style, centre.hit, Vec3(0, 0, 1), centre.depth, light, pw, 640, view,
+                                  LineStencilTracer::of(untraced));
     EXPECT_EQ(none, 0);
     EXPECT_EQ(a.r, light.r) << "no line on a plane";
     EXPECT_EQ(b.r, a.r);

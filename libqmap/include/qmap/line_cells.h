@@ -303,36 +303,27 @@ private:
     const LineCell* sampleAcross(int i0, int j0, double u, double v, unsigned sides) const;
 };
 
+// A stencil ray's tracer for drawLinesInView, as drawLines' tracer: the hit of the ray,
+// valid until the next call. of(f) wraps a callable f (kept by reference).
+struct LineStencilTracer {
+    const void* ctx = nullptr;
+    const LineHit& (*fn)(const void* ctx, const StencilRay& ray) = nullptr;
+    const LineHit& operator()(const StencilRay& ray) const { return fn(ctx, ray); }
+    template <class F>
+    static LineStencilTracer of(const F& f) {
+        return {&f, [](const void* c, const StencilRay& ray) -> const LineHit& { return (*static_cast<const F*>(c))(ray); }};
+    }
+};
+
 // drawLines with a view: its samples from the view's cells where they can be
-// (LineCellView::sample), the others traced (trace, drawLines' tracer), only the kinds
-// the view finds near (kinds). The same lines as drawLines with a tracer that asks
-// sample() first, in fewer instructions: a cell's hit is classified with its unit
-// normal toward the eye, which the cell keeps (facing).
-template <class Tracer>
+// (LineCellView::sample), the others traced (trace), only the kinds the view finds
+// near (kinds). The same lines as drawLines with a tracer that asks sample() first, in
+// fewer instructions: a cell's hit is classified with its unit normal toward the eye,
+// which the cell keeps (facing). Out of line (line_cells.cpp), so that a renderer's
+// unit does not grow by its inlined rings.
 Rgb drawLinesInView(const LineStyle& style, const LineHit& centre, const Vec3& direction, double centreDepth,
-                    const Rgb& light, double pixelWorld, double imageWidth, const LineCellView& view, Tracer&& trace,
-                    double mask = 1.0) {
-    const LineClassifier classifyHit(style, centre, direction);
-    const bool cells = view.cells != nullptr && view.marks != nullptr && pixelWorld > 0.0;
-    const double inv = cells ? 1.0 / pixelWorld : 0.0;
-    return drawLinesBy(
-        style, direction, light, pixelWorld, imageWidth,
-        [&](const Vec3& offset, double R) {
-            if (cells)
-                if (const LineCell* c = view.sampleCell(offset * R, inv)) {
-                    if (!c->hit.hit) return classifyHit(c->hit, R);
-                    // facing is the normal toward the cell's own ray, lineUnitToward(normal, d) turns it
-                    // toward this one: the same vector unless the normal is 0 or at right angles to d
-                    const double s = glm::dot(c->facing, direction);
-                    const Vec3& n = c->hit.normal;
-                    if (s != 0.0 && (n.x != 0.0 || n.y != 0.0 || n.z != 0.0))
-                        return classifyHit(c->hit, s < 0.0 ? c->facing : -c->facing, R);
-                    return classifyHit(c->hit, R);
-                }
-            return classifyHit(trace(StencilRay(centre, direction, centreDepth, offset, R)), R);
-        },
-        mask, view.kinds);
-}
+                    const Rgb& light, double pixelWorld, double imageWidth, const LineCellView& view,
+                    LineStencilTracer trace, double mask = 1.0);
 
 // Which blocks of a render's grid may be finished, and when. A block is rendered
 // (its cells kept), then finished (its lines decided) once it and every block around
