@@ -62,7 +62,7 @@ void setLineNormal(LineCell& cell, const Vec3& normal) {
     cell.facing = glm::dot(u, cell.direction) > 0.0 ? -u : u;
 }
 
-unsigned lineEdgeBetween(const LineCell& a, const LineCell& b) {
+unsigned detail::lineEdgeBetweenAll(const LineCell& a, const LineCell& b) {
     if (a.hit.hit != b.hit.hit) return kMayProfile;  // a profile against the background
     if (!a.hit.hit) return 0;                        // background on both sides
     const bool same = a.hit.object == b.hit.object;

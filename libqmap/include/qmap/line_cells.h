@@ -74,7 +74,24 @@ void setLineNormal(LineCell& cell, const Vec3& normal);
 // planes do not explain (classify: a profile), two objects at one depth (a
 // boundary), or normals turning by more than either lined cell's pair angle (an
 // inner line). Both bits where a normal is unknown (a surface without lines).
-unsigned lineEdgeBetween(const LineCell& a, const LineCell& b);
+namespace detail {
+unsigned lineEdgeBetweenAll(const LineCell& a, const LineCell& b);  // every case, out of line
+}
+inline unsigned lineEdgeBetween(const LineCell& a, const LineCell& b) {
+    // The common cases inline: background on both sides; one object's surface, lined on both
+    // sides, both tangent planes through both points (classify's continuity) and the normals
+    // within the finer pair angle.
+    if (!a.hit.hit && !b.hit.hit) return 0;
+    if (a.hit.hit && b.hit.hit && a.hit.object == b.hit.object && a.lined && b.lined && a.hasNormal && b.hasNormal) {
+        const double cosPair = std::max<double>(a.cosPair, b.cosPair);
+        const Vec3 diff = b.hit.point - a.hit.point;
+        const double tol = kContinuity * std::min(a.pixelWorld, b.pixelWorld);
+        if (std::fabs(glm::dot(diff, a.facing)) <= tol && std::fabs(glm::dot(diff, b.facing)) <= tol &&
+            glm::dot(a.facing, b.facing) >= cosPair)
+            return 0;
+    }
+    return detail::lineEdgeBetweenAll(a, b);
+}
 
 // lineEdgeBetween's bits of the pairs of a block's cells (each cell's pair with its right
 // and with its lower neighbour), each made by the first window that needs it: windows
