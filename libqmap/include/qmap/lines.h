@@ -283,12 +283,11 @@ public:
                                     cosCrease_);
     }
     // the same for a hit s (s.hit) whose unit normal toward the viewer, sToward, is
-    // known (detail::lineUnitToward(s.normal, direction()))
+    // known (detail::lineUnitToward(s.normal, the classifier's direction))
     LineFlags operator()(const LineHit& s, const Vec3& sToward, double R) const {
         if (!centre_.hit) return LineFlags();
         return detail::classifyHits(centre_, toward_, s, sToward, direction_, R, cosCrease_);
     }
-    const Vec3& direction() const { return direction_; }
 
 private:
     const LineHit& centre_;
