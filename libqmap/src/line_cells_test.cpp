@@ -116,17 +116,24 @@ TEST(LineCells, RecordLineStyleGivesEachCellItsStylesReaches) {
         << "the adaptive width changes with the light";
 }
 
+// The W x H cells of a disc of object A (lined, the default style) of radius r pixels
+// centred at (cx, cy), over the background.
+std::vector<LineCell> discCells(int W, int H, double cx, double cy, double r) {
+    std::vector<LineCell> cells(W * H);
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x)
+            if (std::hypot(x + 0.5 - cx, y + 0.5 - cy) < r) {
+                cells[y * W + x] = planeCell(x * 0.01, y * 0.01, 5, &kA);
+                recordLineStyle(cells[y * W + x], defaultStyle(), 1.0, 640, 1.0);
+            }
+    return cells;
+}
+
 // A disc of radius 20 px of object A, centred at (32, 32), over the background: marks lie
 // only along its rim, and a pixel sees one within `half` exactly where the rim is that near.
 TEST(LineCells, WindowMarksTheRimOnly) {
     const int W = 64, H = 64;
-    std::vector<LineCell> cells(W * H);
-    for (int y = 0; y < H; ++y)
-        for (int x = 0; x < W; ++x)
-            if (std::hypot(x + 0.5 - 32, y + 0.5 - 32) < 20) {
-                cells[y * W + x] = planeCell(x * 0.01, y * 0.01, 5, &kA);
-                recordLineStyle(cells[y * W + x], defaultStyle(), 1.0, 640, 1.0);
-            }
+    std::vector<LineCell> cells = discCells(W, H, 32, 32, 20);
     LineEdgeWindow win;
     win.build(0, 0, W, H, [&](int x, int y) -> const LineCell& { return cells[y * W + x]; });
     EXPECT_GT(win.marked(), 2 * 3.14 * 20 * 1.5);
@@ -168,13 +175,7 @@ TEST(LineCells, WindowMarksTheRimOnly) {
 // the cached bits (here a planted one) instead of making them again.
 TEST(LineCells, WindowsShareTheirPairsThroughTheCache) {
     const int W = 48, H = 40;
-    std::vector<LineCell> cells(W * H);
-    for (int y = 0; y < H; ++y)
-        for (int x = 0; x < W; ++x)
-            if (std::hypot(x + 0.5 - 24, y + 0.5 - 20) < 12) {
-                cells[y * W + x] = planeCell(x * 0.01, y * 0.01, 5, &kA);
-                recordLineStyle(cells[y * W + x], defaultStyle(), 1.0, 640, 1.0);
-            }
+    std::vector<LineCell> cells = discCells(W, H, 24, 20, 12);
     auto cellAt = [&](int x, int y) -> const LineCell& { return cells[y * W + x]; };
     LinePairCache cache;
     cache.reset(cells.size());
