@@ -62,33 +62,14 @@ void setLineNormal(LineCell& cell, const Vec3& normal) {
     cell.facing = glm::dot(u, cell.direction) > 0.0 ? -u : u;
 }
 
-unsigned detail::lineEdgeBetweenAll(const LineCell& a, const LineCell& b) {
-    if (a.hit.hit != b.hit.hit) return kMayProfile;  // a profile against the background
-    if (!a.hit.hit) return 0;                        // background on both sides
-    const bool same = a.hit.object == b.hit.object;
-    if (same && !a.lined && !b.lined) return 0;  // neither draws: nothing of this pair is drawn
-    if (!a.hasNormal || !b.hasNormal) return kMayProfile | kMayOther;  // unknown: let the stencil decide
-    // The pair angle of the lined cells (the finer one); the depth test with each cell's own
-    // ray and footprint, as the stencil would make it from either side.
-    double cosPair = 1.0;
-    if (a.lined) cosPair = a.cosPair;
-    if (b.lined) cosPair = a.lined ? std::max<double>(cosPair, b.cosPair) : b.cosPair;
-    // The common case first: one object, both tangent planes through both points (classify's
-    // continuity) and the normals within the pair angle: nothing starts here.
-    if (same) {
-        const Vec3 diff = b.hit.point - a.hit.point;
-        const double tol = kContinuity * std::min(a.pixelWorld, b.pixelWorld);  // not fmin: a call to libm
-        if (std::fabs(glm::dot(diff, a.facing)) <= tol && std::fabs(glm::dot(diff, b.facing)) <= tol &&
-            glm::dot(a.facing, b.facing) >= cosPair)
-            return 0;
-    }
+unsigned detail::lineEdgeClassified(const LineCell& a, const LineCell& b, double cosPair) {
     const LineFlags fa = classify(a.hit, b.hit, a.direction, a.pixelWorld, cosPair);
     const LineFlags fb = classify(b.hit, a.hit, b.direction, b.pixelWorld, cosPair);
     unsigned m = 0;
     if (fa.profile || fb.profile) m |= kMayProfile;
     if (fa.inner || fb.inner || fa.boundary || fb.boundary) m |= kMayOther;
     // two objects: a boundary at one depth, or a profile over the farther one (the nearer side's)
-    if (!same && m == 0) m = kMayProfile;
+    if (a.hit.object != b.hit.object && m == 0) m = kMayProfile;
     return m;
 }
 
@@ -236,9 +217,6 @@ const LineHit* LineCellView::sample(const Vec3& lateral, double pixelWorld) cons
 
 const LineCell* LineCellView::sampleAcross(int i0, int j0, double u, double v, unsigned sides) const {
     const LineCell* const* row = cells + static_cast<size_t>(j0 - y0) * w + (i0 - x0);
-    auto stand = [](const LineCell* c) -> const LineCell* {
-        return c->hit.hit && !c->hasNormal ? nullptr : c;  // a surface without lines: its normal is unknown
-    };
     const int nearest = u < 0.5 ? (v < 0.5 ? 0 : 3) : (v < 0.5 ? 1 : 2);  // the corner of the sample's quarter
     // one edge through the square (two marked sides): the nearest corner on the sample's side
     if (crossings == nullptr || (sides != 3u && sides != 5u && sides != 6u && sides != 9u && sides != 10u && sides != 12u))
@@ -251,7 +229,7 @@ const LineCell* LineCellView::sampleAcross(int i0, int j0, double u, double v, u
     if (a == 0.0) return nullptr;  // on the edge
     const unsigned side = a > 0.0 ? sp.positive : (~sp.positive & 15u);
     // the quarter's corner is the nearest of all, strictly off the quarters' borders
-    if (((side >> nearest) & 1u) && u != 0.5 && v != 0.5) return stand(corner[nearest]);
+    if (((side >> nearest) & 1u) && u != 0.5 && v != 0.5) return standIn(corner[nearest]);
     int best = -1;
     double bestD = 0.0;
     for (int k = 0; k < 4; ++k) {
@@ -259,7 +237,7 @@ const LineCell* LineCellView::sampleAcross(int i0, int j0, double u, double v, u
         const double d = (kCornerU[k] - u) * (kCornerU[k] - u) + (kCornerV[k] - v) * (kCornerV[k] - v);
         if (best < 0 || d < bestD) best = k, bestD = d;
     }
-    return best < 0 ? nullptr : stand(corner[best]);
+    return best < 0 ? nullptr : standIn(corner[best]);
 }
 
 Rgb drawLinesInView(const LineStyle& style, const LineHit& centre, const Vec3& direction, double centreDepth,

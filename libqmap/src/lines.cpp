@@ -116,22 +116,8 @@ std::vector<Problem> validate(const LineStyleParams& p) {
 
 // ---- classification and coverage ------------------------------------------------
 
-namespace {
-// classify, with the centre's unit normal toward the viewer nc (lineUnitToward) given
-LineFlags classifyToward(const LineHit& c, const Vec3& nc, const LineHit& s, const Vec3& d, double r,
-                         double cosCrease) {
-    LineFlags f;
-    if (!c.hit) return f;
-    if (!s.hit) {
-        f.profile = true;  // against the background
-        return f;
-    }
-    return detail::classifyHits(c, nc, s, detail::lineUnitToward(s.normal, d), d, r, cosCrease);
-}
-}  // namespace
-
 LineFlags classify(const LineHit& c, const LineHit& s, const Vec3& d, double r, double cosCrease) {
-    return classifyToward(c, detail::lineUnitToward(c.normal, d), s, d, r, cosCrease);
+    return detail::classifyToward(c, detail::lineUnitToward(c.normal, d), s, d, r, cosCrease);
 }
 
 double lineCoverage(double f, double R, double extent, double pixel) {

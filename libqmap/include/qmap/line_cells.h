@@ -75,22 +75,31 @@ void setLineNormal(LineCell& cell, const Vec3& normal);
 // boundary), or normals turning by more than either lined cell's pair angle (an
 // inner line). Both bits where a normal is unknown (a surface without lines).
 namespace detail {
-unsigned lineEdgeBetweenAll(const LineCell& a, const LineCell& b);  // every case, out of line
+// lineEdgeBetween of two hits with known normals that are not one continuous surface
+// within the pair angle (cosPair): what the two cells' classifications say (out of line)
+unsigned lineEdgeClassified(const LineCell& a, const LineCell& b, double cosPair);
 }
 inline unsigned lineEdgeBetween(const LineCell& a, const LineCell& b) {
-    // The common cases inline: background on both sides; one object's surface, lined on both
-    // sides, both tangent planes through both points (classify's continuity) and the normals
-    // within the finer pair angle.
-    if (!a.hit.hit && !b.hit.hit) return 0;
-    if (a.hit.hit && b.hit.hit && a.hit.object == b.hit.object && a.lined && b.lined && a.hasNormal && b.hasNormal) {
-        const double cosPair = std::max<double>(a.cosPair, b.cosPair);
+    if (a.hit.hit != b.hit.hit) return kMayProfile;  // a profile against the background
+    if (!a.hit.hit) return 0;                        // background on both sides
+    const bool same = a.hit.object == b.hit.object;
+    if (same && !a.lined && !b.lined) return 0;  // neither draws: nothing of this pair is drawn
+    if (!a.hasNormal || !b.hasNormal) return kMayProfile | kMayOther;  // unknown: let the stencil decide
+    // The pair angle of the lined cells (the finer one); the depth test with each cell's own
+    // ray and footprint, as the stencil would make it from either side.
+    double cosPair = 1.0;
+    if (a.lined) cosPair = a.cosPair;
+    if (b.lined) cosPair = a.lined ? std::max<double>(cosPair, b.cosPair) : b.cosPair;
+    // The common case: one object, both tangent planes through both points (classify's
+    // continuity) and the normals within the pair angle: nothing starts here.
+    if (same) {
         const Vec3 diff = b.hit.point - a.hit.point;
-        const double tol = kContinuity * std::min(a.pixelWorld, b.pixelWorld);
+        const double tol = kContinuity * std::min(a.pixelWorld, b.pixelWorld);  // not fmin: a call to libm
         if (std::fabs(glm::dot(diff, a.facing)) <= tol && std::fabs(glm::dot(diff, b.facing)) <= tol &&
             glm::dot(a.facing, b.facing) >= cosPair)
             return 0;
     }
-    return detail::lineEdgeBetweenAll(a, b);
+    return detail::lineEdgeClassified(a, b, cosPair);
 }
 
 // lineEdgeBetween's bits of the pairs of a block's cells (each cell's pair with its right
@@ -312,10 +321,12 @@ struct LineCellView {
         if (sides != 0) return sampleAcross(i0, j0, u, v, sides);
         // no edge in the square: the corner of the sample's quarter
         const LineCell& c = *cells[static_cast<size_t>(j0 + (v < 0.5 ? 0 : 1) - y0) * w + (i0 + (u < 0.5 ? 0 : 1) - x0)];
-        return c.hit.hit && !c.hasNormal ? nullptr : &c;  // a surface without lines: its normal is unknown
+        return standIn(&c);
     }
 
 private:
+    // A cell that stands for a sample: null for a surface without lines (its normal is unknown).
+    static const LineCell* standIn(const LineCell* c) { return c->hit.hit && !c->hasNormal ? nullptr : c; }
     // sampleCell in a square with marked sides (square coordinates u, v)
     const LineCell* sampleAcross(int i0, int j0, double u, double v, unsigned sides) const;
 };

@@ -146,6 +146,17 @@ inline LineFlags classifyHits(const LineHit& c, const Vec3& nc, const LineHit& s
     f.inner = glm::dot(nc, ns) < cosCrease;
     return f;
 }
+// classify, with the centre's unit normal toward the viewer nc (lineUnitToward) given
+inline LineFlags classifyToward(const LineHit& c, const Vec3& nc, const LineHit& s, const Vec3& d, double r,
+                                double cosCrease) {
+    LineFlags f;
+    if (!c.hit) return f;
+    if (!s.hit) {
+        f.profile = true;  // against the background
+        return f;
+    }
+    return classifyHits(c, nc, s, lineUnitToward(s.normal, d), d, r, cosCrease);
+}
 }  // namespace detail
 
 // The coverage of a line from the flagged fraction f of a ring of radius R
@@ -273,14 +284,7 @@ public:
     LineClassifier(const LineStyle& style, const LineHit& centre, const Vec3& direction);
     // the flags of stencil hit s on a ring of radius R
     LineFlags operator()(const LineHit& s, double R) const {
-        if (!centre_.hit) return LineFlags();
-        if (!s.hit) {
-            LineFlags f;
-            f.profile = true;  // against the background
-            return f;
-        }
-        return detail::classifyHits(centre_, toward_, s, detail::lineUnitToward(s.normal, direction_), direction_, R,
-                                    cosCrease_);
+        return detail::classifyToward(centre_, toward_, s, direction_, R, cosCrease_);
     }
     // the same for a hit s (s.hit) whose unit normal toward the viewer, sToward, is
     // known (detail::lineUnitToward(s.normal, the classifier's direction))
