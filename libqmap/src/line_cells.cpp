@@ -210,7 +210,7 @@ void makeSplit(LineSplit& sp, const LineCell* const corner[4], unsigned sides, c
 }  // namespace
 
 const LineHit* LineCellView::sample(const Vec3& lateral, double pixelWorld) const {
-    if (cells == nullptr || marks == nullptr || !(pixelWorld > 0.0)) return nullptr;
+    if (!usable() || !(pixelWorld > 0.0)) return nullptr;
     const LineCell* c = sampleCell(lateral, 1.0 / pixelWorld);
     return c == nullptr ? nullptr : &c->hit;
 }
@@ -244,13 +244,25 @@ Rgb drawLinesInView(const LineStyle& style, const LineHit& centre, const Vec3& d
                     const Rgb& light, double pixelWorld, double imageWidth, const LineCellView& view,
                     LineStencilTracer trace, double mask) {
     const LineClassifier classifyHit(style, centre, direction);
-    const bool cells = view.cells != nullptr && view.marks != nullptr && pixelWorld > 0.0;
+    const bool cells = view.usable() && pixelWorld > 0.0;
     const double inv = cells ? 1.0 / pixelWorld : 0.0;
+    const RingFrame frame = ringFrame(direction);
+    // The frame's axes on the window, in pixels a world unit: a sample at offset o * R
+    // (o = c u + s v) lands at (px + R (c ur + s vr), py - R (c uu + s vu)), sampleCell's
+    // projection. By value, so that each sample reads no capture through a pointer.
+    struct Place {
+        double ur, vr, uu, vu, px, py, wLast, hLast;
+    };
+    const Place at{glm::dot(frame.u, view.right) * inv, glm::dot(frame.v, view.right) * inv,
+                   glm::dot(frame.u, view.up) * inv,    glm::dot(frame.v, view.up) * inv,
+                   double(view.x - view.x0),            double(view.y - view.y0),
+                   double(view.w - 1),                  double(view.h - 1)};
     return drawLinesBy(
-        style, direction, light, pixelWorld, imageWidth,
-        [&](const Vec3& offset, double R) QMAP_LAMBDA_INLINE {
+        style, frame, light, pixelWorld, imageWidth,
+        [&, at](const RingSample& sample, double R) QMAP_LAMBDA_INLINE {
             if (cells)
-                if (const LineCell* c = view.sampleCell(offset * R, inv)) {
+                if (const LineCell* c = view.cellIn(at.px + R * (sample.c * at.ur + sample.s * at.vr),
+                                                    at.py - R * (sample.c * at.uu + sample.s * at.vu), at.wLast, at.hLast)) {
                     if (!c->hit.hit) return classifyHit(c->hit, R);
                     // facing is the normal toward the cell's own ray, lineUnitToward(normal, d) turns it
                     // toward this one: the same vector unless the normal is 0 or at right angles to d
@@ -260,6 +272,7 @@ Rgb drawLinesInView(const LineStyle& style, const LineHit& centre, const Vec3& d
                         return classifyHit(c->hit, s < 0.0 ? c->facing : -c->facing, R);
                     return classifyHit(c->hit, R);
                 }
+            const Vec3 offset = sample.offset();
             return classifyHit(trace(StencilRay(centre, direction, centreDepth, offset, R)), R);
         },
         mask, view.kinds);

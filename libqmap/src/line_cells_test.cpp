@@ -238,6 +238,20 @@ TEST(LineCells, ViewTakesASampleFromItsCellWhereNoEdgeIsNear) {
     EXPECT_FALSE(m->hit);
     // off the window: traced
     EXPECT_EQ(v.sample(Vec3(-10 * pw, 0, 0), pw), nullptr);
+    // marks of another window than the cells': no sample comes from the cells, every one is traced
+    v.x = 32, v.y = 32;
+    ASSERT_TRUE(v.usable());
+    LineEdgeWindow other;
+    other.build(1, 0, W - 1, H, [&](int x, int y) -> const LineCell& { return cells[y * W + x]; });
+    v.marks = &other;
+    EXPECT_FALSE(v.usable());
+    EXPECT_EQ(v.sample(Vec3(3 * pw, 2 * pw, 0), pw), nullptr);
+    const Rgb light{0.5, 0.5, 0.5};
+    int traced = 0;
+    const LineCell& c = cells[32 * W + 32];
+    drawLinesInView(defaultStyle(), c.hit, c.direction, c.depth, light, pw, 640, v,
+                    LineStencilTracer::of([&](const StencilRay&) -> const LineHit& { return ++traced, c.hit; }));
+    EXPECT_GT(traced, 0) << "the first look traced";
 }
 
 // A half plane whose edge runs down the image at x = 10.3 (pixel centres at whole x):

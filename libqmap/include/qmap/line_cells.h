@@ -200,10 +200,18 @@ public:
     unsigned square(int x, int y) const {
         const int i = x - x0_, j = y - y0_;
         if (i < 0 || j < 0 || i + 1 >= w_ || j + 1 >= h_) return 0;
+        return squareIn(i, j);
+    }
+    // square() of the square whose top left cell is (i, j) of the window: 0 <= i < w - 1,
+    // 0 <= j < h - 1, unchecked
+    unsigned squareIn(int i, int j) const {
         const size_t n = static_cast<size_t>(j) * w_ + i;
         return ((pairs_[n] & 3u) != 0) | (((pairs_[n + 1] >> 2) != 0) << 1) | (((pairs_[n + w_] & 3u) != 0) << 2) |
                (((pairs_[n] >> 2) != 0) << 3);
     }
+
+    // whether this is the window [x0, x0 + w) x [y0, y0 + h)
+    bool is(int x0, int y0, int w, int h) const { return x0 == x0_ && y0 == y0_ && w == w_ && h == h_; }
 
 private:
     void mark(int i, int j, unsigned m) { marks_[static_cast<size_t>(j) * w_ + i] |= static_cast<uint8_t>(m); }
@@ -299,7 +307,7 @@ private:
 struct LineCellView {
     const LineCell* const* cells = nullptr;  // the window's cells, row by row
     int x0 = 0, y0 = 0, w = 0, h = 0;        // the window (image pixels)
-    const LineEdgeWindow* marks = nullptr;
+    const LineEdgeWindow* marks = nullptr;   // the same window's marks (usable())
     LineCrossings* crossings = nullptr;      // null: a square with a marked pair is traced
     int x = 0, y = 0;                        // the pixel
     Vec3 right{1.0, 0.0, 0.0}, up{0.0, 1.0, 0.0};  // unit; image rows grow downward
@@ -308,20 +316,23 @@ struct LineCellView {
     unsigned kinds = kAllLineKinds;
 
     const LineHit* sample(const Vec3& lateral, double pixelWorld) const;
+    // Whether the view can give samples: its cells, and marks of the same window.
+    bool usable() const { return cells != nullptr && marks != nullptr && marks->is(x0, y0, w, h); }
     // The cell that stands for the sample at `lateral` (sample() gives its hit), or null;
-    // inv is 1 / the pixel's footprint.
+    // inv is 1 / the pixel's footprint. The view is usable().
     const LineCell* sampleCell(const Vec3& lateral, double inv) const {
-        const double sx = x + glm::dot(lateral, right) * inv, sy = y - glm::dot(lateral, up) * inv;
-        if (!(sx >= x0 && sy >= y0 && sx < x0 + w - 1 && sy < y0 + h - 1)) return nullptr;  // NaN too
-        int i0 = static_cast<int>(sx), j0 = static_cast<int>(sy);
-        if (i0 > sx) --i0;  // floor, for the window's negative coordinates
-        if (j0 > sy) --j0;
-        const double u = sx - i0, v = sy - j0;
-        const unsigned sides = marks->square(i0, j0);
-        if (sides != 0) return sampleAcross(i0, j0, u, v, sides);
+        return cellIn(x - x0 + glm::dot(lateral, right) * inv, y - y0 - glm::dot(lateral, up) * inv, w - 1, h - 1);
+    }
+    // The same for the sample that lands at (fx, fy) of the window (the image point less
+    // (x0, y0); pixel centres at whole coordinates); wLast, hLast are w - 1, h - 1.
+    const LineCell* cellIn(double fx, double fy, double wLast, double hLast) const {
+        if (!(fx >= 0.0 && fy >= 0.0 && fx < wLast && fy < hLast)) return nullptr;  // NaN too
+        const int i = static_cast<int>(fx), j = static_cast<int>(fy);  // floor: both >= 0
+        const double u = fx - i, v = fy - j;
+        const unsigned sides = marks->squareIn(i, j);
+        if (sides != 0) return sampleAcross(x0 + i, y0 + j, u, v, sides);
         // no edge in the square: the corner of the sample's quarter
-        const LineCell& c = *cells[static_cast<size_t>(j0 + (v < 0.5 ? 0 : 1) - y0) * w + (i0 + (u < 0.5 ? 0 : 1) - x0)];
-        return standIn(&c);
+        return standIn(cells[static_cast<size_t>(j + (v < 0.5 ? 0 : 1)) * w + (i + (u < 0.5 ? 0 : 1))]);
     }
 
 private:
@@ -346,9 +357,10 @@ struct LineStencilTracer {
 // drawLines with a view: its samples from the view's cells where they can be
 // (LineCellView::sample), the others traced (trace), only the kinds the view finds
 // near (kinds). The same lines as drawLines with a tracer that asks sample() first, in
-// fewer instructions: a cell's hit is classified with its unit normal toward the eye,
-// which the cell keeps (facing). Out of line (line_cells.cpp), so that a renderer's
-// unit does not grow by its inlined rings.
+// fewer instructions: a sample's image point comes from the ring frame's two axes,
+// projected once a pixel (the same point up to rounding), and a cell's hit is classified
+// with its unit normal toward the eye, which the cell keeps (facing). Out of line
+// (line_cells.cpp), so that a renderer's unit does not grow by its inlined rings.
 Rgb drawLinesInView(const LineStyle& style, const LineHit& centre, const Vec3& direction, double centreDepth,
                     const Rgb& light, double pixelWorld, double imageWidth, const LineCellView& view,
                     LineStencilTracer trace, double mask = 1.0);

@@ -196,6 +196,37 @@ inline Vec3 ringOffset(const RingFrame& frame, int j, int K) {
 }
 Vec3 ringOffset(const Vec3& direction, int j, int K);
 
+// Ring K's sample j, as drawLinesBy hands it to its flagsOf: the cos and sin of its
+// angle in the frame; offset() is ringOffset(frame, j, K). A flagsOf that places the
+// samples elsewhere (on the image) projects the frame's two axes once, not each offset.
+struct RingSample {
+    const RingFrame& frame;
+    double c, s;
+    Vec3 offset() const { return frame.u * c + frame.v * s; }
+};
+
+// Ring K's samples (drawLinesBy's rings), their cos and sin looked up once a ring.
+class RingSamples {
+public:
+    RingSamples(const RingFrame& frame, int K) : frame_(frame), K_(K) {
+        if (K >= 1 && K <= kMaxLineSamples) {
+            c_ = detail::ringTables.c + K * (K - 1) / 2;
+            s_ = detail::ringTables.s + K * (K - 1) / 2;
+        }
+    }
+    // sample j, 0 <= j < K
+    RingSample operator[](int j) const {
+        if (c_ != nullptr) return RingSample{frame_, c_[j], s_[j]};
+        const Vec3 o = detail::ringOffsetComputed(RingFrame{Vec3(1.0, 0.0, 0.0), Vec3(0.0, 1.0, 0.0)}, j, K_);
+        return RingSample{frame_, o.x, o.y};
+    }
+
+private:
+    const RingFrame& frame_;
+    int K_;
+    const double *c_ = nullptr, *s_ = nullptr;
+};
+
 // cos(pi / K): see drawLines.
 inline double lineRingCos(int K) {
     return K >= 1 && K <= kMaxLineSamples ? detail::ringTables.halfStep[K] : detail::lineRingCosComputed(K);
@@ -347,12 +378,13 @@ private:
 // kind's reach); the others are drawn as off, and their rings not traced.
 constexpr unsigned kAllLineKinds = 7u;
 
-// drawLines' rings over `light`, each sample's flags given by flagsOf(offset, R): the
-// flags (classify, against the centre) of the stencil sample offset across the ray by
-// offset * R (offset a unit vector, R the ring's radius in world units).
+// drawLines' rings over `light` in the ring frame `frame` (ringFrame(direction)), each
+// sample's flags given by flagsOf(sample, R): the flags (classify, against the centre) of
+// the stencil sample offset across the ray by sample.offset() * R (a unit vector; R the
+// ring's radius in world units).
 template <class FlagsOf>
-Rgb drawLinesBy(const LineStyle& style, const Vec3& direction, const Rgb& light, double pixelWorld, double imageWidth,
-                FlagsOf&& flagsOf, double mask = 1.0, unsigned kinds = kAllLineKinds) {
+Rgb drawLinesBy(const LineStyle& style, const RingFrame& frame, const Rgb& light, double pixelWorld,
+                double imageWidth, FlagsOf&& flagsOf, double mask = 1.0, unsigned kinds = kAllLineKinds) {
     if (!(mask > 0.0)) return light;
     const double I = intensity(light);  // what the widths adapt to (Eq. 9)
     const int K = style.samples();
@@ -364,16 +396,15 @@ Rgb drawLinesBy(const LineStyle& style, const Vec3& direction, const Rgb& light,
         if (extent[k] > 0.0 && (widest < 0 || extent[k] > extent[widest])) widest = k;
     }
     if (widest < 0) return light;
-    const RingFrame frame = ringFrame(direction);
-    Vec3 offsets[kMaxLineSamples];  // the rings' samples across the ray (after the first look)
     // Each stencil hit is classified once, as it is traced: counts[k][m] of ring k's
     // samples flag kind m; traced[k], ring k (kind k's extent) has been traced.
     int counts[kLineKinds][kLineKinds] = {};
     bool traced[kLineKinds] = {false, false, false};
+    const RingSamples ring(frame, K);
     auto traceRing = [&](int k) {  // whether any sample flags a line of any kind (enabled or not)
         bool any = false;
         for (int j = 0; j < K; ++j) {
-            const LineFlags f = flagsOf(offsets[j], extent[k]);
+            const LineFlags f = flagsOf(ring[j], extent[k]);
             counts[k][0] += f.profile, counts[k][1] += f.inner, counts[k][2] += f.boundary;
             any = any || f.profile || f.inner || f.boundary;
         }
@@ -387,10 +418,10 @@ Rgb drawLinesBy(const LineStyle& style, const Vec3& direction, const Rgb& light,
     const int Kp = K / 2 >= 4 ? K / 2 : K;
     if (Kp < K) {
         const double Rp = extent[widest] / lineRingCos(Kp);
+        const RingSamples look(frame, Kp);
         bool seen = false;
         for (int j = 0; j < Kp && !seen; ++j) {
-            const Vec3 offset = ringOffset(frame, j, Kp);
-            const LineFlags f = flagsOf(offset, Rp);
+            const LineFlags f = flagsOf(look[j], Rp);
             seen = f.profile || f.inner || f.boundary;
         }
         if (!seen) return light;
@@ -398,7 +429,6 @@ Rgb drawLinesBy(const LineStyle& style, const Vec3& direction, const Rgb& light,
     // A narrower kind's own ring is traced only when the widest ring sees an
     // edge of any kind: an edge within a reach e < R cos(pi / K) of the
     // centre crosses at least one sample of the ring of radius R.
-    for (int j = 0; j < K; ++j) offsets[j] = ringOffset(frame, j, K);
     const bool edgeNear = traceRing(widest);
     const double skipBelow = extent[widest] * lineRingCos(K);
     for (int k = 0; k < kLineKinds; ++k) {
@@ -427,8 +457,9 @@ Rgb drawLines(const LineStyle& style, const LineHit& centre, const Vec3& directi
               unsigned kinds = kAllLineKinds) {
     const LineClassifier classifyHit(style, centre, direction);
     return drawLinesBy(
-        style, direction, light, pixelWorld, imageWidth,
-        [&](const Vec3& offset, double R) {
+        style, ringFrame(direction), light, pixelWorld, imageWidth,
+        [&](const RingSample& sample, double R) {
+            const Vec3 offset = sample.offset();
             return classifyHit(trace(StencilRay(centre, direction, centreDepth, offset, R)), R);
         },
         mask, kinds);
