@@ -278,9 +278,94 @@ Rgb drawLinesInView(const LineStyle& style, const LineHit& centre, const Vec3& d
         mask, view.kinds);
 }
 
+void LineEdgeWindow::buildRows(int x0, int y0, int w, int h, const LineCell* const* cells,
+                               std::atomic<uint8_t>* const* pairs) {
+    x0_ = x0, y0_ = y0, w_ = w, h_ = h, words_ = (w + 63) / 64;
+    pairs_.assign(static_cast<size_t>(w) * h, 0);
+    bits_.assign(static_cast<size_t>(h) * 2 * words_, 0);
+    near_[0].half = near_[1].half = -1;
+    for (int j = 0; j < h; ++j) {
+        const LineCell* const* row = cells + static_cast<size_t>(j) * w;
+        std::atomic<uint8_t>* const* known = pairs + static_cast<size_t>(j) * w;
+        uint8_t* bits = &pairs_[static_cast<size_t>(j) * w];
+        for (int i = 0; i < w; ++i) {
+            const LineCell& c = *row[i];
+            std::atomic<uint8_t>* const cached = (i + 1 < w || j + 1 < h) ? known[i] : nullptr;
+            // the pair's bits, made once among the windows that share the cell's pairs
+            auto between = [&](int dir, const LineCell& o) -> unsigned {
+                if (cached == nullptr) return lineEdgeBetween(c, o);
+                uint8_t m = cached[dir].load(std::memory_order_relaxed);
+                if (m == LinePairCache::kPairUnknown) {
+                    m = static_cast<uint8_t>(lineEdgeBetween(c, o));
+                    cached[dir].store(m, std::memory_order_relaxed);
+                }
+                return m;
+            };
+            if (i + 1 < w)
+                if (const unsigned m = between(0, *row[i + 1])) {
+                    mark(i, j, m), mark(i + 1, j, m);
+                    bits[i] |= static_cast<uint8_t>(m);
+                }
+            if (j + 1 < h)
+                if (const unsigned m = between(1, *row[i + w])) {
+                    mark(i, j, m), mark(i, j + 1, m);
+                    bits[i] |= static_cast<uint8_t>(m << 2);
+                }
+        }
+    }
+}
+
+namespace {
+// Word q's bits of [lo, hi) (lo < hi), as a mask of that word.
+uint64_t wordBits(int q, int lo, int hi) {
+    const int a = std::max(lo, q * 64) - q * 64, b = std::min(hi, q * 64 + 64) - q * 64;
+    return b - a >= 64 ? ~uint64_t{0} : ((uint64_t{1} << (b - a)) - 1u) << a;
+}
+// Sets bits [lo, hi) of a row of words.
+void setBits(uint64_t* row, int lo, int hi) {
+    for (int q = lo >> 6; q <= (hi - 1) >> 6; ++q) row[q] |= wordBits(q, lo, hi);
+}
+}  // namespace
+
+bool LineEdgeWindow::rowsWithin(int k, int i, int j, int half) const {
+    const int i0 = std::max(0, i - half), i1 = std::min(w_, i + half + 1);
+    const int j0 = std::max(0, j - half), j1 = std::min(h_, j + half + 1);
+    if (i0 >= i1 || j0 >= j1) return false;
+    for (int q = i0 >> 6; q <= (i1 - 1) >> 6; ++q) {
+        const uint64_t want = wordBits(q, i0, i1);
+        for (int t = j0; t < j1; ++t)
+            if (bits_[(static_cast<size_t>(t) * 2 + k) * words_ + q] & want) return true;
+    }
+    return false;
+}
+
+void LineEdgeWindow::dilate(int k, int half) const {
+    Near& n = near_[k];
+    n.half = half;
+    n.rows.assign(static_cast<size_t>(h_) * words_, 0);
+    std::vector<uint64_t> along(static_cast<size_t>(words_));  // one row's marks, dilated along it
+    for (int j = 0; j < h_; ++j) {
+        const uint64_t* row = &bits_[(static_cast<size_t>(j) * 2 + k) * words_];
+        bool any = false;
+        std::fill(along.begin(), along.end(), uint64_t{0});
+        for (int q = 0; q < words_; ++q)
+            for (uint64_t m = row[q]; m != 0; m &= m - 1) {
+                const int i = q * 64 + __builtin_ctzll(m);
+                setBits(along.data(), std::max(0, i - half), std::min(w_, i + half + 1));
+                any = true;
+            }
+        if (!any) continue;
+        for (int t = std::max(0, j - half); t <= std::min(h_ - 1, j + half); ++t)
+            for (int q = 0; q < words_; ++q) n.rows[static_cast<size_t>(t) * words_ + q] |= along[q];
+    }
+}
+
 int LineEdgeWindow::marked() const {
     int n = 0;
-    for (uint8_t m : marks_) n += m != 0;
+    for (int j = 0; j < h_; ++j)
+        for (int q = 0; q < words_; ++q)
+            n += __builtin_popcountll(bits_[static_cast<size_t>(j) * 2 * words_ + q] |
+                                      bits_[(static_cast<size_t>(j) * 2 + 1) * words_ + q]);
     return n;
 }
 

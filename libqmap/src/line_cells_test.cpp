@@ -173,6 +173,55 @@ TEST(LineCells, WindowMarksTheRimOnly) {
 // Windows that share a LinePairCache make each pair once: the first fills the cache with
 // lineEdgeBetween's bits, the marks are the same as without it, and a later window takes
 // the cached bits (here a planted one) instead of making them again.
+// The window's square queries, through the dilated marks or the rows, are the squares'
+// marks counted one by one (a cell is marked with a bit where one of its four pairs has
+// it), for every pixel in and around a window wider than a word of bits, every half side
+// up to 9 and either bit, asked in any order (the first half asked of a bit is dilated).
+TEST(LineCells, WindowQueriesAreTheSquaresMarks) {
+    const int W = 150, H = 23, X0 = -7, Y0 = 4;
+    std::vector<LineCell> cells(W * H);
+    uint32_t seed = 12345;
+    auto next = [&]() { return seed = seed * 1664525u + 1013904223u, seed >> 8; };
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            const unsigned r = next() % 100;
+            if (r < 8) continue;  // background
+            LineCell& c = cells[y * W + x];
+            c = planeCell(x * 0.01, -y * 0.01, r < 12 ? 9 : 5, r < 20 ? &kB : &kA,
+                          r < 26 ? Vec3(1, 0, -1) : Vec3(0, 0, -1));
+            recordLineStyle(c, defaultStyle(), 1.0, 640, 1.0);
+        }
+    auto cellAt = [&](int x, int y) -> const LineCell& { return cells[(y - Y0) * W + (x - X0)]; };
+    // a cell's bits from its four pairs
+    auto bitsOf = [&](const LineEdgeWindow& win, int x, int y) {
+        return win.pair(x, y, 0) | win.pair(x, y, 1) | win.pair(x - 1, y, 0) | win.pair(x, y - 1, 1);
+    };
+    for (int order = 0; order < 3; ++order) {
+        LineEdgeWindow win;
+        win.build(X0, Y0, W, H, cellAt);
+        int marked = 0;
+        for (int y = Y0; y < Y0 + H; ++y)
+            for (int x = X0; x < X0 + W; ++x) marked += bitsOf(win, x, y) != 0;
+        EXPECT_EQ(win.marked(), marked);
+        ASSERT_GT(marked, 100);
+        ASSERT_LT(marked, W * H - 100);
+        for (int n = 0; n < 10; ++n) {
+            const int half = order == 0 ? n : (order == 1 ? 9 - n : (n * 7) % 10);
+            for (unsigned bits = 1; bits <= 3; ++bits)
+                for (int y = Y0 - 3; y < Y0 + H + 3; ++y)
+                    for (int x = X0 - 3; x < X0 + W + 3; ++x) {
+                        bool want = false;
+                        for (int v = std::max(Y0, y - half); v <= std::min(Y0 + H - 1, y + half) && !want; ++v)
+                            for (int u = std::max(X0, x - half); u <= std::min(X0 + W - 1, x + half) && !want; ++u)
+                                want = (bitsOf(win, u, v) & bits) != 0;
+                        ASSERT_EQ(win.anyMarkWithin(x, y, half, bits), want)
+                            << "pixel " << x << ", " << y << ", half " << half << ", bits " << bits << ", order " << order;
+                    }
+        }
+        EXPECT_FALSE(win.anyMarkWithin(X0 + 5, Y0 + 5, -1)) << "a negative half side holds no cell";
+    }
+}
+
 TEST(LineCells, WindowsShareTheirPairsThroughTheCache) {
     const int W = 48, H = 40;
     std::vector<LineCell> cells = discCells(W, H, 24, 20, 12);

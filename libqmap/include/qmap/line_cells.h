@@ -125,8 +125,11 @@ private:
 
 // The cells of a window of pixels [x0, x0 + w) x [y0, y0 + h) with the marks of
 // lineEdgeBetween between each cell and its right and lower neighbours (both cells
-// of a pair are marked, with the pair's bits), and their prefix sums, one per bit:
-// whether a mark lies in a square around a pixel is then four reads.
+// of a pair are marked, with the pair's bits), a bit a cell for each of the two bits,
+// row by row: whether a mark lies in a square around a pixel is a few words' test, and
+// one bit's test for the half side first asked of each bit (the marks dilated by it once:
+// every lined pixel's where the lines' widths do not follow the light). One thread's: a
+// query may make that dilation.
 class LineEdgeWindow {
 public:
     // cellAt(x, y) -> const LineCell& for every pixel of the window (image coordinates);
@@ -138,54 +141,33 @@ public:
     }
     template <class CellAt, class PairsAt>
     void build(int x0, int y0, int w, int h, CellAt&& cellAt, PairsAt&& pairsAt) {
-        x0_ = x0, y0_ = y0, w_ = w, h_ = h;
-        marks_.assign(static_cast<size_t>(w) * h, 0);
-        pairs_.assign(static_cast<size_t>(w) * h, 0);
-        for (int j = 0; j < h; ++j)
-            for (int i = 0; i < w; ++i) {
-                const LineCell& c = cellAt(x0 + i, y0 + j);
-                const size_t n = static_cast<size_t>(j) * w + i;
-                std::atomic<uint8_t>* const known = (i + 1 < w || j + 1 < h) ? pairsAt(x0 + i, y0 + j) : nullptr;
-                auto between = [&](int dir, const LineCell& o) -> unsigned {
-                    if (known == nullptr) return lineEdgeBetween(c, o);
-                    uint8_t m = known[dir].load(std::memory_order_relaxed);
-                    if (m == LinePairCache::kPairUnknown) {
-                        m = static_cast<uint8_t>(lineEdgeBetween(c, o));
-                        known[dir].store(m, std::memory_order_relaxed);
-                    }
-                    return m;
-                };
-                if (i + 1 < w)
-                    if (const unsigned m = between(0, cellAt(x0 + i + 1, y0 + j))) {
-                        mark(i, j, m), mark(i + 1, j, m);
-                        pairs_[n] |= static_cast<uint8_t>(m);
-                    }
-                if (j + 1 < h)
-                    if (const unsigned m = between(1, cellAt(x0 + i, y0 + j + 1))) {
-                        mark(i, j, m), mark(i, j + 1, m);
-                        pairs_[n] |= static_cast<uint8_t>(m << 2);
-                    }
+        std::vector<const LineCell*> cells(static_cast<size_t>(w) * h);
+        std::vector<std::atomic<uint8_t>*> pairs(cells.size());
+        for (int j = 0, n = 0; j < h; ++j)
+            for (int i = 0; i < w; ++i, ++n) {
+                cells[n] = &cellAt(x0 + i, y0 + j);
+                pairs[n] = pairsAt(x0 + i, y0 + j);
             }
-        // both bits' sums in one word, kMayProfile's in the low half: the halves' sums
-        // of a rectangle come out exact from the wrapping arithmetic of four reads
-        sums_.assign(static_cast<size_t>(w + 1) * (h + 1), 0);
-        for (int j = 0; j < h; ++j)
-            for (int i = 0; i < w; ++i) {
-                const unsigned m = marks_[static_cast<size_t>(j) * w + i];
-                sums_[at(i + 1, j + 1)] = (uint64_t{m & 1u} | (uint64_t{(m >> 1) & 1u} << 32)) + sums_[at(i, j + 1)] +
-                                          sums_[at(i + 1, j)] - sums_[at(i, j)];
-            }
+        buildRows(x0, y0, w, h, cells.data(), pairs.data());
     }
+    // The same from the window's cells and their pairs (LinePairCache::at, or null), row by
+    // row, w * h each.
+    void buildRows(int x0, int y0, int w, int h, const LineCell* const* cells, std::atomic<uint8_t>* const* pairs);
+
     // Any mark with one of `bits` within `half` pixels (a square, clipped to the
     // window) of pixel (x, y).
     bool anyMarkWithin(int x, int y, int half, unsigned bits = kMayProfile | kMayOther) const {
-        const int i0 = std::max(0, x - half - x0_), i1 = std::min(w_, x + half + 1 - x0_);
-        const int j0 = std::max(0, y - half - y0_), j1 = std::min(h_, y + half + 1 - y0_);
-        if (i0 >= i1 || j0 >= j1) return false;
-        const uint64_t n = sums_[at(i1, j1)] - sums_[at(i0, j1)] - sums_[at(i1, j0)] + sums_[at(i0, j0)];
-        const uint64_t want = ((bits & kMayProfile) ? uint64_t{0xffffffffu} : 0u) |
-                              ((bits & kMayOther) ? uint64_t{0xffffffffu} << 32 : 0u);
-        return (n & want) != 0;
+        const int i = x - x0_, j = y - y0_;
+        const bool inside = i >= 0 && j >= 0 && i < w_ && j < h_ && half >= 0;
+        for (int k = 0; k < 2; ++k) {
+            if (!((bits >> k) & 1u)) continue;
+            if (inside && dilatedBy(k, half)) {
+                if ((near_[k].rows[static_cast<size_t>(j) * words_ + (i >> 6)] >> (i & 63)) & 1u) return true;
+            } else if (rowsWithin(k, i, j, half)) {
+                return true;
+            }
+        }
+        return false;
     }
     int marked() const;  // how many cells are marked
     // lineEdgeBetween's bits of the pair from (x, y) to its right neighbour (dir 0)
@@ -214,12 +196,30 @@ public:
     bool is(int x0, int y0, int w, int h) const { return x0 == x0_ && y0 == y0_ && w == w_ && h == h_; }
 
 private:
-    void mark(int i, int j, unsigned m) { marks_[static_cast<size_t>(j) * w_ + i] |= static_cast<uint8_t>(m); }
-    size_t at(int i, int j) const { return static_cast<size_t>(j) * (w_ + 1) + i; }
-    int x0_ = 0, y0_ = 0, w_ = 0, h_ = 0;
-    std::vector<uint8_t> marks_;
-    std::vector<uint8_t> pairs_;    // per cell: its right pair's bits, and its lower pair's << 2
-    std::vector<uint64_t> sums_;    // marked cells above and left of each corner: kMayProfile's | kMayOther's << 32
+    void mark(int i, int j, unsigned m) {
+        uint64_t* row = &bits_[static_cast<size_t>(j) * 2 * words_ + (i >> 6)];
+        const uint64_t b = uint64_t{1} << (i & 63);
+        if (m & kMayProfile) row[0] |= b;
+        if (m & kMayOther) row[words_] |= b;
+    }
+    // anyMarkWithin of bit k's marks, by the rows (window coordinates)
+    bool rowsWithin(int k, int i, int j, int half) const;
+    // Whether near_[k] is bit k's marks dilated by `half`: made for the first half asked.
+    bool dilatedBy(int k, int half) const {
+        if (near_[k].half < 0) dilate(k, half);
+        return near_[k].half == half;
+    }
+    void dilate(int k, int half) const;
+    int x0_ = 0, y0_ = 0, w_ = 0, h_ = 0, words_ = 0;
+    std::vector<uint8_t> pairs_;   // per cell: its right pair's bits, and its lower pair's << 2
+    std::vector<uint64_t> bits_;   // row j's marks of bit k (kMayProfile, kMayOther): words_ words at (2 j + k) words_
+    // bit k's marks dilated by a square of half side `half` (-1: not made), row by row; made
+    // by the first query (a window is one thread's)
+    struct Near {
+        int half = -1;
+        std::vector<uint64_t> rows;
+    };
+    mutable Near near_[2];
 };
 
 // How far from a pixel (a square's half side) a marked cell may lie for the pixel to
