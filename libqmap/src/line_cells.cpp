@@ -294,11 +294,10 @@ void LineEdgeWindow::buildRows(int x0, int y0, int w, int h, const LineCell* con
             // the pair's bits, made once among the windows that share the cell's pairs
             auto between = [&](int dir, const LineCell& o) -> unsigned {
                 if (cached == nullptr) return lineEdgeBetween(c, o);
-                uint8_t m = cached[dir].load(std::memory_order_relaxed);
-                if (m == LinePairCache::kPairUnknown) {
-                    m = static_cast<uint8_t>(lineEdgeBetween(c, o));
-                    cached[dir].store(m, std::memory_order_relaxed);
-                }
+                const uint8_t known = cached[dir].load(std::memory_order_relaxed);
+                if (known != LinePairCache::kPairUnknown) return LinePairCache::bitsOf(known);
+                const unsigned m = lineEdgeBetween(c, o);
+                cached[dir].store(LinePairCache::made(m), std::memory_order_relaxed);
                 return m;
             };
             if (i + 1 < w)

@@ -237,15 +237,16 @@ TEST(LineCells, WindowsShareTheirPairsThroughTheCache) {
             EXPECT_EQ(first.anyMarkWithin(x, y, 0), plain.anyMarkWithin(x, y, 0)) << x << ", " << y;
             for (int dir = 0; dir < 2; ++dir) {
                 const bool inside = dir == 0 ? x + 1 < W : y + 1 < H;
-                const unsigned cached = cache.at(static_cast<size_t>(y) * W + x)[dir].load();
+                const uint8_t cached = cache.at(static_cast<size_t>(y) * W + x)[dir].load();
+                if (inside) EXPECT_NE(cached, LinePairCache::kPairUnknown) << "made, even with no bits";
                 if (inside)
-                    EXPECT_EQ(cached, lineEdgeBetween(cells[y * W + x], dir == 0 ? cells[y * W + x + 1] : cells[(y + 1) * W + x]));
+                    EXPECT_EQ(LinePairCache::bitsOf(cached), lineEdgeBetween(cells[y * W + x], dir == 0 ? cells[y * W + x + 1] : cells[(y + 1) * W + x]));
                 else
                     EXPECT_EQ(cached, LinePairCache::kPairUnknown) << "a pair out of the window is not made";
             }
         }
     EXPECT_FALSE(first.anyMarkWithin(4, 4, 1)) << "the background's corner";
-    cache.at(static_cast<size_t>(4) * W + 4)[0].store(kMayOther);  // planted: an edge there
+    cache.at(static_cast<size_t>(4) * W + 4)[0].store(LinePairCache::made(kMayOther));  // planted: an edge there
     LineEdgeWindow later;
     later.build(2, 2, 10, 10, cellAt, pairsAt);
     EXPECT_TRUE(later.anyMarkWithin(4, 4, 0, kMayOther)) << "the cached bits, not made again";

@@ -105,14 +105,15 @@ inline unsigned lineEdgeBetween(const LineCell& a, const LineCell& b) {
 // lineEdgeBetween's bits of the pairs of a block's cells (each cell's pair with its right
 // and with its lower neighbour), each made by the first window that needs it: windows
 // overlap, and a pair's bits are a pure function of its two cells, so any thread's are
-// the same (a relaxed atomic byte each; kPairUnknown until made).
+// the same (a relaxed atomic byte each: kPairUnknown until made, then made(bits)).
 class LinePairCache {
 public:
-    static constexpr uint8_t kPairUnknown = 0xff;
+    static constexpr uint8_t kPairUnknown = 0;  // zero, so that reset() is a memset
+    static constexpr uint8_t made(unsigned bits) { return static_cast<uint8_t>(0x80u | bits); }
+    static constexpr unsigned bitsOf(uint8_t stored) { return stored & 0x7fu; }
     void reset(size_t cells) {
         n_ = cells;
-        bits_.reset(new std::atomic<uint8_t>[2 * cells]);
-        for (size_t i = 0; i < 2 * cells; ++i) bits_[i].store(kPairUnknown, std::memory_order_relaxed);
+        bits_.reset(new std::atomic<uint8_t>[2 * cells]());  // value-initialised: kPairUnknown
     }
     void clear() { bits_.reset(), n_ = 0; }
     // cell i's two pairs: [0] to the right, [1] below; null past the cells reset() made
@@ -158,16 +159,10 @@ public:
     // window) of pixel (x, y).
     bool anyMarkWithin(int x, int y, int half, unsigned bits = kMayProfile | kMayOther) const {
         const int i = x - x0_, j = y - y0_;
-        const bool inside = i >= 0 && j >= 0 && i < w_ && j < h_ && half >= 0;
-        for (int k = 0; k < 2; ++k) {
-            if (!((bits >> k) & 1u)) continue;
-            if (inside && dilatedBy(k, half)) {
-                if ((near_[k].rows[static_cast<size_t>(j) * words_ + (i >> 6)] >> (i & 63)) & 1u) return true;
-            } else if (rowsWithin(k, i, j, half)) {
-                return true;
-            }
-        }
-        return false;
+        if (static_cast<unsigned>(i) < static_cast<unsigned>(w_) && static_cast<unsigned>(j) < static_cast<unsigned>(h_) &&
+            half >= 0)
+            return ((bits & kMayProfile) && markNear(0, i, j, half)) || ((bits & kMayOther) && markNear(1, i, j, half));
+        return ((bits & kMayProfile) && rowsWithin(0, i, j, half)) || ((bits & kMayOther) && rowsWithin(1, i, j, half));
     }
     int marked() const;  // how many cells are marked
     // lineEdgeBetween's bits of the pair from (x, y) to its right neighbour (dir 0)
@@ -204,10 +199,16 @@ private:
     }
     // anyMarkWithin of bit k's marks, by the rows (window coordinates)
     bool rowsWithin(int k, int i, int j, int half) const;
-    // Whether near_[k] is bit k's marks dilated by `half`: made for the first half asked.
-    bool dilatedBy(int k, int half) const {
-        if (near_[k].half < 0) dilate(k, half);
-        return near_[k].half == half;
+    // anyMarkWithin of bit k's marks at cell (i, j) of the window, half >= 0: through near_[k],
+    // bit k's marks dilated by the first half asked
+    bool markNear(int k, int i, int j, int half) const {
+        const Near& n = near_[k];
+        if (n.half == half) return (n.rows[static_cast<size_t>(j) * words_ + (i >> 6)] >> (i & 63)) & 1u;
+        if (n.half < 0) {
+            dilate(k, half);
+            return markNear(k, i, j, half);
+        }
+        return rowsWithin(k, i, j, half);
     }
     void dilate(int k, int half) const;
     int x0_ = 0, y0_ = 0, w_ = 0, h_ = 0, words_ = 0;
