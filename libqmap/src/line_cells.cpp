@@ -62,6 +62,17 @@ void setLineNormal(LineCell& cell, const Vec3& normal) {
     cell.facing = glm::dot(u, cell.direction) > 0.0 ? -u : u;
 }
 
+void recordLineHit(LineCell& cell, const Vec3& normal, const LineStyle& style, const Rgb& light, double imageWidth,
+                   double mask) {
+    setLineNormal(cell, normal);
+    recordLineStyle(cell, style, intensity(light), imageWidth, mask);
+    cell.style = &style;
+    cell.light = light;
+    cell.mask = mask;
+    cell.imageWidth = imageWidth;
+    cell.records++;
+}
+
 unsigned detail::lineEdgeClassified(const LineCell& a, const LineCell& b, double cosPair) {
     const LineFlags fa = classify(a.hit, b.hit, a.direction, a.pixelWorld, cosPair);
     const LineFlags fb = classify(b.hit, a.hit, b.direction, b.pixelWorld, cosPair);

@@ -131,6 +131,32 @@ std::vector<LineCell> discCells(int W, int H, double cx, double cy, double r) {
 
 // A disc of radius 20 px of object A, centred at (32, 32), over the background: marks lie
 // only along its rim, and a pixel sees one within `half` exactly where the rim is that near.
+// recordLineHit is setLineNormal, recordLineStyle and the drawing's inputs, in one call.
+TEST(LineCells, RecordLineHitIsItsParts) {
+    const LineStyle style = defaultStyle();
+    const Rgb light{0.2, 0.7, 0.4};
+    for (int layers = 1; layers <= 2; ++layers) {
+        LineCell a = planeCell(0.1, 0.2, 5, &kA), b = a;
+        for (int n = 0; n < layers; ++n) {
+            recordLineHit(a, Vec3(0, 0.6, -0.8), style, light, 512, 0.75);
+            setLineNormal(b, Vec3(0, 0.6, -0.8));
+            recordLineStyle(b, style, intensity(light), 512, 0.75);
+            b.style = &style, b.light = light, b.mask = 0.75, b.imageWidth = 512, b.records++;
+        }
+        EXPECT_EQ(a.hit.normal, b.hit.normal);
+        EXPECT_EQ(a.facing, b.facing);
+        EXPECT_EQ(a.reachProfile, b.reachProfile);
+        EXPECT_EQ(a.reachOther, b.reachOther);
+        EXPECT_EQ(a.cosPair, b.cosPair);
+        EXPECT_TRUE(a.lined && a.hasNormal);
+        EXPECT_EQ(a.style, &style);
+        EXPECT_EQ(a.light.g, 0.7);
+        EXPECT_EQ(a.mask, 0.75);
+        EXPECT_EQ(a.imageWidth, 512.0);
+        EXPECT_EQ(a.records, layers);
+    }
+}
+
 TEST(LineCells, WindowMarksTheRimOnly) {
     const int W = 64, H = 64;
     std::vector<LineCell> cells = discCells(W, H, 32, 32, 20);

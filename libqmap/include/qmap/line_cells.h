@@ -68,6 +68,12 @@ constexpr unsigned kMayOther = 2u;    // an inner or a boundary line
 void recordLineStyle(LineCell& cell, const LineStyle& style, double I, double imageWidth, double mask);
 // Sets a cell's normal: hit.normal, hasNormal and facing.
 void setLineNormal(LineCell& cell, const Vec3& normal);
+// What a camera ray's lined hit records in its cell, in one call (a renderer's hook): its
+// normal (setLineNormal), the style's reaches at the light's intensity (recordLineStyle), and
+// what drawing its lines later needs: the style, the light, the mask and the image's width in
+// the ray's pixels; one more record (records).
+void recordLineHit(LineCell& cell, const Vec3& normal, const LineStyle& style, const Rgb& light, double imageWidth,
+                   double mask);
 
 // Which lines could start between two neighbouring cells (kMayProfile | kMayOther,
 // 0 for none): one hits and the other not (a profile), a depth step the tangent
