@@ -2,7 +2,7 @@
 // window's marks and the block gate.
 #include <qmap/line_cells.h>
 
-#include <qmap/detail/inline.h>  // QMAP_LAMBDA_INLINE
+#include <qmap/detail/inline.h>  // QMAP_LAMBDA_INLINE, QMAP_ALWAYS_INLINE, QMAP_NOINLINE
 
 #include <glm/geometric.hpp>
 
@@ -16,32 +16,39 @@ constexpr double kCellPi = 3.14159265358979323846;
 constexpr double kCellGrazing = 0.05;  // |cos| of the angle between a cell's ray and its normal
 }
 
-void recordLineStyle(LineCell& cell, const LineStyle& style, double I, double imageWidth, double mask) {
-    // The reaches and the pair angle's cos of the thread's last cell, kept: they depend only
-    // on the style (its serial), the image's width, whether the Q-mapped lines are out here,
-    // and, where a width adapts to the light, I; neighbouring cells mostly have the same.
-    struct Last {
-        uint64_t serial = 0;
-        double I = 0.0, imageWidth = 0.0;
-        bool out = false;
-        float profile = 0.0f, other = 0.0f, cosPair = 1.0f;
-    };
-    thread_local Last last;
+namespace {
+// The reaches and the pair angle's cos of the thread's last cell, kept: they depend only
+// on the style (its serial), the image's width, whether the Q-mapped lines are out here,
+// and, where a width adapts to the light, I; neighbouring cells mostly have the same.
+struct LastStyle {
+    uint64_t serial = 0;
+    double I = 0.0, imageWidth = 0.0;
+    bool out = false;
+    float profile = 0.0f, other = 0.0f, cosPair = 1.0f;
+};
+thread_local LastStyle lastStyle;
+
+QMAP_NOINLINE void makeLastStyle(const LineStyle& style, double I, double imageWidth, bool out) {
+    LastStyle& last = lastStyle;
+    double profile = style.radiusPixels(LineKind::Profile, I, imageWidth);
+    const double inner = style.radiusPixels(LineKind::Inner, I, imageWidth);
+    double other = std::max(inner, style.radiusPixels(LineKind::Boundary, I, imageWidth));
+    if (out) profile = other = 0.0;
+    const double reach = std::max(profile, other);  // the widest kind's
+    const double angle = style.params().creaseAngle * kCellPi / 180.0;
+    // the inner line's own reach (as wide as the boundary's or narrower) over which it turns
+    const double pair = angle / (std::max(reach, inner) + 1.0);
+    last.serial = style.serial(), last.I = I, last.imageWidth = imageWidth, last.out = out;
+    last.profile = static_cast<float>(profile), last.other = static_cast<float>(other);
+    last.cosPair = static_cast<float>(std::cos(pair));
+}
+
+QMAP_ALWAYS_INLINE void recordStyle(LineCell& cell, const LineStyle& style, double I, double imageWidth, double mask) {
     const bool out = !(mask > 0.0);  // Q-mapped lines out here: nothing is drawn at this pixel
+    const LastStyle& last = lastStyle;
     if (style.serial() != last.serial || imageWidth != last.imageWidth || out != last.out ||
-        (style.widthsAdapt() && !(I == last.I))) {
-        double profile = style.radiusPixels(LineKind::Profile, I, imageWidth);
-        const double inner = style.radiusPixels(LineKind::Inner, I, imageWidth);
-        double other = std::max(inner, style.radiusPixels(LineKind::Boundary, I, imageWidth));
-        if (out) profile = other = 0.0;
-        const double reach = std::max(profile, other);  // the widest kind's
-        const double angle = style.params().creaseAngle * kCellPi / 180.0;
-        // the inner line's own reach (as wide as the boundary's or narrower) over which it turns
-        const double pair = angle / (std::max(reach, inner) + 1.0);
-        last.serial = style.serial(), last.I = I, last.imageWidth = imageWidth, last.out = out;
-        last.profile = static_cast<float>(profile), last.other = static_cast<float>(other);
-        last.cosPair = static_cast<float>(std::cos(pair));
-    }
+        (style.widthsAdapt() && !(I == last.I)))
+        makeLastStyle(style, I, imageWidth, out);
     if (cell.lined) {  // a second layer of the same texture: the wider reaches, the finer angle
         cell.reachProfile = std::max(cell.reachProfile, last.profile);
         cell.reachOther = std::max(cell.reachOther, last.other);
@@ -54,18 +61,25 @@ void recordLineStyle(LineCell& cell, const LineStyle& style, double I, double im
     cell.lined = true;
 }
 
-void setLineNormal(LineCell& cell, const Vec3& normal) {
+QMAP_ALWAYS_INLINE void recordNormal(LineCell& cell, const Vec3& normal) {
     cell.hit.normal = normal;
     cell.hasNormal = true;
     const double l = glm::length(normal);
     const Vec3 u = l > 0.0 ? normal / l : -cell.direction;
     cell.facing = glm::dot(u, cell.direction) > 0.0 ? -u : u;
 }
+}  // namespace
+
+void recordLineStyle(LineCell& cell, const LineStyle& style, double I, double imageWidth, double mask) {
+    recordStyle(cell, style, I, imageWidth, mask);
+}
+
+void setLineNormal(LineCell& cell, const Vec3& normal) { recordNormal(cell, normal); }
 
 void recordLineHit(LineCell& cell, const Vec3& normal, const LineStyle& style, const Rgb& light, double imageWidth,
                    double mask) {
-    setLineNormal(cell, normal);
-    recordLineStyle(cell, style, intensity(light), imageWidth, mask);
+    recordNormal(cell, normal);
+    recordStyle(cell, style, intensity(light), imageWidth, mask);
     cell.style = &style;
     cell.light = light;
     cell.mask = mask;
@@ -142,15 +156,21 @@ double lineCrossing(const LineCell& a, const LineCell& b, unsigned bits,
 
 void LineCrossings::reset(int x0, int y0, int w, int h, TraceCell traceCell) {
     x0_ = x0, y0_ = y0, w_ = w, h_ = h, found_ = 0;
-    t_.assign(static_cast<size_t>(w) * h * 2, -1.0f);
-    splits_.assign(static_cast<size_t>(w) * h, LineSplit());
+    t_.clear();
+    splits_.clear();
     trace_ = std::move(traceCell);
+}
+
+void LineCrossings::allocate() {
+    t_.assign(static_cast<size_t>(w_) * h_ * 2, -1.0f);
+    splits_.assign(static_cast<size_t>(w_) * h_, LineSplit());
 }
 
 double LineCrossings::at(int x, int y, int dir, const LineCell& a, const LineCell& b, unsigned bits,
                          const LineCell* beforeA, const LineCell* afterB) {
     const int i = x - x0_, j = y - y0_;
     if (i < 0 || j < 0 || i >= w_ || j >= h_ || !trace_) return 0.5;
+    if (t_.empty()) allocate();
     float& t = t_[(static_cast<size_t>(j) * w_ + i) * 2 + dir];
     if (t < 0.0f) {
         t = static_cast<float>(lineCrossing(a, b, bits, [&](double u, LineCell& c) {

@@ -293,9 +293,13 @@ public:
               const LineCell* beforeA = nullptr, const LineCell* afterB = nullptr);
     int found() const { return found_; }  // crossings found so far
     // The split of the square whose top left cell is (x, y), made by its first sample.
-    LineSplit& split(int x, int y) { return splits_[static_cast<size_t>(y - y0_) * w_ + (x - x0_)]; }
+    LineSplit& split(int x, int y) {
+        if (splits_.empty()) allocate();
+        return splits_[static_cast<size_t>(y - y0_) * w_ + (x - x0_)];
+    }
 
 private:
+    void allocate();  // the window's crossings and splits, unmade: at the first asked (most windows ask none)
     int x0_ = 0, y0_ = 0, w_ = 0, h_ = 0, found_ = 0;
     std::vector<float> t_;  // two per cell, negative: not found yet
     std::vector<LineSplit> splits_;
