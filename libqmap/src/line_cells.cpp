@@ -65,6 +65,7 @@ QMAP_ALWAYS_INLINE void recordNormal(LineCell& cell, const Vec3& normal) {
     cell.hit.normal = normal;
     cell.hasNormal = true;
     const double l = glm::length(normal);
+    cell.unitFacing = l > 0.0;
     const Vec3 u = l > 0.0 ? normal / l : -cell.direction;
     cell.facing = glm::dot(u, cell.direction) > 0.0 ? -u : u;
 }
@@ -298,9 +299,7 @@ Rgb drawLinesInView(const LineStyle& style, const LineHit& centre, const Vec3& d
                     // facing is the normal toward the cell's own ray, lineUnitToward(normal, d) turns it
                     // toward this one: the same vector unless the normal is 0 or at right angles to d
                     const double s = glm::dot(c->facing, direction);
-                    const Vec3& n = c->hit.normal;
-                    if (s != 0.0 && (n.x != 0.0 || n.y != 0.0 || n.z != 0.0))
-                        return classifyHit(c->hit, s < 0.0 ? c->facing : -c->facing, R);
+                    if (s != 0.0 && c->unitFacing) return classifyHit(c->hit, s < 0.0 ? c->facing : -c->facing, R);
                     return classifyHit(c->hit, R);
                 }
             const Vec3 offset = sample.offset();

@@ -264,18 +264,21 @@ TEST(LineCells, WindowsShareTheirPairsThroughTheCache) {
             for (int dir = 0; dir < 2; ++dir) {
                 const bool inside = dir == 0 ? x + 1 < W : y + 1 < H;
                 const uint8_t cached = cache.at(static_cast<size_t>(y) * W + x)[dir].load();
-                if (inside) EXPECT_NE(cached, LinePairCache::kPairUnknown) << "made, even with no bits";
-                if (inside)
-                    EXPECT_EQ(LinePairCache::bitsOf(cached), lineEdgeBetween(cells[y * W + x], dir == 0 ? cells[y * W + x + 1] : cells[(y + 1) * W + x]));
-                else
+                const LineCell &a = cells[y * W + x], &b = dir == 0 ? cells[y * W + x + 1] : cells[(y + 1) * W + x];
+                if (!inside)
                     EXPECT_EQ(cached, LinePairCache::kPairUnknown) << "a pair out of the window is not made";
+                else {
+                    EXPECT_NE(cached, LinePairCache::kPairUnknown) << "made, even with no bits";
+                    EXPECT_EQ(LinePairCache::bitsOf(cached), lineEdgeBetween(a, b));
+                }
             }
         }
     EXPECT_FALSE(first.anyMarkWithin(4, 4, 1)) << "the background's corner";
-    cache.at(static_cast<size_t>(4) * W + 4)[0].store(LinePairCache::made(kMayOther));  // planted: an edge there
+    EXPECT_FALSE(first.anyMarkWithin(24, 20, 1)) << "the disc's middle";
+    cache.at(static_cast<size_t>(20) * W + 24)[0].store(LinePairCache::made(kMayOther));  // planted: an edge there
     LineEdgeWindow later;
-    later.build(2, 2, 10, 10, cellAt, pairsAt);
-    EXPECT_TRUE(later.anyMarkWithin(4, 4, 0, kMayOther)) << "the cached bits, not made again";
+    later.build(20, 16, 10, 10, cellAt, pairsAt);
+    EXPECT_TRUE(later.anyMarkWithin(24, 20, 0, kMayOther)) << "the cached bits, not made again";
     EXPECT_EQ(cache.at(cells.size()), nullptr);
 }
 
@@ -467,6 +470,10 @@ LineCell creaseSceneCell(double x, double y, const LineStyle& style) {
     if (x == 12.0 && y == 4.0) {
         c.hasNormal = false;
         return c;
+    }
+    if (x >= 13.0 && x <= 17.0 && y >= 3.0 && y <= 8.0) {  // normals of 0 (facing their own rays), tilted rays
+        c.direction = glm::normalize(Vec3(3, 0, 1));
+        setLineNormal(c, Vec3(0.0));
     }
     recordLineStyle(c, style, 1.0, 640, 1.0);
     return c;

@@ -38,6 +38,7 @@ struct LineCell {
     Vec3 direction{0.0};       // the camera ray's unit direction
     double pixelWorld = 0.0;   // the pixel's footprint at the hit, world units
     bool hasNormal = false;    // hit.normal is set (a surface with lines, or a cell traced for its own sake)
+    bool unitFacing = false;   // hasNormal and hit.normal is not 0: facing is the unit normal, turned
     Vec3 facing{0.0};          // hasNormal: the unit normal turned toward the eye (setLineNormal)
     bool lined = false;        // the surface there draws lines (its style is the finish's)
     float reachProfile = 0.0f;  // lined: the profile's reach, pixels
