@@ -313,7 +313,8 @@ void LineEdgeWindow::buildRows(int x0, int y0, int w, int h, const LineCell* con
     x0_ = x0, y0_ = y0, w_ = w, h_ = h, words_ = (w + 63) / 64;
     pairs_.assign(static_cast<size_t>(w) * h, 0);
     bits_.assign(static_cast<size_t>(h) * 2 * words_, 0);
-    near_[0].half = near_[1].half = -1;
+    for (auto& kind : near_)
+        for (Near& n : kind) n.half = -1;
     for (int j = 0; j < h; ++j) {
         const LineCell* const* row = cells + static_cast<size_t>(j) * w;
         std::atomic<uint8_t>* const* known = pairs + static_cast<size_t>(j) * w;
@@ -344,17 +345,9 @@ void LineEdgeWindow::buildRows(int x0, int y0, int w, int h, const LineCell* con
     }
 }
 
-namespace {
-// Word q's bits of [lo, hi) (lo < hi), as a mask of that word.
-uint64_t wordBits(int q, int lo, int hi) {
-    const int a = std::max(lo, q * 64) - q * 64, b = std::min(hi, q * 64 + 64) - q * 64;
-    return b - a >= 64 ? ~uint64_t{0} : ((uint64_t{1} << (b - a)) - 1u) << a;
-}
-// Sets bits [lo, hi) of a row of words.
-void setBits(uint64_t* row, int lo, int hi) {
+void LineEdgeWindow::setBits(uint64_t* row, int lo, int hi) {
     for (int q = lo >> 6; q <= (hi - 1) >> 6; ++q) row[q] |= wordBits(q, lo, hi);
 }
-}  // namespace
 
 bool LineEdgeWindow::rowsWithin(int k, int i, int j, int half) const {
     const int i0 = std::max(0, i - half), i1 = std::min(w_, i + half + 1);
@@ -368,10 +361,21 @@ bool LineEdgeWindow::rowsWithin(int k, int i, int j, int half) const {
     return false;
 }
 
-void LineEdgeWindow::dilate(int k, int half) const {
-    Near& n = near_[k];
-    n.half = half;
-    n.rows.assign(static_cast<size_t>(h_) * words_, 0);
+const uint64_t* LineEdgeWindow::dilated(int k, int half) const {
+    for (Near& n : near_[k]) {
+        if (n.half == half) return n.rows.data();
+        if (n.half < 0) {
+            n.half = half;
+            dilate(n.rows, k, half);
+            return n.rows.data();
+        }
+    }
+    dilate(scratch_[k], k, half);
+    return scratch_[k].data();
+}
+
+void LineEdgeWindow::dilate(std::vector<uint64_t>& rows, int k, int half) const {
+    rows.assign(static_cast<size_t>(h_) * words_, 0);
     std::vector<uint64_t> along(static_cast<size_t>(words_));  // one row's marks, dilated along it
     for (int j = 0; j < h_; ++j) {
         const uint64_t* row = &bits_[(static_cast<size_t>(j) * 2 + k) * words_];
@@ -385,7 +389,7 @@ void LineEdgeWindow::dilate(int k, int half) const {
             }
         if (!any) continue;
         for (int t = std::max(0, j - half); t <= std::min(h_ - 1, j + half); ++t)
-            for (int q = 0; q < words_; ++q) n.rows[static_cast<size_t>(t) * words_ + q] |= along[q];
+            for (int q = 0; q < words_; ++q) rows[static_cast<size_t>(t) * words_ + q] |= along[q];
     }
 }
 

@@ -135,9 +135,9 @@ private:
 // lineEdgeBetween between each cell and its right and lower neighbours (both cells
 // of a pair are marked, with the pair's bits), a bit a cell for each of the two bits,
 // row by row: whether a mark lies in a square around a pixel is a few words' test, and
-// one bit's test for the half side first asked of each bit (the marks dilated by it once:
-// every lined pixel's where the lines' widths do not follow the light). One thread's: a
-// query may make that dilation.
+// one bit's test for the two half sides first asked of each bit (the marks dilated by each
+// once: every lined pixel's where the lines' widths do not follow the light). One thread's:
+// a query may make a dilation.
 class LineEdgeWindow {
 public:
     // cellAt(x, y) -> const LineCell& for every pixel of the window (image coordinates);
@@ -170,6 +170,26 @@ public:
             half >= 0)
             return ((bits & kMayProfile) && markNear(0, i, j, half)) || ((bits & kMayOther) && markNear(1, i, j, half));
         return ((bits & kMayProfile) && rowsWithin(0, i, j, half)) || ((bits & kMayOther) && rowsWithin(1, i, j, half));
+    }
+    // Calls f(x) for every pixel x of [xa, xb] on row y that has a kMayProfile mark within
+    // halfProfile or a kMayOther mark within halfOther (a half side < 0: none looked for),
+    // as anyMarkWithin finds them, a word of the dilated marks at a time: so with halves at
+    // least every pixel's own, the pixels lineKindsNear finds anything at, and some more.
+    template <class F>
+    void forPixelsNear(int y, int xa, int xb, int halfProfile, int halfOther, F&& f) const {
+        const int j = y - y0_, a = std::max(xa, x0_) - x0_, b = std::min(xb, x0_ + w_ - 1) - x0_;
+        for (int x = xa; x <= xb; ++x)  // outside the window: each pixel asked
+            if (j < 0 || j >= h_ || x - x0_ < a || x - x0_ > b)
+                if ((halfProfile >= 0 && anyMarkWithin(x, y, halfProfile, kMayProfile)) ||
+                    (halfOther >= 0 && anyMarkWithin(x, y, halfOther, kMayOther)))
+                    f(x);
+        if (j < 0 || j >= h_ || a > b) return;
+        const uint64_t* p = halfProfile >= 0 ? dilated(0, halfProfile) + static_cast<size_t>(j) * words_ : nullptr;
+        const uint64_t* o = halfOther >= 0 ? dilated(1, halfOther) + static_cast<size_t>(j) * words_ : nullptr;
+        for (int q = a >> 6; q <= b >> 6; ++q) {
+            uint64_t m = ((p != nullptr ? p[q] : 0u) | (o != nullptr ? o[q] : 0u)) & wordBits(q, a, b + 1);
+            for (; m != 0; m &= m - 1) f(x0_ + q * 64 + __builtin_ctzll(m));
+        }
     }
     int marked() const;  // how many cells are marked
     // lineEdgeBetween's bits of the pair from (x, y) to its right neighbour (dir 0)
@@ -207,27 +227,35 @@ private:
     // anyMarkWithin of bit k's marks, by the rows (window coordinates)
     bool rowsWithin(int k, int i, int j, int half) const;
     // anyMarkWithin of bit k's marks at cell (i, j) of the window, half >= 0: through near_[k],
-    // bit k's marks dilated by the first half asked
+    // bit k's marks dilated by the first two halves asked
     bool markNear(int k, int i, int j, int half) const {
-        const Near& n = near_[k];
-        if (n.half == half) return (n.rows[static_cast<size_t>(j) * words_ + (i >> 6)] >> (i & 63)) & 1u;
-        if (n.half < 0) {
-            dilate(k, half);
-            return markNear(k, i, j, half);
+        for (const Near& n : near_[k]) {
+            if (n.half == half) return (n.rows[static_cast<size_t>(j) * words_ + (i >> 6)] >> (i & 63)) & 1u;
+            if (n.half < 0) return (dilated(k, half)[static_cast<size_t>(j) * words_ + (i >> 6)] >> (i & 63)) & 1u;
         }
         return rowsWithin(k, i, j, half);
     }
-    void dilate(int k, int half) const;
+    // Bit k's marks dilated by `half` (>= 0), row by row: made in a free slot of near_[k] if
+    // none holds them, or made afresh where both slots are taken (held by the window's scratch).
+    const uint64_t* dilated(int k, int half) const;
+    void dilate(std::vector<uint64_t>& rows, int k, int half) const;
+    // word q's bits of [lo, hi) (lo < hi), as a mask of that word
+    static uint64_t wordBits(int q, int lo, int hi) {
+        const int a = std::max(lo, q * 64) - q * 64, b = std::min(hi, q * 64 + 64) - q * 64;
+        return b - a >= 64 ? ~uint64_t{0} : ((uint64_t{1} << (b - a)) - 1u) << a;
+    }
+    static void setBits(uint64_t* row, int lo, int hi);  // sets bits [lo, hi) of a row of words
     int x0_ = 0, y0_ = 0, w_ = 0, h_ = 0, words_ = 0;
     std::vector<uint8_t> pairs_;   // per cell: its right pair's bits, and its lower pair's << 2
     std::vector<uint64_t> bits_;   // row j's marks of bit k (kMayProfile, kMayOther): words_ words at (2 j + k) words_
     // bit k's marks dilated by a square of half side `half` (-1: not made), row by row; made
-    // by the first query (a window is one thread's)
+    // by the first queries (a window is one thread's)
     struct Near {
         int half = -1;
         std::vector<uint64_t> rows;
     };
-    mutable Near near_[2];
+    mutable Near near_[2][2];
+    mutable std::vector<uint64_t> scratch_[2];  // each bit's third half's dilation, for dilated()
 };
 
 // How far from a pixel (a square's half side) a marked cell may lie for the pixel to
