@@ -245,8 +245,8 @@ TEST(LineCells, WindowQueriesAreTheSquaresMarks) {
                     }
         }
         EXPECT_FALSE(win.anyMarkWithin(X0 + 5, Y0 + 5, -1)) << "a negative half side holds no cell";
-        // a row's pixels near a mark, a word at a time, are the pixels' own queries (rows in and
-        // out of the window, spans wider than it; halves asked again, and new ones)
+        // a row's pixels near a mark, a word at a time, are the pixels' own queries, left to right
+        // (rows in and out of the window, spans wider than it; halves asked again, and new ones)
         for (int n = 0; n < 8; ++n) {
             const int hp = (n * 3 + order) % 7 - 1, ho = (n * 5 + order) % 6 - 1;
             for (int y = Y0 - 2; y < Y0 + H + 2; ++y) {
@@ -255,7 +255,6 @@ TEST(LineCells, WindowQueriesAreTheSquaresMarks) {
                 for (int x = X0 - 3; x <= X0 + W + 2; ++x)
                     if ((hp >= 0 && win.anyMarkWithin(x, y, hp, kMayProfile)) || (ho >= 0 && win.anyMarkWithin(x, y, ho, kMayOther)))
                         want.push_back(x);
-                std::sort(got.begin(), got.end());
                 ASSERT_EQ(got, want) << "row " << y << ", halves " << hp << ", " << ho << ", order " << order;
             }
         }

@@ -173,23 +173,29 @@ public:
     }
     // Calls f(x) for every pixel x of [xa, xb] on row y that has a kMayProfile mark within
     // halfProfile or a kMayOther mark within halfOther (a half side < 0: none looked for),
-    // as anyMarkWithin finds them, a word of the dilated marks at a time: so with halves at
+    // as anyMarkWithin finds them, left to right, a word of the dilated marks at a time: with halves at
     // least every pixel's own, the pixels lineKindsNear finds anything at, and some more.
     template <class F>
     void forPixelsNear(int y, int xa, int xb, int halfProfile, int halfOther, F&& f) const {
-        const int j = y - y0_, a = std::max(xa, x0_) - x0_, b = std::min(xb, x0_ + w_ - 1) - x0_;
-        for (int x = xa; x <= xb; ++x)  // outside the window: each pixel asked
-            if (j < 0 || j >= h_ || x - x0_ < a || x - x0_ > b)
+        auto asked = [&](int from, int to) {  // pixels outside the window: each one's queries
+            for (int x = from; x <= to; ++x)
                 if ((halfProfile >= 0 && anyMarkWithin(x, y, halfProfile, kMayProfile)) ||
                     (halfOther >= 0 && anyMarkWithin(x, y, halfOther, kMayOther)))
                     f(x);
-        if (j < 0 || j >= h_ || a > b) return;
-        const uint64_t* p = halfProfile >= 0 ? dilated(0, halfProfile) + static_cast<size_t>(j) * words_ : nullptr;
-        const uint64_t* o = halfOther >= 0 ? dilated(1, halfOther) + static_cast<size_t>(j) * words_ : nullptr;
-        for (int q = a >> 6; q <= b >> 6; ++q) {
-            uint64_t m = ((p != nullptr ? p[q] : 0u) | (o != nullptr ? o[q] : 0u)) & wordBits(q, a, b + 1);
-            for (; m != 0; m &= m - 1) f(x0_ + q * 64 + __builtin_ctzll(m));
+        };
+        const int j = y - y0_;
+        if (j < 0 || j >= h_) return asked(xa, xb);
+        asked(xa, std::min(xb, x0_ - 1));
+        const int a = std::max(xa, x0_) - x0_, b = std::min(xb, x0_ + w_ - 1) - x0_;  // the window's part
+        if (a <= b) {
+            const uint64_t* p = halfProfile >= 0 ? dilated(0, halfProfile) + static_cast<size_t>(j) * words_ : nullptr;
+            const uint64_t* o = halfOther >= 0 ? dilated(1, halfOther) + static_cast<size_t>(j) * words_ : nullptr;
+            for (int q = a >> 6; q <= b >> 6; ++q) {
+                uint64_t m = ((p != nullptr ? p[q] : 0u) | (o != nullptr ? o[q] : 0u)) & wordBits(q, a, b + 1);
+                for (; m != 0; m &= m - 1) f(x0_ + q * 64 + __builtin_ctzll(m));
+            }
         }
+        asked(std::max(xa, x0_ + w_), xb);
     }
     int marked() const;  // how many cells are marked
     // lineEdgeBetween's bits of the pair from (x, y) to its right neighbour (dir 0)
