@@ -294,7 +294,8 @@ Rgb drawLinesInView(const LineStyle& style, const LineHit& centre, const Vec3& d
         [&, at](const RingSample& sample, double R) QMAP_LAMBDA_INLINE {
             if (cells)
                 if (const LineCell* c = view.cellIn(at.px + R * (sample.c * at.ur + sample.s * at.vr),
-                                                    at.py - R * (sample.c * at.uu + sample.s * at.vu), at.wLast, at.hLast)) {
+                                                    at.py - R * (sample.c * at.uu + sample.s * at.vu), at.wLast,
+                                                    at.hLast)) {
                     if (!c->hit.hit) return classifyHit(c->hit, R);
                     // facing is the normal toward the cell's own ray, lineUnitToward(normal, d) turns it
                     // toward this one: the same vector unless the normal is 0 or at right angles to d

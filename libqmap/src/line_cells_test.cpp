@@ -241,7 +241,8 @@ TEST(LineCells, WindowQueriesAreTheSquaresMarks) {
                             for (int u = std::max(X0, x - half); u <= std::min(X0 + W - 1, x + half) && !want; ++u)
                                 want = (bitsOf(win, u, v) & bits) != 0;
                         ASSERT_EQ(win.anyMarkWithin(x, y, half, bits), want)
-                            << "pixel " << x << ", " << y << ", half " << half << ", bits " << bits << ", order " << order;
+                            << "pixel " << x << ", " << y << ", half " << half << ", bits " << bits
+                            << ", order " << order;
                     }
         }
         EXPECT_FALSE(win.anyMarkWithin(X0 + 5, Y0 + 5, -1)) << "a negative half side holds no cell";
@@ -253,7 +254,8 @@ TEST(LineCells, WindowQueriesAreTheSquaresMarks) {
                 std::vector<int> got, want;
                 win.forPixelsNear(y, X0 - 3, X0 + W + 2, hp, ho, [&](int x) { got.push_back(x); });
                 for (int x = X0 - 3; x <= X0 + W + 2; ++x)
-                    if ((hp >= 0 && win.anyMarkWithin(x, y, hp, kMayProfile)) || (ho >= 0 && win.anyMarkWithin(x, y, ho, kMayOther)))
+                    if ((hp >= 0 && win.anyMarkWithin(x, y, hp, kMayProfile)) ||
+                        (ho >= 0 && win.anyMarkWithin(x, y, ho, kMayOther)))
                         want.push_back(x);
                 ASSERT_EQ(got, want) << "row " << y << ", halves " << hp << ", " << ho << ", order " << order;
             }

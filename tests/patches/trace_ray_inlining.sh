@@ -12,7 +12,10 @@
 set -eu
 bin=${1:?usage: trace_ray_inlining.sh BINARY}
 [ -x "$bin" ] || { echo "trace_ray_inlining: no binary $bin (skipped)"; exit 77; }
-command -v nm >/dev/null 2>&1 && command -v objdump >/dev/null 2>&1 || { echo "trace_ray_inlining: no nm or objdump (skipped)"; exit 77; }
+if ! command -v nm >/dev/null 2>&1 || ! command -v objdump >/dev/null 2>&1; then
+  echo "trace_ray_inlining: no nm or objdump (skipped)"
+  exit 77
+fi
 
 # TraceRay's own symbol (not its .cold part): address and size
 sym=$(nm -C -S "$bin" | grep ' pov::Trace::TraceRay(pov::Ray const&' | grep -v '\.cold' | head -n 1)
@@ -22,7 +25,8 @@ if [ -z "$sym" ]; then
 fi
 set -- $sym
 start=$((0x$1)); stop=$((0x$1 + 0x$2))
-calls=$(objdump -d -C --no-show-raw-insn --start-address="$start" --stop-address="$stop" "$bin" | grep -E '\bcall' || true)
+calls=$(objdump -d -C --no-show-raw-insn --start-address="$start" --stop-address="$stop" "$bin" |
+  grep -E '\bcall' || true)
 if [ -z "$calls" ]; then
   echo "trace_ray_inlining: FAILED: objdump shows no call in TraceRay at all ($1, size $2): the check reads nothing"
   exit 1

@@ -166,8 +166,8 @@ public:
     // window) of pixel (x, y).
     bool anyMarkWithin(int x, int y, int half, unsigned bits = kMayProfile | kMayOther) const {
         const int i = x - x0_, j = y - y0_;
-        if (static_cast<unsigned>(i) < static_cast<unsigned>(w_) && static_cast<unsigned>(j) < static_cast<unsigned>(h_) &&
-            half >= 0)
+        if (static_cast<unsigned>(i) < static_cast<unsigned>(w_) &&
+            static_cast<unsigned>(j) < static_cast<unsigned>(h_) && half >= 0)
             return ((bits & kMayProfile) && markNear(0, i, j, half)) || ((bits & kMayOther) && markNear(1, i, j, half));
         return ((bits & kMayProfile) && rowsWithin(0, i, j, half)) || ((bits & kMayOther) && rowsWithin(1, i, j, half));
     }
