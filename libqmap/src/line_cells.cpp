@@ -318,16 +318,16 @@ void LineEdgeWindow::buildRows(int x0, int y0, int w, int h, const LineCell* con
         for (Near& n : kind) n.half = -1;
     for (int j = 0; j < h; ++j) {
         const LineCell* const* row = cells + static_cast<size_t>(j) * w;
-        std::atomic<uint8_t>* const* known = pairs + static_cast<size_t>(j) * w;
+        std::atomic<uint8_t>* const* rowPairs = pairs + static_cast<size_t>(j) * w;
         uint8_t* bits = &pairs_[static_cast<size_t>(j) * w];
         for (int i = 0; i < w; ++i) {
             const LineCell& c = *row[i];
-            std::atomic<uint8_t>* const cached = (i + 1 < w || j + 1 < h) ? known[i] : nullptr;
+            std::atomic<uint8_t>* const cached = (i + 1 < w || j + 1 < h) ? rowPairs[i] : nullptr;
             // the pair's bits, made once among the windows that share the cell's pairs
             auto between = [&](int dir, const LineCell& o) -> unsigned {
                 if (cached == nullptr) return lineEdgeBetween(c, o);
-                const uint8_t known = cached[dir].load(std::memory_order_relaxed);
-                if (known != LinePairCache::kPairUnknown) return LinePairCache::bitsOf(known);
+                const uint8_t stored = cached[dir].load(std::memory_order_relaxed);
+                if (stored != LinePairCache::kPairUnknown) return LinePairCache::bitsOf(stored);
                 const unsigned m = lineEdgeBetween(c, o);
                 cached[dir].store(LinePairCache::made(m), std::memory_order_relaxed);
                 return m;
@@ -357,20 +357,13 @@ bool LineEdgeWindow::rowsWithin(int k, int i, int j, int half) const {
     for (int q = i0 >> 6; q <= (i1 - 1) >> 6; ++q) {
         const uint64_t want = wordBits(q, i0, i1);
         for (int t = j0; t < j1; ++t)
-            if (bits_[(static_cast<size_t>(t) * 2 + k) * words_ + q] & want) return true;
+            if (bits_[markRow(k, t) + q] & want) return true;
     }
     return false;
 }
 
 const uint64_t* LineEdgeWindow::dilated(int k, int half) const {
-    for (Near& n : near_[k]) {
-        if (n.half == half) return n.rows.data();
-        if (n.half < 0) {
-            n.half = half;
-            dilate(n.rows, k, half);
-            return n.rows.data();
-        }
-    }
+    if (const uint64_t* rows = nearSlot(k, half)) return rows;
     dilate(scratch_[k], k, half);
     return scratch_[k].data();
 }
@@ -379,7 +372,7 @@ void LineEdgeWindow::dilate(std::vector<uint64_t>& rows, int k, int half) const 
     rows.assign(static_cast<size_t>(h_) * words_, 0);
     std::vector<uint64_t> along(static_cast<size_t>(words_));  // one row's marks, dilated along it
     for (int j = 0; j < h_; ++j) {
-        const uint64_t* row = &bits_[(static_cast<size_t>(j) * 2 + k) * words_];
+        const uint64_t* row = &bits_[markRow(k, j)];
         bool any = false;
         std::fill(along.begin(), along.end(), uint64_t{0});
         for (int q = 0; q < words_; ++q)
@@ -398,8 +391,7 @@ int LineEdgeWindow::marked() const {
     int n = 0;
     for (int j = 0; j < h_; ++j)
         for (int q = 0; q < words_; ++q)
-            n += __builtin_popcountll(bits_[static_cast<size_t>(j) * 2 * words_ + q] |
-                                      bits_[(static_cast<size_t>(j) * 2 + 1) * words_ + q]);
+            n += __builtin_popcountll(bits_[markRow(0, j) + q] | bits_[markRow(1, j) + q]);
     return n;
 }
 

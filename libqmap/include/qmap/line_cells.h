@@ -205,15 +205,9 @@ public:
         if (i < 0 || j < 0 || i >= w_ || j >= h_) return 0;
         return (pairs_[static_cast<size_t>(j) * w_ + i] >> (2 * dir)) & 3u;
     }
-    // The marked sides of the square of cells (x, y), (x + 1, y), (x + 1, y + 1), (x, y + 1):
-    // bit k for the side from corner k to corner k + 1 (top, right, bottom, left).
-    unsigned square(int x, int y) const {
-        const int i = x - x0_, j = y - y0_;
-        if (i < 0 || j < 0 || i + 1 >= w_ || j + 1 >= h_) return 0;
-        return squareIn(i, j);
-    }
-    // square() of the square whose top left cell is (i, j) of the window: 0 <= i < w - 1,
-    // 0 <= j < h - 1, unchecked
+    // The marked sides of the square of cells (i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1) of
+    // the window (0 <= i < w - 1, 0 <= j < h - 1, unchecked): bit k for the side from corner k
+    // to corner k + 1 (top, right, bottom, left).
     unsigned squareIn(int i, int j) const {
         const size_t n = static_cast<size_t>(j) * w_ + i;
         return ((pairs_[n] & 3u) != 0) | (((pairs_[n + 1] >> 2) != 0) << 1) | (((pairs_[n + w_] & 3u) != 0) << 2) |
@@ -224,25 +218,36 @@ public:
     bool is(int x0, int y0, int w, int h) const { return x0 == x0_ && y0 == y0_ && w == w_ && h == h_; }
 
 private:
+    // where row j's marks of bit k (0: kMayProfile, 1: kMayOther) start in bits_, words_ words
+    size_t markRow(int k, int j) const { return (static_cast<size_t>(j) * 2 + k) * words_; }
     void mark(int i, int j, unsigned m) {
-        uint64_t* row = &bits_[static_cast<size_t>(j) * 2 * words_ + (i >> 6)];
         const uint64_t b = uint64_t{1} << (i & 63);
-        if (m & kMayProfile) row[0] |= b;
-        if (m & kMayOther) row[words_] |= b;
+        if (m & kMayProfile) bits_[markRow(0, j) + (i >> 6)] |= b;
+        if (m & kMayOther) bits_[markRow(1, j) + (i >> 6)] |= b;
     }
     // anyMarkWithin of bit k's marks, by the rows (window coordinates)
     bool rowsWithin(int k, int i, int j, int half) const;
     // anyMarkWithin of bit k's marks at cell (i, j) of the window, half >= 0: through near_[k],
     // bit k's marks dilated by the first two halves asked
     bool markNear(int k, int i, int j, int half) const {
-        for (const Near& n : near_[k]) {
-            if (n.half == half) return (n.rows[static_cast<size_t>(j) * words_ + (i >> 6)] >> (i & 63)) & 1u;
-            if (n.half < 0) return (dilated(k, half)[static_cast<size_t>(j) * words_ + (i >> 6)] >> (i & 63)) & 1u;
-        }
+        if (const uint64_t* rows = nearSlot(k, half))
+            return (rows[static_cast<size_t>(j) * words_ + (i >> 6)] >> (i & 63)) & 1u;
         return rowsWithin(k, i, j, half);
     }
-    // Bit k's marks dilated by `half` (>= 0), row by row: made in a free slot of near_[k] if
-    // none holds them, or made afresh where both slots are taken (held by the window's scratch).
+    // Bit k's marks dilated by `half` (>= 0), row by row, from the slot of near_[k] that holds
+    // them, made in a free one; null where both slots hold other halves.
+    const uint64_t* nearSlot(int k, int half) const {
+        for (Near& n : near_[k]) {
+            if (n.half == half) return n.rows.data();
+            if (n.half < 0) {
+                n.half = half;
+                dilate(n.rows, k, half);
+                return n.rows.data();
+            }
+        }
+        return nullptr;
+    }
+    // The same, made afresh where both slots are taken (held by the window's scratch).
     const uint64_t* dilated(int k, int half) const;
     void dilate(std::vector<uint64_t>& rows, int k, int half) const;
     // word q's bits of [lo, hi) (lo < hi), as a mask of that word
@@ -253,7 +258,7 @@ private:
     static void setBits(uint64_t* row, int lo, int hi);  // sets bits [lo, hi) of a row of words
     int x0_ = 0, y0_ = 0, w_ = 0, h_ = 0, words_ = 0;
     std::vector<uint8_t> pairs_;   // per cell: its right pair's bits, and its lower pair's << 2
-    std::vector<uint64_t> bits_;   // row j's marks of bit k (kMayProfile, kMayOther): words_ words at (2 j + k) words_
+    std::vector<uint64_t> bits_;   // each row's marks of each bit (markRow)
     // bit k's marks dilated by a square of half side `half` (-1: not made), row by row; made
     // by the first queries (a window is one thread's)
     struct Near {

@@ -189,16 +189,10 @@ Vec3 ringOffsetComputed(const RingFrame& frame, int j, int K);  // any j, K
 double lineRingCosComputed(int K);
 }  // namespace detail
 
-inline Vec3 ringOffset(const RingFrame& frame, int j, int K) {
-    if (K < 1 || K > kMaxLineSamples || j < 0 || j >= K) return detail::ringOffsetComputed(frame, j, K);
-    const int at = K * (K - 1) / 2 + j;
-    return frame.u * detail::ringTables.c[at] + frame.v * detail::ringTables.s[at];
-}
-Vec3 ringOffset(const Vec3& direction, int j, int K);
-
 // Ring K's sample j, as drawLinesBy hands it to its flagsOf: the cos and sin of its
-// angle in the frame; offset() is ringOffset(frame, j, K). A flagsOf that places the
-// samples elsewhere (on the image) projects the frame's two axes once, not each offset.
+// angle in the frame; offset() is its unit offset across the ray (ringOffset). A flagsOf
+// that places the samples elsewhere (on the image) projects the frame's two axes once, not
+// each offset.
 struct RingSample {
     const RingFrame& frame;
     double c, s;
@@ -226,6 +220,12 @@ private:
     int K_;
     const double *c_ = nullptr, *s_ = nullptr;
 };
+
+inline Vec3 ringOffset(const RingFrame& frame, int j, int K) {
+    if (j < 0 || j >= K) return detail::ringOffsetComputed(frame, j, K);
+    return RingSamples(frame, K)[j].offset();
+}
+Vec3 ringOffset(const Vec3& direction, int j, int K);
 
 // cos(pi / K): see drawLines.
 inline double lineRingCos(int K) {
